@@ -1,0 +1,25 @@
+//! Command-line interface: one module per subcommand group, dispatched from [`Command`].
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Measures how much robot software a behavior-tree framework lets you reuse.
+#[derive(Debug, Parser)]
+#[command(name = "harness", version, arg_required_else_help = true)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommand groups of the harness.
+#[derive(Debug, Subcommand)]
+pub enum Command {}
+
+impl Command {
+    /// Runs the subcommand; its exit code on success, an error to print otherwise.
+    pub fn run(self) -> anyhow::Result<ExitCode> {
+        match self {}
+    }
+}
