@@ -1,0 +1,2 @@
+//! Skills: path following, laser-scan processing, avoidance, wander, approach and target
+//! tracking.

@@ -1,0 +1,3 @@
+//! Solvers: grid path planning, tour planning and POMDP planning.
+
+pub mod pomdp;
