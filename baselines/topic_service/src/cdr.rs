@@ -12,8 +12,8 @@ const CDR_LE_HEADER: [u8; 4] = [0x00, 0x01, 0x00, 0x00];
 
 /// Serializes a message as ROS 2 does on the wire (encapsulation header included).
 pub fn encode<M: Message>(message: &M) -> Result<Vec<u8>> {
-    let body =
-        rustdds::cdr_encoding::to_vec::<M, LittleEndian>(message).map_err(|e| Error::Encoding {
+    let body = ros2_client::dds::rustdds::cdr_encoding::to_vec::<M, LittleEndian>(message)
+        .map_err(|e| Error::Encoding {
             type_name: M::TYPE_NAME,
             detail: e.to_string(),
         })?;
@@ -37,7 +37,7 @@ pub fn decode<M: Message>(bytes: &[u8]) -> Result<M> {
             ));
         }
     };
-    rustdds::cdr_encoding::from_bytes::<M, LittleEndian>(body)
+    ros2_client::dds::rustdds::cdr_encoding::from_bytes::<M, LittleEndian>(body)
         .map(|(message, _)| message)
         .map_err(|e| error(e.to_string()))
 }
