@@ -1,2 +1,12 @@
 //! Skills: path following, laser-scan processing, avoidance, wander, approach and target
 //! tracking.
+
+pub mod angles;
+pub mod approach;
+pub mod avoidance;
+pub mod command;
+pub mod free_direction;
+pub mod obstacle;
+pub mod path_following;
+pub mod scan;
+pub mod wander;

@@ -1,0 +1,130 @@
+//! Grid distances between many places: one Dijkstra per source over the same 8-connected
+//! move model as A*, collected into a distance matrix.
+
+use std::collections::BinaryHeap;
+
+use nalgebra::DMatrix;
+
+use super::frontier::Frontier;
+use super::grid::{Cell, OccupancyGrid};
+
+/// Shortest 8-connected path lengths (metres) from one source cell to every cell.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DistanceField {
+    width: usize,
+    distances: Vec<f64>,
+}
+
+impl DistanceField {
+    /// Path length from the source to `cell`; infinite when unreachable or outside.
+    pub fn distance(&self, cell: Cell) -> f64 {
+        if cell.x >= self.width {
+            return f64::INFINITY;
+        }
+        self.distances
+            .get(cell.y * self.width + cell.x)
+            .copied()
+            .unwrap_or(f64::INFINITY)
+    }
+}
+
+/// Dijkstra from `source` over the whole grid (a blocked source reaches nothing).
+pub fn distance_field(grid: &OccupancyGrid, source: Cell) -> DistanceField {
+    let mut distances = vec![f64::INFINITY; grid.len()];
+    if grid.is_free(source) {
+        let mut open = BinaryHeap::new();
+        let s = grid.index(source);
+        distances[s] = 0.0;
+        open.push(Frontier {
+            key: 0.0,
+            depth: 0.0,
+            index: s,
+        });
+        while let Some(Frontier { key, index, .. }) = open.pop() {
+            if key > distances[index] {
+                continue;
+            }
+            for (next, step) in grid.neighbours(grid.cell_at(index)) {
+                let j = grid.index(next);
+                let candidate = key + step;
+                if candidate < distances[j] {
+                    distances[j] = candidate;
+                    open.push(Frontier {
+                        key: candidate,
+                        depth: candidate,
+                        index: j,
+                    });
+                }
+            }
+        }
+    }
+    DistanceField {
+        width: grid.width(),
+        distances,
+    }
+}
+
+/// The matrix of shortest path lengths between all pairs of `cells` (entry `(i, j)` from
+/// `cells[i]` to `cells[j]`), computed with one Dijkstra per source; infinite entries mark
+/// unreachable pairs.
+pub fn distance_matrix(grid: &OccupancyGrid, cells: &[Cell]) -> DMatrix<f64> {
+    let n = cells.len();
+    let mut m = DMatrix::from_element(n, n, f64::INFINITY);
+    for (i, &source) in cells.iter().enumerate() {
+        let field = distance_field(grid, source);
+        for (j, &target) in cells.iter().enumerate() {
+            m[(i, j)] = field.distance(target);
+        }
+    }
+    m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solvers::astar::astar;
+    use nalgebra::Point2;
+
+    #[test]
+    fn matrix_matches_astar_and_is_symmetric() {
+        let mut g = OccupancyGrid::free(Point2::origin(), Point2::new(12.0, 9.0), 1.0).unwrap();
+        for y in 0..7 {
+            g.set_blocked(Cell::new(5, y), true);
+        }
+        g.set_blocked(Cell::new(9, 8), true);
+        g.set_blocked(Cell::new(10, 7), true);
+        g.set_blocked(Cell::new(11, 7), true);
+        g.set_blocked(Cell::new(9, 7), true);
+        let cells = [
+            Cell::new(0, 0),
+            Cell::new(11, 0),
+            Cell::new(2, 8),
+            Cell::new(10, 8),
+        ];
+        let m = distance_matrix(&g, &cells);
+        for i in 0..cells.len() {
+            assert_eq!(m[(i, i)], 0.0);
+            for j in 0..cells.len() {
+                let (a, b) = (m[(i, j)], m[(j, i)]);
+                assert!(a == b || (a - b).abs() < 1e-9);
+                match astar(&g, cells[i], cells[j]) {
+                    Some(p) => assert!((p.cost - m[(i, j)]).abs() < 1e-9),
+                    None => assert!(m[(i, j)].is_infinite()),
+                }
+            }
+        }
+        assert!(m[(0, 3)].is_infinite(), "cell (10, 8) is walled in");
+        assert!(m[(0, 1)].is_finite());
+    }
+
+    #[test]
+    fn blocked_source_reaches_nothing() {
+        let mut g = OccupancyGrid::free(Point2::origin(), Point2::new(3.0, 3.0), 1.0).unwrap();
+        g.set_blocked(Cell::new(1, 1), true);
+        let f = distance_field(&g, Cell::new(1, 1));
+        assert!(f.distance(Cell::new(0, 0)).is_infinite());
+        assert!(f.distance(Cell::new(7, 0)).is_infinite());
+        let f = distance_field(&g, Cell::new(0, 0));
+        assert!((f.distance(Cell::new(2, 2)) - 4.0).abs() < 1e-9);
+    }
+}
