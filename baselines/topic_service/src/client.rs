@@ -234,7 +234,9 @@ impl<S: ServiceType> Client<S> {
                 })
             };
         }
-        dds::wait_until(what, timeout, || self.service_is_ready())
+        dds::wait_until(what, timeout, || self.service_is_ready())?;
+        dds::settle_match();
+        Ok(())
     }
 
     /// Sends a request; the response arrives in the returned future when the executor runs.

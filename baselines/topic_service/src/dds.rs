@@ -131,6 +131,15 @@ pub(crate) fn service_type_name(full: &'static str) -> ros2_client::ServiceTypeN
     ros2_client::ServiceTypeName::new(package, type_name)
 }
 
+/// How long RustDDS takes, at most, from discovering a remote endpoint to matching it with
+/// the local one (its event loop applies discovery results asynchronously).
+const MATCH_SETTLE: Duration = Duration::from_millis(100);
+
+/// Waits for RustDDS to match an endpoint that discovery has just reported.
+pub(crate) fn settle_match() {
+    std::thread::sleep(MATCH_SETTLE);
+}
+
 /// Polls `done` until it holds or `timeout` passes.
 pub(crate) fn wait_until(
     what: impl FnOnce() -> String,

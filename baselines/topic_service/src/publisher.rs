@@ -147,6 +147,10 @@ impl<M: Message> Publisher<M> {
     /// Waits until at least `count` subscriptions match, so that nothing published next is
     /// lost to discovery (volatile durability drops what nobody reads yet). In-process it
     /// only checks. [`Error::Timeout`] if they do not appear within `timeout`.
+    ///
+    /// Over DDS, discovery of a reader precedes RustDDS's matching of it to this writer by a
+    /// few milliseconds; the wait covers that too. For state that late subscribers must see
+    /// whatever the timing, use transient-local durability as well.
     pub fn wait_for_subscriptions(&self, count: usize, timeout: Duration) -> Result<()> {
         let what = || format!("{count} subscription(s) on {}", self.inner.topic);
         if self.inner.node.core.bus().is_some() {
@@ -159,6 +163,8 @@ impl<M: Message> Publisher<M> {
                 })
             };
         }
-        dds::wait_until(what, timeout, || self.subscription_count() >= count)
+        dds::wait_until(what, timeout, || self.subscription_count() >= count)?;
+        dds::settle_match();
+        Ok(())
     }
 }

@@ -40,6 +40,8 @@ type DdsServer<S> =
     ros2_client::Server<Wire<<S as ServiceType>::Request>, Wire<<S as ServiceType>::Response>>;
 
 struct ServiceEntity<S: ServiceType> {
+    /// Keeps the node's participant alive while the service lives.
+    _node: NodeContext,
     name: String,
     queue: Rc<RequestQueue<S>>,
     callback: RefCell<Handler<S>>,
@@ -141,6 +143,7 @@ impl<S: ServiceType> Service<S> {
             Some(server)
         };
         let entity = Rc::new(ServiceEntity {
+            _node: node.clone(),
             name,
             queue,
             callback: RefCell::new(callback),

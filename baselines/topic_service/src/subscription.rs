@@ -190,6 +190,8 @@ impl<M: Message> Subscription<M> {
                 })
             };
         }
-        dds::wait_until(what, timeout, || self.publisher_count() > 0)
+        dds::wait_until(what, timeout, || self.publisher_count() > 0)?;
+        dds::settle_match();
+        Ok(())
     }
 }
