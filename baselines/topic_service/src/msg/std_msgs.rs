@@ -11,7 +11,7 @@ pub struct Header {
     /// When the data was measured.
     pub stamp: Time,
     /// The coordinate frame the data is expressed in.
-    pub frame_id: String,
+    pub frame_id: std::string::String,
 }
 
 /// `std_msgs/msg/String`: one string.
