@@ -1,2 +1,118 @@
-//! A classical behavior-tree engine whose node names and semantics follow BehaviorTree.CPP v4.
+//! A classical behavior-tree engine whose node names and semantics follow
+//! BehaviorTree.CPP v4 (checked against BehaviorTree.CPP 4.8.2 through its Python binding).
+//! It is the classical-BT baseline of the reuse experiment and the base that
+//! `structural_bt` builds on.
+//!
+//! # Using it
+//!
+//! ```
+//! use classical_bt::{Factory, Status, input_port};
+//!
+//! let mut factory = Factory::new();
+//! factory.register_simple_condition("IsBig", vec![input_port::<i32>("value")], |ctx| {
+//!     Ok(ctx.input::<i32>("value")? > 10)
+//! });
+//! let xml = r#"
+//!   <root BTCPP_format="4">
+//!     <BehaviorTree ID="Main">
+//!       <Fallback>
+//!         <IsBig value="{n}"/>
+//!         <AlwaysFailure/>
+//!       </Fallback>
+//!     </BehaviorTree>
+//!   </root>"#;
+//! let mut tree = factory.build_from_xml(xml, "<doc>").unwrap();
+//! tree.blackboard().set("n", 42_i32).unwrap();
+//! assert_eq!(tree.tick_once().unwrap(), Status::Success);
+//! ```
+//!
+//! Custom leaves are a closure ([`Factory::register_simple_action`],
+//! [`Factory::register_simple_condition`]), a [`StatefulAction`] impl
+//! ([`Factory::register_stateful_action`]) or any [`TreeNode`] ([`Factory::register`]);
+//! custom control nodes are [`TreeNode`]s that tick their children through [`TickCtx`].
+//!
+//! # The supported subset of BehaviorTree.CPP v4
+//!
+//! - Statuses Idle, Running, Success, Failure (no SKIPPED).
+//! - Controls: Sequence, ReactiveSequence, SequenceWithMemory, Fallback, ReactiveFallback,
+//!   Parallel (`success_count`, `failure_count`), ParallelAll (`max_failures`),
+//!   IfThenElse, WhileDoElse.
+//! - Decorators: Inverter, ForceSuccess, ForceFailure, RetryUntilSuccessful
+//!   (`num_attempts`), Repeat (`num_cycles`), KeepRunningUntilFailure, RunOnce (only with
+//!   `then_skip="false"`), Timeout (`msec`), Delay (`delay_msec`), on an injectable
+//!   [`Clock`].
+//! - Leaves: AlwaysSuccess, AlwaysFailure, and registered actions and conditions.
+//! - XML: `<root BTCPP_format="4" main_tree_to_execute="...">`, several
+//!   `<BehaviorTree ID>`, node elements by registered ID or in the explicit form
+//!   `<Action ID="...">`, `name` attributes, ports as attributes (literals parsed into the
+//!   port's type, `{key}` and `{=}` blackboard pointers, defaults), `<SubTree ID=...>` with
+//!   explicit remapping (`port="{key}"` or a literal).
+//! - Rejected with an "unsupported" error, never ignored: scripting (`Script`,
+//!   `ScriptCondition`, `Precondition`), attributes starting with `_` (`_skipIf`, `_while`,
+//!   `_successIf`, `_onSuccess`, `_autoremap`, ...), Switch nodes, SKIPPED (and so RunOnce's
+//!   default `then_skip="true"`), `<TreeNodesModel>`, `<include>`, and the other
+//!   BehaviorTree.CPP nodes not listed above.
+//!
+//! Differences from BehaviorTree.CPP that do not change results: the observer reports one
+//! change per tick result (BehaviorTree.CPP also reports the intermediate Running that a
+//! control node sets at the start of its tick); Timeout checks its deadline at the start of
+//! each tick instead of from a timer thread. Wake-up signals work as in BehaviorTree.CPP:
+//! SequenceWithMemory, RetryUntilSuccessful and Repeat return Running with a wake-up after
+//! a child that finished synchronously, and `tick_once` ticks the root again at once.
+//!
+//! # BehaviorTree.CPP versus the paper's Algorithms 6-8
+//!
+//! The paper's pseudocode describes the textbook nodes; this engine follows
+//! BehaviorTree.CPP, and the differences are:
+//! - Algorithm 6 (Sequence: tick from the first child every time, return on Running or
+//!   Failure) is BehaviorTree.CPP's **ReactiveSequence**. BehaviorTree.CPP's plain
+//!   **Sequence** resumes at the running child without re-ticking the ones that already
+//!   succeeded.
+//! - Algorithm 7 (Fallback, likewise) is **ReactiveFallback**; the plain **Fallback**
+//!   resumes at the running child.
+//! - In both reactive nodes, a child returning Running halts every other child (a running
+//!   later child is halted when an earlier child starts running), and finishing resets all
+//!   children; the pseudocode says nothing about halting.
+//! - Algorithm 8 (Parallel: tick all N children, then compare the counts with M and
+//!   N - M) differs from BehaviorTree.CPP's **Parallel** in that the latter does not
+//!   re-tick children that already finished in the current run, checks its thresholds
+//!   after each child (so it can decide before ticking the rest), fails as soon as
+//!   `failure_count` children failed or success became impossible, and halts the children
+//!   still running when it decides. Thresholds may be negative (`-1` = all children).
 #![deny(missing_docs)]
+
+mod blackboard;
+mod builtins;
+mod clock;
+mod context;
+pub mod controls;
+pub mod decorators;
+mod document;
+mod error;
+mod factory;
+pub mod leaves;
+mod node;
+mod observer;
+mod ports;
+pub mod scripted;
+mod status;
+mod subtree;
+mod tree;
+pub mod xml;
+
+pub use blackboard::{Blackboard, BlackboardScope};
+pub use builtins::BUILTIN_NODES;
+pub use clock::{Clock, ManualClock, SystemClock};
+pub use context::TickCtx;
+pub use document::{NodeSpec, TreeDef, TreeDocument};
+pub use error::{BtError, BtErrorKind, LoadError, LoadErrorKind, Position};
+pub use factory::{BuildArgs, Factory, NodeModel};
+pub use leaves::StatefulAction;
+pub use node::{NodeKind, TreeNode};
+pub use observer::{Observer, StatusChange};
+pub use ports::{
+    FromPortStr, PortDecl, PortDirection, inout_port, input_port, input_port_of, output_port,
+};
+pub use status::Status;
+pub use subtree::SubTreeNode;
+pub use tree::{NodeInfo, Tree};

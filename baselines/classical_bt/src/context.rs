@@ -1,0 +1,218 @@
+//! What a node sees while it is ticked or halted: its children, its ports, its blackboard
+//! scope and the clock.
+
+use std::time::Duration;
+
+use crate::blackboard::BlackboardScope;
+use crate::error::{BtError, BtErrorKind};
+use crate::status::Status;
+use crate::tree::{Binding, Shared, Slot, halt_slot, tick_slot};
+
+/// The view of the tree given to a node during [`crate::TreeNode::tick`] and
+/// [`crate::TreeNode::halt`]. It borrows only the node's own descendants, so ticking a child
+/// is a direct call without lookups or allocation.
+pub struct TickCtx<'a> {
+    pub(crate) uid: usize,
+    pub(crate) status: Status,
+    pub(crate) first_child: usize,
+    pub(crate) child_count: usize,
+    pub(crate) first_port: usize,
+    pub(crate) port_count: usize,
+    pub(crate) scope: usize,
+    pub(crate) rest: &'a mut [Slot],
+    pub(crate) shared: &'a mut Shared,
+}
+
+impl std::fmt::Debug for TickCtx<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("TickCtx")
+            .field("uid", &self.uid)
+            .field("path", &self.path())
+            .field("status", &self.status)
+            .finish()
+    }
+}
+
+impl<'a> TickCtx<'a> {
+    pub(crate) fn new(
+        uid: usize,
+        slot: &Slot,
+        rest: &'a mut [Slot],
+        shared: &'a mut Shared,
+    ) -> Self {
+        Self {
+            uid,
+            status: slot.status,
+            first_child: slot.first_child as usize,
+            child_count: slot.child_count as usize,
+            first_port: slot.first_port as usize,
+            port_count: slot.port_count as usize,
+            scope: slot.scope as usize,
+            rest,
+            shared,
+        }
+    }
+
+    /// The node's status before this tick (Idle on a first tick or after a reset).
+    pub fn status(&self) -> Status {
+        self.status
+    }
+
+    /// The node's uid: its index in depth-first order.
+    pub fn uid(&self) -> usize {
+        self.uid
+    }
+
+    /// The node's path in the tree.
+    pub fn path(&self) -> &str {
+        &self.shared.meta[self.uid].path
+    }
+
+    /// The node's instance name (its `name` attribute, or its type).
+    pub fn name(&self) -> &str {
+        &self.shared.meta[self.uid].name
+    }
+
+    /// The clock's current time.
+    pub fn now(&self) -> Duration {
+        self.shared.clock.now()
+    }
+
+    /// Asks the tree to tick the root again within the current `tick_once` (after this tick
+    /// returns Running), like BehaviorTree.CPP's `emitWakeUpSignal`: nodes that finish a
+    /// step synchronously use it to give reactive ancestors a chance to re-check their
+    /// conditions before the next step.
+    pub fn emit_wake_up(&mut self) {
+        self.shared.wake_up = true;
+    }
+
+    /// An error of this node.
+    pub fn error(&self, kind: BtErrorKind) -> BtError {
+        BtError {
+            path: self.path().to_owned(),
+            kind,
+        }
+    }
+
+    /// Number of children.
+    pub fn child_count(&self) -> usize {
+        self.child_count
+    }
+
+    fn child_uid(&self, index: usize) -> usize {
+        assert!(index < self.child_count, "child index {index} out of range");
+        self.shared.children[self.first_child + index] as usize
+    }
+
+    /// The current status of child `index`.
+    pub fn child_status(&self, index: usize) -> Status {
+        let c = self.child_uid(index);
+        self.rest[c - self.uid - 1].status
+    }
+
+    /// Ticks child `index` and returns its status.
+    pub fn tick_child(&mut self, index: usize) -> Result<Status, BtError> {
+        let c = self.child_uid(index);
+        let (slot, rest) = self.rest[c - self.uid - 1..]
+            .split_first_mut()
+            .expect("child slot exists");
+        tick_slot(c, slot, rest, self.shared)
+    }
+
+    /// Halts child `index` if it is Running (with its running descendants) and resets it to
+    /// Idle, like BehaviorTree.CPP's `haltChild`.
+    pub fn halt_child(&mut self, index: usize) {
+        let c = self.child_uid(index);
+        let (slot, rest) = self.rest[c - self.uid - 1..]
+            .split_first_mut()
+            .expect("child slot exists");
+        halt_slot(c, slot, rest, self.shared);
+    }
+
+    /// Halts every running child and resets all children to Idle (`resetChildren`).
+    pub fn reset_children(&mut self) {
+        for i in 0..self.child_count {
+            self.halt_child(i);
+        }
+    }
+
+    fn binding(&self, port: &str) -> Result<usize, BtError> {
+        let ports = &self.shared.ports[self.first_port..self.first_port + self.port_count];
+        ports
+            .iter()
+            .position(|p| p.name == port)
+            .map(|i| self.first_port + i)
+            .ok_or_else(|| self.error(BtErrorKind::UnknownPort(port.to_owned())))
+    }
+
+    /// Whether the port is connected: given in XML or in code, or by its default.
+    pub fn has_port(&self, port: &str) -> bool {
+        self.binding(port)
+            .is_ok_and(|i| !matches!(self.shared.ports[i].binding, Binding::Unbound))
+    }
+
+    /// Calls `f` with the value of input port `port`, without cloning it.
+    pub fn with_input<T: 'static, R>(
+        &mut self,
+        port: &str,
+        f: impl FnOnce(&T) -> R,
+    ) -> Result<R, BtError> {
+        let i = self.binding(port)?;
+        let parse = self.shared.ports[i].parse;
+        let result = match &self.shared.ports[i].binding {
+            Binding::Value(v) => match v.downcast_ref::<T>() {
+                Some(v) => Ok(f(v)),
+                None => Err(BtErrorKind::TypeMismatch {
+                    name: port.to_owned(),
+                    expected: std::any::type_name::<T>(),
+                    found: self.shared.ports[i].type_name,
+                }),
+            },
+            Binding::Unbound => Err(BtErrorKind::Logic(format!(
+                "input port `{port}` is not connected"
+            ))),
+            Binding::Entry(id) => {
+                let id = *id;
+                self.shared
+                    .bb
+                    .with_value(id, parse, f)
+                    .map_err(|e| match e {
+                        BtErrorKind::EmptyEntry { key, .. } => BtErrorKind::EmptyEntry {
+                            port: port.to_owned(),
+                            key,
+                        },
+                        other => other,
+                    })
+            }
+        };
+        result.map_err(|kind| self.error(kind))
+    }
+
+    /// A clone of the value of input port `port`.
+    pub fn input<T: Clone + 'static>(&mut self, port: &str) -> Result<T, BtError> {
+        self.with_input(port, T::clone)
+    }
+
+    /// Writes `value` to output port `port` (which must be remapped to an entry).
+    pub fn set_output<T: 'static>(&mut self, port: &str, value: T) -> Result<(), BtError> {
+        let i = self.binding(port)?;
+        match self.shared.ports[i].binding {
+            Binding::Entry(id) => self
+                .shared
+                .bb
+                .write(id, value)
+                .map_err(|kind| self.error(kind)),
+            Binding::Value(_) | Binding::Unbound => Err(self.error(BtErrorKind::Logic(format!(
+                "output port `{port}` is not remapped to a blackboard entry"
+            )))),
+        }
+    }
+
+    /// The node's blackboard scope, for entries that are not ports.
+    pub fn blackboard(&mut self) -> BlackboardScope<'_> {
+        BlackboardScope {
+            bb: &mut self.shared.bb,
+            scope: self.scope,
+        }
+    }
+}

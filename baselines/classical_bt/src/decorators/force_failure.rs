@@ -1,0 +1,23 @@
+//! ForceFailure: turns a finished child's result into Failure.
+
+use crate::context::TickCtx;
+use crate::error::BtError;
+use crate::node::TreeNode;
+use crate::status::Status;
+
+/// | child returns | ForceFailure |
+/// |---|---|
+/// | Success or Failure | Failure (child reset) |
+/// | Running | Running |
+#[derive(Debug, Default, Clone)]
+pub struct ForceFailure;
+
+impl TreeNode for ForceFailure {
+    fn tick(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
+        if ctx.tick_child(0)? == Status::Running {
+            return Ok(Status::Running);
+        }
+        ctx.reset_children();
+        Ok(Status::Failure)
+    }
+}

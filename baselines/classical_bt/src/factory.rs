@@ -1,0 +1,539 @@
+//! The registry of node builders (BehaviorTree.CPP's `BehaviorTreeFactory`) and the
+//! instantiation of a [`TreeDocument`] into a [`Tree`].
+
+use std::collections::{BTreeMap, HashMap};
+use std::path::Path;
+use std::rc::Rc;
+
+use crate::blackboard::Blackboard;
+use crate::clock::{Clock, SystemClock};
+use crate::context::TickCtx;
+use crate::document::{NodeSpec, TreeDocument};
+use crate::error::{BtError, LoadError, LoadErrorKind, Position};
+use crate::leaves::{SimpleAction, SimpleCondition, StatefulAction, StatefulNode};
+use crate::node::{NodeKind, TreeNode};
+use crate::ports::{PortDecl, PortDirection, blackboard_key};
+use crate::status::Status;
+use crate::subtree::SubTreeNode;
+use crate::tree::{Binding, NodeInfo, PortBinding, Shared, Slot, Tree};
+
+/// What a builder sees of the node it builds.
+#[derive(Debug)]
+pub struct BuildArgs<'a> {
+    /// The registered type being built.
+    pub node_type: &'a str,
+    /// The `name` attribute, if given.
+    pub name: Option<&'a str>,
+    /// The node's attributes as written (port values before parsing).
+    pub attributes: &'a [(String, String)],
+    /// Number of children.
+    pub child_count: usize,
+}
+
+impl BuildArgs<'_> {
+    /// The literal text of attribute `key`, if given.
+    pub fn attribute(&self, key: &str) -> Option<&str> {
+        self.attributes
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, v)| v.as_str())
+    }
+}
+
+type BuildFn = Box<dyn Fn(&BuildArgs<'_>) -> Result<Box<dyn TreeNode>, String>>;
+
+/// The registered model of a node type: its kind, ports and allowed number of children.
+#[derive(Clone, Debug)]
+pub struct NodeModel {
+    /// The registered type name.
+    pub id: String,
+    /// Action, condition, control or decorator.
+    pub kind: NodeKind,
+    /// Its ports.
+    pub ports: Vec<PortDecl>,
+    /// Fewest children.
+    pub min_children: usize,
+    /// Most children (None: no limit).
+    pub max_children: Option<usize>,
+}
+
+impl NodeModel {
+    /// A model with the kind's usual number of children.
+    pub fn new(id: &str, kind: NodeKind, ports: Vec<PortDecl>) -> Self {
+        let (min_children, max_children) = kind.children();
+        Self {
+            id: id.to_owned(),
+            kind,
+            ports,
+            min_children,
+            max_children,
+        }
+    }
+
+    /// Restricts the number of children (for example 2 or 3 for IfThenElse).
+    pub fn with_children(mut self, min: usize, max: Option<usize>) -> Self {
+        self.min_children = min;
+        self.max_children = max;
+        self
+    }
+}
+
+struct Registration {
+    model: NodeModel,
+    build: BuildFn,
+}
+
+/// BehaviorTree.CPP v4 node types that this engine does not provide; loading them is an
+/// "unsupported" error rather than an unknown type.
+const UNSUPPORTED_NODES: &[&str] = &[
+    "Script",
+    "ScriptCondition",
+    "Switch2",
+    "Switch3",
+    "Switch4",
+    "Switch5",
+    "Switch6",
+    "Precondition",
+    "Sleep",
+    "SetBlackboard",
+    "UnsetBlackboard",
+    "WasEntryUpdated",
+    "SkipUnlessUpdated",
+    "WaitValueUpdate",
+    "LoopInt",
+    "LoopDouble",
+    "LoopString",
+    "LoopBool",
+    "ManualSelector",
+    "AsyncSequence",
+    "AsyncFallback",
+    "SubTreePlus",
+    "PopFromQueue",
+    "TryCatch",
+];
+
+/// A registry of node builders. [`Factory::new`] registers the built-in nodes under their
+/// BehaviorTree.CPP names; users register their own actions and conditions, then build
+/// trees from XML or from a [`TreeDocument`].
+pub struct Factory {
+    registry: HashMap<String, Registration>,
+    clock: Rc<dyn Clock>,
+}
+
+impl std::fmt::Debug for Factory {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let mut ids: Vec<&String> = self.registry.keys().collect();
+        ids.sort();
+        f.debug_struct("Factory").field("nodes", &ids).finish()
+    }
+}
+
+impl Default for Factory {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Factory {
+    /// A factory with all built-in nodes registered and the system clock.
+    pub fn new() -> Self {
+        let mut factory = Self {
+            registry: HashMap::new(),
+            clock: Rc::new(SystemClock::new()),
+        };
+        crate::builtins::register_builtins(&mut factory);
+        factory
+    }
+
+    /// Sets the clock given to the trees this factory builds.
+    pub fn set_clock(&mut self, clock: Rc<dyn Clock>) {
+        self.clock = clock;
+    }
+
+    /// Registers (or replaces) a node type with a builder that makes one node instance.
+    pub fn register(
+        &mut self,
+        model: NodeModel,
+        build: impl Fn(&BuildArgs<'_>) -> Result<Box<dyn TreeNode>, String> + 'static,
+    ) {
+        self.registry.insert(
+            model.id.clone(),
+            Registration {
+                model,
+                build: Box::new(build),
+            },
+        );
+    }
+
+    /// Registers a synchronous action: `tick` returns Success or Failure (Running is an
+    /// error). Each node instance gets its own clone of the closure.
+    pub fn register_simple_action<F>(&mut self, id: &str, ports: Vec<PortDecl>, tick: F)
+    where
+        F: FnMut(&mut TickCtx<'_>) -> Result<Status, BtError> + Clone + 'static,
+    {
+        self.register(NodeModel::new(id, NodeKind::Action, ports), move |_| {
+            Ok(Box::new(SimpleAction::new(tick.clone())))
+        });
+    }
+
+    /// Registers a condition: `check` answers true (Success) or false (Failure).
+    pub fn register_simple_condition<F>(&mut self, id: &str, ports: Vec<PortDecl>, check: F)
+    where
+        F: FnMut(&mut TickCtx<'_>) -> Result<bool, BtError> + Clone + 'static,
+    {
+        self.register(NodeModel::new(id, NodeKind::Condition, ports), move |_| {
+            Ok(Box::new(SimpleCondition::new(check.clone())))
+        });
+    }
+
+    /// Registers a stateful action (on_start / on_running / on_halted); `make` creates the
+    /// state of each node instance.
+    pub fn register_stateful_action<A, M>(&mut self, id: &str, ports: Vec<PortDecl>, make: M)
+    where
+        A: StatefulAction + 'static,
+        M: Fn() -> A + 'static,
+    {
+        self.register(NodeModel::new(id, NodeKind::Action, ports), move |_| {
+            Ok(Box::new(StatefulNode::new(make())))
+        });
+    }
+
+    /// The model of a registered node type.
+    pub fn model(&self, id: &str) -> Option<&NodeModel> {
+        self.registry.get(id).map(|r| &r.model)
+    }
+
+    /// All registered models, sorted by ID.
+    pub fn models(&self) -> Vec<&NodeModel> {
+        let sorted: BTreeMap<&String, &NodeModel> =
+            self.registry.iter().map(|(k, r)| (k, &r.model)).collect();
+        sorted.into_values().collect()
+    }
+
+    /// Builds the main tree of BehaviorTree.CPP v4 XML text; `source` names it in errors.
+    pub fn build_from_xml(&self, xml: &str, source: &str) -> Result<Tree, LoadError> {
+        let doc = crate::xml::parse_document(xml, source)?;
+        self.build(doc)
+    }
+
+    /// Reads and builds a BehaviorTree.CPP v4 XML file.
+    pub fn build_from_file(&self, path: &Path) -> Result<Tree, LoadError> {
+        let source = path.display().to_string();
+        let xml = std::fs::read_to_string(path).map_err(|e| LoadError {
+            position: Position {
+                source: source.clone(),
+                line: 0,
+                column: 0,
+            },
+            kind: LoadErrorKind::Io(e.to_string()),
+        })?;
+        self.build_from_xml(&xml, &source)
+    }
+
+    /// Instantiates the document's main tree.
+    pub fn build(&self, document: TreeDocument) -> Result<Tree, LoadError> {
+        let main = match &document.main_tree {
+            Some(id) => document.tree(id).ok_or_else(|| LoadError {
+                position: document.position(1, 1),
+                kind: LoadErrorKind::UnknownSubtree(id.clone()),
+            })?,
+            None if document.trees.len() == 1 => &document.trees[0],
+            None => {
+                return Err(LoadError {
+                    position: document.position(1, 1),
+                    kind: LoadErrorKind::Structure(format!(
+                        "{} trees and no main_tree_to_execute",
+                        document.trees.len()
+                    )),
+                });
+            }
+        };
+        let mut builder = Builder {
+            factory: self,
+            doc: &document,
+            slots: Vec::new(),
+            children: Vec::new(),
+            ports: Vec::new(),
+            bb: Blackboard::default(),
+            meta: Vec::new(),
+            stack: vec![main.id.clone()],
+        };
+        let scope = builder.bb.new_scope();
+        builder.node(&main.root, scope, None, "")?;
+        let Builder {
+            slots,
+            children,
+            ports,
+            bb,
+            meta,
+            ..
+        } = builder;
+        Ok(Tree {
+            slots,
+            shared: Shared {
+                children,
+                ports,
+                bb,
+                meta,
+                observer: None,
+                clock: self.clock.clone(),
+                wake_up: false,
+            },
+            document,
+        })
+    }
+}
+
+struct Builder<'f> {
+    factory: &'f Factory,
+    doc: &'f TreeDocument,
+    slots: Vec<Slot>,
+    children: Vec<u32>,
+    ports: Vec<PortBinding>,
+    bb: Blackboard,
+    meta: Vec<NodeInfo>,
+    stack: Vec<String>,
+}
+
+impl Builder<'_> {
+    fn err(&self, spec: &NodeSpec, kind: LoadErrorKind) -> LoadError {
+        LoadError {
+            position: self.doc.position(spec.line, spec.column),
+            kind,
+        }
+    }
+
+    fn node(
+        &mut self,
+        spec: &NodeSpec,
+        scope: usize,
+        parent: Option<usize>,
+        parent_path: &str,
+    ) -> Result<usize, LoadError> {
+        if let Some((key, _)) = spec.attributes.iter().find(|(k, _)| k.starts_with('_')) {
+            return Err(self.err(
+                spec,
+                LoadErrorKind::Unsupported(format!(
+                    "attribute `{key}` (BehaviorTree.CPP pre/post conditions and `_autoremap` \
+                     are not supported)"
+                )),
+            ));
+        }
+        let uid = self.slots.len();
+        let display = spec.name.clone().unwrap_or_else(|| spec.node_type.clone());
+        let path = if parent_path.is_empty() {
+            display.clone()
+        } else {
+            format!("{parent_path}/{display}")
+        };
+        let depth = parent.map_or(0, |p| self.meta[p].depth + 1);
+        let first_port = self.ports.len();
+        let (kind, node, child_scope): (NodeKind, Box<dyn TreeNode>, usize) =
+            if spec.node_type == "SubTree" {
+                let child_scope = self.subtree_scope(spec, scope)?;
+                (NodeKind::SubTree, Box::new(SubTreeNode), child_scope)
+            } else {
+                let (kind, node) = self.registered(spec, scope)?;
+                (kind, node, scope)
+            };
+        self.slots.push(Slot {
+            node,
+            status: Status::Idle,
+            first_child: 0,
+            child_count: 0,
+            first_port: first_port as u32,
+            port_count: (self.ports.len() - first_port) as u32,
+            scope: scope as u32,
+        });
+        self.meta.push(NodeInfo {
+            uid,
+            node_type: spec.node_type.clone(),
+            name: display,
+            kind,
+            path: path.clone(),
+            parent,
+            depth,
+        });
+        let mut child_uids = Vec::new();
+        if kind == NodeKind::SubTree {
+            let id = spec.attribute("ID").unwrap_or_default().to_owned();
+            let def = self.doc.tree(&id).expect("checked in subtree_scope");
+            self.stack.push(id);
+            child_uids.push(self.node(&def.root, child_scope, Some(uid), &path)? as u32);
+            self.stack.pop();
+        } else {
+            for child in &spec.children {
+                child_uids.push(self.node(child, scope, Some(uid), &path)? as u32);
+            }
+        }
+        let slot = &mut self.slots[uid];
+        slot.first_child = self.children.len() as u32;
+        slot.child_count = child_uids.len() as u32;
+        self.children.extend(child_uids);
+        Ok(uid)
+    }
+
+    fn registered(
+        &mut self,
+        spec: &NodeSpec,
+        scope: usize,
+    ) -> Result<(NodeKind, Box<dyn TreeNode>), LoadError> {
+        let Some(reg) = self.factory.registry.get(&spec.node_type) else {
+            let kind = if UNSUPPORTED_NODES.contains(&spec.node_type.as_str()) {
+                LoadErrorKind::Unsupported(format!(
+                    "BehaviorTree.CPP node `{}` is not provided by this engine",
+                    spec.node_type
+                ))
+            } else {
+                LoadErrorKind::UnknownNodeType(spec.node_type.clone())
+            };
+            return Err(self.err(spec, kind));
+        };
+        let model = &reg.model;
+        let n = spec.children.len();
+        if n < model.min_children || model.max_children.is_some_and(|max| n > max) {
+            let expected = match (model.min_children, model.max_children) {
+                (0, Some(0)) => "is a leaf and takes no children",
+                (1, Some(1)) => "takes exactly one child",
+                (2, Some(3)) => "takes two or three children",
+                (_, None) => "takes at least one child",
+                _ => "takes another number of children",
+            };
+            return Err(self.err(
+                spec,
+                LoadErrorKind::ChildCount {
+                    node: spec.node_type.clone(),
+                    expected,
+                    found: n,
+                },
+            ));
+        }
+        for (key, _) in &spec.attributes {
+            if !model.ports.iter().any(|p| &p.name == key) {
+                return Err(self.err(
+                    spec,
+                    LoadErrorKind::UnknownPort {
+                        node: spec.node_type.clone(),
+                        port: key.clone(),
+                    },
+                ));
+            }
+        }
+        for port in &model.ports {
+            let given = spec.attribute(&port.name).or(port.default.as_deref());
+            let binding = match given {
+                None if port.direction == PortDirection::Input => {
+                    return Err(self.err(
+                        spec,
+                        LoadErrorKind::MissingPort {
+                            node: spec.node_type.clone(),
+                            port: port.name.clone(),
+                        },
+                    ));
+                }
+                None => Binding::Unbound,
+                Some(text) => self.bind(spec, port, text, scope)?,
+            };
+            self.ports.push(PortBinding {
+                name: port.name.clone(),
+                type_name: port.type_name,
+                parse: port.parse,
+                binding,
+            });
+        }
+        let args = BuildArgs {
+            node_type: &spec.node_type,
+            name: spec.name.as_deref(),
+            attributes: &spec.attributes,
+            child_count: n,
+        };
+        let node = (reg.build)(&args).map_err(|m| self.err(spec, LoadErrorKind::Builder(m)))?;
+        Ok((model.kind, node))
+    }
+
+    fn bind(
+        &mut self,
+        spec: &NodeSpec,
+        port: &PortDecl,
+        text: &str,
+        scope: usize,
+    ) -> Result<Binding, LoadError> {
+        if let Some(key) = blackboard_key(text) {
+            let key = if key == "=" { port.name.as_str() } else { key };
+            let id = self.bb.entry(scope, key);
+            self.bb
+                .declare(id, port.type_id, port.type_name)
+                .map_err(|first| {
+                    self.err(
+                        spec,
+                        LoadErrorKind::EntryTypeConflict {
+                            key: key.to_owned(),
+                            first,
+                            second: port.type_name,
+                        },
+                    )
+                })?;
+            return Ok(Binding::Entry(id));
+        }
+        let bad = |reason: String| LoadErrorKind::BadValue {
+            port: port.name.clone(),
+            value: text.to_owned(),
+            type_name: port.type_name,
+            reason,
+        };
+        if port.direction != PortDirection::Input {
+            let reason = "an output port must name a blackboard entry as {key}".to_owned();
+            return Err(self.err(spec, bad(reason)));
+        }
+        let Some(parse) = port.parse else {
+            let reason = "this type cannot be written as text; use a {key}".to_owned();
+            return Err(self.err(spec, bad(reason)));
+        };
+        parse(text)
+            .map(Binding::Value)
+            .map_err(|reason| self.err(spec, bad(reason)))
+    }
+
+    /// Checks a SubTree element and makes the blackboard scope of its instance.
+    fn subtree_scope(&mut self, spec: &NodeSpec, parent_scope: usize) -> Result<usize, LoadError> {
+        if !spec.children.is_empty() {
+            return Err(self.err(
+                spec,
+                LoadErrorKind::ChildCount {
+                    node: "SubTree".to_owned(),
+                    expected: "takes no child elements (its child is the tree it names)",
+                    found: spec.children.len(),
+                },
+            ));
+        }
+        let Some(id) = spec.attribute("ID") else {
+            let msg = "SubTree needs an `ID` attribute".to_owned();
+            return Err(self.err(spec, LoadErrorKind::Structure(msg)));
+        };
+        if self.doc.tree(id).is_none() {
+            return Err(self.err(spec, LoadErrorKind::UnknownSubtree(id.to_owned())));
+        }
+        if self.stack.iter().any(|s| s == id) {
+            let chain = format!("{} -> {id}", self.stack.join(" -> "));
+            return Err(self.err(spec, LoadErrorKind::RecursiveSubtree(chain)));
+        }
+        let scope = self.bb.new_scope();
+        for (key, value) in &spec.attributes {
+            if key == "ID" {
+                continue;
+            }
+            match blackboard_key(value) {
+                Some(outer) => {
+                    let outer = if outer == "=" { key.as_str() } else { outer };
+                    let id = self.bb.entry(parent_scope, outer);
+                    self.bb.alias(scope, key, id);
+                }
+                None => {
+                    let id = self.bb.entry(scope, key);
+                    self.bb.set_text(id, value);
+                }
+            }
+        }
+        Ok(scope)
+    }
+}
