@@ -9,32 +9,32 @@ use super::impl_message;
 use super::nav_msgs::Path;
 use super::std_msgs::Header;
 
-/// `robot_msgs/msg/Detection`: one object seen by the camera.
+/// `robot_msgs/msg/Detection`: one object the camera's detector reported.
 ///
-/// As `.msg`: `string id`, `string label`, `geometry_msgs/Point position`, `float64 range`,
-/// `float64 bearing`, `float64 confidence`.
+/// As `.msg`: `string label`, `float64 bearing`, `float64 range`,
+/// `geometry_msgs/Point position`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Detection {
-    /// Identifier of the detected object.
-    pub id: String,
-    /// Class of the object (for example `target`).
+    /// What the detector recognized the object as (for example `target`).
     pub label: String,
-    /// Estimated position, in the header's frame.
-    pub position: Point,
-    /// Estimated distance from the camera, m.
-    pub range: f64,
-    /// Estimated bearing from the camera's axis, rad, counter-clockwise.
+    /// Bearing of the object from the camera's axis, rad, counter-clockwise.
     pub bearing: f64,
-    /// Detector confidence in [0, 1].
-    pub confidence: f64,
+    /// Estimated distance to the object, m.
+    pub range: f64,
+    /// The same estimate as a point in the header's frame.
+    pub position: Point,
 }
 
-/// `robot_msgs/msg/DetectionArray`: everything the camera saw in one frame (the
+/// `robot_msgs/msg/DetectionArray`: the detector's output for one camera frame (the
 /// `/camera/detections` message).
+///
+/// As `.msg`: `std_msgs/Header header`, `bool valid`, `Detection[] detections`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct DetectionArray {
     /// Time of the frame, and the frame the positions are in.
     pub header: Header,
+    /// `false` when the camera produced no valid frame (a dropout).
+    pub valid: bool,
     /// The detections; empty when nothing was seen.
     pub detections: Vec<Detection>,
 }
