@@ -1,0 +1,450 @@
+//! The online planner: DESPOT (Somani et al. 2013; Ye et al. 2017) over a generative model.
+//! Each step samples scenarios (a start state plus a random stream per depth) from the
+//! particle belief, grows a sparse belief tree by trials guided by the upper bound and the
+//! weighted excess uncertainty, initializes new nodes with a default policy (lower bound)
+//! and a per-state upper bound, and returns the root action with the best lower bound.
+//! With a fixed number of trials instead of a time budget the result depends only on the
+//! seed.
+
+use std::collections::HashMap;
+use std::collections::hash_map::DefaultHasher;
+use std::hash::BuildHasherDefault;
+use std::time::{Duration, Instant};
+
+use rand::SeedableRng;
+use rand::rngs::SmallRng;
+use rand_chacha::ChaCha8Rng;
+
+use super::model::GenerativeModel;
+use super::particles::ParticleBelief;
+
+/// A scenario's current state in the search tree.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Particle<S> {
+    /// The state.
+    pub state: S,
+    /// The scenario it follows (its random streams).
+    pub scenario: u32,
+}
+
+/// The default policy that initializes lower bounds: one action for a whole set of
+/// particles (a node of the tree shares a history, so the policy may depend on the set but
+/// not on a single hidden state).
+pub trait DefaultPolicy<M: GenerativeModel> {
+    /// The action (an index into `model.actions()`) for the particles of one node.
+    fn action(&self, model: &M, particles: &[Particle<M::State>]) -> usize;
+}
+
+/// A per-state upper bound of the optimal value (from that state, discounted).
+pub trait UpperBound<M: GenerativeModel> {
+    /// An upper bound of the value of `state`.
+    fn value(&self, model: &M, state: &M::State) -> f64;
+}
+
+/// The default policy that always takes the same action.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FixedAction(pub usize);
+
+impl<M: GenerativeModel> DefaultPolicy<M> for FixedAction {
+    fn action(&self, _model: &M, _particles: &[Particle<M::State>]) -> usize {
+        self.0
+    }
+}
+
+/// The same upper bound for every state, for example `max reward / (1 - discount)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ConstantUpper(pub f64);
+
+impl<M: GenerativeModel> UpperBound<M> for ConstantUpper {
+    fn value(&self, _model: &M, _state: &M::State) -> f64 {
+        self.0
+    }
+}
+
+/// An upper bound looked up per state index (for models whose states are indices), for
+/// example the MDP values of a table model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StateValues(pub Vec<f64>);
+
+impl<M: GenerativeModel<State = usize>> UpperBound<M> for StateValues {
+    fn value(&self, _model: &M, state: &usize) -> f64 {
+        self.0[*state]
+    }
+}
+
+/// How much search each step gets.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SearchBudget {
+    /// Trials until this much wall-clock time has passed (at least one trial).
+    Time(Duration),
+    /// Exactly this many trials (deterministic for a fixed seed).
+    Trials(usize),
+}
+
+/// Settings of DESPOT.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DespotConfig {
+    /// Number of sampled scenarios K.
+    pub scenarios: usize,
+    /// Depth of the tree D.
+    pub max_depth: usize,
+    /// Search effort per step.
+    pub budget: SearchBudget,
+    /// Target gap fraction xi of the weighted excess uncertainty.
+    pub xi: f64,
+    /// Seed of the planner's random numbers.
+    pub seed: u64,
+}
+
+impl Default for DespotConfig {
+    fn default() -> Self {
+        DespotConfig {
+            scenarios: 500,
+            max_depth: 90,
+            budget: SearchBudget::Time(Duration::from_millis(1000)),
+            xi: 0.95,
+            seed: 0,
+        }
+    }
+}
+
+/// What one planning step found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanOutcome<A> {
+    /// The chosen action.
+    pub action: A,
+    /// Its index in the model's action list.
+    pub action_index: usize,
+    /// Lower bound of the root (average over scenarios).
+    pub lower: f64,
+    /// Upper bound of the root (average over scenarios).
+    pub upper: f64,
+    /// Number of trials run.
+    pub trials: usize,
+    /// Number of belief nodes in the tree.
+    pub nodes: usize,
+    /// Lower and upper bound of each root action (average over scenarios).
+    pub action_bounds: Vec<(f64, f64)>,
+}
+
+type ObsMap<O> = HashMap<O, usize, BuildHasherDefault<DefaultHasher>>;
+
+/// Particles grouped by the observation they produced.
+type Groups<O, S> = Vec<(O, Vec<Particle<S>>)>;
+
+struct VNode<S> {
+    particles: Vec<Particle<S>>,
+    depth: usize,
+    weight: f64,
+    lower: f64,
+    upper: f64,
+    default_lower: f64,
+    children: Vec<usize>,
+    parent: Option<usize>,
+}
+
+struct QNode<O> {
+    parent: usize,
+    reward: f64,
+    children: Vec<(O, usize)>,
+    lower: f64,
+    upper: f64,
+}
+
+/// The DESPOT planner for model `M` with default policy `P` and upper bound `U`.
+#[derive(Debug)]
+pub struct Despot<M: GenerativeModel, P, U> {
+    config: DespotConfig,
+    policy: P,
+    upper: U,
+    actions: Vec<M::Action>,
+    rng: ChaCha8Rng,
+}
+
+struct Search<'a, M: GenerativeModel, P, U> {
+    model: &'a M,
+    policy: &'a P,
+    bound: &'a U,
+    actions: &'a [M::Action],
+    gamma: f64,
+    max_depth: usize,
+    unit: f64,
+    seed: u64,
+    vnodes: Vec<VNode<M::State>>,
+    qnodes: Vec<QNode<M::Observation>>,
+}
+
+fn mix(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// The random stream of `scenario` at `depth`: the same whatever the branch.
+fn stream(seed: u64, scenario: u32, depth: usize) -> SmallRng {
+    SmallRng::seed_from_u64(mix(mix(seed ^ u64::from(scenario)) ^ depth as u64))
+}
+
+impl<M, P, U> Despot<M, P, U>
+where
+    M: GenerativeModel,
+    P: DefaultPolicy<M>,
+    U: UpperBound<M>,
+{
+    /// A planner for `model`.
+    pub fn new(model: &M, config: DespotConfig, policy: P, upper: U) -> Self {
+        let rng = ChaCha8Rng::seed_from_u64(config.seed);
+        Despot {
+            actions: model.actions(),
+            config,
+            policy,
+            upper,
+            rng,
+        }
+    }
+
+    /// Plans one step from `belief`.
+    pub fn plan(&mut self, model: &M, belief: &ParticleBelief<M::State>) -> PlanOutcome<M::Action> {
+        let start = Instant::now();
+        let k = self.config.scenarios.max(1);
+        let seed = rand::Rng::next_u64(&mut self.rng);
+        let particles: Vec<Particle<M::State>> = (0..k)
+            .map(|i| Particle {
+                state: belief.sample(&mut self.rng).clone(),
+                scenario: i as u32,
+            })
+            .collect();
+        let mut search = Search {
+            model,
+            policy: &self.policy,
+            bound: &self.upper,
+            actions: &self.actions,
+            gamma: model.discount(),
+            max_depth: self.config.max_depth,
+            unit: 1.0 / k as f64,
+            seed,
+            vnodes: Vec::new(),
+            qnodes: Vec::new(),
+        };
+        search.add_vnode(particles, 0, None);
+        let mut trials = 0;
+        loop {
+            let done = match self.config.budget {
+                SearchBudget::Time(t) => trials > 0 && start.elapsed() >= t,
+                SearchBudget::Trials(n) => trials >= n.max(1),
+            };
+            if done {
+                break;
+            }
+            search.trial(self.config.xi);
+            trials += 1;
+            let root = &search.vnodes[0];
+            if root.upper - root.lower <= 1e-9 {
+                break;
+            }
+        }
+        let root = &search.vnodes[0];
+        let best = root
+            .children
+            .iter()
+            .enumerate()
+            .fold((0, f64::NEG_INFINITY), |best, (a, &q)| {
+                let l = search.qnodes[q].lower;
+                if l > best.1 { (a, l) } else { best }
+            })
+            .0;
+        PlanOutcome {
+            action: self.actions[best].clone(),
+            action_index: best,
+            lower: root.lower,
+            upper: root.upper,
+            trials,
+            nodes: search.vnodes.len(),
+            action_bounds: root
+                .children
+                .iter()
+                .map(|&q| (search.qnodes[q].lower, search.qnodes[q].upper))
+                .collect(),
+        }
+    }
+}
+
+impl<M, P, U> Search<'_, M, P, U>
+where
+    M: GenerativeModel,
+    P: DefaultPolicy<M>,
+    U: UpperBound<M>,
+{
+    fn add_vnode(
+        &mut self,
+        particles: Vec<Particle<M::State>>,
+        depth: usize,
+        parent: Option<usize>,
+    ) -> usize {
+        let weight = particles.len() as f64 * self.unit;
+        let (lower, upper) = if depth >= self.max_depth {
+            (0.0, 0.0)
+        } else {
+            let lower = self.rollout(&particles, depth);
+            let upper: f64 = particles
+                .iter()
+                .map(|p| self.bound.value(self.model, &p.state))
+                .sum::<f64>()
+                * self.unit;
+            (lower, upper.max(lower))
+        };
+        self.vnodes.push(VNode {
+            particles,
+            depth,
+            weight,
+            lower,
+            upper,
+            default_lower: lower,
+            children: Vec::new(),
+            parent,
+        });
+        self.vnodes.len() - 1
+    }
+
+    /// Steps every particle with action `a` at `depth`: the weighted reward and the
+    /// surviving particles grouped by observation, in first-seen order.
+    fn step_all(
+        &self,
+        particles: &[Particle<M::State>],
+        a: usize,
+        depth: usize,
+    ) -> (f64, Groups<M::Observation, M::State>) {
+        let mut reward = 0.0;
+        let mut index: ObsMap<M::Observation> = ObsMap::default();
+        let mut groups: Groups<M::Observation, M::State> = Vec::new();
+        for p in particles {
+            let mut rng = stream(self.seed, p.scenario, depth);
+            let step = self.model.step(&p.state, &self.actions[a], &mut rng);
+            reward += step.reward;
+            if self.model.is_terminal(&step.next) {
+                continue;
+            }
+            let next = Particle {
+                state: step.next,
+                scenario: p.scenario,
+            };
+            match index.get(&step.observation) {
+                Some(&g) => groups[g].1.push(next),
+                None => {
+                    index.insert(step.observation.clone(), groups.len());
+                    groups.push((step.observation, vec![next]));
+                }
+            }
+        }
+        (reward * self.unit, groups)
+    }
+
+    /// The default policy's value of a node's particles (weighted sum, from `depth`).
+    fn rollout(&self, particles: &[Particle<M::State>], depth: usize) -> f64 {
+        if particles.is_empty() || depth >= self.max_depth {
+            return 0.0;
+        }
+        let a = self.policy.action(self.model, particles);
+        let (reward, groups) = self.step_all(particles, a, depth);
+        let future: f64 = groups.iter().map(|(_, g)| self.rollout(g, depth + 1)).sum();
+        reward + self.gamma * future
+    }
+
+    fn expand(&mut self, v: usize) {
+        let depth = self.vnodes[v].depth;
+        let particles = std::mem::take(&mut self.vnodes[v].particles);
+        let mut children = Vec::with_capacity(self.actions.len());
+        for a in 0..self.actions.len() {
+            let (reward, groups) = self.step_all(&particles, a, depth);
+            let q = self.qnodes.len();
+            self.qnodes.push(QNode {
+                parent: v,
+                reward,
+                children: Vec::new(),
+                lower: 0.0,
+                upper: 0.0,
+            });
+            let mut kids = Vec::with_capacity(groups.len());
+            for (o, g) in groups {
+                kids.push((o, self.add_vnode(g, depth + 1, Some(q))));
+            }
+            self.qnodes[q].children = kids;
+            self.update_qnode(q);
+            children.push(q);
+        }
+        self.vnodes[v].particles = particles;
+        self.vnodes[v].children = children;
+        self.update_vnode(v);
+    }
+
+    fn update_qnode(&mut self, q: usize) {
+        let (mut lower, mut upper) = (0.0, 0.0);
+        for &(_, c) in &self.qnodes[q].children {
+            lower += self.vnodes[c].lower;
+            upper += self.vnodes[c].upper;
+        }
+        let node = &mut self.qnodes[q];
+        node.lower = node.reward + self.gamma * lower;
+        node.upper = node.reward + self.gamma * upper;
+    }
+
+    fn update_vnode(&mut self, v: usize) {
+        if self.vnodes[v].children.is_empty() {
+            return;
+        }
+        let mut lower = self.vnodes[v].default_lower;
+        let mut upper = f64::NEG_INFINITY;
+        for &q in &self.vnodes[v].children {
+            lower = lower.max(self.qnodes[q].lower);
+            upper = upper.max(self.qnodes[q].upper);
+        }
+        let node = &mut self.vnodes[v];
+        node.lower = lower;
+        node.upper = upper.max(lower);
+    }
+
+    fn trial(&mut self, xi: f64) {
+        let mut v = 0;
+        loop {
+            if self.vnodes[v].depth >= self.max_depth {
+                break;
+            }
+            if self.vnodes[v].children.is_empty() {
+                self.expand(v);
+            }
+            let root_gap = self.vnodes[0].upper - self.vnodes[0].lower;
+            let best_q =
+                self.vnodes[v]
+                    .children
+                    .iter()
+                    .copied()
+                    .fold(None, |best: Option<usize>, q| match best {
+                        Some(b) if self.qnodes[b].upper >= self.qnodes[q].upper => Some(b),
+                        _ => Some(q),
+                    });
+            let Some(q) = best_q else { break };
+            let mut next: Option<(usize, f64)> = None;
+            for &(_, c) in &self.qnodes[q].children {
+                let node = &self.vnodes[c];
+                let weu = self.gamma.powi(node.depth as i32) * (node.upper - node.lower)
+                    - xi * node.weight * root_gap;
+                if weu > 0.0 && next.is_none_or(|(_, w)| weu > w) {
+                    next = Some((c, weu));
+                }
+            }
+            match next {
+                Some((c, _)) => v = c,
+                None => break,
+            }
+        }
+        let mut current = Some(v);
+        while let Some(node) = current {
+            self.update_vnode(node);
+            current = self.vnodes[node].parent.map(|q| {
+                self.update_qnode(q);
+                self.qnodes[q].parent
+            });
+        }
+    }
+}

@@ -1,0 +1,435 @@
+//! The grid world shared by Tag and LaserTag: free cells, the robot's four moves, the
+//! opponent's evasive random walk, shortest-path distances, and the default policy and
+//! upper bound the online planner uses on both.
+
+use std::collections::VecDeque;
+
+/// Action index: move north (row - 1).
+pub const NORTH: usize = 0;
+/// Action index: move east (column + 1).
+pub const EAST: usize = 1;
+/// Action index: move south (row + 1).
+pub const SOUTH: usize = 2;
+/// Action index: move west (column - 1).
+pub const WEST: usize = 3;
+/// Action index: tag the opponent.
+pub const TAG: usize = 4;
+/// Names of the five actions, by index.
+pub const ACTION_NAMES: [&str; 5] = ["north", "east", "south", "west", "tag"];
+
+/// Reward of a move.
+pub const MOVE_REWARD: f64 = -1.0;
+/// Reward of a tag on the opponent's cell (ends the episode).
+pub const TAG_REWARD: f64 = 10.0;
+/// Reward of a tag elsewhere.
+pub const FAILED_TAG_REWARD: f64 = -10.0;
+
+/// A rectangular grid with blocked cells; free cells are numbered row by row.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChaseGrid {
+    rows: usize,
+    cols: usize,
+    index: Vec<Option<usize>>,
+    cells: Vec<(usize, usize)>,
+    moves: Vec<[usize; 4]>,
+    distances: Vec<Vec<u32>>,
+}
+
+impl ChaseGrid {
+    /// The grid of `rows x cols` cells where `free(row, col)` says which are free.
+    pub fn new(rows: usize, cols: usize, free: impl Fn(usize, usize) -> bool) -> Self {
+        let mut index = vec![None; rows * cols];
+        let mut cells = Vec::new();
+        for r in 0..rows {
+            for c in 0..cols {
+                if free(r, c) {
+                    index[r * cols + c] = Some(cells.len());
+                    cells.push((r, c));
+                }
+            }
+        }
+        let mut grid = ChaseGrid {
+            rows,
+            cols,
+            index,
+            cells,
+            moves: Vec::new(),
+            distances: Vec::new(),
+        };
+        grid.moves = (0..grid.cells.len())
+            .map(|cell| {
+                let mut m = [cell; 4];
+                for (dir, target) in m.iter_mut().enumerate() {
+                    let (dr, dc) = [(-1, 0), (0, 1), (1, 0), (0, -1)][dir];
+                    if let Some(t) = grid.offset(cell, dr, dc) {
+                        *target = t;
+                    }
+                }
+                m
+            })
+            .collect();
+        grid.distances = (0..grid.cells.len()).map(|c| grid.bfs(c)).collect();
+        grid
+    }
+
+    fn bfs(&self, from: usize) -> Vec<u32> {
+        let mut dist = vec![u32::MAX; self.cells.len()];
+        dist[from] = 0;
+        let mut queue = VecDeque::from([from]);
+        while let Some(c) = queue.pop_front() {
+            for &n in &self.moves[c] {
+                if dist[n] == u32::MAX {
+                    dist[n] = dist[c] + 1;
+                    queue.push_back(n);
+                }
+            }
+        }
+        dist
+    }
+
+    /// Number of rows.
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// Number of columns.
+    pub fn cols(&self) -> usize {
+        self.cols
+    }
+
+    /// Number of free cells.
+    pub fn num_cells(&self) -> usize {
+        self.cells.len()
+    }
+
+    /// `(row, column)` of a free cell.
+    pub fn coords(&self, cell: usize) -> (usize, usize) {
+        self.cells[cell]
+    }
+
+    /// The free cell at `(row, column)`, if any.
+    pub fn cell_at(&self, row: usize, col: usize) -> Option<usize> {
+        (row < self.rows && col < self.cols)
+            .then(|| self.index[row * self.cols + col])
+            .flatten()
+    }
+
+    /// The free cell `(dr, dc)` away from `cell`, if any.
+    pub fn offset(&self, cell: usize, dr: isize, dc: isize) -> Option<usize> {
+        let (r, c) = self.cells[cell];
+        let (r, c) = (r.checked_add_signed(dr)?, c.checked_add_signed(dc)?);
+        self.cell_at(r, c)
+    }
+
+    /// Where a move action takes the robot (a blocked move stays).
+    pub fn move_robot(&self, cell: usize, action: usize) -> usize {
+        self.moves[cell][action]
+    }
+
+    /// Shortest-path distance in moves between two free cells (`u32::MAX` if unreachable).
+    pub fn distance(&self, from: usize, to: usize) -> u32 {
+        self.distances[from][to]
+    }
+
+    /// Whether every free cell can reach every other.
+    pub fn is_connected(&self) -> bool {
+        self.distances
+            .first()
+            .is_none_or(|d| d.iter().all(|&x| x != u32::MAX))
+    }
+
+    /// The opponent's next-cell distribution given the robot's cell before its move: an x
+    /// move with probability 0.4 (away from the robot's column, or either way with 0.2 each
+    /// when they share it), a y move with 0.4 by the same rule, staying with 0.2; a blocked
+    /// step stays.
+    pub fn opponent_moves(&self, robot: usize, opponent: usize) -> Vec<(usize, f64)> {
+        let (rr, rc) = self.cells[robot];
+        let (or, oc) = self.cells[opponent];
+        let mut out: Vec<(usize, f64)> = Vec::with_capacity(5);
+        let mut add = |dr: isize, dc: isize, p: f64| {
+            let target = self.offset(opponent, dr, dc).unwrap_or(opponent);
+            match out.iter_mut().find(|(c, _)| *c == target) {
+                Some(e) => e.1 += p,
+                None => out.push((target, p)),
+            }
+        };
+        if oc == rc {
+            add(0, 1, 0.2);
+            add(0, -1, 0.2);
+        } else {
+            add(0, if oc > rc { 1 } else { -1 }, 0.4);
+        }
+        if or == rr {
+            add(1, 0, 0.2);
+            add(-1, 0, 0.2);
+        } else {
+            add(if or > rr { 1 } else { -1 }, 0, 0.4);
+        }
+        add(0, 0, 0.2);
+        out.sort_by_key(|e| e.0);
+        out
+    }
+
+    /// Samples the opponent's next cell from a uniform number `u` in `[0, 1)`.
+    pub fn sample_opponent(&self, robot: usize, opponent: usize, u: f64) -> usize {
+        let (rr, rc) = self.cells[robot];
+        let (or, oc) = self.cells[opponent];
+        let (dr, dc): (isize, isize) = if u < 0.4 {
+            let dc = if oc != rc {
+                if oc > rc { 1 } else { -1 }
+            } else if u < 0.2 {
+                1
+            } else {
+                -1
+            };
+            (0, dc)
+        } else if u < 0.8 {
+            let dr = if or != rr {
+                if or > rr { 1 } else { -1 }
+            } else if u < 0.6 {
+                1
+            } else {
+                -1
+            };
+            (dr, 0)
+        } else {
+            (0, 0)
+        };
+        self.offset(opponent, dr, dc).unwrap_or(opponent)
+    }
+
+    /// The action of the chase heuristic: tag when the robot is on `opponent`, otherwise a
+    /// move that shortens the path to it (the first such in action order).
+    pub fn chase_action(&self, robot: usize, opponent: usize) -> usize {
+        if robot == opponent {
+            return TAG;
+        }
+        let here = self.distance(robot, opponent);
+        (0..4)
+            .find(|&a| self.distance(self.move_robot(robot, a), opponent) < here)
+            .unwrap_or(NORTH)
+    }
+}
+
+/// The most frequent value among `items` (ties to the smallest), counting into `counts`
+/// (one slot per possible value), or `None` without items.
+pub fn mode(items: impl Iterator<Item = usize>, counts: &mut [u32]) -> Option<usize> {
+    counts.fill(0);
+    let mut any = false;
+    for i in items {
+        counts[i] += 1;
+        any = true;
+    }
+    any.then(|| {
+        let max = counts.iter().copied().max().unwrap_or(0);
+        counts.iter().position(|&c| c == max).unwrap_or(0)
+    })
+}
+
+/// The state of a chase: robot cell, opponent cell, and whether the opponent is tagged
+/// (the terminal state).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct ChaseState {
+    /// The robot's cell.
+    pub robot: usize,
+    /// The opponent's cell.
+    pub opponent: usize,
+    /// Whether the opponent has been tagged.
+    pub tagged: bool,
+}
+
+/// The reward of an action and the distribution of next `(robot, opponent)` cells, `None`
+/// standing for the tagged state.
+pub type ChaseOutcome = (f64, Vec<(Option<(usize, usize)>, f64)>);
+
+/// The dynamics of one action in a chase, shared by Tag and LaserTag: the reward and the
+/// distribution of next states (`None` is the tagged state).
+pub fn chase_transitions(
+    grid: &ChaseGrid,
+    robot: usize,
+    opponent: usize,
+    action: usize,
+) -> ChaseOutcome {
+    if action == TAG && robot == opponent {
+        return (TAG_REWARD, vec![(None, 1.0)]);
+    }
+    let (reward, next_robot) = if action == TAG {
+        (FAILED_TAG_REWARD, robot)
+    } else {
+        (MOVE_REWARD, grid.move_robot(robot, action))
+    };
+    let next = grid
+        .opponent_moves(robot, opponent)
+        .into_iter()
+        .map(|(o, p)| (Some((next_robot, o)), p))
+        .collect();
+    (reward, next)
+}
+
+/// Samples one chase step: the next state and the reward.
+pub fn chase_step(
+    grid: &ChaseGrid,
+    state: &ChaseState,
+    action: usize,
+    u: f64,
+) -> (ChaseState, f64) {
+    if state.tagged {
+        return (*state, 0.0);
+    }
+    if action == TAG && state.robot == state.opponent {
+        return (
+            ChaseState {
+                tagged: true,
+                ..*state
+            },
+            TAG_REWARD,
+        );
+    }
+    let opponent = grid.sample_opponent(state.robot, state.opponent, u);
+    let (robot, reward) = if action == TAG {
+        (state.robot, FAILED_TAG_REWARD)
+    } else {
+        (grid.move_robot(state.robot, action), MOVE_REWARD)
+    };
+    (
+        ChaseState {
+            robot,
+            opponent,
+            tagged: false,
+        },
+        reward,
+    )
+}
+
+/// Optimal values of the fully observable chase (robot and opponent cells known), indexed
+/// `robot * num_cells + opponent`: an upper bound of the partially observable value.
+pub fn chase_mdp_values(grid: &ChaseGrid, discount: f64) -> Vec<f64> {
+    let n = grid.num_cells();
+    let dynamics: Vec<Vec<ChaseOutcome>> = (0..n * n)
+        .map(|s| {
+            (0..5)
+                .map(|a| chase_transitions(grid, s / n, s % n, a))
+                .collect()
+        })
+        .collect();
+    let mut v = vec![0.0; n * n];
+    for _ in 0..10_000 {
+        let mut delta = 0.0f64;
+        for s in 0..n * n {
+            let best = dynamics[s]
+                .iter()
+                .map(|(r, next)| {
+                    let future: f64 = next
+                        .iter()
+                        .map(|(t, p)| t.map_or(0.0, |(rb, op)| p * v[rb * n + op]))
+                        .sum();
+                    r + discount * future
+                })
+                .fold(f64::NEG_INFINITY, f64::max);
+            delta = delta.max((best - v[s]).abs());
+            v[s] = best;
+        }
+        if delta < 1e-9 {
+            break;
+        }
+    }
+    v
+}
+
+/// The online planner's heuristics for a chase: the chase-the-mode default policy (move
+/// toward the most frequent opponent cell from the most frequent robot cell, tag when they
+/// coincide) and the MDP upper bound.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChaseHeuristics {
+    grid: ChaseGrid,
+    mdp: Vec<f64>,
+}
+
+impl ChaseHeuristics {
+    /// The heuristics for `grid` with `discount`.
+    pub fn new(grid: &ChaseGrid, discount: f64) -> Self {
+        ChaseHeuristics {
+            grid: grid.clone(),
+            mdp: chase_mdp_values(grid, discount),
+        }
+    }
+
+    /// The chase-the-mode action for a set of states.
+    pub fn policy_action<'a>(&self, states: impl Iterator<Item = &'a ChaseState> + Clone) -> usize {
+        let mut counts = vec![0u32; self.grid.num_cells()];
+        let robot = mode(states.clone().map(|s| s.robot), &mut counts);
+        let opponent = mode(states.map(|s| s.opponent), &mut counts);
+        match (robot, opponent) {
+            (Some(r), Some(o)) => self.grid.chase_action(r, o),
+            _ => TAG,
+        }
+    }
+
+    /// The MDP value of a state (0 once tagged).
+    pub fn upper_value(&self, state: &ChaseState) -> f64 {
+        if state.tagged {
+            0.0
+        } else {
+            self.mdp[state.robot * self.grid.num_cells() + state.opponent]
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tag_grid() -> ChaseGrid {
+        ChaseGrid::new(5, 10, |r, c| r >= 3 || (5..=7).contains(&c))
+    }
+
+    #[test]
+    fn opponent_distribution_matches_its_sampler() {
+        let g = tag_grid();
+        assert_eq!(g.num_cells(), 29);
+        for robot in 0..g.num_cells() {
+            for opp in 0..g.num_cells() {
+                let dist = g.opponent_moves(robot, opp);
+                assert!((dist.iter().map(|d| d.1).sum::<f64>() - 1.0).abs() < 1e-12);
+                let mut counts = vec![0usize; g.num_cells()];
+                let n = 1000;
+                for i in 0..n {
+                    counts[g.sample_opponent(robot, opp, (i as f64 + 0.5) / n as f64)] += 1;
+                }
+                for (c, p) in dist {
+                    assert!(
+                        (counts[c] as f64 / n as f64 - p).abs() < 1e-9,
+                        "{robot} {opp} {c}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn opponent_moves_away_with_point_eight_when_both_coordinates_differ() {
+        let g = tag_grid();
+        let robot = g.cell_at(4, 0).unwrap();
+        let opp = g.cell_at(3, 2).unwrap();
+        let dist = g.opponent_moves(robot, opp);
+        let p = |r, c| {
+            dist.iter()
+                .find(|d| d.0 == g.cell_at(r, c).unwrap())
+                .map_or(0.0, |d| d.1)
+        };
+        assert!((p(3, 3) - 0.4).abs() < 1e-12);
+        // Moving up from row 3 at column 2 is blocked: that share stays.
+        assert!((p(3, 2) - 0.6).abs() < 1e-12);
+    }
+
+    #[test]
+    fn mdp_values_reward_an_immediate_tag() {
+        let g = tag_grid();
+        let v = chase_mdp_values(&g, 0.95);
+        let n = g.num_cells();
+        assert!((v[3 * n + 3] - TAG_REWARD).abs() < 1e-9);
+        // From cell 0, an opponent one cell away is worth more than one in the far corner.
+        assert!(v[28] < v[1]);
+        assert_eq!(g.chase_action(3, 3), TAG);
+    }
+}

@@ -1,0 +1,191 @@
+//! The online planner and particle beliefs: determinism with a fixed seed, belief updates
+//! against exact Bayes on Tiger, and sensible actions on Tiger and Tag.
+
+use planning::solvers::pomdp::belief::DiscreteBelief;
+use planning::solvers::pomdp::despot::{
+    Despot, DespotConfig, FixedAction, SearchBudget, StateValues,
+};
+use planning::solvers::pomdp::mdp::mdp_values;
+use planning::solvers::pomdp::models::grid_chase::{ChaseState, EAST, SOUTH, TAG, WEST};
+use planning::solvers::pomdp::models::{LaserTag, Tag, tiger};
+use planning::solvers::pomdp::particles::{FilterConfig, ParticleBelief};
+use planning::solvers::pomdp::simulate::run_episode;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+const LISTEN: usize = 0;
+const OPEN_RIGHT: usize = 2;
+const HEAR_LEFT: usize = 0;
+const HEAR_RIGHT: usize = 1;
+
+#[test]
+fn exact_belief_update_is_bayes_rule() {
+    let m = tiger();
+    let b0 = DiscreteBelief::initial(&m);
+    let (p, b1) = b0.update(&m, LISTEN, HEAR_LEFT).unwrap();
+    assert!((p - 0.5).abs() < 1e-12);
+    assert!((b1.probability(0) - 0.85).abs() < 1e-12);
+    let (p, b2) = b1.update(&m, LISTEN, HEAR_LEFT).unwrap();
+    assert!((p - (0.85 * 0.85 + 0.15 * 0.15)).abs() < 1e-12);
+    let expected = 0.85 * 0.85 / (0.85 * 0.85 + 0.15 * 0.15);
+    assert!((b2.probability(0) - expected).abs() < 1e-12);
+    let (_, b3) = b2.update(&m, LISTEN, HEAR_RIGHT).unwrap();
+    assert!((b3.probability(0) - 0.85).abs() < 1e-12);
+    let (_, reset) = b2.update(&m, OPEN_RIGHT, HEAR_RIGHT).unwrap();
+    assert!((reset.probability(0) - 0.5).abs() < 1e-12);
+}
+
+#[test]
+fn particle_belief_follows_exact_bayes_on_tiger() {
+    let m = tiger();
+    let filter = FilterConfig {
+        num_particles: 20_000,
+        ..FilterConfig::default()
+    };
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    let mut particles = ParticleBelief::initial(&m, filter.num_particles, &mut rng);
+    let mut exact = DiscreteBelief::initial(&m);
+    for (a, o) in [
+        (LISTEN, HEAR_LEFT),
+        (LISTEN, HEAR_LEFT),
+        (LISTEN, HEAR_RIGHT),
+        (LISTEN, HEAR_LEFT),
+    ] {
+        particles = particles.update(&m, &a, &o, &filter, &mut rng).unwrap();
+        exact = exact.update(&m, a, o).unwrap().1;
+        let left = particles.particles().iter().filter(|&&s| s == 0).count() as f64
+            / particles.particles().len() as f64;
+        assert!(
+            (left - exact.probability(0)).abs() < 0.015,
+            "{left} vs {}",
+            exact.probability(0)
+        );
+    }
+    assert!(exact.probability(0) > 0.96);
+}
+
+#[test]
+fn despot_is_deterministic_for_a_fixed_seed_and_trial_count() {
+    let model = Tag::new();
+    let h = model.heuristics();
+    let config = DespotConfig {
+        scenarios: 40,
+        budget: SearchBudget::Trials(15),
+        max_depth: 30,
+        ..DespotConfig::default()
+    };
+    let filter = FilterConfig {
+        num_particles: 300,
+        ..FilterConfig::default()
+    };
+    let run = |seed| {
+        run_episode(
+            &model,
+            config.clone(),
+            h.clone(),
+            h.clone(),
+            &filter,
+            25,
+            seed,
+        )
+        .unwrap()
+    };
+    let first = run(11);
+    assert_eq!(first, run(11));
+    let others: Vec<_> = (12..16).map(run).collect();
+    assert!(
+        others.iter().any(|e| *e != first),
+        "different seeds give different episodes"
+    );
+    let mut planner = Despot::new(&model, config.clone(), h.clone(), h.clone());
+    let mut again = Despot::new(&model, config, h.clone(), h);
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let belief = ParticleBelief::initial(&model, 200, &mut rng);
+    for _ in 0..3 {
+        assert_eq!(planner.plan(&model, &belief), again.plan(&model, &belief));
+    }
+}
+
+#[test]
+fn despot_on_tiger_listens_when_unsure_and_opens_when_sure() {
+    let m = tiger();
+    let config = DespotConfig {
+        scenarios: 200,
+        budget: SearchBudget::Trials(300),
+        ..DespotConfig::default()
+    };
+    let upper = StateValues(mdp_values(&m, 1e-9));
+    let mut planner = Despot::new(&m, config, FixedAction(LISTEN), upper);
+    let unsure = ParticleBelief::from_particles(vec![0, 1]);
+    assert_eq!(planner.plan(&m, &unsure).action, LISTEN);
+    let sure = ParticleBelief::from_particles(vec![0; 50]);
+    let plan = planner.plan(&m, &sure);
+    assert_eq!(plan.action, OPEN_RIGHT);
+    assert!(plan.lower <= plan.upper + 1e-9);
+}
+
+#[test]
+fn despot_tags_a_co_located_opponent_and_chases_a_seen_one() {
+    let model = Tag::new();
+    let h = model.heuristics();
+    let config = DespotConfig {
+        scenarios: 50,
+        budget: SearchBudget::Trials(50),
+        ..DespotConfig::default()
+    };
+    let mut planner = Despot::new(&model, config, h.clone(), h);
+    let here = ChaseState {
+        robot: 20,
+        opponent: 20,
+        tagged: false,
+    };
+    assert_eq!(
+        planner
+            .plan(&model, &ParticleBelief::from_particles(vec![here]))
+            .action,
+        TAG
+    );
+    let grid = model.grid();
+    let robot = grid.cell_at(4, 0).unwrap();
+    let opponent = grid.cell_at(4, 3).unwrap();
+    let state = ChaseState {
+        robot,
+        opponent,
+        tagged: false,
+    };
+    let plan = planner.plan(&model, &ParticleBelief::from_particles(vec![state]));
+    // Moving toward the opponent beats standing still (west and south are blocked here),
+    // and tagging elsewhere is the worst.
+    let (east, west, south, tag) = (
+        plan.action_bounds[EAST].0,
+        plan.action_bounds[WEST].0,
+        plan.action_bounds[SOUTH].0,
+        plan.action_bounds[TAG].0,
+    );
+    assert!(east > west + 0.5 && east > south + 0.5, "{plan:?}");
+    assert!(tag < west, "{plan:?}");
+    assert!(![WEST, SOUTH, TAG].contains(&plan.action), "{plan:?}");
+    assert_eq!(grid.move_robot(robot, WEST), robot);
+}
+
+#[test]
+fn laser_tag_episode_runs_and_its_map_is_the_documented_one() {
+    let model = LaserTag::new();
+    assert_eq!(model.obstacles().len(), 8);
+    assert_eq!(model.grid().num_cells(), 69);
+    assert!(model.grid().is_connected());
+    let h = model.heuristics();
+    let config = DespotConfig {
+        scenarios: 30,
+        budget: SearchBudget::Trials(10),
+        max_depth: 20,
+        ..DespotConfig::default()
+    };
+    let filter = FilterConfig {
+        num_particles: 500,
+        ..FilterConfig::default()
+    };
+    let e = run_episode(&model, config, h.clone(), h, &filter, 10, 5).unwrap();
+    assert!(e.steps >= 1 && e.steps <= 10);
+    assert!(e.discounted_reward <= 10.0 && e.discounted_reward >= -10.0 * 10.0);
+}
