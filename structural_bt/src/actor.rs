@@ -1,0 +1,33 @@
+//! The acting customization point: a task's actor (the paper's RunConcreteActing).
+
+/// The progress of an actor on its operator.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Act {
+    /// Still executing: tick again.
+    Running,
+    /// The operator's effects are achieved.
+    Success,
+    /// The operator cannot be executed, with the reason.
+    Failure(String),
+}
+
+/// Executes one plan operator on the robot over one or more ticks, and stops cleanly when
+/// halted.
+pub trait Actor {
+    /// The operator it executes (a plan operator, or a reaction chosen by a sensing
+    /// condition).
+    type Operator: 'static;
+
+    /// Starts executing `operator` (the first tick). By default the same as
+    /// [`Actor::resume`].
+    fn start(&mut self, operator: &Self::Operator) -> Act {
+        self.resume(operator)
+    }
+
+    /// Continues executing `operator` (every later tick while Running).
+    fn resume(&mut self, operator: &Self::Operator) -> Act;
+
+    /// Stops the execution (for example stops the robot); called once when the acting node
+    /// is halted while Running.
+    fn halt(&mut self) {}
+}

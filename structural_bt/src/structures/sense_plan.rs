@@ -1,0 +1,112 @@
+//! The S-P structure (paper Figure 11): sense, then plan.
+
+use std::rc::Rc;
+use std::time::Duration;
+
+use classical_bt::{
+    BtError, FromPortStr, PortDecl, Status, TickCtx, TreeNode, input_port, output_port,
+};
+
+use crate::failure::{Failure, Reporter};
+
+/// When an S-P structure senses and plans again (port `replan`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Replan {
+    /// One-shot (`once`, the default): plan when started; ticked again before its parent
+    /// resets it, it keeps its plan and succeeds at once.
+    Once,
+    /// Periodic: re-sense and re-plan on every tick (`tick`, or `0`), or when at least this
+    /// long has passed since the last plan (milliseconds, such as `500`).
+    Every(Duration),
+}
+
+impl FromPortStr for Replan {
+    fn from_port_str(text: &str) -> Result<Self, String> {
+        match text.trim() {
+            "once" => Ok(Replan::Once),
+            "tick" => Ok(Replan::Every(Duration::ZERO)),
+            other => Duration::from_port_str(other)
+                .map(Replan::Every)
+                .map_err(|e| format!("expected `once`, `tick` or milliseconds: {e}")),
+        }
+    }
+}
+
+/// ```text
+/// SensePlan  (replan = once | tick | <msec>, last_error -> {..})
+/// ├── sensing node    output  -> {problem}
+/// └── planning node   problem <- {problem}, plan -> {plan}
+/// ```
+///
+/// Control flow (Figure 11b): the tick goes to the sensing node, which formulates the
+/// problem and returns Success; then to the planning node, which writes the plan and
+/// returns Success; the structure returns Success. A child still Running makes it Running
+/// (resumed at that child). A failing child makes it fail with the child's reason
+/// (sensing or planning failure) on `last_error` and to the failure observer.
+#[derive(Debug)]
+pub struct SensePlan {
+    reporter: Rc<Reporter>,
+    current: usize,
+    planned_at: Option<Duration>,
+}
+
+impl SensePlan {
+    pub(crate) fn new(reporter: Rc<Reporter>) -> Self {
+        Self {
+            reporter,
+            current: 0,
+            planned_at: None,
+        }
+    }
+
+    pub(crate) fn ports() -> Vec<PortDecl> {
+        vec![
+            input_port::<Replan>("replan")
+                .with_default("once")
+                .described("`once`, `tick`, or the re-planning period in milliseconds"),
+            output_port::<Failure>("last_error").described("why the structure failed"),
+        ]
+    }
+
+    /// Whether a structure that already holds a plan keeps it on this tick.
+    fn keeps_plan(&self, ctx: &mut TickCtx<'_>) -> Result<bool, BtError> {
+        if ctx.status() != Status::Success {
+            return Ok(false);
+        }
+        Ok(match ctx.input::<Replan>("replan")? {
+            Replan::Once => true,
+            Replan::Every(period) => self
+                .planned_at
+                .is_some_and(|at| ctx.now().saturating_sub(at) < period),
+        })
+    }
+}
+
+impl TreeNode for SensePlan {
+    fn tick(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
+        if self.keeps_plan(ctx)? {
+            return Ok(Status::Success);
+        }
+        while self.current < ctx.child_count() {
+            self.reporter.clear();
+            match ctx.tick_child(self.current)? {
+                Status::Success => self.current += 1,
+                Status::Failure => {
+                    let reason = self.reporter.child_reason(self.current);
+                    self.current = 0;
+                    ctx.reset_children();
+                    return self.reporter.fail(ctx, reason);
+                }
+                _ => return Ok(Status::Running),
+            }
+        }
+        self.current = 0;
+        self.planned_at = Some(ctx.now());
+        ctx.reset_children();
+        Ok(Status::Success)
+    }
+
+    fn halt(&mut self, _: &mut TickCtx<'_>) {
+        self.current = 0;
+    }
+}
