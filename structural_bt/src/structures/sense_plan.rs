@@ -12,11 +12,15 @@ use crate::failure::{Failure, Reporter};
 /// When an S-P structure senses and plans again (port `replan`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Replan {
-    /// One-shot (`once`, the default): plan when started; ticked again before its parent
-    /// resets it, it keeps its plan and succeeds at once.
+    /// One-shot (`once`, the default): senses and plans when ticked from Idle, that is each
+    /// time its parent starts it (under a Sequence: once per run of the sequence); ticked
+    /// again while it still holds its Success, it keeps its plan. Reactive parents
+    /// (ReactiveSequence, ReactiveFallback) reset their other children on every tick, so
+    /// under them it plans on every tick.
     Once,
-    /// Periodic: re-sense and re-plan on every tick (`tick`, or `0`), or when at least this
-    /// long has passed since the last plan (milliseconds, such as `500`).
+    /// Periodic: re-senses and re-plans on every tick (`tick`, or `0`), or when at least
+    /// this long has passed since its last plan (milliseconds, such as `500`), whatever its
+    /// status; otherwise it succeeds at once, keeping its plan.
     Every(Duration),
 }
 
@@ -70,11 +74,11 @@ impl SensePlan {
 
     /// Whether a structure that already holds a plan keeps it on this tick.
     fn keeps_plan(&self, ctx: &mut TickCtx<'_>) -> Result<bool, BtError> {
-        if ctx.status() != Status::Success {
+        if self.current > 0 {
             return Ok(false);
         }
         Ok(match ctx.input::<Replan>("replan")? {
-            Replan::Once => true,
+            Replan::Once => ctx.status() == Status::Success,
             Replan::Every(period) => self
                 .planned_at
                 .is_some_and(|at| ctx.now().saturating_sub(at) < period),
