@@ -7,7 +7,8 @@ use std::path::Path;
 use std::rc::Rc;
 
 use classical_bt::{
-    Factory, LoadError, LoadErrorKind, NodeKind, NodeModel, Position, Tree, TreeDocument,
+    BuildArgs, Factory, LoadError, LoadErrorKind, NodeKind, NodeModel, Position, Tree,
+    TreeDocument, TreeNode,
 };
 
 use crate::actor::Actor;
@@ -76,8 +77,7 @@ impl Framework {
         &mut self,
         role: Role,
         model: NodeModel,
-        build: impl Fn(&classical_bt::BuildArgs<'_>) -> Result<Box<dyn classical_bt::TreeNode>, String>
-        + 'static,
+        build: impl Fn(&BuildArgs<'_>) -> Result<Box<dyn TreeNode>, String> + 'static,
     ) {
         self.roles.insert(model.id.clone(), role);
         self.factory.register(model, build);

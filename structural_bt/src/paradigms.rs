@@ -34,7 +34,10 @@ pub fn reactive(pipelines: impl IntoIterator<Item = NodeSpec>) -> NodeSpec {
 /// Hybrid (Algorithm 3): the plan executes while the S-A layer watches; when an S-A
 /// pipeline triggers, plan execution is halted (Terminate), the reaction runs, and then
 /// S-P plans again from the current state and execution continues with the new plan. The
-/// tree succeeds when a plan has been executed completely.
+/// tree succeeds when a plan has been executed completely. In the tick a reaction starts,
+/// it is ticked first and the plan's running actor is halted right after it (the
+/// ReactiveFallback order of BehaviorTree.CPP), so an actor's halt must not undo the
+/// reaction's first command.
 ///
 /// ```text
 /// ReactiveFallback "Hybrid"

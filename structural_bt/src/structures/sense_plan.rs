@@ -114,3 +114,22 @@ impl TreeNode for SensePlan {
         self.current = 0;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn replan_is_once_tick_or_milliseconds() {
+        assert_eq!(Replan::from_port_str("once"), Ok(Replan::Once));
+        assert_eq!(
+            Replan::from_port_str("tick"),
+            Ok(Replan::Every(Duration::ZERO))
+        );
+        assert_eq!(
+            Replan::from_port_str(" 250 "),
+            Ok(Replan::Every(Duration::from_millis(250)))
+        );
+        assert!(Replan::from_port_str("often").is_err());
+    }
+}

@@ -8,7 +8,9 @@ use classical_bt::{
     TreeNode,
 };
 use structural_bt::compose::{handling, plan_act_sense, sense_act, sense_plan};
-use structural_bt::{ContingentPlan, Element, Framework, Role, SequentialPlan};
+use structural_bt::{
+    Act, Actor, ContingentPlan, Element, Framework, Next, Plan, Role, SequentialPlan,
+};
 
 use crate::toy::{ListPlanner, Log, entries, log, names, record_changes, scripted, timed};
 
@@ -339,4 +341,88 @@ fn structures_are_xml_node_types_and_are_listed_in_a_built_tree() {
     assert_eq!(elements, expected);
     assert_eq!(fw.role("Sequence"), None);
     assert!(Role::PlanActSense.is_structure() && !Role::Acting.is_structure());
+}
+
+/// A policy graph as a POMDP solver outside the framework might return it: action indices,
+/// and for each node its successor per observation index.
+struct SolverPolicy {
+    actions: Vec<&'static str>,
+    node_action: Vec<usize>,
+    successor: Vec<Vec<usize>>,
+}
+
+/// The task's glue: the framework executes the solver's own type through [`Plan`].
+struct Executable(SolverPolicy);
+
+impl Plan for Executable {
+    type Operator = usize;
+    type Observation = usize;
+    type Step = usize;
+
+    fn start(&self) -> Option<usize> {
+        Some(0)
+    }
+
+    fn operator(&self, node: &usize) -> Option<&usize> {
+        self.0.node_action.get(*node)
+    }
+
+    fn operator_name<'a>(&'a self, action: &'a usize) -> &'a str {
+        self.0.actions.get(*action).copied().unwrap_or("unknown")
+    }
+
+    fn next(&self, node: &usize, observation: Option<&usize>) -> Next<usize> {
+        let successors = &self.0.successor[*node];
+        match observation {
+            Some(z) => successors
+                .get(*z)
+                .map_or(Next::NoBranch, |n| Next::Step(*n)),
+            None => successors.first().map_or(Next::Done, |n| Next::Step(*n)),
+        }
+    }
+}
+
+/// Executes action indices at once, logging them.
+struct IndexActor(Log);
+
+impl Actor for IndexActor {
+    type Operator = usize;
+
+    fn resume(&mut self, action: &usize) -> Act {
+        self.0.borrow_mut().push(format!("act {action}"));
+        Act::Success
+    }
+}
+
+#[test]
+fn a_planners_own_plan_type_is_executed_through_the_plan_trait() {
+    let log = log();
+    let mut fw = Framework::new();
+    let (l1, l2) = (log.clone(), log.clone());
+    fw.sensor("Hear", move || {
+        scripted::<usize, _>(&l1, vec![Ok(0_usize), Ok(1)])
+    })
+    .actor("Open", move || IndexActor(l2.clone()))
+    .plan_act_sense::<Executable>("RunPolicy");
+    let root = plan_act_sense(
+        "RunPolicy",
+        "policy",
+        [
+            handling(NodeSpec::new("Hear"), &["listen"]),
+            handling(NodeSpec::new("Open"), &["open"]),
+        ],
+    );
+    let mut tree = fw.build(doc(root)).unwrap();
+    let policy = SolverPolicy {
+        actions: vec!["listen", "open"],
+        node_action: vec![0, 1],
+        successor: vec![vec![0, 1], vec![]],
+    };
+    tree.blackboard().set("policy", Executable(policy)).unwrap();
+    let statuses: Vec<Status> = (0..3).map(|_| tree.tick_once().unwrap()).collect();
+    assert_eq!(
+        statuses,
+        [Status::Running, Status::Running, Status::Success]
+    );
+    assert_eq!(entries(&log), ["sense 0", "sense 0", "act 1"]);
 }
