@@ -1,6 +1,7 @@
 //! The routing pass run before a tree is built: every P-A/S node gets a `routes`
 //! attribute made from its children's `handles`, since a node builder sees only its own
-//! attributes.
+//! attributes. A `routes` already there (a routed document written back as XML) must
+//! match.
 
 use std::collections::HashMap;
 
@@ -41,10 +42,6 @@ fn route_node(
         kind: LoadErrorKind::Structure(message),
     };
     let pas = &spec.node_type;
-    if spec.attribute("routes").is_some() {
-        let message = format!("`{pas}`: `routes` is made from the children's `handles`");
-        return Err(error(spec, message));
-    }
     let mut routes = Vec::new();
     for (i, child) in spec.children.iter().enumerate() {
         let handles: Vec<String> = child
@@ -87,7 +84,17 @@ fn route_node(
         }
         routes.push(route);
     }
-    spec.attributes
-        .push(("routes".to_owned(), encode_routes(&routes)));
+    let routes = encode_routes(&routes);
+    match spec.attribute("routes") {
+        None => spec.attributes.push(("routes".to_owned(), routes)),
+        Some(given) if given == routes => {}
+        Some(given) => {
+            let message = format!(
+                "`{pas}`: `routes` is made from the children's `handles` (`{routes}`), but \
+                 `{given}` is written; leave it out"
+            );
+            return Err(error(spec, message));
+        }
+    }
     Ok(())
 }

@@ -239,8 +239,8 @@ fn malformed_plan_act_sense_structures_are_load_errors_with_positions() {
             "operator `look` is handled by two children of `Execute`",
         ),
         (
-            r#"<ExecuteSeq plan="{p}" routes="act:go"><Act handles="go"/></ExecuteSeq>"#,
-            "`routes` is made from the children's `handles`",
+            r#"<ExecuteSeq plan="{p}" routes="act:x"><Act handles="go"/></ExecuteSeq>"#,
+            "`routes` is made from the children's `handles` (`act:go`), but `act:x` is written",
         ),
     ];
     for (body, expected) in cases {
