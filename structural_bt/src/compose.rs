@@ -8,23 +8,25 @@ fn key(name: &str) -> String {
 }
 
 /// An S-P structure: `sensor` writes the problem, `planner` reads it and writes the plan
-/// to `{plan}`.
+/// to `{plan}`; the structure counts its plans in `{<plan>.id}`.
 ///
 /// ```text
-/// SensePlan
+/// SensePlan    plan_id -> {<plan>.id}
 /// ├── sensor   output  -> {<plan>.problem}
 /// └── planner  problem <- {<plan>.problem}, plan -> {<plan>}
 /// ```
 pub fn sense_plan(sensor: NodeSpec, planner: NodeSpec, plan: &str) -> NodeSpec {
     let problem = key(&format!("{plan}.problem"));
     NodeSpec::new("SensePlan")
+        .attr("plan_id", &key(&format!("{plan}.id")))
         .child(sensor.attr("output", &problem))
         .child(planner.attr("problem", &problem).attr("plan", &key(plan)))
 }
 
 /// A P-A/S structure of type `executor` (as registered with
-/// [`crate::Framework::plan_act_sense`]) executing the plan in `{plan}` with `children`:
-/// an optional planning node first, then acting and sensing nodes made with [`handling`].
+/// [`crate::Framework::plan_act_sense`]) executing the plan in `{plan}` (taking a new one
+/// when the `{<plan>.id}` of an S-P structure changes) with `children`: an optional
+/// planning node first, then acting and sensing nodes made with [`handling`].
 pub fn plan_act_sense(
     executor: &str,
     plan: &str,
@@ -32,6 +34,7 @@ pub fn plan_act_sense(
 ) -> NodeSpec {
     NodeSpec::new(executor)
         .attr("plan", &key(plan))
+        .attr("plan_id", &key(&format!("{plan}.id")))
         .children(children)
 }
 

@@ -4,7 +4,8 @@
 use std::rc::Rc;
 
 use classical_bt::{
-    BtError, PortDecl, Status, TickCtx, TreeNode, input_port, input_port_of, output_port,
+    BtError, BtErrorKind, PortDecl, Status, TickCtx, TreeNode, input_port, input_port_of,
+    output_port,
 };
 
 use super::routes::Route;
@@ -12,8 +13,8 @@ use crate::failure::{Failure, FailureReason, Reporter};
 use crate::plan::{Next, Plan};
 
 /// ```text
-/// PlanActSense  (plan <- {plan}, operator -> {operator}, observation <- {observation},
-/// │              last_error -> {..})
+/// PlanActSense  (plan <- {plan}, plan_id <- {..}, operator -> {operator},
+/// │              observation <- {observation}, last_error -> {..})
 /// ├── [planning node   plan -> {plan}]      optional; without it the plan comes from an S-P
 /// ├── acting node      handles="goto;turn"  operator <- {operator}
 /// └── sensing node     handles="look"       input <- {operator}, output -> {observation}
@@ -33,13 +34,16 @@ use crate::plan::{Next, Plan};
 /// action or sensing, or a planning failure. Halting it halts the running child once and
 /// restarts it from the plan's start (reading the plan again).
 ///
-/// Routing is filled in by [`crate::Framework::build`] from the children's `handles`; a
-/// new plan written while it runs is taken when it next starts.
+/// Routing is filled in by [`crate::Framework::build`] from the children's `handles`. When
+/// `plan_id` is connected to a periodic S-P structure's `plan_id`, a new plan made while
+/// a step runs is taken when that step completes: execution restarts at the new plan's
+/// first step on the next tick.
 pub struct PlanActSense<P: Plan> {
     routes: Vec<Route>,
     reporter: Rc<Reporter>,
     step: Option<P::Step>,
     dispatched: Option<(usize, String)>,
+    plan_id: Option<u64>,
 }
 
 impl<P: Plan> std::fmt::Debug for PlanActSense<P> {
@@ -58,6 +62,7 @@ impl<P: Plan> PlanActSense<P> {
             reporter,
             step: None,
             dispatched: None,
+            plan_id: None,
         }
     }
 
@@ -71,6 +76,9 @@ impl<P: Plan> PlanActSense<P> {
                 .with_default("{observation}")
                 .described("the observation a sensing child returned"),
             output_port::<Failure>("last_error").described("why the structure failed"),
+            input_port::<u64>("plan_id")
+                .with_default("0")
+                .described("the S-P structure's plan count: a new plan is taken after the step"),
             input_port::<String>("routes")
                 .with_default("")
                 .described("filled in by Framework::build from the children's `handles`"),
@@ -89,6 +97,15 @@ impl<P: Plan> PlanActSense<P> {
         self.reporter.fail(ctx, reason)
     }
 
+    /// The `plan_id` now, or `None` before the S-P structure wrote one.
+    fn current_plan_id(ctx: &mut TickCtx<'_>) -> Result<Option<u64>, BtError> {
+        match ctx.input::<u64>("plan_id") {
+            Ok(id) => Ok(Some(id)),
+            Err(e) if matches!(e.kind, BtErrorKind::EmptyEntry { .. }) => Ok(None),
+            Err(e) => Err(e),
+        }
+    }
+
     /// Runs the planning child, if any, and reads the plan's first step; or the status to
     /// return (the planning child is running or failed, or the plan is empty).
     fn start(&mut self, ctx: &mut TickCtx<'_>) -> Result<Result<P::Step, Status>, BtError> {
@@ -103,6 +120,7 @@ impl<P: Plan> PlanActSense<P> {
                 _ => return Ok(Err(Status::Running)),
             }
         }
+        self.plan_id = Self::current_plan_id(ctx)?;
         match ctx.with_input("plan", |plan: &P| plan.start())? {
             Some(step) => Ok(Ok(step)),
             None => self.finish(ctx, Status::Success).map(Err),
@@ -167,6 +185,10 @@ impl<P: Plan> TreeNode for PlanActSense<P> {
                 self.dispatched = Some((child, name));
                 return Ok(Status::Running);
             }
+        }
+        if Self::current_plan_id(ctx)? != self.plan_id {
+            self.step = None;
+            return Ok(Status::Running);
         }
         let observation = match self.routes[child] {
             Route::Sensing(_) => Some(ctx.input::<P::Observation>("observation")?),

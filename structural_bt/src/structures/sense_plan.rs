@@ -37,7 +37,7 @@ impl FromPortStr for Replan {
 }
 
 /// ```text
-/// SensePlan  (replan = once | tick | <msec>, last_error -> {..})
+/// SensePlan  (replan = once | tick | <msec>, plan_id -> {..}, last_error -> {..})
 /// ├── sensing node    output  -> {problem}
 /// └── planning node   problem <- {problem}, plan -> {plan}
 /// ```
@@ -46,12 +46,14 @@ impl FromPortStr for Replan {
 /// problem and returns Success; then to the planning node, which writes the plan and
 /// returns Success; the structure returns Success. A child still Running makes it Running
 /// (resumed at that child). A failing child makes it fail with the child's reason
-/// (sensing or planning failure) on `last_error` and to the failure observer.
+/// (sensing or planning failure) on `last_error` and to the failure observer. Each new plan
+/// increments `plan_id`, by which a P-A/S structure executing an older plan notices it.
 #[derive(Debug)]
 pub struct SensePlan {
     reporter: Rc<Reporter>,
     current: usize,
     planned_at: Option<Duration>,
+    plans: u64,
 }
 
 impl SensePlan {
@@ -60,6 +62,7 @@ impl SensePlan {
             reporter,
             current: 0,
             planned_at: None,
+            plans: 0,
         }
     }
 
@@ -69,6 +72,8 @@ impl SensePlan {
                 .with_default("once")
                 .described("`once`, `tick`, or the re-planning period in milliseconds"),
             output_port::<Failure>("last_error").described("why the structure failed"),
+            output_port::<u64>("plan_id")
+                .described("counts the plans made, so a P-A/S structure sees a new one"),
         ]
     }
 
@@ -106,6 +111,10 @@ impl TreeNode for SensePlan {
         }
         self.current = 0;
         self.planned_at = Some(ctx.now());
+        self.plans += 1;
+        if ctx.has_port("plan_id") {
+            ctx.set_output("plan_id", self.plans)?;
+        }
         ctx.reset_children();
         Ok(Status::Success)
     }

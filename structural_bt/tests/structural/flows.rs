@@ -431,3 +431,44 @@ fn a_planners_own_plan_type_is_executed_through_the_plan_trait() {
     );
     assert_eq!(entries(&log), ["sense 0", "sense 0", "act 1"]);
 }
+
+#[test]
+fn plan_act_sense_takes_a_periodic_sense_plans_new_plan_after_the_running_step() {
+    let log = log();
+    let clock = Rc::new(ManualClock::new());
+    let mut fw = pas_framework(&log, vec![Ok(true)]);
+    fw.factory_mut().set_clock(clock.clone());
+    let model = NodeModel::new("TickAll", NodeKind::Control, vec![]);
+    fw.factory_mut().register(model, |_| Ok(Box::new(TickAll)));
+    let (l1, l2) = (log.clone(), log.clone());
+    let problems = vec![Ok(names(&["a", "b", "c"])), Ok(names(&["x", "y"]))];
+    fw.sensor("Sense", move || scripted::<(), _>(&l1, problems.clone()))
+        .planner("Plan", move || ListPlanner { log: l2.clone() });
+    let sp =
+        sense_plan(NodeSpec::new("Sense"), NodeSpec::new("Plan"), "plan").attr("replan", "100");
+    let pas = plan_act_sense(
+        "ExecuteSeq",
+        "plan",
+        [handling(NodeSpec::new("Act"), &["a", "b", "c", "x", "y"])],
+    );
+    let mut tree = fw
+        .build(doc(NodeSpec::new("TickAll").child(sp).child(pas)))
+        .unwrap();
+    let mut statuses = Vec::new();
+    for _ in 0..8 {
+        statuses.push(tree.tick_once().unwrap());
+        clock.advance(Duration::from_millis(40));
+    }
+    // plans at 0, 120 and 240 ms; the second arrives while `b` runs: `b` completes, then
+    // the new plan starts from its first step; the third arrives while `y` runs, so the
+    // execution starts over once more instead of succeeding
+    assert_eq!(
+        entries(&log),
+        [
+            "sense ()", "plan", "start a", "resume a", "start b", "sense ()", "plan", "resume b",
+            "start x", "resume x", "sense ()", "plan", "start y", "resume y",
+        ]
+    );
+    assert!(statuses.iter().all(|s| *s == Status::Running));
+    assert_eq!(tree.blackboard().get::<u64>("plan.id").unwrap(), 3);
+}
