@@ -147,10 +147,48 @@ impl<P: Plan> PlanActSense<P> {
         ctx.set_output("operator", operator)?;
         Ok(Ok((child, name)))
     }
+
+    /// Moves to the step after `step`, whose operator `name` child `child` has just
+    /// executed: with the observation of a sensing child, or to a new plan's start.
+    fn advance(
+        &mut self,
+        ctx: &mut TickCtx<'_>,
+        step: &P::Step,
+        child: usize,
+        name: String,
+    ) -> Result<Status, BtError> {
+        if Self::current_plan_id(ctx)? != self.plan_id {
+            self.step = None;
+            return Ok(Status::Running);
+        }
+        let observation = match self.routes[child] {
+            Route::Sensing(_) => Some(ctx.input::<P::Observation>("observation")?),
+            _ => None,
+        };
+        match ctx.with_input("plan", |plan: &P| plan.next(step, observation.as_ref()))? {
+            Next::Step(next) => {
+                self.step = Some(next);
+                Ok(Status::Running)
+            }
+            Next::Done => self.finish(ctx, Status::Success),
+            Next::NoBranch => {
+                let observation = match observation {
+                    Some(z) => format!("{z:?}"),
+                    None => "none (after an actuating operator)".to_owned(),
+                };
+                let reason = FailureReason::NoBranch {
+                    operator: name,
+                    observation,
+                };
+                self.fail(ctx, reason)
+            }
+        }
+    }
 }
 
 impl<P: Plan> TreeNode for PlanActSense<P> {
     fn tick(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
+        // (1)-(2) the plan, from the planning child or the `plan` port
         let step = match self.step.clone() {
             Some(step) => step,
             None => match self.start(ctx)? {
@@ -161,6 +199,7 @@ impl<P: Plan> TreeNode for PlanActSense<P> {
                 Err(status) => return Ok(status),
             },
         };
+        // (3)/(5) select the step's operator and dispatch it
         let (child, name) = match self.dispatched.take() {
             Some(dispatched) => dispatched,
             None => match self.dispatch(ctx, &step)? {
@@ -168,6 +207,7 @@ impl<P: Plan> TreeNode for PlanActSense<P> {
                 Err(reason) => return self.fail(ctx, reason),
             },
         };
+        // (4)/(6) execute it and take the feedback
         self.reporter.clear();
         match ctx.tick_child(child)? {
             Status::Success => ctx.halt_child(child),
@@ -186,32 +226,7 @@ impl<P: Plan> TreeNode for PlanActSense<P> {
                 return Ok(Status::Running);
             }
         }
-        if Self::current_plan_id(ctx)? != self.plan_id {
-            self.step = None;
-            return Ok(Status::Running);
-        }
-        let observation = match self.routes[child] {
-            Route::Sensing(_) => Some(ctx.input::<P::Observation>("observation")?),
-            _ => None,
-        };
-        match ctx.with_input("plan", |plan: &P| plan.next(&step, observation.as_ref()))? {
-            Next::Step(next) => {
-                self.step = Some(next);
-                Ok(Status::Running)
-            }
-            Next::Done => self.finish(ctx, Status::Success),
-            Next::NoBranch => {
-                let observation = match observation {
-                    Some(z) => format!("{z:?}"),
-                    None => "none (after an actuating operator)".to_owned(),
-                };
-                let reason = FailureReason::NoBranch {
-                    operator: name,
-                    observation,
-                };
-                self.fail(ctx, reason)
-            }
-        }
+        self.advance(ctx, &step, child, name)
     }
 
     fn halt(&mut self, _: &mut TickCtx<'_>) {
