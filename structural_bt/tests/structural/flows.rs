@@ -472,3 +472,52 @@ fn plan_act_sense_takes_a_periodic_sense_plans_new_plan_after_the_running_step()
     assert!(statuses.iter().all(|s| *s == Status::Running));
     assert_eq!(tree.blackboard().get::<u64>("plan.id").unwrap(), 3);
 }
+
+#[test]
+fn a_prioritized_reactive_layer_is_written_in_xml() {
+    let log = log();
+    let mut fw = Framework::new();
+    let (l1, l2, l3) = (log.clone(), log.clone(), log.clone());
+    fw.condition("Bumped", move || {
+        scripted::<(), Option<String>>(&l1, vec![Ok(None)])
+    })
+    .condition("Free", move || {
+        scripted::<(), _>(&l2, vec![Ok(Some("cruise".to_owned()))])
+    })
+    .actor("Move", move || timed(&l3, 3));
+    let xml = r#"
+      <root BTCPP_format="4">
+        <BehaviorTree ID="Main">
+          <ReactiveFallback>
+            <SenseAct>
+              <Bumped output="{bump}"/>
+              <Move operator="{bump}"/>
+            </SenseAct>
+            <SenseAct>
+              <Free output="{cruise}"/>
+              <Move operator="{cruise}"/>
+            </SenseAct>
+          </ReactiveFallback>
+        </BehaviorTree>
+      </root>"#;
+    let mut tree = fw.build_xml(xml, "reactive.xml").unwrap();
+    assert_eq!(tree.tick_once().unwrap(), Status::Running);
+    assert_eq!(tree.tick_once().unwrap(), Status::Running);
+    assert_eq!(
+        entries(&log),
+        [
+            "sense ()",
+            "sense ()",
+            "start cruise",
+            "sense ()",
+            "sense ()",
+            "resume cruise"
+        ]
+    );
+    let roles: Vec<Role> = fw.elements(&tree).iter().map(|e| e.role).collect();
+    use Role::{Acting, Condition, SenseAct};
+    assert_eq!(
+        roles,
+        [SenseAct, Condition, Acting, SenseAct, Condition, Acting]
+    );
+}
