@@ -1,0 +1,58 @@
+//! The typed errors of the simulator: bad world files, bad parameters, recording failures.
+
+use std::path::PathBuf;
+
+/// Everything that can go wrong in this crate.
+#[derive(Debug, thiserror::Error)]
+pub enum SimError {
+    /// A world file could not be read.
+    #[error("cannot read world file {path}: {source}")]
+    ReadWorld {
+        /// The file.
+        path: PathBuf,
+        /// The underlying error.
+        source: std::io::Error,
+    },
+    /// A world file is malformed or inconsistent.
+    #[error("{file}:{line}:{column}: {message}")]
+    WorldFile {
+        /// The file (or the world's name for embedded worlds).
+        file: String,
+        /// 1-based line of the problem.
+        line: usize,
+        /// 1-based column of the problem.
+        column: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// No built-in world has this name.
+    #[error("unknown world {0:?} (known worlds: t1, t2, t3, t4)")]
+    UnknownWorld(String),
+    /// The parameters and the world do not fit together.
+    #[error("invalid simulation setup: {0}")]
+    Config(String),
+    /// Writing or reading an MCAP recording failed.
+    #[error("MCAP recording: {0}")]
+    Mcap(#[from] mcap::McapError),
+    /// A recorded message could not be encoded or decoded.
+    #[error("recorded message: {0}")]
+    Json(#[from] serde_json::Error),
+    /// A file operation failed.
+    #[error("{action} {path}: {source}")]
+    Io {
+        /// What was being done.
+        action: &'static str,
+        /// The file.
+        path: PathBuf,
+        /// The underlying error.
+        source: std::io::Error,
+    },
+    /// Drawing a plot failed.
+    #[error("plot {path}: {message}")]
+    Plot {
+        /// The output file.
+        path: PathBuf,
+        /// What the drawing backend said.
+        message: String,
+    },
+}

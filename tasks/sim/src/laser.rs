@@ -1,0 +1,65 @@
+//! The 2D laser scanner: one ray cast per beam from the robot's centre, Gaussian range
+//! noise, random dropouts (NaN) and whole-scan dropout faults.
+
+use nalgebra::Vector2;
+use rand::RngExt;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::StandardNormal;
+
+use crate::params::LaserParams;
+use crate::physics::Physics;
+use crate::types::{LaserScan, Pose2};
+
+/// The beam layout of a scan with these parameters: `(angle_min, angle_increment)`. A full
+/// circle spreads the beams without repeating the first one; a partial field of view has
+/// beams at both edges.
+pub fn beam_layout(p: &LaserParams) -> (f64, f64) {
+    let full = p.field_of_view >= std::f64::consts::TAU - 1e-9;
+    let n = p.beams as f64;
+    if full {
+        (-std::f64::consts::PI, p.field_of_view / n)
+    } else if p.beams == 1 {
+        (0.0, 0.0)
+    } else {
+        (-p.field_of_view / 2.0, p.field_of_view / (n - 1.0))
+    }
+}
+
+/// Takes one scan from `pose`. The generator draws the same numbers whatever the geometry
+/// and faults, so the laser's stream stays aligned across episodes.
+pub(crate) fn sample(
+    physics: &Physics,
+    pose: &Pose2,
+    p: &LaserParams,
+    rng: &mut ChaCha8Rng,
+    dropout_fault: bool,
+    stamp: f64,
+) -> LaserScan {
+    let (angle_min, angle_increment) = beam_layout(p);
+    let mut ranges = Vec::with_capacity(p.beams);
+    let dirs = (0..p.beams).map(|i| {
+        let a = pose.heading + angle_min + i as f64 * angle_increment;
+        Vector2::new(a.cos(), a.sin())
+    });
+    physics.laser_pipeline(pose.position, dirs, p.range_max, |hit| {
+        let noise: f64 = rng.sample(StandardNormal);
+        let dropped = rng.random_bool(p.dropout_probability);
+        let r = if dropout_fault || dropped {
+            f64::NAN
+        } else {
+            match hit {
+                Some(d) => (d + p.noise_sigma * noise).clamp(p.range_min, p.range_max),
+                None => f64::INFINITY,
+            }
+        };
+        ranges.push(r);
+    });
+    LaserScan {
+        stamp,
+        angle_min,
+        angle_increment,
+        range_min: p.range_min,
+        range_max: p.range_max,
+        ranges,
+    }
+}
