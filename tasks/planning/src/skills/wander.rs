@@ -58,9 +58,10 @@ impl Wander {
     }
 
     /// The command for the next `dt` seconds: a new turn rate and hold time are drawn
-    /// whenever the previous hold has run out.
+    /// whenever the previous hold has run out (several when `dt` spans more than one hold,
+    /// so the schedule does not depend on the step length).
     pub fn step(&mut self, dt: f64) -> VelocityCommand {
-        if self.hold_left <= 0.0 {
+        while self.hold_left <= 0.0 {
             let p = self.params;
             self.turn_rate = if p.max_turn_rate > 0.0 {
                 self.rng.random_range(-p.max_turn_rate..=p.max_turn_rate)
@@ -111,6 +112,23 @@ mod tests {
         assert!(
             runs[..runs.len() - 1].iter().all(|r| (5..=21).contains(r)),
             "{runs:?}"
+        );
+    }
+
+    #[test]
+    fn schedule_is_the_same_at_any_step_length() {
+        let coarse = run(5, 101);
+        let mut w = Wander::new(5, params()).unwrap();
+        let fine: Vec<VelocityCommand> = (0..200).map(|_| w.step(0.05)).collect();
+        let same = (0..100).filter(|&k| coarse[k] == fine[2 * k]).count();
+        assert!(same >= 97, "only {same} of 100 samples agree");
+        let mut slow = Wander::new(5, params()).unwrap();
+        let jump = slow.step(10.0);
+        assert!(jump.angular.abs() <= 0.8);
+        assert_eq!(
+            slow.step(0.1),
+            coarse[100],
+            "ten seconds of holds drawn in one step"
         );
     }
 
