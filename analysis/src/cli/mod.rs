@@ -4,6 +4,8 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod reuse;
+
 /// Measures how much robot software a behavior-tree framework lets you reuse.
 #[derive(Debug, Parser)]
 #[command(name = "harness", version, arg_required_else_help = true)]
@@ -15,11 +17,16 @@ pub struct Cli {
 
 /// The subcommand groups of the harness.
 #[derive(Debug, Subcommand)]
-pub enum Command {}
+pub enum Command {
+    /// Reuse analysis of the task implementations (reads sources only).
+    Reuse(reuse::ReuseArgs),
+}
 
 impl Command {
     /// Runs the subcommand; its exit code on success, an error to print otherwise.
     pub fn run(self) -> anyhow::Result<ExitCode> {
-        match self {}
+        match self {
+            Command::Reuse(args) => reuse::run(args),
+        }
     }
 }

@@ -1,0 +1,307 @@
+//! The analyzer's configuration (`reuse.toml`): crates, approaches and their components,
+//! tasks and their implementations, skill and solver modules, exclusions. Every path in the
+//! file is relative to the folder that holds it. The schema is documented in
+//! `docs/reuse-config.md`.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use super::error::ReuseError;
+
+/// The whole configuration file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Config {
+    /// The crates the analyzer parses, by crate name, each with the path of its root file
+    /// (`src/lib.rs`). Names that are not listed here are external crates.
+    pub crates: BTreeMap<String, PathBuf>,
+    /// Which modules are skills (T) and solvers (L), and which are excluded.
+    #[serde(default)]
+    pub modules: Modules,
+    /// Tuning of the reachability rules.
+    #[serde(default)]
+    pub analysis: AnalysisOptions,
+    /// The development approaches.
+    #[serde(default, rename = "approach")]
+    pub approaches: Vec<Approach>,
+    /// The tasks.
+    #[serde(default, rename = "task")]
+    pub tasks: Vec<Task>,
+    /// The folder of the configuration file: every relative path is resolved against it.
+    #[serde(skip)]
+    pub root: PathBuf,
+    /// The configuration file itself (for messages).
+    #[serde(skip)]
+    pub file: PathBuf,
+}
+
+/// Module classification by module path (for example `planning::skills`).
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Modules {
+    /// Modules whose reached items count as technical algorithms (T).
+    #[serde(default)]
+    pub skills: Vec<String>,
+    /// Modules whose reached items count as solvers (L).
+    #[serde(default)]
+    pub solvers: Vec<String>,
+    /// Modules or files (paths ending in `.rs`) that are neither counted nor traversed.
+    #[serde(default)]
+    pub exclude: Vec<String>,
+}
+
+/// Options of the reachability analysis.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AnalysisOptions {
+    /// Method names that the language calls implicitly (operators, `Drop`, formatting,
+    /// `for` loops, `?`): a trait impl's method with one of these names counts for a reached,
+    /// instantiated type without being called by name.
+    #[serde(default = "default_implicit_methods")]
+    pub implicit_methods: Vec<String>,
+    /// Method or function names that register node builders: their turbofish types and
+    /// closure arguments are not followed (registration reaches nothing).
+    #[serde(default)]
+    pub registration_methods: Vec<String>,
+    /// Run `rustfmt --check` on the measured files and flag those that are not formatted.
+    #[serde(default = "default_true")]
+    pub rustfmt_check: bool,
+}
+
+impl Default for AnalysisOptions {
+    fn default() -> Self {
+        AnalysisOptions {
+            implicit_methods: default_implicit_methods(),
+            registration_methods: Vec::new(),
+            rustfmt_check: true,
+        }
+    }
+}
+
+fn default_true() -> bool {
+    true
+}
+
+/// The default list of implicitly called method names.
+pub fn default_implicit_methods() -> Vec<String> {
+    [
+        "drop",
+        "fmt",
+        "deref",
+        "deref_mut",
+        "next",
+        "into_iter",
+        "from",
+        "eq",
+        "ne",
+        "partial_cmp",
+        "cmp",
+        "hash",
+        "index",
+        "index_mut",
+        "add",
+        "sub",
+        "mul",
+        "div",
+        "neg",
+        "not",
+        "add_assign",
+        "sub_assign",
+        "mul_assign",
+        "div_assign",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect()
+}
+
+/// One development approach and the framework crates it may reuse.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Approach {
+    /// Identifier used by the tasks (for example `structural-bt`).
+    pub id: String,
+    /// Crate names (keys of `[crates]`) whose reached items count as framework reuse (F).
+    pub frameworks: Vec<String>,
+    /// Tree XML element names that name no node type (`root`, `BehaviorTree`, ...).
+    #[serde(default)]
+    pub xml_ignore: Vec<String>,
+    /// Tree XML element name to the framework type it instantiates.
+    #[serde(default)]
+    pub xml_nodes: BTreeMap<String, String>,
+    /// The named components whose reuse frequency is reported.
+    #[serde(default, rename = "component")]
+    pub components: Vec<Component>,
+}
+
+/// A named framework component (Topic, Sequence, S-P, ...) and what counts as one instance.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Component {
+    /// The component's name in the tables.
+    pub name: String,
+    /// The framework items that make up the component (paths such as
+    /// `classical_bt::Sequence`); their reached lines are the component's lines.
+    #[serde(default)]
+    pub items: Vec<String>,
+    /// Paths whose call or construction in the implementation creates one instance
+    /// (`classical_bt::Sequence::new`, or a type path for a struct literal).
+    #[serde(default)]
+    pub constructors: Vec<String>,
+    /// Framework methods (full path `crate::Type::method`) whose call by name creates one
+    /// instance (`topic_service::Node::create_publisher`).
+    #[serde(default)]
+    pub constructor_methods: Vec<String>,
+    /// Traits (full path) each of whose `impl` blocks in the implementation is one instance.
+    #[serde(default)]
+    pub impl_traits: Vec<String>,
+    /// Composition functions (full path) and how many instances of this component each call
+    /// builds.
+    #[serde(default)]
+    pub compositions: BTreeMap<String, u32>,
+    /// Tree XML element names each of which is one instance.
+    #[serde(default)]
+    pub xml_elements: Vec<String>,
+}
+
+/// One task: its shared domain file and its implementations.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Task {
+    /// Identifier (for example `t1`).
+    pub id: String,
+    /// Human-readable name.
+    #[serde(default)]
+    pub name: String,
+    /// The domain file shared by the task's implementations (D).
+    pub domain: PathBuf,
+    /// The implementations, one per approach.
+    #[serde(default, rename = "implementation")]
+    pub implementations: Vec<Implementation>,
+}
+
+/// One implementation of a task under one approach.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Implementation {
+    /// The approach id.
+    pub approach: String,
+    /// The implementation's own Rust files (G).
+    pub files: Vec<PathBuf>,
+    /// The tree XML files it loads (G; their elements instantiate node types).
+    #[serde(default)]
+    pub trees: Vec<PathBuf>,
+}
+
+impl Config {
+    /// Reads and validates a configuration file.
+    pub fn load(path: &Path) -> Result<Config, ReuseError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ReuseError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Config::parse(&text, path)
+    }
+
+    /// Parses configuration text; `path` names the file in messages and gives the root.
+    pub fn parse(text: &str, path: &Path) -> Result<Config, ReuseError> {
+        let mut config: Config = toml::from_str(text).map_err(|err| {
+            let (line, column) = err
+                .span()
+                .map(|span| line_column(text, span.start))
+                .unwrap_or((0, 0));
+            ReuseError::Config {
+                path: path.to_path_buf(),
+                line,
+                column,
+                message: err.message().to_string(),
+            }
+        })?;
+        config.root = path
+            .parent()
+            .map(Path::to_path_buf)
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or_else(|| PathBuf::from("."));
+        config.file = path.to_path_buf();
+        config.validate()?;
+        Ok(config)
+    }
+
+    /// An absolute (root-joined) path for a configured relative path.
+    pub fn resolve(&self, relative: &Path) -> PathBuf {
+        self.root.join(relative)
+    }
+
+    /// The approach with this id.
+    pub fn approach(&self, id: &str) -> Option<&Approach> {
+        self.approaches.iter().find(|a| a.id == id)
+    }
+
+    fn validate(&self) -> Result<(), ReuseError> {
+        let bad = |message: String| ReuseError::Invalid {
+            path: self.file.clone(),
+            message,
+        };
+        for approach in &self.approaches {
+            for crate_name in &approach.frameworks {
+                if !self.crates.contains_key(crate_name) {
+                    return Err(bad(format!(
+                        "approach `{}` names framework crate `{crate_name}`, which is not in [crates]",
+                        approach.id
+                    )));
+                }
+            }
+        }
+        for task in &self.tasks {
+            for implementation in &task.implementations {
+                if self.approach(&implementation.approach).is_none() {
+                    return Err(bad(format!(
+                        "task `{}` has an implementation for unknown approach `{}`",
+                        task.id, implementation.approach
+                    )));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// 1-based line and column of a byte offset.
+pub fn line_column(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+    (line, column)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bad_toml_names_file_line_and_column() {
+        let err = Config::parse("[crates]\nfoo = 3\n", Path::new("dir/reuse.toml")).unwrap_err();
+        match err {
+            ReuseError::Config {
+                path, line, column, ..
+            } => {
+                assert_eq!(path, Path::new("dir/reuse.toml"));
+                assert_eq!((line, column), (2, 7));
+            }
+            other => panic!("unexpected error {other}"),
+        }
+    }
+
+    #[test]
+    fn unknown_approach_is_rejected_and_root_is_the_folder() {
+        let text = "[crates]\n[[task]]\nid = \"t\"\ndomain = \"d.rs\"\n[[task.implementation]]\napproach = \"x\"\nfiles = []\n";
+        let err = Config::parse(text, Path::new("a/reuse.toml")).unwrap_err();
+        assert!(err.to_string().contains("unknown approach `x`"), "{err}");
+        let ok =
+            Config::parse("[crates]\nc = \"c/lib.rs\"\n", Path::new("a/b/reuse.toml")).unwrap();
+        assert_eq!(ok.resolve(&ok.crates["c"]), Path::new("a/b/c/lib.rs"));
+        assert!(ok.analysis.implicit_methods.iter().any(|m| m == "drop"));
+    }
+}

@@ -1,0 +1,37 @@
+//! The reuse analyzer: reads Rust sources (syn) and behavior-tree XML, and computes for each
+//! task implementation how much of it is reused framework code, following the metric
+//! definitions of the design (DESIGN.md section 6). It reads sources only: it never builds,
+//! links or runs the code it measures.
+//!
+//! Pipeline: [`config`] names the crates, approaches, components and tasks; [`parse`]
+//! builds the [`model`] (modules, items, impls, raw references collected by [`refs`]);
+//! [`resolve`] resolves names through `use` declarations; [`reach`] computes what each
+//! implementation reaches; [`lines`] counts code lines with tokei; [`analyze`] puts it all
+//! together into a [`report::Report`], with [`diagnostics`] for everything it could not
+//! do; [`render`] prints the tables.
+
+pub mod analyze;
+pub mod config;
+pub mod diagnostics;
+pub mod error;
+pub mod lines;
+pub mod model;
+pub mod parse;
+pub mod reach;
+pub mod refs;
+pub mod render;
+pub mod report;
+pub mod resolve;
+pub mod rustfmt;
+pub mod xml;
+
+pub use analyze::analyze;
+pub use config::Config;
+pub use error::ReuseError;
+pub use report::Report;
+
+/// Loads a configuration file and analyzes what it describes.
+pub fn analyze_file(path: &std::path::Path) -> Result<Report, ReuseError> {
+    let config = Config::load(path)?;
+    Ok(analyze(&config))
+}

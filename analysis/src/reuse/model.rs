@@ -1,0 +1,280 @@
+//! The program model the analyzer builds from the sources: files, modules with their
+//! definitions and `use` declarations, items with line ranges, impl blocks, and the raw
+//! (not yet resolved) references found in each item.
+
+use std::collections::HashMap;
+use std::path::PathBuf;
+
+use super::lines::LineCounter;
+use super::refs::OpaqueMacro;
+
+/// Index of a [`SourceFile`].
+pub type FileId = usize;
+/// Index of a [`Module`].
+pub type ModId = usize;
+/// Index of an [`Item`].
+pub type ItemId = usize;
+/// Index of an [`Impl`].
+pub type ImplId = usize;
+
+/// A parsed (or unparsable) source file.
+#[derive(Debug)]
+pub struct SourceFile {
+    /// The path as opened (joined to the configuration's folder).
+    pub path: PathBuf,
+    /// The path relative to the configuration's folder, for messages and output.
+    pub display: PathBuf,
+    /// Line counter over the text.
+    pub lines: LineCounter,
+    /// Line ranges (inclusive) of test code: `#[cfg(test)]` and `#[test]` items.
+    pub test_ranges: Vec<(usize, usize)>,
+    /// Lines of `#[rustfmt::skip]` attributes.
+    pub rustfmt_skips: Vec<usize>,
+    /// Whether the file parsed.
+    pub parsed: bool,
+}
+
+impl SourceFile {
+    /// Code lines of the file that are not test code.
+    pub fn non_test_code(&self) -> usize {
+        let tests: usize = self
+            .test_ranges
+            .iter()
+            .map(|&(first, last)| self.lines.range(first, last))
+            .sum();
+        self.lines.whole().saturating_sub(tests)
+    }
+}
+
+/// A name defined in, or imported into, a module.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Def {
+    /// A module.
+    Module(ModId),
+    /// An item.
+    Item(ItemId),
+    /// A variant of this enum item.
+    Variant(ItemId),
+    /// Something outside the analyzed crates (std, an external crate).
+    External,
+}
+
+/// A `use` declaration binding one name (after renames and group flattening).
+#[derive(Debug, Clone)]
+pub struct UseEntry {
+    /// The name it binds in the module (`_` imports bind nothing and are skipped).
+    pub name: String,
+    /// The path as written, from its first segment (`crate`, `self`, `super`, a crate name
+    /// or a name in scope).
+    pub path: Vec<String>,
+}
+
+/// One module (a file or an inline `mod`).
+#[derive(Debug)]
+pub struct Module {
+    /// Full path, crate name first.
+    pub path: Vec<String>,
+    /// The parent module.
+    pub parent: Option<ModId>,
+    /// The crate's root module.
+    pub crate_root: ModId,
+    /// The file that holds it.
+    pub file: FileId,
+    /// Names defined here.
+    pub defs: HashMap<String, Vec<Def>>,
+    /// Names imported by `use`.
+    pub uses: Vec<UseEntry>,
+    /// Paths of glob imports (`use path::*`).
+    pub globs: Vec<Vec<String>>,
+}
+
+impl Module {
+    /// The module path joined with `::`.
+    pub fn path_string(&self) -> String {
+        self.path.join("::")
+    }
+}
+
+/// Shape of a struct, which decides how it is constructed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StructStyle {
+    /// `struct S { .. }`
+    Named,
+    /// `struct S(..);`: the name is also a constructor function.
+    Tuple,
+    /// `struct S;`: the name is also a value.
+    Unit,
+}
+
+/// What an item is.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum ItemKind {
+    /// A free function.
+    Fn,
+    /// A function inside an impl block.
+    Method,
+    /// A struct.
+    Struct(StructStyle),
+    /// An enum with its variant names.
+    Enum(Vec<String>),
+    /// A union.
+    Union,
+    /// A trait.
+    Trait,
+    /// A member of a trait (counted with the trait's definition).
+    TraitMember,
+    /// A type alias.
+    TypeAlias,
+    /// A constant (free or in an impl).
+    Const,
+    /// A static.
+    Static,
+}
+
+impl ItemKind {
+    /// Whether the item is a type (something an impl can be for).
+    pub fn is_type(&self) -> bool {
+        matches!(
+            self,
+            ItemKind::Struct(_) | ItemKind::Enum(_) | ItemKind::Union | ItemKind::TypeAlias
+        )
+    }
+}
+
+/// A reference as written in the source, before resolution.
+#[derive(Debug, Clone)]
+pub struct RawRef {
+    /// Where the path appears.
+    pub kind: RefKind,
+    /// The path segments (for [`RefKind::Method`], the method name alone).
+    pub path: Vec<String>,
+    /// 1-based line.
+    pub line: usize,
+    /// 1-based column.
+    pub column: usize,
+}
+
+/// The syntactic position of a reference.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RefKind {
+    /// A type, or a trait bound.
+    Type,
+    /// A value path (`x`, `CONST`, `Unit`, `Enum::Variant`, a function name not called).
+    Value,
+    /// The function of a call expression (`f(..)`, `Type::new(..)`, `Tuple(..)`).
+    Call,
+    /// The path of a struct literal (`S { .. }`).
+    Construct,
+    /// A path in a pattern (reaches, never constructs).
+    Pattern,
+    /// A method called by name (`x.name(..)`), or a trait method called by a qualified
+    /// path whose receiver type is unknown.
+    Method,
+}
+
+/// The resolution context of an item: where its names are looked up.
+#[derive(Debug, Clone, Default)]
+pub struct Scope {
+    /// Block-level `use` declarations inside the item.
+    pub local_uses: Vec<UseEntry>,
+    /// Generic parameter names in scope.
+    pub generics: Vec<String>,
+}
+
+/// A named item.
+#[derive(Debug)]
+pub struct Item {
+    /// Its name.
+    pub name: String,
+    /// What it is.
+    pub kind: ItemKind,
+    /// The module it is defined in.
+    pub module: ModId,
+    /// The impl block it belongs to.
+    pub impl_of: Option<ImplId>,
+    /// The trait it is a member of.
+    pub trait_of: Option<ItemId>,
+    /// First line (including attributes and doc comments).
+    pub first_line: usize,
+    /// Last line.
+    pub last_line: usize,
+    /// References in its definition.
+    pub refs: Vec<RawRef>,
+    /// Where its names resolve.
+    pub scope: Scope,
+    /// Macros in it whose bodies could not be read.
+    pub opaque: Vec<OpaqueMacro>,
+}
+
+/// An impl block.
+#[derive(Debug)]
+pub struct Impl {
+    /// The module it is in.
+    pub module: ModId,
+    /// First line.
+    pub first_line: usize,
+    /// Last line.
+    pub last_line: usize,
+    /// The self type's path as written (empty for types that are not paths).
+    pub self_path: Vec<String>,
+    /// The trait's path as written, for trait impls.
+    pub trait_path: Option<Vec<String>>,
+    /// The functions it defines.
+    pub methods: Vec<ItemId>,
+    /// References in its header and non-function members (the "shell").
+    pub shell_refs: Vec<RawRef>,
+    /// Where its names resolve.
+    pub scope: Scope,
+    /// Line of its header.
+    pub line: usize,
+    /// Macros in its shell whose bodies could not be read.
+    pub opaque: Vec<OpaqueMacro>,
+}
+
+/// The whole parsed program.
+#[derive(Debug, Default)]
+pub struct Program {
+    /// The files.
+    pub files: Vec<SourceFile>,
+    /// The modules.
+    pub modules: Vec<Module>,
+    /// The items.
+    pub items: Vec<Item>,
+    /// The impl blocks.
+    pub impls: Vec<Impl>,
+    /// Crate name to root module.
+    pub crates: HashMap<String, ModId>,
+}
+
+impl Program {
+    /// The file that holds an item.
+    pub fn item_file(&self, item: ItemId) -> FileId {
+        self.modules[self.items[item].module].file
+    }
+
+    /// The full path of an item (`crate::module::Type::method`).
+    pub fn item_path(&self, item: ItemId) -> String {
+        let it = &self.items[item];
+        let mut path = self.modules[it.module].path.clone();
+        if let Some(owner) = it.trait_of {
+            path.push(self.items[owner].name.clone());
+        } else if let Some(imp) = it.impl_of {
+            let imp = &self.impls[imp];
+            if let Some(last) = imp.self_path.last() {
+                path.push(last.clone());
+            }
+        }
+        path.push(it.name.clone());
+        path.join("::")
+    }
+
+    /// The crate name of a module.
+    pub fn crate_of(&self, module: ModId) -> &str {
+        &self.modules[self.modules[module].crate_root].path[0]
+    }
+
+    /// The file that holds a module, by path relative to the configuration folder.
+    pub fn file_by_display(&self, display: &std::path::Path) -> Option<FileId> {
+        self.files.iter().position(|f| f.display == display)
+    }
+}

@@ -1,0 +1,236 @@
+//! The analyzer's output: per task and implementation the line counts F, G, D, T, L, the
+//! component reuse frequencies, every ratio, and the diagnostics. Serialized as JSON with a
+//! [`SCHEMA_VERSION`] (documented in `docs/reuse-config.md`), which CI regression compares.
+
+use std::path::PathBuf;
+
+use serde::Serialize;
+
+use super::diagnostics::Diagnostic;
+
+/// Version of the JSON schema; bumped on any incompatible change.
+pub const SCHEMA_VERSION: u32 = 1;
+
+/// The whole analysis.
+#[derive(Debug, Clone, Serialize)]
+pub struct Report {
+    /// [`SCHEMA_VERSION`].
+    pub schema_version: u32,
+    /// The configuration file analyzed.
+    pub config: PathBuf,
+    /// Per task.
+    pub tasks: Vec<TaskReport>,
+    /// Everything the analyzer could not do or found suspicious.
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+/// One task.
+#[derive(Debug, Clone, Serialize)]
+pub struct TaskReport {
+    /// Task id.
+    pub id: String,
+    /// Task name.
+    pub name: String,
+    /// The domain file.
+    pub domain: PathBuf,
+    /// Per implementation.
+    pub implementations: Vec<ImplementationReport>,
+}
+
+/// One implementation of a task.
+#[derive(Debug, Clone, Serialize)]
+pub struct ImplementationReport {
+    /// The approach id.
+    pub approach: String,
+    /// Its Rust files.
+    pub files: Vec<PathBuf>,
+    /// Its tree XML files.
+    pub trees: Vec<PathBuf>,
+    /// Code lines per category, function-granularity reachability.
+    pub lines: Lines,
+    /// Code lines of F, T, L under the coarse type closure.
+    pub type_closure: ClosureLines,
+    /// The LOC reuse ratios.
+    pub ratios: Ratios,
+    /// The lines a developer had to write.
+    pub new_code: NewCode,
+    /// Frakes-Terry measures.
+    pub frakes_terry: FrakesTerry,
+    /// Per named component of the approach.
+    pub components: Vec<ComponentReport>,
+    /// Full paths of the reached items, per category.
+    pub reached: ReachedItems,
+}
+
+/// Code lines per category.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct Lines {
+    /// F: framework code reached by the implementation.
+    #[serde(rename = "F")]
+    pub framework: usize,
+    /// G: the implementation's own files (and tree XML).
+    #[serde(rename = "G")]
+    pub glue: usize,
+    /// D: the task's domain file.
+    #[serde(rename = "D")]
+    pub domain: usize,
+    /// T: skills reached by the implementation and the domain file.
+    #[serde(rename = "T")]
+    pub skills: usize,
+    /// L: solvers reached by the implementation and the domain file.
+    #[serde(rename = "L")]
+    pub solvers: usize,
+}
+
+/// F, T and L under the type closure.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct ClosureLines {
+    /// F.
+    #[serde(rename = "F")]
+    pub framework: usize,
+    /// T.
+    #[serde(rename = "T")]
+    pub skills: usize,
+    /// L.
+    #[serde(rename = "L")]
+    pub solvers: usize,
+}
+
+/// The LOC reuse ratios (`null` when the denominator is zero).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct Ratios {
+    /// F / (F + G + D + T).
+    pub headline: Option<f64>,
+    /// F / (F + G).
+    pub glue_only: Option<f64>,
+    /// F / (F + G + D + T + L).
+    pub solvers_as_task_code: Option<f64>,
+    /// (F + L) / (F + G + D + T + L).
+    pub solvers_as_reused: Option<f64>,
+    /// The headline with F and T from the type closure.
+    pub headline_type_closure: Option<f64>,
+}
+
+impl Ratios {
+    /// All ratios from the line counts.
+    pub fn new(lines: Lines, closure: ClosureLines) -> Self {
+        let Lines {
+            framework: f,
+            glue: g,
+            domain: d,
+            skills: t,
+            solvers: l,
+        } = lines;
+        Ratios {
+            headline: ratio(f, f + g + d + t),
+            glue_only: ratio(f, f + g),
+            solvers_as_task_code: ratio(f, f + g + d + t + l),
+            solvers_as_reused: ratio(f + l, f + g + d + t + l),
+            headline_type_closure: ratio(
+                closure.framework,
+                closure.framework + g + d + closure.skills,
+            ),
+        }
+    }
+}
+
+/// `num / den`, `None` when `den` is zero.
+pub fn ratio(num: usize, den: usize) -> Option<f64> {
+    (den > 0).then(|| num as f64 / den as f64)
+}
+
+/// New code per task.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct NewCode {
+    /// G.
+    pub glue: usize,
+    /// G + D.
+    pub glue_and_domain: usize,
+}
+
+/// Frakes-Terry measures.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct FrakesTerry {
+    /// Reuse level: framework items / (framework items + own items).
+    pub reuse_level: Option<f64>,
+    /// Reference share: framework references / all references.
+    pub reference_share: Option<f64>,
+    /// Distinct framework items reached.
+    pub framework_items: usize,
+    /// Distinct items defined in the implementation's files.
+    pub own_items: usize,
+    /// References from the implementation to framework items.
+    pub framework_references: usize,
+    /// References from the implementation to any workspace item.
+    pub references: usize,
+}
+
+/// One named component in one implementation.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct ComponentReport {
+    /// The component's name.
+    pub name: String,
+    /// Instances the implementation creates.
+    pub frequency: u32,
+    /// Reached framework lines that belong to the component.
+    pub lines: usize,
+}
+
+/// Reached item paths per category.
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize)]
+pub struct ReachedItems {
+    /// F.
+    pub framework: Vec<String>,
+    /// T.
+    pub skills: Vec<String>,
+    /// L.
+    pub solvers: Vec<String>,
+}
+
+impl Report {
+    /// The implementation of a task under an approach.
+    pub fn implementation(&self, task: &str, approach: &str) -> Option<&ImplementationReport> {
+        self.tasks
+            .iter()
+            .find(|t| t.id == task)?
+            .implementations
+            .iter()
+            .find(|i| i.approach == approach)
+    }
+
+    /// The JSON document.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("the report serializes")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ratios_follow_the_formulas() {
+        let lines = Lines {
+            framework: 30,
+            glue: 10,
+            domain: 5,
+            skills: 5,
+            solvers: 50,
+        };
+        let closure = ClosureLines {
+            framework: 50,
+            skills: 5,
+            solvers: 50,
+        };
+        let r = Ratios::new(lines, closure);
+        assert_eq!(r.headline, Some(30.0 / 50.0));
+        assert_eq!(r.glue_only, Some(30.0 / 40.0));
+        assert_eq!(r.solvers_as_task_code, Some(30.0 / 100.0));
+        assert_eq!(r.solvers_as_reused, Some(80.0 / 100.0));
+        assert_eq!(r.headline_type_closure, Some(50.0 / 70.0));
+        assert_eq!(
+            Ratios::new(Lines::default(), ClosureLines::default()).headline,
+            None
+        );
+    }
+}

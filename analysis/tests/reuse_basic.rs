@@ -1,0 +1,347 @@
+//! The reuse analyzer on the `basic` fixture workspace (`tests/fixtures/basic`), whose every
+//! figure is counted by hand below. Line numbers refer to the fixture files.
+
+use std::path::{Path, PathBuf};
+
+use analysis::reuse::diagnostics::Kind;
+use analysis::reuse::lines::LineCounter;
+use analysis::reuse::report::{ClosureLines, Lines};
+use analysis::reuse::{Report, analyze_file};
+
+fn fixture(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures")
+        .join(name)
+}
+
+fn report() -> Report {
+    analyze_file(&fixture("basic").join("reuse.toml")).expect("the fixture config loads")
+}
+
+#[test]
+fn line_counts_of_the_framework_implementation() {
+    let report = report();
+    let bt = report.implementation("t1", "bt").unwrap();
+    // F, fw/src/lib.rs: Node trait with its default method 6, Status 5, Registry 3,
+    // Registry::new 3 + Registry::register 4 (called by name from register_builtins) + impl
+    // shell 2 (Registry::unused is never called), register_builtins 3 = 26.
+    // fw/src/control.rs: Sequence 3, new 3, len 3 (called by name), shell 2, Node::tick for
+    // Sequence 8 + shell 2 = 21; Fallback is only registered (in a closure), never
+    // instantiated, so none of its 17 lines count.
+    // fw/src/leaf.rs: Inverter 3 + new 3 + shell 2 + tick 6 + shell 2 = 16; AlwaysSuccess 1 +
+    // tick 3 + shell 2 + its transitive helper 3 = 9; Wait (instantiated by the XML only) 1 +
+    // tick 3 + shell 2 = 6; Idle 1 (named as a type but never constructed, so its tick does
+    // not count) = 32. F = 26 + 21 + 32 = 79.
+    // G: 22 code lines of with_fw.rs outside the #[cfg(test)] module, 10 of t1.xml.
+    // D: 4 items of 3 lines. T: follow 3 + clamp 3. L: solve 2 (its first line starts
+    // inside a block comment, which tokei classifies as comment) + depth 3.
+    assert_eq!(
+        bt.lines,
+        Lines {
+            framework: 79,
+            glue: 32,
+            domain: 12,
+            skills: 6,
+            solvers: 5,
+        }
+    );
+    // The type closure adds Registry::unused 3 and Idle's impl 5.
+    assert_eq!(
+        bt.type_closure,
+        ClosureLines {
+            framework: 87,
+            skills: 6,
+            solvers: 5,
+        }
+    );
+    assert_eq!(bt.ratios.headline, Some(79.0 / 129.0));
+    assert_eq!(bt.ratios.glue_only, Some(79.0 / 111.0));
+    assert_eq!(bt.ratios.solvers_as_task_code, Some(79.0 / 134.0));
+    assert_eq!(bt.ratios.solvers_as_reused, Some(84.0 / 134.0));
+    assert_eq!(bt.ratios.headline_type_closure, Some(87.0 / 137.0));
+    assert_eq!(bt.new_code.glue, 32);
+    assert_eq!(bt.new_code.glue_and_domain, 44);
+}
+
+#[test]
+fn reached_items_follow_the_function_granularity_rules() {
+    let report = report();
+    let bt = report.implementation("t1", "bt").unwrap();
+    let expected = [
+        "fw::Node",
+        "fw::Registry",
+        "fw::Registry::new",
+        "fw::Registry::register",
+        "fw::Status",
+        "fw::control::Sequence",
+        "fw::control::Sequence::len",
+        "fw::control::Sequence::new",
+        "fw::control::Sequence::tick",
+        "fw::leaf::AlwaysSuccess",
+        "fw::leaf::AlwaysSuccess::tick",
+        "fw::leaf::Idle",
+        "fw::leaf::Inverter",
+        "fw::leaf::Inverter::new",
+        "fw::leaf::Inverter::tick",
+        "fw::leaf::Wait",
+        "fw::leaf::Wait::tick",
+        "fw::leaf::helper",
+        "fw::register_builtins",
+    ];
+    assert_eq!(bt.reached.framework, expected);
+    assert_eq!(
+        bt.reached.skills,
+        ["plan::skills::clamp", "plan::skills::follow"]
+    );
+    assert_eq!(
+        bt.reached.solvers,
+        ["plan::solvers::inner::depth", "plan::solvers::solve"]
+    );
+}
+
+#[test]
+fn frakes_terry_measures() {
+    let report = report();
+    let bt = report.implementation("t1", "bt").unwrap();
+    // 19 framework items reached; own items Check, Check::tick, build, run, idle_type.
+    assert_eq!(bt.frakes_terry.framework_items, 19);
+    assert_eq!(bt.frakes_terry.own_items, 5);
+    assert_eq!(bt.frakes_terry.reuse_level, Some(19.0 / 24.0));
+    // References to workspace items: impl header 2 (fw::Node, Check), Check::tick 2,
+    // build 13 (9 framework: Seq, Registry::new, register_builtins, Inverter::new,
+    // Seq::new three times, AlwaysSuccess, .len()), run 4 (1 framework), idle_type 1.
+    assert_eq!(bt.frakes_terry.references, 22);
+    assert_eq!(bt.frakes_terry.framework_references, 14);
+    let ros = report.implementation("t1", "ros").unwrap();
+    assert_eq!(ros.frakes_terry.framework_items, 5);
+    assert_eq!(ros.frakes_terry.own_items, 3);
+    // run: Node::new, create_publisher twice, publish twice (framework), only_plain and
+    // dom::Goal (domain); foreign: two references to another approach's framework.
+    assert_eq!(ros.frakes_terry.references, 9);
+    assert_eq!(ros.frakes_terry.framework_references, 5);
+}
+
+#[test]
+fn glob_and_method_created_components_of_the_topic_approach() {
+    let report = report();
+    let ros = report.implementation("t1", "ros").unwrap();
+    // fw2 entirely except Publisher::topic (3 lines), reached through `use fw2::*`.
+    assert_eq!(
+        ros.lines,
+        Lines {
+            framework: 23,
+            glue: 14,
+            domain: 12,
+            skills: 6,
+            solvers: 5,
+        }
+    );
+    assert_eq!(ros.type_closure.framework, 26);
+    let freq: Vec<(&str, u32, usize)> = ros
+        .components
+        .iter()
+        .map(|c| (c.name.as_str(), c.frequency, c.lines))
+        .collect();
+    assert_eq!(freq, [("Topic", 2, 8), ("Node", 1, 15)]);
+}
+
+#[test]
+fn component_frequencies_count_instances_in_code_and_xml() {
+    let report = report();
+    let bt = report.implementation("t1", "bt").unwrap();
+    let freq: Vec<(&str, u32, usize)> = bt
+        .components
+        .iter()
+        .map(|c| (c.name.as_str(), c.frequency, c.lines))
+        .collect();
+    assert_eq!(
+        freq,
+        [
+            // three Seq::new calls (a renamed import) and one <Sequence> element
+            ("Sequence", 4, 21),
+            // registered only
+            ("Fallback", 0, 0),
+            ("Decorators", 1, 16),
+            // two <Wait/> elements, a type re-exported through a glob
+            ("Wait", 2, 6),
+            // one impl of the node trait
+            ("Leaf nodes", 1, 0),
+            ("Parallel", 0, 0),
+        ]
+    );
+}
+
+fn has(report: &Report, kind: Kind, file: &str, line: usize, column: usize) -> bool {
+    report.diagnostics.iter().any(|d| {
+        d.kind == kind
+            && d.file.as_deref() == Some(Path::new(file))
+            && d.line == line
+            && d.column == column
+    })
+}
+
+#[test]
+fn every_diagnostic_is_located() {
+    let report = report();
+    let d = &report;
+    assert!(has(d, Kind::ParseError, "plan/src/broken.rs", 1, 12));
+    assert!(has(d, Kind::MissingModule, "plan/src/lib.rs", 4, 5));
+    assert!(has(d, Kind::MissingFile, "tasks/src/t2/domain.rs", 0, 0));
+    assert!(has(d, Kind::MissingFile, "tasks/trees/t2.xml", 0, 0));
+    assert!(has(d, Kind::NotInCrate, "tasks/src/t2/orphan.rs", 0, 0));
+    assert!(has(d, Kind::OpaqueMacro, "tasks/src/t2/orphan.rs", 2, 5));
+    assert!(has(
+        d,
+        Kind::UnresolvedName,
+        "tasks/src/t1/plain.rs",
+        16,
+        20
+    ));
+    assert!(has(d, Kind::UnresolvedName, "tasks/src/t1/plain.rs", 17, 5));
+    assert!(has(d, Kind::UnknownXmlElement, "tasks/trees/t1.xml", 7, 7));
+    assert!(has(
+        d,
+        Kind::ForeignFramework,
+        "tasks/src/t1/plain.rs",
+        13,
+        5
+    ));
+    assert!(has(
+        d,
+        Kind::ForeignFramework,
+        "tasks/src/t1/plain.rs",
+        13,
+        28
+    ));
+    assert!(has(
+        d,
+        Kind::FrameworkInDomain,
+        "tasks/src/t1/domain.rs",
+        13,
+        28
+    ));
+    assert!(has(
+        d,
+        Kind::FrameworkInDomain,
+        "tasks/src/t1/domain.rs",
+        14,
+        5
+    ));
+    for line in [5, 9, 13] {
+        assert!(has(
+            d,
+            Kind::DomainItemNotShared,
+            "tasks/src/t1/domain.rs",
+            line,
+            1
+        ));
+    }
+    let missing: Vec<&str> = d
+        .diagnostics
+        .iter()
+        .filter(|x| x.kind == Kind::MissingItem)
+        .map(|x| x.message.as_str())
+        .collect();
+    assert_eq!(
+        missing,
+        ["component item `fw::Parallel` does not exist in the parsed crates"]
+    );
+    let missing_line = d
+        .diagnostics
+        .iter()
+        .find(|x| x.kind == Kind::MissingItem)
+        .unwrap()
+        .line;
+    assert_eq!(missing_line, 51);
+    // nothing else: 17 diagnostics in all
+    assert_eq!(d.diagnostics.len(), 17, "{:#?}", d.diagnostics);
+    // the orphan file is still measured
+    assert_eq!(d.implementation("t2", "bt").unwrap().lines.glue, 3);
+}
+
+#[test]
+fn partial_file_counts_add_up_to_tokei_whole_file_counts() {
+    let text = std::fs::read_to_string(fixture("basic").join("plan/src/solvers.rs")).unwrap();
+    let lines = LineCounter::rust(text);
+    assert_eq!(lines.whole(), 10);
+    // solve (lines 2-4), the `inner` module's own lines 6 and 10, depth (7-9),
+    // unused_solver (12-14), and the rest (comment and blanks)
+    let parts = [
+        lines.range(1, 1),
+        lines.range(2, 4),
+        lines.range(5, 6),
+        lines.range(7, 9),
+        lines.range(10, 11),
+        lines.range(12, 14),
+    ];
+    assert_eq!(parts, [0, 2, 1, 3, 1, 3]);
+    assert_eq!(parts.iter().sum::<usize>(), lines.whole());
+    for name in ["fw/src/lib.rs", "fw/src/control.rs", "fw/src/leaf.rs"] {
+        let text = std::fs::read_to_string(fixture("basic").join(name)).unwrap();
+        let lines = LineCounter::rust(text);
+        let n = lines.line_count();
+        let split: usize = (1..=n).map(|l| lines.range(l, l)).sum();
+        assert_eq!(split, lines.whole(), "{name}");
+    }
+}
+
+#[test]
+fn json_output_of_the_cli_has_a_schema_version() {
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args(["reuse", "--json", "--config"])
+        .arg(fixture("basic").join("reuse.toml"))
+        .output()
+        .unwrap();
+    assert!(output.status.success());
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    assert_eq!(json["schema_version"], 1);
+    let bt = &json["tasks"][0]["implementations"][0];
+    assert_eq!(bt["approach"], "bt");
+    assert_eq!(bt["lines"]["F"], 79);
+    assert_eq!(bt["lines"]["G"], 32);
+    assert_eq!(bt["components"][0]["frequency"], 4);
+    assert_eq!(json["diagnostics"].as_array().unwrap().len(), 17);
+}
+
+#[test]
+fn cli_reports_a_bad_config_with_its_position() {
+    let dir = std::env::temp_dir().join(format!("reuse-bad-config-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let config = dir.join("reuse.toml");
+    std::fs::write(&config, "[crates]\nfw = 3\n").unwrap();
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args(["reuse", "--config"])
+        .arg(&config)
+        .output()
+        .unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(!output.status.success());
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(stderr.contains("reuse.toml:2:6"), "{stderr}");
+}
+
+#[test]
+fn formatting_flags() {
+    let report = analyze_file(&fixture("fmt").join("reuse.toml")).unwrap();
+    let d = &report;
+    assert!(
+        has(d, Kind::RustfmtSkip, "app/src/imp.rs", 1, 1),
+        "{:#?}",
+        d.diagnostics
+    );
+    assert!(
+        d.diagnostics.iter().any(|x| x.kind == Kind::NotRustfmtClean
+            && x.file.as_deref() == Some(Path::new("app/src/imp.rs"))
+            && x.line > 0),
+        "{:#?}",
+        d.diagnostics
+    );
+    // the formatted domain file is not flagged
+    assert!(
+        !d.diagnostics
+            .iter()
+            .any(|x| x.file.as_deref() == Some(Path::new("app/src/domain.rs")))
+    );
+    let imp = d.implementation("t", "plain").unwrap();
+    assert_eq!((imp.lines.glue, imp.lines.domain), (3, 3));
+}
