@@ -345,3 +345,22 @@ fn formatting_flags() {
     let imp = d.implementation("t", "plain").unwrap();
     assert_eq!((imp.lines.glue, imp.lines.domain), (3, 3));
 }
+
+#[test]
+fn nodes_built_by_name_and_by_builder_functions() {
+    let report = analyze_file(&fixture("builders").join("reuse.toml")).unwrap();
+    assert!(report.diagnostics.is_empty(), "{:#?}", report.diagnostics);
+    let a = report.implementation("t", "a").unwrap();
+    // Spec 3 + new 5 + shell 2, Node 3, Sequence 1 + tick 3 + shell 2 (instantiated by
+    // `Spec::new("Sequence")`), Dynamic the same 6 (instantiated by reaching fw::dynamic),
+    // dynamic 3, run 3; Unused is never named.
+    assert_eq!(a.lines.framework, 31);
+    assert_eq!(a.type_closure.framework, 31);
+    assert_eq!((a.lines.glue, a.lines.domain), (11, 1));
+    let freq: Vec<(&str, u32, usize)> = a
+        .components
+        .iter()
+        .map(|c| (c.name.as_str(), c.frequency, c.lines))
+        .collect();
+    assert_eq!(freq, [("Sequence", 2, 6), ("Dynamic", 1, 6)]);
+}

@@ -10,7 +10,7 @@ use super::config::{Approach, Config, Implementation, Task};
 use super::diagnostics::{self, Diagnostic, Kind};
 use super::model::{Def, FileId, ItemId, ItemKind, ModId, Program, RefKind};
 use super::parse::Loader;
-use super::reach::{Category, Reached, Resolution, Run, Target};
+use super::reach::{Builders, Category, Reached, Resolution, Run, Target};
 use super::report::{
     ClosureLines, ComponentReport, FrakesTerry, ImplementationReport, Lines, NewCode, Ratios,
     ReachedItems, Report, SCHEMA_VERSION, TaskReport, ratio,
@@ -167,7 +167,6 @@ struct ResolvedComponent {
     impl_traits: HashSet<ItemId>,
     compositions: HashMap<ItemId, u32>,
     xml_elements: HashSet<String>,
-    xml_nodes: HashMap<String, ItemId>,
 }
 
 struct Analysis<'a> {
@@ -209,7 +208,7 @@ impl Analysis<'_> {
     fn resolve_components(
         &self,
         diagnostics: &mut Vec<Diagnostic>,
-    ) -> HashMap<String, (Vec<ResolvedComponent>, HashMap<String, ItemId>)> {
+    ) -> HashMap<String, (Vec<ResolvedComponent>, Builders)> {
         let mut out = HashMap::new();
         for approach in &self.config.approaches {
             let mut xml_nodes = HashMap::new();
@@ -268,10 +267,28 @@ impl Analysis<'_> {
                         r.compositions.insert(f, weight);
                     }
                 }
-                r.xml_nodes = xml_nodes.clone();
                 components.push(r);
             }
-            out.insert(approach.id.clone(), (components, xml_nodes));
+            let mut builders = Builders {
+                spec_nodes: xml_nodes,
+                ..Builders::default()
+            };
+            for path in &approach.spec_constructors {
+                if let Some(Def::Item(f)) = self.item("tree-spec constructor", path, diagnostics) {
+                    builders.spec_constructors.insert(f);
+                }
+            }
+            for (path, types) in &approach.instantiates {
+                let Some(Def::Item(f)) = self.item("builder function", path, diagnostics) else {
+                    continue;
+                };
+                for t in types {
+                    if let Some(Def::Item(t)) = self.item("instantiated type", t, diagnostics) {
+                        builders.instantiates.entry(f).or_default().push(t);
+                    }
+                }
+            }
+            out.insert(approach.id.clone(), (components, builders));
         }
         out
     }
@@ -364,7 +381,7 @@ impl Analysis<'_> {
         task: &Task,
         implementation: &Implementation,
         approach: &Approach,
-        components: &(Vec<ResolvedComponent>, HashMap<String, ItemId>),
+        components: &(Vec<ResolvedComponent>, Builders),
         diagnostics: &mut Vec<Diagnostic>,
         measured: &mut BTreeSet<FileId>,
     ) -> (ImplementationReport, BTreeSet<ItemId>) {
@@ -382,7 +399,7 @@ impl Analysis<'_> {
             .collect();
 
         // Tree XML: lines, element instances, instantiated node types.
-        let (component_list, xml_nodes) = components;
+        let (component_list, builders) = components;
         let mut xml_lines = 0;
         let mut xml_counts: HashMap<String, u32> = HashMap::new();
         let mut xml_instantiated = Vec::new();
@@ -408,7 +425,7 @@ impl Analysis<'_> {
                         if approach.xml_ignore.contains(&element.name) {
                             continue;
                         }
-                        if let Some(&t) = xml_nodes.get(&element.name) {
+                        if let Some(&t) = builders.spec_nodes.get(&element.name) {
                             xml_instantiated.push(t);
                         } else if !glue_type_names.contains(element.name.as_str())
                             && !glue_texts
@@ -445,6 +462,7 @@ impl Analysis<'_> {
                 allow: &allow,
                 closure,
                 implicit: self.implicit,
+                builders,
             };
             run.run_with(
                 glue_items.iter().chain(&domain_items).copied(),
@@ -662,6 +680,15 @@ impl Analysis<'_> {
                 for element in &c.xml_elements {
                     frequency += xml_counts.get(element).copied().unwrap_or(0);
                 }
+                for r in glue_refs.clone() {
+                    if builders.spec_node(r).is_some()
+                        && r.literal
+                            .as_ref()
+                            .is_some_and(|l| c.xml_elements.contains(l))
+                    {
+                        frequency += 1;
+                    }
+                }
                 let covered = |i: ItemId| {
                     let it = &program.items[i];
                     c.covers_items.contains(&i)
@@ -719,6 +746,7 @@ impl Analysis<'_> {
             allow: &domain_only,
             closure: false,
             implicit: self.implicit,
+            builders,
         }
         .run_with(glue_items.iter().copied(), &[]);
         let used_domain = usage

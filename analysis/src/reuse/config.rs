@@ -131,6 +131,16 @@ pub struct Approach {
     /// Tree XML element name to the framework type it instantiates.
     #[serde(default)]
     pub xml_nodes: BTreeMap<String, String>,
+    /// Functions that build a tree node from its type name (`classical_bt::NodeSpec::new`):
+    /// a call with a string literal naming one of `xml_nodes` instantiates that type, like
+    /// a tree XML element, and counts for the components whose `xml_elements` name it.
+    #[serde(default)]
+    pub spec_constructors: Vec<String>,
+    /// Functions (full path) whose call instantiates framework types the source cannot show
+    /// (for example a builder that names its node type by a run-time string): reaching the
+    /// function instantiates and reaches these types.
+    #[serde(default)]
+    pub instantiates: BTreeMap<String, Vec<String>>,
     /// The named components whose reuse frequency is reported.
     #[serde(default, rename = "component")]
     pub components: Vec<Component>,

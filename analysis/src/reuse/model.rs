@@ -152,6 +152,9 @@ pub struct RawRef {
     pub line: usize,
     /// 1-based column.
     pub column: usize,
+    /// For a call, its first argument when that is a string literal (a node type name
+    /// given to a tree-spec constructor such as `NodeSpec::new("Sequence")`).
+    pub literal: Option<String>,
 }
 
 /// The syntactic position of a reference.

@@ -55,6 +55,8 @@ pub struct Ref {
     pub unresolved: Option<bool>,
     /// The path as written.
     pub path: Vec<String>,
+    /// A call's first argument when it is a string literal.
+    pub literal: Option<String>,
 }
 
 /// What a reference reaches.
@@ -116,6 +118,7 @@ fn resolve_ref(resolver: &Resolver<'_>, ctx: Context<'_>, raw: &RawRef) -> Ref {
         column: raw.column,
         unresolved: None,
         path: raw.path.clone(),
+        literal: raw.literal.clone(),
     };
     if raw.kind == RefKind::Method {
         out.method = raw.path.first().cloned();
@@ -199,6 +202,31 @@ pub struct Run<'a> {
     pub closure: bool,
     /// Implicitly called method names.
     pub implicit: &'a HashSet<String>,
+    /// How the approach builds nodes by name and by builder functions.
+    pub builders: &'a Builders,
+}
+
+/// An approach's node builders: tree-spec constructors with the node type each literal
+/// names, and functions that instantiate types by themselves.
+#[derive(Debug, Default, Clone)]
+pub struct Builders {
+    /// Functions such as `NodeSpec::new` that take a node type name.
+    pub spec_constructors: HashSet<ItemId>,
+    /// Node type name to the type it instantiates.
+    pub spec_nodes: HashMap<String, ItemId>,
+    /// Functions whose reach instantiates these types.
+    pub instantiates: HashMap<ItemId, Vec<ItemId>>,
+}
+
+impl Builders {
+    /// The type a reference instantiates through a tree-spec constructor, if any.
+    pub fn spec_node(&self, r: &Ref) -> Option<ItemId> {
+        let named = r.named?;
+        if r.kind != RefKind::Call || !self.spec_constructors.contains(&named) {
+            return None;
+        }
+        self.spec_nodes.get(r.literal.as_deref()?).copied()
+    }
 }
 
 impl std::fmt::Debug for Run<'_> {
@@ -274,6 +302,10 @@ impl Run<'_> {
         if let Some(imp) = it.impl_of {
             self.shell(state, imp);
         }
+        for &t in self.builders.instantiates.get(&item).into_iter().flatten() {
+            state.reached.instantiated.insert(t);
+            self.enter(state, t);
+        }
         if self.closure && it.kind.is_type() {
             for &imp in self.resolver.impls_by_type.get(&item).into_iter().flatten() {
                 for &m in &program.impls[imp].methods {
@@ -297,6 +329,12 @@ impl Run<'_> {
     }
 
     fn apply(&self, state: &mut State, from: Category, r: &Ref) {
+        if let Some(t) = self.builders.spec_node(r)
+            && (self.allow)(from, self.category(t))
+        {
+            state.reached.instantiated.insert(t);
+            self.enter(state, t);
+        }
         for target in &r.targets {
             match target {
                 Target::Item(x) => self.reach(state, from, *x),

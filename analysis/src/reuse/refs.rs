@@ -56,6 +56,7 @@ impl<'a> Collector<'a> {
             path,
             line: start.line,
             column: start.column + 1,
+            literal: None,
         });
     }
 
@@ -205,6 +206,15 @@ impl<'ast> Visit<'ast> for Collector<'_> {
                 RefKind::Call,
                 !registration,
             );
+            if let Some(syn::Expr::Lit(syn::ExprLit {
+                lit: syn::Lit::Str(s),
+                ..
+            })) = e.args.first()
+                && let Some(last) = self.refs.last_mut()
+                && last.kind == RefKind::Call
+            {
+                last.literal = Some(s.value());
+            }
             if registration {
                 for arg in &e.args {
                     if !matches!(arg, Expr::Closure(_)) {
