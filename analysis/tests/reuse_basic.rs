@@ -364,3 +364,34 @@ fn nodes_built_by_name_and_by_builder_functions() {
         .collect();
     assert_eq!(freq, [("Sequence", 2, 6), ("Dynamic", 1, 6)]);
 }
+
+#[test]
+fn the_workspace_configuration_reports_what_does_not_exist_yet() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let report = analyze_file(&root.join("reuse.toml")).expect("the workspace reuse.toml loads");
+    let config = analysis::reuse::Config::load(&root.join("reuse.toml")).unwrap();
+    let mut files: Vec<PathBuf> = config.crates.values().cloned().collect();
+    for task in &config.tasks {
+        files.push(task.domain.clone());
+        for implementation in &task.implementations {
+            files.extend(implementation.files.iter().cloned());
+            files.extend(implementation.trees.iter().cloned());
+        }
+    }
+    for file in files {
+        let missing = report
+            .diagnostics
+            .iter()
+            .any(|d| d.kind == Kind::MissingFile && d.file.as_deref() == Some(file.as_path()));
+        assert_eq!(missing, !root.join(&file).is_file(), "{}", file.display());
+    }
+    // the demo measures the real frameworks
+    let demo = report.implementation("demo", "classical-bt").unwrap();
+    assert!(demo.lines.framework > 0 && demo.lines.glue > 0);
+    assert!(
+        demo.reached
+            .framework
+            .iter()
+            .any(|p| p == "classical_bt::controls::reactive_fallback::ReactiveFallback")
+    );
+}
