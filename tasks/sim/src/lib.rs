@@ -40,6 +40,7 @@
 #![deny(missing_docs)]
 
 pub mod bench;
+pub mod bridge;
 mod camera;
 pub mod error;
 pub mod faults;
