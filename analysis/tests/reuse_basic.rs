@@ -395,3 +395,24 @@ fn the_workspace_configuration_reports_what_does_not_exist_yet() {
             .any(|p| p == "classical_bt::controls::reactive_fallback::ReactiveFallback")
     );
 }
+
+#[test]
+fn a_missing_rustfmt_is_a_note_not_a_failure() {
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args(["reuse", "--json", "--config"])
+        .arg(fixture("fmt").join("reuse.toml"))
+        .env("PATH", "")
+        .output()
+        .unwrap();
+    assert!(output.status.success());
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let kinds: Vec<&str> = json["diagnostics"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| d["kind"].as_str().unwrap())
+        .collect();
+    assert!(kinds.contains(&"rustfmt_unavailable"), "{kinds:?}");
+    assert!(!kinds.contains(&"not_rustfmt_clean"), "{kinds:?}");
+    assert!(kinds.contains(&"rustfmt_skip"), "{kinds:?}");
+}
