@@ -8,11 +8,12 @@
 
 use std::collections::HashMap;
 use std::collections::hash_map::DefaultHasher;
+use std::convert::Infallible;
 use std::hash::BuildHasherDefault;
 use std::time::{Duration, Instant};
 
 use rand::SeedableRng;
-use rand::rngs::SmallRng;
+use rand::rand_core::TryRng;
 use rand_chacha::ChaCha8Rng;
 
 use super::model::GenerativeModel;
@@ -33,6 +34,14 @@ pub struct Particle<S> {
 pub trait DefaultPolicy<M: GenerativeModel> {
     /// The action (an index into `model.actions()`) for the particles of one node.
     fn action(&self, model: &M, particles: &[Particle<M::State>]) -> usize;
+
+    /// A lower bound of the value of `state` where a rollout is cut at
+    /// [`DespotConfig::rollout_depth`] (the value of some policy continuing from it). The
+    /// default 0 is right only for models whose rewards are never negative; rollouts are
+    /// not cut unless the configuration says so.
+    fn tail_value(&self, _model: &M, _state: &M::State) -> f64 {
+        0.0
+    }
 }
 
 /// A per-state upper bound of the optimal value (from that state, discounted).
@@ -94,6 +103,12 @@ pub struct DespotConfig {
     pub xi: f64,
     /// Seed of the planner's random numbers.
     pub seed: u64,
+    /// Steps of a default-policy rollout at most; the rest is valued by
+    /// [`DefaultPolicy::tail_value`].
+    pub rollout_depth: usize,
+    /// A new node's default-policy value is estimated from at most this many of its
+    /// particles (the first ones, in scenario order), scaled to all of them.
+    pub rollout_particles: usize,
 }
 
 impl Default for DespotConfig {
@@ -104,6 +119,8 @@ impl Default for DespotConfig {
             budget: SearchBudget::Time(Duration::from_millis(1000)),
             xi: 0.95,
             seed: 0,
+            rollout_depth: usize::MAX,
+            rollout_particles: usize::MAX,
         }
     }
 }
@@ -128,6 +145,9 @@ pub struct PlanOutcome<A> {
 }
 
 type ObsMap<O> = HashMap<O, usize, BuildHasherDefault<DefaultHasher>>;
+
+/// Up to this many observation groups are searched linearly, beyond it by hash.
+const LINEAR_GROUPS: usize = 8;
 
 /// Particles grouped by the observation they produced.
 type Groups<O, S> = Vec<(O, Vec<Particle<S>>)>;
@@ -168,6 +188,8 @@ struct Search<'a, M: GenerativeModel, P, U> {
     actions: &'a [M::Action],
     gamma: f64,
     max_depth: usize,
+    rollout_depth: usize,
+    rollout_particles: usize,
     unit: f64,
     seed: u64,
     vnodes: Vec<VNode<M::State>>,
@@ -181,9 +203,34 @@ fn mix(mut z: u64) -> u64 {
     z ^ (z >> 31)
 }
 
-/// The random stream of `scenario` at `depth`: the same whatever the branch.
-fn stream(seed: u64, scenario: u32, depth: usize) -> SmallRng {
-    SmallRng::seed_from_u64(mix(mix(seed ^ u64::from(scenario)) ^ depth as u64))
+/// The random stream of one scenario at one depth (SplitMix64): the same whatever the
+/// branch, and cheap to create for every particle step.
+#[derive(Debug, Clone)]
+struct ScenarioStream(u64);
+
+impl TryRng for ScenarioStream {
+    type Error = Infallible;
+
+    fn try_next_u32(&mut self) -> Result<u32, Infallible> {
+        Ok((self.try_next_u64()? >> 32) as u32)
+    }
+
+    fn try_next_u64(&mut self) -> Result<u64, Infallible> {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        Ok(mix(self.0))
+    }
+
+    fn try_fill_bytes(&mut self, dst: &mut [u8]) -> Result<(), Infallible> {
+        for chunk in dst.chunks_mut(8) {
+            let bytes = self.try_next_u64()?.to_le_bytes();
+            chunk.copy_from_slice(&bytes[..chunk.len()]);
+        }
+        Ok(())
+    }
+}
+
+fn stream(seed: u64, scenario: u32, depth: usize) -> ScenarioStream {
+    ScenarioStream(mix(mix(seed ^ u64::from(scenario)) ^ depth as u64))
 }
 
 impl<M, P, U> Despot<M, P, U>
@@ -222,6 +269,8 @@ where
             actions: &self.actions,
             gamma: model.discount(),
             max_depth: self.config.max_depth,
+            rollout_depth: self.config.rollout_depth,
+            rollout_particles: self.config.rollout_particles,
             unit: 1.0 / k as f64,
             seed,
             vnodes: Vec::new(),
@@ -286,7 +335,13 @@ where
         let (lower, upper) = if depth >= self.max_depth {
             (0.0, 0.0)
         } else {
-            let lower = self.rollout(&particles, depth);
+            let m = self.rollout_particles.max(1);
+            let lower = if particles.len() > m {
+                self.rollout(&particles[..m], depth, self.rollout_depth) * particles.len() as f64
+                    / m as f64
+            } else {
+                self.rollout(&particles, depth, self.rollout_depth)
+            };
             let upper: f64 = particles
                 .iter()
                 .map(|p| self.bound.value(self.model, &p.state))
@@ -329,10 +384,20 @@ where
                 state: step.next,
                 scenario: p.scenario,
             };
-            match index.get(&step.observation) {
-                Some(&g) => groups[g].1.push(next),
+            let found = if groups.len() <= LINEAR_GROUPS {
+                groups.iter().position(|(o, _)| *o == step.observation)
+            } else {
+                if index.is_empty() {
+                    index.extend(groups.iter().enumerate().map(|(g, (o, _))| (o.clone(), g)));
+                }
+                index.get(&step.observation).copied()
+            };
+            match found {
+                Some(g) => groups[g].1.push(next),
                 None => {
-                    index.insert(step.observation.clone(), groups.len());
+                    if groups.len() > LINEAR_GROUPS {
+                        index.insert(step.observation.clone(), groups.len());
+                    }
                     groups.push((step.observation, vec![next]));
                 }
             }
@@ -341,13 +406,23 @@ where
     }
 
     /// The default policy's value of a node's particles (weighted sum, from `depth`).
-    fn rollout(&self, particles: &[Particle<M::State>], depth: usize) -> f64 {
+    fn rollout(&self, particles: &[Particle<M::State>], depth: usize, steps: usize) -> f64 {
         if particles.is_empty() || depth >= self.max_depth {
             return 0.0;
         }
+        if steps == 0 {
+            let tail: f64 = particles
+                .iter()
+                .map(|p| self.policy.tail_value(self.model, &p.state))
+                .sum();
+            return tail * self.unit;
+        }
         let a = self.policy.action(self.model, particles);
         let (reward, groups) = self.step_all(particles, a, depth);
-        let future: f64 = groups.iter().map(|(_, g)| self.rollout(g, depth + 1)).sum();
+        let future: f64 = groups
+            .iter()
+            .map(|(_, g)| self.rollout(g, depth + 1, steps - 1))
+            .sum();
         reward + self.gamma * future
     }
 

@@ -19,6 +19,8 @@ pub struct Episode {
     pub steps: usize,
     /// Whether a terminal state was reached.
     pub terminated: bool,
+    /// Search trials summed over the steps.
+    pub trials: usize,
 }
 
 /// Mean and standard error of a set of episodes.
@@ -32,6 +34,8 @@ pub struct Summary {
     pub episodes: usize,
     /// Mean number of steps.
     pub mean_steps: f64,
+    /// Mean number of search trials per step.
+    pub trials_per_step: f64,
 }
 
 /// Summarizes episodes.
@@ -52,6 +56,12 @@ pub fn summarize(episodes: &[Episode]) -> Summary {
         stderr: (var / n.max(1) as f64).sqrt(),
         episodes: n,
         mean_steps: episodes.iter().map(|e| e.steps as f64).sum::<f64>() / n.max(1) as f64,
+        trials_per_step: episodes.iter().map(|e| e.trials as f64).sum::<f64>()
+            / episodes
+                .iter()
+                .map(|e| e.steps as f64)
+                .sum::<f64>()
+                .max(1.0),
     }
 }
 
@@ -90,10 +100,12 @@ where
         total_reward: 0.0,
         steps: 0,
         terminated: false,
+        trials: 0,
     };
     let mut discount = 1.0;
     while episode.steps < max_steps {
         let plan = planner.plan(model, &belief);
+        episode.trials += plan.trials;
         let step = model.step(&state, &plan.action, &mut world_rng);
         episode.discounted_reward += discount * step.reward;
         episode.total_reward += step.reward;

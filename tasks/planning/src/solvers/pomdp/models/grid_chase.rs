@@ -343,6 +343,7 @@ pub fn chase_mdp_values(grid: &ChaseGrid, discount: f64) -> Vec<f64> {
 pub struct ChaseHeuristics {
     grid: ChaseGrid,
     mdp: Vec<f64>,
+    discount: f64,
 }
 
 impl ChaseHeuristics {
@@ -351,18 +352,32 @@ impl ChaseHeuristics {
         ChaseHeuristics {
             grid: grid.clone(),
             mdp: chase_mdp_values(grid, discount),
+            discount,
         }
     }
 
     /// The chase-the-mode action for a set of states.
     pub fn policy_action<'a>(&self, states: impl Iterator<Item = &'a ChaseState> + Clone) -> usize {
-        let mut counts = vec![0u32; self.grid.num_cells()];
-        let robot = mode(states.clone().map(|s| s.robot), &mut counts);
-        let opponent = mode(states.map(|s| s.opponent), &mut counts);
+        let n = self.grid.num_cells();
+        let mut stack = [0u32; 128];
+        let mut heap = Vec::new();
+        let counts = if n <= stack.len() {
+            &mut stack[..n]
+        } else {
+            heap.resize(n, 0);
+            &mut heap[..]
+        };
+        let robot = mode(states.clone().map(|s| s.robot), counts);
+        let opponent = mode(states.map(|s| s.opponent), counts);
         match (robot, opponent) {
             (Some(r), Some(o)) => self.grid.chase_action(r, o),
             _ => TAG,
         }
+    }
+
+    /// A lower bound of a state's value: moving forever costs `-1 / (1 - discount)`.
+    pub fn tail_value(&self) -> f64 {
+        MOVE_REWARD / (1.0 - self.discount)
     }
 
     /// The MDP value of a state (0 once tagged).

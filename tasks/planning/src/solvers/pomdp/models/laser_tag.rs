@@ -272,6 +272,10 @@ impl DefaultPolicy<LaserTag> for LaserTagHeuristics {
     fn action(&self, _model: &LaserTag, particles: &[Particle<ChaseState>]) -> usize {
         self.0.policy_action(particles.iter().map(|p| &p.state))
     }
+
+    fn tail_value(&self, _model: &LaserTag, _state: &ChaseState) -> f64 {
+        self.0.tail_value()
+    }
 }
 
 impl UpperBound<LaserTag> for LaserTagHeuristics {

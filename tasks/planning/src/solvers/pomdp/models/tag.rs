@@ -197,6 +197,10 @@ impl DefaultPolicy<Tag> for TagHeuristics {
     fn action(&self, _model: &Tag, particles: &[Particle<ChaseState>]) -> usize {
         self.0.policy_action(particles.iter().map(|p| &p.state))
     }
+
+    fn tail_value(&self, _model: &Tag, _state: &ChaseState) -> f64 {
+        self.0.tail_value()
+    }
 }
 
 impl UpperBound<Tag> for TagHeuristics {
