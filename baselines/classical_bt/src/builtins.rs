@@ -60,7 +60,7 @@ pub(crate) fn register_builtins(f: &mut Factory) {
             .described("children that must fail; negative counts from the number of children"),
     ];
     f.register(m("Parallel", Control, parallel_ports), |args| {
-        Ok(Box::new(Parallel::new(args.child_count)))
+        Ok(Box::new(Parallel::new(args.child_count())))
     });
     let all_ports = vec![
         input_port::<i32>("max_failures")
@@ -68,7 +68,7 @@ pub(crate) fn register_builtins(f: &mut Factory) {
             .described("failures at which it fails; negative counts from the number of children"),
     ];
     f.register(m("ParallelAll", Control, all_ports), |args| {
-        Ok(Box::new(ParallelAll::new(args.child_count)))
+        Ok(Box::new(ParallelAll::new(args.child_count())))
     });
     simple::<IfThenElse>(
         f,

@@ -88,10 +88,7 @@ impl<'a> TickCtx<'a> {
 
     /// An error of this node.
     pub fn error(&self, kind: BtErrorKind) -> BtError {
-        BtError {
-            path: self.path().to_owned(),
-            kind,
-        }
+        BtError::new(self.path(), kind)
     }
 
     /// Number of children.

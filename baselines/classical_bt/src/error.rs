@@ -1,16 +1,61 @@
 //! Typed errors: [`BtError`] while ticking, [`LoadError`] while building a tree.
 
 use std::fmt;
+use std::ops::Deref;
 
 /// An error raised while ticking or halting a tree, with the path of the node that raised
 /// it. Ticking stops at the first error; the tree can be halted and ticked again.
-#[derive(Debug, thiserror::Error)]
-#[error("node {path}: {kind}")]
-pub struct BtError {
+///
+/// It is one pointer wide, so the `Result<Status, BtError>` of every tick stays small; its
+/// fields are read through [`Deref`] (`err.path`, `err.kind`).
+#[derive(Debug)]
+pub struct BtError(Box<BtErrorDetail>);
+
+/// The contents of a [`BtError`].
+#[derive(Debug)]
+pub struct BtErrorDetail {
     /// Path of the node that failed (see [`crate::NodeInfo::path`]).
     pub path: String,
     /// What went wrong.
     pub kind: BtErrorKind,
+}
+
+impl BtError {
+    /// An error of the node at `path`.
+    pub fn new(path: impl Into<String>, kind: BtErrorKind) -> Self {
+        Self(Box::new(BtErrorDetail {
+            path: path.into(),
+            kind,
+        }))
+    }
+
+    /// Takes the error apart.
+    pub fn into_detail(self) -> BtErrorDetail {
+        *self.0
+    }
+}
+
+impl Deref for BtError {
+    type Target = BtErrorDetail;
+
+    fn deref(&self) -> &BtErrorDetail {
+        &self.0
+    }
+}
+
+impl fmt::Display for BtError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "node {}: {}", self.path, self.kind)
+    }
+}
+
+impl std::error::Error for BtError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match &self.kind {
+            BtErrorKind::Custom(inner) => Some(inner.as_ref()),
+            _ => None,
+        }
+    }
 }
 
 /// What went wrong while ticking.
@@ -58,7 +103,7 @@ pub enum BtErrorKind {
     #[error("{0}")]
     Logic(String),
     /// An error of a user node.
-    #[error(transparent)]
+    #[error("{0}")]
     Custom(Box<dyn std::error::Error + Send + Sync>),
 }
 

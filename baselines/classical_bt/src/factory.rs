@@ -26,11 +26,17 @@ pub struct BuildArgs<'a> {
     pub name: Option<&'a str>,
     /// The node's attributes as written (port values before parsing).
     pub attributes: &'a [(String, String)],
-    /// Number of children.
-    pub child_count: usize,
+    /// The descriptions of its children, for control nodes whose configuration depends on
+    /// what their children are (for example which child handles which operator).
+    pub children: &'a [NodeSpec],
 }
 
 impl BuildArgs<'_> {
+    /// Number of children.
+    pub fn child_count(&self) -> usize {
+        self.children.len()
+    }
+
     /// The literal text of attribute `key`, if given.
     pub fn attribute(&self, key: &str) -> Option<&str> {
         self.attributes
@@ -445,7 +451,7 @@ impl Builder<'_> {
             node_type: &spec.node_type,
             name: spec.name.as_deref(),
             attributes: &spec.attributes,
-            child_count: n,
+            children: &spec.children,
         };
         let node = (reg.build)(&args).map_err(|m| self.err(spec, LoadErrorKind::Builder(m)))?;
         Ok((model.kind, node))

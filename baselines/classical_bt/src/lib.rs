@@ -105,7 +105,7 @@ pub use builtins::BUILTIN_NODES;
 pub use clock::{Clock, ManualClock, SystemClock};
 pub use context::TickCtx;
 pub use document::{NodeSpec, TreeDef, TreeDocument};
-pub use error::{BtError, BtErrorKind, LoadError, LoadErrorKind, Position};
+pub use error::{BtError, BtErrorDetail, BtErrorKind, LoadError, LoadErrorKind, Position};
 pub use factory::{BuildArgs, Factory, NodeModel};
 pub use leaves::StatefulAction;
 pub use node::{NodeKind, TreeNode};

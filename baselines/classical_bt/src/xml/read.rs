@@ -8,14 +8,20 @@ use crate::error::{LoadError, LoadErrorKind, Position};
 const EXPLICIT_KINDS: &[&str] = &["Action", "Condition", "Control", "Decorator"];
 
 struct Reader<'a> {
-    doc: &'a roxmltree::Document<'a>,
+    text: &'a str,
+    /// Byte offset of the start of each line, so a position costs a binary search
+    /// (roxmltree's own `text_pos_at` scans from the start of the text every time).
+    line_starts: Vec<usize>,
     source: &'a str,
 }
 
 impl Reader<'_> {
     fn pos(&self, node: roxmltree::Node<'_, '_>) -> (u32, u32) {
-        let p = self.doc.text_pos_at(node.range().start);
-        (p.row, p.col)
+        let offset = node.range().start;
+        let line = self.line_starts.partition_point(|&s| s <= offset);
+        let start = self.line_starts[line - 1];
+        let column = self.text[start..offset].chars().count() + 1;
+        (line as u32, column as u32)
     }
 
     fn err(&self, node: roxmltree::Node<'_, '_>, kind: LoadErrorKind) -> LoadError {
@@ -116,7 +122,14 @@ pub fn parse_document(xml: &str, source: &str) -> Result<TreeDocument, LoadError
             kind: LoadErrorKind::Xml(e.to_string()),
         }
     })?;
-    let reader = Reader { doc: &doc, source };
+    let line_starts = std::iter::once(0)
+        .chain(xml.match_indices('\n').map(|(i, _)| i + 1))
+        .collect();
+    let reader = Reader {
+        text: xml,
+        line_starts,
+        source,
+    };
     let root = doc.root_element();
     if root.tag_name().name() != "root" {
         return Err(reader.err(
