@@ -1,7 +1,7 @@
 //! The framework's registry: registers the structures and a task's sensors, planners and
-//! actors as XML node types, builds trees (after the routing pass) and lists the framework
-//! elements of a built tree.
+//! actors as XML node types, builds trees and lists the framework elements of a built tree.
 
+use std::cell::RefCell;
 use std::collections::HashMap;
 use std::path::Path;
 use std::rc::Rc;
@@ -17,16 +17,16 @@ use crate::introspect::{Element, Role};
 use crate::nodes::{ActingNode, PlanningNode, SensingCondition, SensingNode};
 use crate::plan::Plan;
 use crate::planner::Planner;
-use crate::routing::route_document;
+use crate::routing::route_children;
 use crate::sensor::Sensor;
-use crate::structures::{PlanActSense, SenseAct, SensePlan, decode_routes};
+use crate::structures::{PlanActSense, SenseAct, SensePlan};
 
 /// A classical [`Factory`] with the framework's structures registered (`SensePlan`,
 /// `SenseAct`, and a P-A/S node per plan type), plus the roles of the registered node types
 /// and the failure observer.
 pub struct Framework {
     factory: Factory,
-    roles: HashMap<String, Role>,
+    roles: Rc<RefCell<HashMap<String, Role>>>,
     reporter: Rc<Reporter>,
 }
 
@@ -55,7 +55,7 @@ impl Framework {
     pub fn with_factory(factory: Factory) -> Self {
         let mut framework = Self {
             factory,
-            roles: HashMap::new(),
+            roles: Rc::default(),
             reporter: Rc::default(),
         };
         let reporter = framework.reporter.clone();
@@ -79,7 +79,7 @@ impl Framework {
         model: NodeModel,
         build: impl Fn(&BuildArgs<'_>) -> Result<Box<dyn TreeNode>, String> + 'static,
     ) {
-        self.roles.insert(model.id.clone(), role);
+        self.roles.borrow_mut().insert(model.id.clone(), role);
         self.factory.register(model, build);
     }
 
@@ -151,19 +151,10 @@ impl Framework {
     /// Registers the P-A/S structure's root `id` for plans of type `P`.
     pub fn plan_act_sense<P: Plan>(&mut self, id: &str) -> &mut Self {
         let reporter = self.reporter.clone();
+        let roles = self.roles.clone();
         let model = NodeModel::new(id, NodeKind::Control, PlanActSense::<P>::ports());
         self.add(Role::PlanActSense, model, move |args| {
-            let text = args.attribute("routes").ok_or(
-                "P-A/S routing is missing: build the tree with structural_bt::Framework::build",
-            )?;
-            let routes = decode_routes(text)?;
-            if routes.len() != args.child_count {
-                return Err(format!(
-                    "{} routes for {} children",
-                    routes.len(),
-                    args.child_count
-                ));
-            }
+            let routes = route_children(args.node_type, args.children, &roles.borrow())?;
             Ok(Box::new(PlanActSense::<P>::new(routes, reporter.clone())))
         });
         self
@@ -177,12 +168,11 @@ impl Framework {
 
     /// The framework role of node type `id`, if it is one of the framework's.
     pub fn role(&self, id: &str) -> Option<Role> {
-        self.roles.get(id).copied()
+        self.roles.borrow().get(id).copied()
     }
 
-    /// Routes the P-A/S structures of `document`, then builds its main tree.
-    pub fn build(&self, mut document: TreeDocument) -> Result<Tree, LoadError> {
-        route_document(&mut document, &self.roles)?;
+    /// Builds the main tree of `document`.
+    pub fn build(&self, document: TreeDocument) -> Result<Tree, LoadError> {
         self.factory.build(document)
     }
 

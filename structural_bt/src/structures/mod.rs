@@ -10,5 +10,3 @@ pub use plan_act_sense::PlanActSense;
 pub use routes::Route;
 pub use sense_act::SenseAct;
 pub use sense_plan::{Replan, SensePlan};
-
-pub(crate) use routes::{decode_routes, encode_routes};

@@ -79,9 +79,6 @@ impl<P: Plan> PlanActSense<P> {
             input_port::<u64>("plan_id")
                 .with_default("0")
                 .described("the S-P structure's plan count: a new plan is taken after the step"),
-            input_port::<String>("routes")
-                .with_default("")
-                .described("filled in by Framework::build from the children's `handles`"),
         ]
     }
 

@@ -224,11 +224,11 @@ fn malformed_plan_act_sense_structures_are_load_errors_with_positions() {
     let cases = [
         (
             r#"<ExecuteSeq plan="{p}"><Act/></ExecuteSeq>"#,
-            "t.xml:3:24: `Act` under `ExecuteSeq` needs `handles` (operator names)",
+            "t.xml:3:1: `Act` under `ExecuteSeq` needs `handles` (operator names; child at line 3, column 24)",
         ),
         (
             r#"<ExecuteSeq plan="{p}"><AlwaysSuccess/></ExecuteSeq>"#,
-            "t.xml:3:24: `AlwaysSuccess` cannot be a child of `ExecuteSeq`",
+            "t.xml:3:1: `AlwaysSuccess` cannot be a child of `ExecuteSeq`",
         ),
         (
             r#"<ExecuteSeq plan="{p}"><Act handles="go"/><Plan problem="{x}" plan="{p}"/></ExecuteSeq>"#,
@@ -240,18 +240,14 @@ fn malformed_plan_act_sense_structures_are_load_errors_with_positions() {
         ),
         (
             r#"<ExecuteSeq plan="{p}" routes="act:x"><Act handles="go"/></ExecuteSeq>"#,
-            "`routes` is made from the children's `handles` (`act:go`), but `act:x` is written",
+            "has no port `routes`",
         ),
     ];
     for (body, expected) in cases {
         let message = load_error(&fw, body);
         assert!(message.contains(expected), "{message}");
     }
-    // the classical factory alone cannot route a P-A/S structure
+    // a P-A/S node routes itself from its children, so the classical factory builds it too
     let pas = plan_act_sense("ExecuteSeq", "p", [handling(NodeSpec::new("Act"), &["go"])]);
-    let err = fw
-        .factory()
-        .build(TreeDocument::single("T", pas))
-        .unwrap_err();
-    assert!(err.to_string().contains("Framework::build"), "{err}");
+    assert!(fw.factory().build(TreeDocument::single("T", pas)).is_ok());
 }

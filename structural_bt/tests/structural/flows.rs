@@ -340,9 +340,9 @@ fn structures_are_xml_node_types_and_are_listed_in_a_built_tree() {
         .collect();
     assert_eq!(elements, expected);
     assert_eq!(fw.role("Sequence"), None);
-    // the routed document written back as XML builds again
+    // the document written back as XML builds again, routing included
     let written = classical_bt::xml::to_xml(tree.document());
-    assert!(written.contains(r#"routes="act:back;go""#), "{written}");
+    assert!(written.contains(r#"handles="back;go""#), "{written}");
     let again = fw.build_xml(&written, "written.xml").unwrap();
     assert_eq!(again.nodes(), tree.nodes());
     assert!(Role::PlanActSense.is_structure() && !Role::Acting.is_structure());
