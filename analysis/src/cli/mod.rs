@@ -4,6 +4,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod bt;
 mod reuse;
 
 /// Measures how much robot software a behavior-tree framework lets you reuse.
@@ -18,6 +19,9 @@ pub struct Cli {
 /// The subcommand groups of the harness.
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Behavior-tree tools: reference traces, tick benchmark, DOT export.
+    #[command(subcommand)]
+    Bt(bt::BtCommand),
     /// Reuse analysis of the task implementations (reads sources only).
     Reuse(reuse::ReuseArgs),
 }
@@ -26,6 +30,7 @@ impl Command {
     /// Runs the subcommand; its exit code on success, an error to print otherwise.
     pub fn run(self) -> anyhow::Result<ExitCode> {
         match self {
+            Command::Bt(command) => bt::run(command),
             Command::Reuse(args) => reuse::run(args),
         }
     }

@@ -1,0 +1,124 @@
+//! `harness bt ...`: behavior-tree tools (reference traces, tick benchmark, DOT export).
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::rc::Rc;
+use std::time::{Duration, Instant};
+
+use anyhow::{Context, bail};
+use clap::{Args, Subcommand};
+use classical_bt::scripted::{
+    ScriptLog, duplicate_scripted_name, register_scripted_leaves, trace_line,
+};
+use classical_bt::{Factory, ManualClock, Tree, xml};
+
+/// Behavior-tree tools for BehaviorTree.CPP v4 XML files.
+#[derive(Debug, Subcommand)]
+pub enum BtCommand {
+    /// Ticks a tree of scripted leaves and prints one line per tick, in the format of
+    /// BehaviorTree.CPP's reference trace.
+    Trace(TraceArgs),
+    /// Ticks a tree of built-in nodes N times and prints the time per tick.
+    Bench(BenchArgs),
+    /// Prints the tree as Graphviz DOT.
+    Dot(DotArgs),
+}
+
+/// Arguments of `bt trace`.
+#[derive(Debug, Args)]
+pub struct TraceArgs {
+    /// The tree (XML); `TestAction` and `TestCondition` leaves take `name` and `outcomes`.
+    pub tree: PathBuf,
+    /// Number of root ticks.
+    #[arg(long)]
+    pub ticks: usize,
+    /// Seconds the virtual clock advances per tick (for Timeout and Delay).
+    #[arg(long, default_value_t = 0.1)]
+    pub dt: f64,
+}
+
+/// Arguments of `bt bench`.
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// The tree (XML, built-in nodes only).
+    pub tree: PathBuf,
+    /// Number of root ticks to time.
+    #[arg(long)]
+    pub ticks: u64,
+}
+
+/// Arguments of `bt dot`.
+#[derive(Debug, Args)]
+pub struct DotArgs {
+    /// The tree (XML).
+    pub tree: PathBuf,
+}
+
+fn load(factory: &Factory, path: &Path) -> anyhow::Result<Tree> {
+    Ok(factory.build_from_file(path)?)
+}
+
+/// Runs a `bt` subcommand.
+pub fn run(command: BtCommand) -> anyhow::Result<ExitCode> {
+    match command {
+        BtCommand::Trace(args) => trace(&args),
+        BtCommand::Bench(args) => bench(&args),
+        BtCommand::Dot(args) => {
+            let mut factory = Factory::new();
+            register_scripted_leaves(&mut factory, &ScriptLog::default());
+            print!("{}", xml::to_dot(&load(&factory, &args.tree)?));
+            Ok(ExitCode::SUCCESS)
+        }
+    }
+}
+
+fn trace(args: &TraceArgs) -> anyhow::Result<ExitCode> {
+    if !(args.dt.is_finite() && args.dt >= 0.0) {
+        bail!(
+            "--dt must be a non-negative number of seconds, got {}",
+            args.dt
+        );
+    }
+    let clock = ManualClock::new();
+    let log = ScriptLog::default();
+    let mut factory = Factory::new();
+    factory.set_clock(Rc::new(clock.clone()));
+    register_scripted_leaves(&mut factory, &log);
+    let mut tree = load(&factory, &args.tree)?;
+    if let Some(name) = duplicate_scripted_name(&tree) {
+        bail!(
+            "{}: two scripted leaves are named `{name}`; names must be unique",
+            args.tree.display()
+        );
+    }
+    for k in 1..=args.ticks {
+        log.borrow_mut().clear();
+        let status = tree
+            .tick_once()
+            .with_context(|| format!("{}: tick {k}", args.tree.display()))?;
+        println!("{}", trace_line(k, &log.borrow(), status));
+        clock.advance(Duration::from_secs_f64(args.dt));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
+    if args.ticks == 0 {
+        bail!("--ticks must be at least 1");
+    }
+    let mut tree = load(&Factory::new(), &args.tree)?;
+    for _ in 0..args.ticks.min(1000) {
+        tree.tick_once()?;
+    }
+    let start = Instant::now();
+    for _ in 0..args.ticks {
+        tree.tick_once()?;
+    }
+    let ns_per_tick = start.elapsed().as_nanos() as f64 / args.ticks as f64;
+    let nodes = tree.len();
+    println!(
+        "nodes={nodes} ns_per_tick={ns_per_tick:.1} ns_per_node_tick={:.3}",
+        ns_per_tick / nodes as f64
+    );
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,151 @@
+//! `harness bt trace|bench|dot` as researchers and our checks use them.
+
+use std::io::Write;
+
+use tests::{run_harness, workspace_root};
+
+fn stdout(out: &std::process::Output) -> String {
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+fn temp_tree(name: &str, body: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("harness-bt-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    let mut f = std::fs::File::create(&path).unwrap();
+    write!(
+        f,
+        "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"Main\">\n{body}\n</BehaviorTree>\n</root>\n"
+    )
+    .unwrap();
+    path
+}
+
+#[test]
+fn trace_prints_the_documented_example_exactly() {
+    let out = run_harness(&[
+        "bt",
+        "trace",
+        "tests/fixtures/reactive_example.xml",
+        "--ticks",
+        "3",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(
+        stdout(&out),
+        "tick 1: C:S A:R -> RUNNING\ntick 2: C:S A:R -> RUNNING\ntick 3: C:F ~A -> FAILURE\n"
+    );
+}
+
+#[test]
+fn trace_uses_a_virtual_clock_of_dt_seconds_per_tick() {
+    let out = run_harness(&["bt", "trace", "tests/fixtures/timeout.xml", "--ticks", "4"]);
+    assert_eq!(
+        stdout(&out),
+        "tick 1: Slow:R -> RUNNING\ntick 2: Slow:R -> RUNNING\ntick 3: Slow:R -> RUNNING\ntick 4: ~Slow -> FAILURE\n"
+    );
+    let out = run_harness(&[
+        "bt",
+        "trace",
+        "tests/fixtures/timeout.xml",
+        "--ticks",
+        "2",
+        "--dt",
+        "0.3",
+    ]);
+    assert_eq!(
+        stdout(&out),
+        "tick 1: Slow:R -> RUNNING\ntick 2: ~Slow -> FAILURE\n"
+    );
+}
+
+#[test]
+fn a_tick_without_events_prints_an_empty_event_list() {
+    let path = temp_tree("empty.xml", "<AlwaysSuccess/>");
+    let out = run_harness(&["bt", "trace", path.to_str().unwrap(), "--ticks", "2"]);
+    assert_eq!(stdout(&out), "tick 1: -> SUCCESS\ntick 2: -> SUCCESS\n");
+}
+
+#[test]
+fn trace_errors_go_to_stderr_with_a_non_zero_exit() {
+    let cases = [
+        (
+            "unknown.xml",
+            "<Sequence><Fly name=\"x\"/></Sequence>",
+            "unknown node type `Fly`",
+        ),
+        (
+            "letter.xml",
+            "<TestCondition name=\"C\" outcomes=\"S,R\"/>",
+            "bad outcome `R`",
+        ),
+        (
+            "dup.xml",
+            "<Sequence><TestAction name=\"A\" outcomes=\"S\"/><TestAction name=\"A\" outcomes=\"F\"/></Sequence>",
+            "named `A`",
+        ),
+    ];
+    for (file, body, message) in cases {
+        let path = temp_tree(file, body);
+        let out = run_harness(&["bt", "trace", path.to_str().unwrap(), "--ticks", "1"]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{file} should fail");
+        assert!(err.contains(message), "{file}: {err}");
+        assert!(
+            err.contains(file),
+            "{file}: the error names the file: {err}"
+        );
+        assert!(out.stdout.is_empty(), "{file}: nothing on stdout");
+    }
+    let out = run_harness(&["bt", "trace", "/no/such.xml", "--ticks", "1"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("/no/such.xml"));
+}
+
+#[test]
+fn bench_prints_its_figures_as_the_last_line() {
+    let path = temp_tree(
+        "bench.xml",
+        "<Sequence><AlwaysSuccess/><AlwaysSuccess/><Inverter><AlwaysFailure/></Inverter></Sequence>",
+    );
+    let out = run_harness(&["bt", "bench", path.to_str().unwrap(), "--ticks", "20000"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = stdout(&out);
+    let last = text.lines().last().unwrap();
+    let fields: Vec<(&str, &str)> = last
+        .split(' ')
+        .map(|kv| kv.split_once('=').unwrap())
+        .collect();
+    assert_eq!(fields[0], ("nodes", "5"));
+    assert_eq!(fields[1].0, "ns_per_tick");
+    assert_eq!(fields[2].0, "ns_per_node_tick");
+    let per_tick: f64 = fields[1].1.parse().unwrap();
+    let per_node: f64 = fields[2].1.parse().unwrap();
+    assert!(per_tick > 0.0);
+    assert!((per_tick / 5.0 - per_node).abs() < 0.01 * per_tick.max(1.0));
+}
+
+#[test]
+fn dot_prints_a_digraph() {
+    let out = run_harness(&["bt", "dot", "tests/fixtures/reactive_example.xml"]);
+    assert!(out.status.success());
+    let text = stdout(&out);
+    assert!(text.starts_with("digraph behavior_tree {"), "{text}");
+    assert!(
+        text.contains("n0 -> n1;") && text.contains("n0 -> n2;"),
+        "{text}"
+    );
+    assert!(
+        workspace_root()
+            .join("tests/fixtures/reactive_example.xml")
+            .exists()
+    );
+}
