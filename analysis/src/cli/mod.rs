@@ -6,6 +6,7 @@ use clap::{Parser, Subcommand};
 
 mod bt;
 mod reuse;
+mod sim;
 
 /// Measures how much robot software a behavior-tree framework lets you reuse.
 #[derive(Debug, Parser)]
@@ -24,6 +25,9 @@ pub enum Command {
     Bt(bt::BtCommand),
     /// Reuse analysis of the task implementations (reads sources only).
     Reuse(reuse::ReuseArgs),
+    /// The simulated robot: draw a world, benchmark, record an episode, model parameters.
+    #[command(subcommand)]
+    Sim(sim::SimCommand),
 }
 
 impl Command {
@@ -32,6 +36,7 @@ impl Command {
         match self {
             Command::Bt(command) => bt::run(command),
             Command::Reuse(args) => reuse::run(args),
+            Command::Sim(command) => sim::run(command),
         }
     }
 }

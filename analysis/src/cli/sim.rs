@@ -1,0 +1,171 @@
+//! `harness sim ...`: the simulated robot's tools: draw a world, benchmark the real-time
+//! factor, record a demo episode, print the exported model parameters.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::Context;
+use clap::{Args, Subcommand};
+use sim::bench::{self, command_pattern};
+use sim::{ModelParams, Recorder, RobotInterface, Sim, SimConfig, Trace, World};
+
+/// Simulator tools.
+#[derive(Debug, Subcommand)]
+pub enum SimCommand {
+    /// Draws a world (walls, areas, objects, obstacles' paths) as PNG or SVG.
+    Show(ShowArgs),
+    /// Simulates some seconds under a fixed command pattern (360-beam laser at 10 Hz, the
+    /// world's moving obstacles) and prints the real-time factor as the last line.
+    Bench(BenchArgs),
+    /// Records an episode under the fixed command pattern to MCAP, optionally with a plot.
+    Record(RecordArgs),
+    /// Prints the sensor and target models' parameters as JSON.
+    Params,
+}
+
+/// Arguments of `sim show`.
+#[derive(Debug, Args)]
+pub struct ShowArgs {
+    /// A built-in world (`t1` .. `t4`) or a world file (`.toml`).
+    #[arg(long)]
+    pub world: String,
+    /// Output file, `.png` or `.svg`.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// Arguments of `sim bench`.
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// A built-in world (`t1` .. `t4`) or a world file (`.toml`).
+    #[arg(long, default_value = "t2")]
+    pub world: String,
+    /// Simulated seconds.
+    #[arg(long, default_value_t = 600.0)]
+    pub seconds: f64,
+    /// The episode seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Also measure the run with MCAP recording (in memory) and print the overhead.
+    #[arg(long)]
+    pub record: bool,
+}
+
+/// Arguments of `sim record`.
+#[derive(Debug, Args)]
+pub struct RecordArgs {
+    /// A built-in world (`t1` .. `t4`) or a world file (`.toml`).
+    #[arg(long, default_value = "t2")]
+    pub world: String,
+    /// Simulated seconds.
+    #[arg(long, default_value_t = 60.0)]
+    pub seconds: f64,
+    /// The episode seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// The MCAP file to write.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Also plot the episode to this `.png` or `.svg` file.
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+}
+
+/// Runs a `sim` subcommand.
+pub fn run(command: SimCommand) -> anyhow::Result<ExitCode> {
+    match command {
+        SimCommand::Show(args) => show(&args),
+        SimCommand::Bench(args) => run_bench(&args),
+        SimCommand::Record(args) => record(&args),
+        SimCommand::Params => {
+            println!("{}", ModelParams::default().to_json());
+            Ok(ExitCode::SUCCESS)
+        }
+    }
+}
+
+fn load_world(name: &str) -> anyhow::Result<World> {
+    if name.ends_with(".toml") {
+        World::load(Path::new(name)).with_context(|| format!("loading world file {name}"))
+    } else {
+        World::builtin(name).with_context(|| format!("loading world {name}"))
+    }
+}
+
+fn show(args: &ShowArgs) -> anyhow::Result<ExitCode> {
+    let world = load_world(&args.world)?;
+    let title = format!("world {}: {}", world.name, world.description);
+    sim::plot::plot(&world, None, &title, &args.out)
+        .with_context(|| format!("drawing {}", args.out.display()))?;
+    println!("wrote {}", args.out.display());
+    Ok(ExitCode::SUCCESS)
+}
+
+fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
+    anyhow::ensure!(
+        args.seconds > 0.0 && args.seconds.is_finite(),
+        "--seconds must be positive, got {}",
+        args.seconds
+    );
+    let world = load_world(&args.world)?;
+    let plain =
+        bench::run(&world, args.seconds, args.seed, false).context("running the benchmark")?;
+    if args.record {
+        let recorded = bench::run(&world, args.seconds, args.seed, true)
+            .context("running the benchmark with recording")?;
+        println!(
+            "recording: wall_seconds={:.4} bytes={} overhead_percent={:.1}",
+            recorded.wall_seconds,
+            recorded.recorded_bytes,
+            100.0 * (recorded.wall_seconds - plain.wall_seconds) / plain.wall_seconds
+        );
+    }
+    println!(
+        "sim_seconds={} wall_seconds={:.4} real_time_factor={:.1}",
+        plain.sim_seconds,
+        plain.wall_seconds,
+        plain.real_time_factor()
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+fn record(args: &RecordArgs) -> anyhow::Result<ExitCode> {
+    let world = load_world(&args.world)?;
+    let mut sim =
+        Sim::new(world, SimConfig::with_seed(args.seed)).context("setting up the episode")?;
+    let mut recorder =
+        Recorder::create(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
+    let mut trace = Trace::default();
+    trace.capture(&sim);
+    let periods = (args.seconds * sim.params().control_rate).ceil() as u64;
+    for k in 0..periods {
+        let cmd = command_pattern(k);
+        sim.command(cmd);
+        recorder.record_command(sim.time(), cmd)?;
+        for _ in 0..sim.params().steps_per_control() {
+            sim.step();
+            recorder.record_step(&sim)?;
+            trace.capture(&sim);
+        }
+    }
+    recorder
+        .finish()
+        .with_context(|| format!("finishing {}", args.out.display()))?;
+    if let Some(plot) = &args.plot {
+        let title = format!(
+            "world {}, seed {}, {} s",
+            sim.world().name,
+            args.seed,
+            sim.time()
+        );
+        sim::plot::plot(sim.world(), Some(&trace), &title, plot)
+            .with_context(|| format!("drawing {}", plot.display()))?;
+    }
+    println!(
+        "wrote {} ({} s, {} collisions)",
+        args.out.display(),
+        sim.time(),
+        sim.collisions()
+    );
+    Ok(ExitCode::SUCCESS)
+}
