@@ -17,5 +17,10 @@ fn real_time_factor(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, real_time_factor);
+criterion_group! {
+    name = benches;
+    // Criterion's own charts need system fonts; the figures are what matters here.
+    config = Criterion::default().without_plots();
+    targets = real_time_factor
+}
 criterion_main!(benches);

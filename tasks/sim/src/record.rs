@@ -98,6 +98,7 @@ impl<W: Write + Seek> Recorder<W> {
         let writer = mcap::WriteOptions::new()
             .profile("")
             .library("sim")
+            .compression(None)
             .create(w)?;
         let mut r = Recorder {
             writer,
@@ -134,11 +135,15 @@ impl<W: Write + Seek> Recorder<W> {
     }
 
     fn write(&mut self, topic: &str, t: f64, msg: &Value) -> Result<(), SimError> {
+        let data = serde_json::to_vec(msg)?;
+        self.write_bytes(topic, t, &data)
+    }
+
+    fn write_bytes(&mut self, topic: &str, t: f64, data: &[u8]) -> Result<(), SimError> {
         let channel_id = match self.channels.get(topic) {
             Some(&id) => id,
             None => self.add_channel(topic, &schemas::event())?,
         };
-        let data = serde_json::to_vec(msg)?;
         let header = mcap::records::MessageHeader {
             channel_id,
             sequence: self.sequence,
@@ -146,7 +151,7 @@ impl<W: Write + Seek> Recorder<W> {
             publish_time: nanos(t),
         };
         self.sequence += 1;
-        self.writer.write_to_known_channel(&header, &data)?;
+        self.writer.write_to_known_channel(&header, data)?;
         Ok(())
     }
 
@@ -187,7 +192,7 @@ impl<W: Write + Seek> Recorder<W> {
         }
         if updates.laser {
             let s = sim.scan();
-            self.write(SCAN, t, &scan_json(s))?;
+            self.write_bytes(SCAN, t, &scan_json(s)?)?;
             self.write(SCENE, t, &moving_scene(sim, t))?;
         }
         if updates.camera {
@@ -227,16 +232,33 @@ impl<W: Write + Seek> Recorder<W> {
     }
 }
 
-/// The JSON of a scan in `foxglove.LaserScan` form (invalid beams are `null`).
-pub fn scan_json(s: &LaserScan) -> Value {
-    let end = s.angle(s.ranges.len().saturating_sub(1));
-    let ranges: Vec<Value> = s
-        .ranges
-        .iter()
-        .map(|r| if r.is_finite() { json!(r) } else { Value::Null })
-        .collect();
-    json!({"timestamp": stamp(s.stamp), "frame_id": "base_link", "pose": identity_pose(),
-           "start_angle": s.angle_min, "end_angle": end, "ranges": ranges, "intensities": []})
+/// The JSON of a scan in `foxglove.LaserScan` form: ranges as 32-bit floats (like
+/// Foxglove's and ROS's messages), invalid beams as `null`.
+pub fn scan_json(s: &LaserScan) -> Result<Vec<u8>, serde_json::Error> {
+    #[derive(serde::Serialize)]
+    struct Scan<'a> {
+        timestamp: Value,
+        frame_id: &'a str,
+        pose: Value,
+        start_angle: f64,
+        end_angle: f64,
+        ranges: Vec<Option<f32>>,
+        intensities: [f32; 0],
+    }
+    let scan = Scan {
+        timestamp: stamp(s.stamp),
+        frame_id: "base_link",
+        pose: identity_pose(),
+        start_angle: s.angle_min,
+        end_angle: s.angle(s.ranges.len().saturating_sub(1)),
+        ranges: s
+            .ranges
+            .iter()
+            .map(|r| r.is_finite().then_some(*r as f32))
+            .collect(),
+        intensities: [],
+    };
+    serde_json::to_vec(&scan)
 }
 
 fn entity(t: f64, id: &str, body: Value) -> Value {

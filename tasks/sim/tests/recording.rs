@@ -64,7 +64,10 @@ fn the_own_reader_reads_back_what_was_recorded() {
     sim.step();
     let live = sim.scan();
     for (a, b) in live.ranges.iter().zip(&scans[0].ranges) {
-        assert!(a == b || (!a.is_finite() && b.is_nan()), "{a} vs {b}");
+        assert!(
+            *a as f32 == *b as f32 || (!a.is_finite() && b.is_nan()),
+            "{a} vs {b}"
+        );
     }
 }
 
