@@ -40,8 +40,9 @@
 //!   seed 1, -6.74 +- 1.06; 40 episodes seed 7 with rollouts cut at 20 steps over 100
 //!   particles, -7.35 +- 0.82 (7.9 trials per step); the same with K = 100 and all
 //!   particles, -8.60 +- 0.79 (13.8 trials per step).
-//! - LaserTag, 100 episodes, seed 2026: mean discounted reward -9.932, stderr 0.585, 28.8
-//!   steps per episode, 59.5 trials per step, 95 episodes ended with a tag.
+//! - LaserTag, 500 episodes, seed 2026: mean discounted reward -10.262, stderr 0.287, 30.4
+//!   steps per episode, 59.8 trials per step, 473 episodes ended with a tag (a 100-episode
+//!   pilot with the same seed: -9.93 +- 0.59).
 //!   Published at 1 s per step: AR-DESPOT -9.34 +- 0.26, POMCP -19.58 +- 0.06 (on a
 //!   different random map).
 //!
