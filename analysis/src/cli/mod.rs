@@ -6,6 +6,7 @@ use clap::{Parser, Subcommand};
 
 mod bt;
 mod reuse;
+mod ros;
 mod sim;
 
 /// Measures how much robot software a behavior-tree framework lets you reuse.
@@ -25,6 +26,9 @@ pub enum Command {
     Bt(bt::BtCommand),
     /// Reuse analysis of the task implementations (reads sources only).
     Reuse(reuse::ReuseArgs),
+    /// ROS 2-style tools: the bridge-and-wander demo over either transport.
+    #[command(subcommand)]
+    Ros(ros::RosCommand),
     /// The simulated robot: draw a world, benchmark, record an episode, model parameters.
     #[command(subcommand)]
     Sim(sim::SimCommand),
@@ -36,6 +40,7 @@ impl Command {
         match self {
             Command::Bt(command) => bt::run(command),
             Command::Reuse(args) => reuse::run(args),
+            Command::Ros(command) => ros::run(command),
             Command::Sim(command) => sim::run(command),
         }
     }
