@@ -5,6 +5,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod bt;
+mod pomdp;
 mod reuse;
 mod ros;
 mod sim;
@@ -24,6 +25,9 @@ pub enum Command {
     /// Behavior-tree tools: reference traces, tick benchmark, DOT export.
     #[command(subcommand)]
     Bt(bt::BtCommand),
+    /// POMDP planners: offline solve of a .pomdp file, online-planner benchmarks.
+    #[command(subcommand)]
+    Pomdp(pomdp::PomdpCommand),
     /// Reuse analysis of the task implementations (reads sources only).
     Reuse(reuse::ReuseArgs),
     /// ROS 2-style tools: the bridge-and-wander demo over either transport.
@@ -39,6 +43,7 @@ impl Command {
     pub fn run(self) -> anyhow::Result<ExitCode> {
         match self {
             Command::Bt(command) => bt::run(command),
+            Command::Pomdp(command) => pomdp::run(command),
             Command::Reuse(args) => reuse::run(args),
             Command::Ros(command) => ros::run(command),
             Command::Sim(command) => sim::run(command),

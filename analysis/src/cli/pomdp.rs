@@ -1,0 +1,291 @@
+//! `harness pomdp`: solve a `.pomdp` file offline (bounds and policy graph), and benchmark
+//! the online planner on Tiger, Tag and LaserTag.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Duration;
+
+use anyhow::{Context, bail};
+use clap::{Args, Subcommand, ValueEnum};
+use planning::solvers::pomdp::despot::{
+    DefaultPolicy, DespotConfig, FixedAction, SearchBudget, StateValues, UpperBound,
+};
+use planning::solvers::pomdp::mdp::mdp_values;
+use planning::solvers::pomdp::model::{DiscreteModel, ObservationLikelihood};
+use planning::solvers::pomdp::models::{LaserTag, Tag, tiger};
+use planning::solvers::pomdp::parse::parse_pomdp;
+use planning::solvers::pomdp::particles::FilterConfig;
+use planning::solvers::pomdp::point_based::{SolverConfig, solve};
+use planning::solvers::pomdp::policy_graph::{GraphConfig, PolicyGraph};
+use planning::solvers::pomdp::simulate::{Episode, run_episode, summarize};
+
+/// POMDP planners.
+#[derive(Debug, Subcommand)]
+pub enum PomdpCommand {
+    /// Solve a Cassandra `.pomdp` file with the offline point-based solver.
+    Solve(SolveArgs),
+    /// Run the online planner (DESPOT) on a built-in benchmark.
+    Bench(BenchArgs),
+}
+
+/// Arguments of `pomdp solve`.
+#[derive(Debug, Args)]
+pub struct SolveArgs {
+    /// The `.pomdp` file.
+    pub file: PathBuf,
+    /// Stop when upper minus lower bound at the initial belief is at most this.
+    #[arg(long, default_value_t = 1e-3)]
+    pub precision: f64,
+    /// Time limit in seconds.
+    #[arg(long, default_value_t = 60.0)]
+    pub timeout: f64,
+    /// Write the policy graph in DOT to this file.
+    #[arg(long)]
+    pub policy_graph: Option<PathBuf>,
+}
+
+/// A built-in benchmark problem.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Problem {
+    /// Tiger.
+    Tiger,
+    /// Tag (29 cells).
+    Tag,
+    /// LaserTag (7 x 11 grid, 8 obstacles).
+    Lasertag,
+}
+
+/// Arguments of `pomdp bench`.
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// The problem.
+    pub problem: Problem,
+    /// Number of episodes.
+    #[arg(long)]
+    pub episodes: usize,
+    /// Search time per step in seconds.
+    #[arg(
+        long,
+        required_unless_present = "simulations",
+        conflicts_with = "simulations"
+    )]
+    pub time_per_step: Option<f64>,
+    /// Fixed number of search trials per step (deterministic runs).
+    #[arg(long)]
+    pub simulations: Option<usize>,
+    /// Seed of the episodes (world, belief and planner streams).
+    #[arg(long)]
+    pub seed: u64,
+    /// Steps per episode at most.
+    #[arg(long, default_value_t = 100)]
+    pub max_steps: usize,
+    /// Number of DESPOT scenarios.
+    #[arg(long, default_value_t = 500)]
+    pub scenarios: usize,
+    /// Number of belief particles.
+    #[arg(long, default_value_t = 5000)]
+    pub particles: usize,
+    /// Steps of a default-policy rollout at most (then a lower-bound tail value).
+    #[arg(long)]
+    pub rollout_depth: Option<usize>,
+    /// Particles a new node's default-policy value is estimated from at most.
+    #[arg(long)]
+    pub rollout_particles: Option<usize>,
+    /// Episodes run in parallel.
+    #[arg(long, default_value_t = 1)]
+    pub threads: usize,
+}
+
+/// Runs a `pomdp` subcommand.
+pub fn run(command: PomdpCommand) -> anyhow::Result<ExitCode> {
+    match command {
+        PomdpCommand::Solve(args) => run_solve(&args),
+        PomdpCommand::Bench(args) => run_bench(&args),
+    }
+}
+
+fn run_solve(args: &SolveArgs) -> anyhow::Result<ExitCode> {
+    if args.precision.is_nan() || args.precision <= 0.0 {
+        bail!("--precision must be positive, got {}", args.precision);
+    }
+    if args.timeout.is_nan() || args.timeout <= 0.0 || args.timeout.is_infinite() {
+        bail!(
+            "--timeout must be a positive number of seconds, got {}",
+            args.timeout
+        );
+    }
+    let path = &args.file;
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let model = parse_pomdp(&text).with_context(|| format!("parsing {}", path.display()))?;
+    println!(
+        "states={} actions={} observations={} discount={}",
+        model.num_states(),
+        model.num_actions(),
+        model.num_observations(),
+        DiscreteModel::discount(&model)
+    );
+    let config = SolverConfig {
+        precision: args.precision,
+        timeout: Duration::from_secs_f64(args.timeout),
+        ..SolverConfig::default()
+    };
+    let solution = solve(&model, &config);
+    println!(
+        "trials={} alpha_vectors={} upper_points={} elapsed_s={:.3} converged={}",
+        solution.trials,
+        solution.alphas.len(),
+        solution.upper_points,
+        solution.elapsed.as_secs_f64(),
+        solution.converged
+    );
+    if let Some(out) = &args.policy_graph {
+        let graph = PolicyGraph::extract(&model, &solution.alphas, &GraphConfig::default());
+        std::fs::write(out, graph.to_dot())
+            .with_context(|| format!("writing {}", out.display()))?;
+        println!(
+            "policy_graph_nodes={} file={}",
+            graph.nodes().len(),
+            out.display()
+        );
+    }
+    println!(
+        "value={} lower={} upper={}",
+        solution.lower, solution.lower, solution.upper
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
+    if args.episodes == 0 {
+        bail!("--episodes must be at least 1");
+    }
+    let budget = match (args.time_per_step, args.simulations) {
+        (Some(t), _) if t > 0.0 && t.is_finite() => SearchBudget::Time(Duration::from_secs_f64(t)),
+        (Some(t), _) => bail!("--time-per-step must be a positive number of seconds, got {t}"),
+        (None, Some(k)) if k > 0 => SearchBudget::Trials(k),
+        _ => bail!("--simulations must be at least 1"),
+    };
+    if args.scenarios == 0 || args.particles == 0 || args.threads == 0 {
+        bail!("--scenarios, --particles and --threads must be at least 1");
+    }
+    let defaults = DespotConfig::default();
+    let despot = DespotConfig {
+        scenarios: args.scenarios,
+        budget,
+        rollout_depth: args.rollout_depth.unwrap_or(defaults.rollout_depth),
+        rollout_particles: args.rollout_particles.unwrap_or(defaults.rollout_particles),
+        ..defaults
+    };
+    let filter = FilterConfig {
+        num_particles: args.particles,
+        ..FilterConfig::default()
+    };
+    println!(
+        "problem={:?} episodes={} budget={budget:?} scenarios={} particles={} max_steps={} \
+         seed={} threads={} rollout_depth={} rollout_particles={}",
+        args.problem,
+        args.episodes,
+        args.scenarios,
+        args.particles,
+        args.max_steps,
+        args.seed,
+        args.threads,
+        limit(despot.rollout_depth),
+        limit(despot.rollout_particles)
+    );
+    let episodes = match args.problem {
+        Problem::Tiger => {
+            let model = tiger();
+            let upper = StateValues(mdp_values(&model, 1e-9));
+            bench(&model, &despot, &FixedAction(0), &upper, &filter, args)?
+        }
+        Problem::Tag => {
+            let model = Tag::new();
+            let h = model.heuristics();
+            bench(&model, &despot, &h, &h, &filter, args)?
+        }
+        Problem::Lasertag => {
+            let model = LaserTag::new();
+            let h = model.heuristics();
+            bench(&model, &despot, &h, &h, &filter, args)?
+        }
+    };
+    let summary = summarize(&episodes);
+    let terminated = episodes.iter().filter(|e| e.terminated).count();
+    println!(
+        "mean_steps={:.2} trials_per_step={:.1} terminated={terminated}",
+        summary.mean_steps, summary.trials_per_step
+    );
+    println!(
+        "mean_discounted_reward={:.4} stderr={:.4} episodes={}",
+        summary.mean, summary.stderr, summary.episodes
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+/// A cap for display: `full` when there is none.
+fn limit(n: usize) -> String {
+    if n == usize::MAX {
+        "full".into()
+    } else {
+        n.to_string()
+    }
+}
+
+fn bench<M, P, U>(
+    model: &M,
+    despot: &DespotConfig,
+    policy: &P,
+    upper: &U,
+    filter: &FilterConfig,
+    args: &BenchArgs,
+) -> anyhow::Result<Vec<Episode>>
+where
+    M: ObservationLikelihood + Sync,
+    P: DefaultPolicy<M> + Clone + Send + Sync,
+    U: UpperBound<M> + Clone + Send + Sync,
+{
+    let threads = args.threads.min(args.episodes);
+    let results: Vec<anyhow::Result<Vec<(usize, Episode)>>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..threads)
+            .map(|t| {
+                scope.spawn(move || {
+                    (t..args.episodes)
+                        .step_by(threads)
+                        .map(|e| {
+                            let seed = args.seed.wrapping_mul(1_000_003).wrapping_add(e as u64);
+                            run_episode(
+                                model,
+                                despot.clone(),
+                                policy.clone(),
+                                upper.clone(),
+                                filter,
+                                args.max_steps,
+                                seed,
+                            )
+                            .map(|ep| {
+                                eprintln!(
+                                    "episode {e}: discounted_reward={:.4} steps={}",
+                                    ep.discounted_reward, ep.steps
+                                );
+                                (e, ep)
+                            })
+                            .with_context(|| format!("episode {e}"))
+                        })
+                        .collect()
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("episode thread panicked"))
+            .collect()
+    });
+    let mut all = Vec::with_capacity(args.episodes);
+    for r in results {
+        all.extend(r?);
+    }
+    all.sort_by_key(|(e, _)| *e);
+    Ok(all.into_iter().map(|(_, ep)| ep).collect())
+}
