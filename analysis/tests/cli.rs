@@ -1,6 +1,13 @@
 //! The harness binary as a new user meets it.
 
-use tests::run_harness;
+use std::process::{Command, Output};
+
+fn run_harness(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args(args)
+        .output()
+        .expect("the harness binary starts")
+}
 
 #[test]
 fn no_arguments_prints_help_and_lists_subcommands() {

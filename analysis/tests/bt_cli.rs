@@ -1,8 +1,15 @@
 //! `harness bt trace|bench|dot` as researchers and our checks use them.
 
 use std::io::Write;
+use std::process::{Command, Output};
 
-use tests::{run_harness, workspace_root};
+fn run_harness(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("the harness binary starts")
+}
 
 fn stdout(out: &std::process::Output) -> String {
     String::from_utf8_lossy(&out.stdout).into_owned()
@@ -26,7 +33,7 @@ fn trace_prints_the_documented_example_exactly() {
     let out = run_harness(&[
         "bt",
         "trace",
-        "tests/fixtures/reactive_example.xml",
+        "tests/bt_trees/reactive_example.xml",
         "--ticks",
         "3",
     ]);
@@ -43,7 +50,7 @@ fn trace_prints_the_documented_example_exactly() {
 
 #[test]
 fn trace_uses_a_virtual_clock_of_dt_seconds_per_tick() {
-    let out = run_harness(&["bt", "trace", "tests/fixtures/timeout.xml", "--ticks", "4"]);
+    let out = run_harness(&["bt", "trace", "tests/bt_trees/timeout.xml", "--ticks", "4"]);
     assert_eq!(
         stdout(&out),
         "tick 1: Slow:R -> RUNNING\ntick 2: Slow:R -> RUNNING\ntick 3: Slow:R -> RUNNING\ntick 4: ~Slow -> FAILURE\n"
@@ -51,7 +58,7 @@ fn trace_uses_a_virtual_clock_of_dt_seconds_per_tick() {
     let out = run_harness(&[
         "bt",
         "trace",
-        "tests/fixtures/timeout.xml",
+        "tests/bt_trees/timeout.xml",
         "--ticks",
         "2",
         "--dt",
@@ -135,17 +142,12 @@ fn bench_prints_its_figures_as_the_last_line() {
 
 #[test]
 fn dot_prints_a_digraph() {
-    let out = run_harness(&["bt", "dot", "tests/fixtures/reactive_example.xml"]);
+    let out = run_harness(&["bt", "dot", "tests/bt_trees/reactive_example.xml"]);
     assert!(out.status.success());
     let text = stdout(&out);
     assert!(text.starts_with("digraph behavior_tree {"), "{text}");
     assert!(
         text.contains("n0 -> n1;") && text.contains("n0 -> n2;"),
         "{text}"
-    );
-    assert!(
-        workspace_root()
-            .join("tests/fixtures/reactive_example.xml")
-            .exists()
     );
 }
