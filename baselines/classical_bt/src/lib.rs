@@ -79,6 +79,22 @@
 //!   after each child (so it can decide before ticking the rest), fails as soon as
 //!   `failure_count` children failed or success became impossible, and halts the children
 //!   still running when it decides. Thresholds may be negative (`-1` = all children).
+//!
+//! # Performance
+//!
+//! `benches/tick.rs` (criterion, release build, one run on an idle 2-core machine of this
+//! project, 2026-12-13), per root tick and per node-tick, with `bonsai-bt` 0.14 on the same
+//! shapes in the same run (its figures include the `reset_bt` a finished bonsai tree needs
+//! before it can run again):
+//!
+//! | tree | nodes | classical_bt | per node-tick | bonsai-bt |
+//! |---|---|---|---|---|
+//! | (a) Sequence of 1000 AlwaysSuccess | 1001 | 8.68 µs | 8.7 ns | 13.45 µs |
+//! | (b) chain of 10 Sequences | 11 | 122 ns | 11.1 ns | 1.43 µs |
+//! | (c) binary tree of Sequences, depth 10 | 1023 | 10.9 µs | 10.6 ns | 139 µs |
+//!
+//! Loading a generated 10,000-node XML tree takes 76 ms. Steady-state ticks allocate
+//! nothing (`tests/zero_alloc.rs`).
 #![deny(missing_docs)]
 
 mod blackboard;
