@@ -7,8 +7,7 @@ use std::path::Path;
 use std::rc::Rc;
 
 use classical_bt::{
-    BuildArgs, Factory, LoadError, LoadErrorKind, NodeKind, NodeModel, Position, Tree,
-    TreeDocument, TreeNode,
+    BuildArgs, Factory, LoadError, NodeKind, NodeModel, Tree, TreeDocument, TreeNode,
 };
 
 use crate::actor::Actor;
@@ -178,21 +177,12 @@ impl Framework {
 
     /// Builds BehaviorTree.CPP v4 XML text; `source` names it in errors.
     pub fn build_xml(&self, xml: &str, source: &str) -> Result<Tree, LoadError> {
-        self.build(classical_bt::xml::parse_document(xml, source)?)
+        self.factory.build_from_xml(xml, source)
     }
 
     /// Reads and builds a BehaviorTree.CPP v4 XML file.
     pub fn build_file(&self, path: &Path) -> Result<Tree, LoadError> {
-        let source = path.display().to_string();
-        let xml = std::fs::read_to_string(path).map_err(|e| LoadError {
-            position: Position {
-                source: source.clone(),
-                line: 0,
-                column: 0,
-            },
-            kind: LoadErrorKind::Io(e.to_string()),
-        })?;
-        self.build_xml(&xml, &source)
+        self.factory.build_from_file(path)
     }
 
     /// The framework structures and nodes in `tree`, in depth-first order.
