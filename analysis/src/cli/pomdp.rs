@@ -70,6 +70,10 @@ pub struct BenchArgs {
         conflicts_with = "simulations"
     )]
     pub time_per_step: Option<f64>,
+    /// Count `--time-per-step` in the planning thread's CPU time instead of wall-clock
+    /// time (the same effort on an idle core, fair when the machine is busy).
+    #[arg(long)]
+    pub cpu_time: bool,
     /// Fixed number of search trials per step (deterministic runs).
     #[arg(long)]
     pub simulations: Option<usize>,
@@ -160,7 +164,13 @@ fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
     if args.episodes == 0 {
         bail!("--episodes must be at least 1");
     }
+    if args.cpu_time && args.time_per_step.is_none() {
+        bail!("--cpu-time only applies to --time-per-step");
+    }
     let budget = match (args.time_per_step, args.simulations) {
+        (Some(t), _) if t > 0.0 && t.is_finite() && args.cpu_time => {
+            SearchBudget::ThreadTime(Duration::from_secs_f64(t))
+        }
         (Some(t), _) if t > 0.0 && t.is_finite() => SearchBudget::Time(Duration::from_secs_f64(t)),
         (Some(t), _) => bail!("--time-per-step must be a positive number of seconds, got {t}"),
         (None, Some(k)) if k > 0 => SearchBudget::Trials(k),

@@ -125,6 +125,55 @@ fn despot_on_tiger_listens_when_unsure_and_opens_when_sure() {
 }
 
 #[test]
+fn the_default_policy_bound_is_its_exact_value_to_the_depth_cut() {
+    // Listening forever costs 1 per step and never ends. With a target gap too large to
+    // descend below the root, one trial only expands the root, so listening's lower bound
+    // is that rollout's discounted sum over the tree's depth, and opening a door is worse.
+    let m = tiger();
+    let gamma: f64 = 0.95;
+    for depth in [1, 7, 90] {
+        let config = DespotConfig {
+            scenarios: 30,
+            max_depth: depth,
+            budget: SearchBudget::Trials(1),
+            xi: 1e9,
+            ..DespotConfig::default()
+        };
+        let upper = StateValues(mdp_values(&m, 1e-9));
+        let mut planner = Despot::new(&m, config, FixedAction(LISTEN), upper);
+        let belief = ParticleBelief::from_particles(vec![0, 1, 1]);
+        let plan = planner.plan(&m, &belief);
+        let expected = -(1.0 - gamma.powi(depth as i32)) / (1.0 - gamma);
+        assert!(
+            (plan.lower - expected).abs() < 1e-9,
+            "{} vs {expected}",
+            plan.lower
+        );
+        assert_eq!(plan.trials, 1);
+    }
+}
+
+#[test]
+fn a_cpu_time_budget_runs_trials_until_it_is_spent() {
+    let model = Tag::new();
+    let h = model.heuristics();
+    let config = DespotConfig {
+        scenarios: 50,
+        budget: SearchBudget::ThreadTime(std::time::Duration::from_millis(20)),
+        ..DespotConfig::default()
+    };
+    let mut planner = Despot::new(&model, config, h.clone(), h);
+    let mut rng = ChaCha8Rng::seed_from_u64(2);
+    let belief = ParticleBelief::initial(&model, 500, &mut rng);
+    let start = std::time::Instant::now();
+    let plan = planner.plan(&model, &belief);
+    // CPU time never runs ahead of wall-clock time on one thread.
+    assert!(start.elapsed() >= std::time::Duration::from_millis(20));
+    assert!(plan.trials > 1, "{} trials", plan.trials);
+    assert!(plan.lower <= plan.upper + 1e-9);
+}
+
+#[test]
 fn despot_tags_a_co_located_opponent_and_chases_a_seen_one() {
     let model = Tag::new();
     let h = model.heuristics();

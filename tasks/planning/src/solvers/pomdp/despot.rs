@@ -86,6 +86,10 @@ impl<M: GenerativeModel<State = usize>> UpperBound<M> for StateValues {
 pub enum SearchBudget {
     /// Trials until this much wall-clock time has passed (at least one trial).
     Time(Duration),
+    /// Trials until the planning thread has used this much CPU time (at least one trial):
+    /// the same search effort as [`SearchBudget::Time`] on an idle core, but not shortened
+    /// when other processes share the core, so benchmarks on a busy machine stay fair.
+    ThreadTime(Duration),
     /// Exactly this many trials (deterministic for a fixed seed).
     Trials(usize),
 }
@@ -152,6 +156,43 @@ const LINEAR_GROUPS: usize = 8;
 /// Particles grouped by the observation they produced.
 type Groups<O, S> = Vec<(O, Vec<Particle<S>>)>;
 
+/// The distinct observations of one step in first-seen order, each one's index its group.
+struct ObservationGroups<O> {
+    observations: Vec<O>,
+    index: ObsMap<O>,
+}
+
+impl<O> Default for ObservationGroups<O> {
+    fn default() -> Self {
+        ObservationGroups {
+            observations: Vec::new(),
+            index: ObsMap::default(),
+        }
+    }
+}
+
+impl<O: Eq + std::hash::Hash + Clone> ObservationGroups<O> {
+    /// The group of `o`, a new one (numbered next) if it was not seen yet.
+    fn group(&mut self, o: O) -> usize {
+        let found = if self.observations.len() <= LINEAR_GROUPS {
+            self.observations.iter().position(|x| *x == o)
+        } else {
+            if self.index.is_empty() {
+                let known = self.observations.iter().cloned().enumerate();
+                self.index.extend(known.map(|(g, x)| (x, g)));
+            }
+            self.index.get(&o).copied()
+        };
+        found.unwrap_or_else(|| {
+            if self.observations.len() > LINEAR_GROUPS {
+                self.index.insert(o.clone(), self.observations.len());
+            }
+            self.observations.push(o);
+            self.observations.len() - 1
+        })
+    }
+}
+
 struct VNode<S> {
     particles: Vec<Particle<S>>,
     depth: usize,
@@ -194,6 +235,14 @@ struct Search<'a, M: GenerativeModel, P, U> {
     seed: u64,
     vnodes: Vec<VNode<M::State>>,
     qnodes: Vec<QNode<M::Observation>>,
+}
+
+/// The CPU time the calling thread has used, if the system tells it (then budgets in CPU
+/// time fall back to wall-clock time).
+fn thread_cpu_time() -> Option<Duration> {
+    nix::time::clock_gettime(nix::time::ClockId::CLOCK_THREAD_CPUTIME_ID)
+        .ok()
+        .map(Duration::from)
 }
 
 fn mix(mut z: u64) -> u64 {
@@ -254,6 +303,7 @@ where
     /// Plans one step from `belief`.
     pub fn plan(&mut self, model: &M, belief: &ParticleBelief<M::State>) -> PlanOutcome<M::Action> {
         let start = Instant::now();
+        let start_cpu = thread_cpu_time();
         let k = self.config.scenarios.max(1);
         let seed = rand::Rng::next_u64(&mut self.rng);
         let particles: Vec<Particle<M::State>> = (0..k)
@@ -281,6 +331,10 @@ where
         loop {
             let done = match self.config.budget {
                 SearchBudget::Time(t) => trials > 0 && start.elapsed() >= t,
+                SearchBudget::ThreadTime(t) => match (start_cpu, thread_cpu_time()) {
+                    (Some(a), Some(b)) => trials > 0 && b.saturating_sub(a) >= t,
+                    _ => trials > 0 && start.elapsed() >= t,
+                },
                 SearchBudget::Trials(n) => trials >= n.max(1),
             };
             if done {
@@ -371,8 +425,8 @@ where
         depth: usize,
     ) -> (f64, Groups<M::Observation, M::State>) {
         let mut reward = 0.0;
-        let mut index: ObsMap<M::Observation> = ObsMap::default();
-        let mut groups: Groups<M::Observation, M::State> = Vec::new();
+        let mut seen = ObservationGroups::default();
+        let mut groups: Vec<Vec<Particle<M::State>>> = Vec::new();
         for p in particles {
             let mut rng = stream(self.seed, p.scenario, depth);
             let step = self.model.step(&p.state, &self.actions[a], &mut rng);
@@ -380,33 +434,37 @@ where
             if self.model.is_terminal(&step.next) {
                 continue;
             }
-            let next = Particle {
+            let g = seen.group(step.observation);
+            if g == groups.len() {
+                let first = groups.is_empty();
+                groups.push(Vec::with_capacity(if first { particles.len() } else { 1 }));
+            }
+            groups[g].push(Particle {
                 state: step.next,
                 scenario: p.scenario,
-            };
-            let found = if groups.len() <= LINEAR_GROUPS {
-                groups.iter().position(|(o, _)| *o == step.observation)
-            } else {
-                if index.is_empty() {
-                    index.extend(groups.iter().enumerate().map(|(g, (o, _))| (o.clone(), g)));
-                }
-                index.get(&step.observation).copied()
-            };
-            match found {
-                Some(g) => groups[g].1.push(next),
-                None => {
-                    if groups.len() > LINEAR_GROUPS {
-                        index.insert(step.observation.clone(), groups.len());
-                    }
-                    groups.push((step.observation, vec![next]));
-                }
-            }
+            });
         }
-        (reward * self.unit, groups)
+        (
+            reward * self.unit,
+            seen.observations.into_iter().zip(groups).collect(),
+        )
     }
 
     /// The default policy's value of a node's particles (weighted sum, from `depth`).
     fn rollout(&self, particles: &[Particle<M::State>], depth: usize, steps: usize) -> f64 {
+        self.rollout_in(&mut particles.to_vec(), &mut Vec::new(), depth, steps)
+    }
+
+    /// [`Search::rollout`] stepping `particles` in place: they stay together while they
+    /// share observations and are split into one set per observation when they do not.
+    /// `ids` is scratch space for the particles' groups.
+    fn rollout_in(
+        &self,
+        particles: &mut Vec<Particle<M::State>>,
+        ids: &mut Vec<u32>,
+        depth: usize,
+        steps: usize,
+    ) -> f64 {
         if particles.is_empty() || depth >= self.max_depth {
             return 0.0;
         }
@@ -418,12 +476,39 @@ where
             return tail * self.unit;
         }
         let a = self.policy.action(self.model, particles);
-        let (reward, groups) = self.step_all(particles, a, depth);
-        let future: f64 = groups
-            .iter()
-            .map(|(_, g)| self.rollout(g, depth + 1, steps - 1))
-            .sum();
-        reward + self.gamma * future
+        let mut reward = 0.0;
+        let mut seen = ObservationGroups::default();
+        ids.clear();
+        for p in particles.iter_mut() {
+            let mut rng = stream(self.seed, p.scenario, depth);
+            let step = self.model.step(&p.state, &self.actions[a], &mut rng);
+            reward += step.reward;
+            let id = if self.model.is_terminal(&step.next) {
+                u32::MAX
+            } else {
+                seen.group(step.observation) as u32
+            };
+            ids.push(id);
+            p.state = step.next;
+        }
+        let future = if seen.observations.len() <= 1 {
+            let mut alive = ids.iter();
+            particles.retain(|_| alive.next() != Some(&u32::MAX));
+            self.rollout_in(particles, ids, depth + 1, steps - 1)
+        } else {
+            let mut groups: Vec<Vec<Particle<M::State>>> =
+                (0..seen.observations.len()).map(|_| Vec::new()).collect();
+            for (p, &id) in particles.drain(..).zip(ids.iter()) {
+                if id != u32::MAX {
+                    groups[id as usize].push(p);
+                }
+            }
+            groups
+                .iter_mut()
+                .map(|g| self.rollout_in(g, ids, depth + 1, steps - 1))
+                .sum()
+        };
+        reward * self.unit + self.gamma * future
     }
 
     fn expand(&mut self, v: usize) {

@@ -33,6 +33,9 @@ pub struct ChaseGrid {
     cells: Vec<(usize, usize)>,
     moves: Vec<[usize; 4]>,
     distances: Vec<Vec<u32>>,
+    /// The opponent's next cell per `robot * n + opponent` and fifth of `[0, 1)` (every
+    /// probability of its walk is a multiple of 0.2).
+    opponent_next: Vec<[u16; 5]>,
 }
 
 impl ChaseGrid {
@@ -55,6 +58,7 @@ impl ChaseGrid {
             cells,
             moves: Vec::new(),
             distances: Vec::new(),
+            opponent_next: Vec::new(),
         };
         grid.moves = (0..grid.cells.len())
             .map(|cell| {
@@ -69,6 +73,11 @@ impl ChaseGrid {
             })
             .collect();
         grid.distances = (0..grid.cells.len()).map(|c| grid.bfs(c)).collect();
+        let n = grid.cells.len();
+        assert!(n <= usize::from(u16::MAX), "at most 65535 free cells");
+        grid.opponent_next = (0..n * n)
+            .map(|s| std::array::from_fn(|fifth| grid.opponent_fifth(s / n, s % n, fifth) as u16))
+            .collect();
         grid
     }
 
@@ -122,6 +131,7 @@ impl ChaseGrid {
     }
 
     /// Where a move action takes the robot (a blocked move stays).
+    #[inline]
     pub fn move_robot(&self, cell: usize, action: usize) -> usize {
         self.moves[cell][action]
     }
@@ -138,64 +148,58 @@ impl ChaseGrid {
             .is_none_or(|d| d.iter().all(|&x| x != u32::MAX))
     }
 
+    /// The opponent's cell after the move that the fifth `fifth` (0 to 4) of `[0, 1)`
+    /// stands for, given the robot's cell before its move: fifths 0 and 1 an x move away
+    /// from the robot's column (east for 0 and west for 1 when they share it), fifths 2 and
+    /// 3 a y move by the same rule (south, then north), fifth 4 staying; a blocked step
+    /// stays.
+    fn opponent_fifth(&self, robot: usize, opponent: usize, fifth: usize) -> usize {
+        let (rr, rc) = self.cells[robot];
+        let (or, oc) = self.cells[opponent];
+        let away = |own: usize, robot: usize, first: bool| -> isize {
+            match own.cmp(&robot) {
+                std::cmp::Ordering::Greater => 1,
+                std::cmp::Ordering::Less => -1,
+                std::cmp::Ordering::Equal if first => 1,
+                std::cmp::Ordering::Equal => -1,
+            }
+        };
+        let (dr, dc) = match fifth {
+            0 | 1 => (0, away(oc, rc, fifth == 0)),
+            2 | 3 => (away(or, rr, fifth == 2), 0),
+            _ => (0, 0),
+        };
+        self.offset(opponent, dr, dc).unwrap_or(opponent)
+    }
+
     /// The opponent's next-cell distribution given the robot's cell before its move: an x
     /// move with probability 0.4 (away from the robot's column, or either way with 0.2 each
     /// when they share it), a y move with 0.4 by the same rule, staying with 0.2; a blocked
-    /// step stays.
+    /// step stays. Sorted by cell.
     pub fn opponent_moves(&self, robot: usize, opponent: usize) -> Vec<(usize, f64)> {
-        let (rr, rc) = self.cells[robot];
-        let (or, oc) = self.cells[opponent];
-        let mut out: Vec<(usize, f64)> = Vec::with_capacity(5);
-        let mut add = |dr: isize, dc: isize, p: f64| {
-            let target = self.offset(opponent, dr, dc).unwrap_or(opponent);
-            match out.iter_mut().find(|(c, _)| *c == target) {
-                Some(e) => e.1 += p,
-                None => out.push((target, p)),
+        let mut fifths: Vec<(usize, u32)> = Vec::with_capacity(5);
+        for &cell in &self.opponent_next[robot * self.cells.len() + opponent] {
+            let cell = usize::from(cell);
+            match fifths.iter_mut().find(|(c, _)| *c == cell) {
+                Some(e) => e.1 += 1,
+                None => fifths.push((cell, 1)),
             }
-        };
-        if oc == rc {
-            add(0, 1, 0.2);
-            add(0, -1, 0.2);
-        } else {
-            add(0, if oc > rc { 1 } else { -1 }, 0.4);
         }
-        if or == rr {
-            add(1, 0, 0.2);
-            add(-1, 0, 0.2);
-        } else {
-            add(if or > rr { 1 } else { -1 }, 0, 0.4);
-        }
-        add(0, 0, 0.2);
-        out.sort_by_key(|e| e.0);
-        out
+        fifths.sort_by_key(|e| e.0);
+        fifths
+            .into_iter()
+            .map(|(cell, k)| (cell, f64::from(k) * 0.2))
+            .collect()
     }
 
     /// Samples the opponent's next cell from a uniform number `u` in `[0, 1)`.
+    #[inline]
     pub fn sample_opponent(&self, robot: usize, opponent: usize, u: f64) -> usize {
-        let (rr, rc) = self.cells[robot];
-        let (or, oc) = self.cells[opponent];
-        let (dr, dc): (isize, isize) = if u < 0.4 {
-            let dc = if oc != rc {
-                if oc > rc { 1 } else { -1 }
-            } else if u < 0.2 {
-                1
-            } else {
-                -1
-            };
-            (0, dc)
-        } else if u < 0.8 {
-            let dr = if or != rr {
-                if or > rr { 1 } else { -1 }
-            } else if u < 0.6 {
-                1
-            } else {
-                -1
-            };
-            (dr, 0)
-        } else {
-            (0, 0)
-        };
-        self.offset(opponent, dr, dc).unwrap_or(opponent)
+        let fifth = usize::from(u >= 0.2)
+            + usize::from(u >= 0.4)
+            + usize::from(u >= 0.6)
+            + usize::from(u >= 0.8);
+        usize::from(self.opponent_next[robot * self.cells.len() + opponent][fifth])
     }
 
     /// The action of the chase heuristic: tag when the robot is on `opponent`, otherwise a
@@ -267,6 +271,7 @@ pub fn chase_transitions(
 }
 
 /// Samples one chase step: the next state and the reward.
+#[inline(always)]
 pub fn chase_step(
     grid: &ChaseGrid,
     state: &ChaseState,

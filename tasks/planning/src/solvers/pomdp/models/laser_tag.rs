@@ -209,6 +209,7 @@ impl GenerativeModel for LaserTag {
             tagged: false,
         }
     }
+    #[inline(always)]
     fn step<R: Rng + ?Sized>(
         &self,
         state: &ChaseState,

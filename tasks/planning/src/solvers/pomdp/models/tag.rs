@@ -160,6 +160,7 @@ impl GenerativeModel for Tag {
             tagged: false,
         }
     }
+    #[inline(always)]
     fn step<R: Rng + ?Sized>(
         &self,
         state: &ChaseState,
