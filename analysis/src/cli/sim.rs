@@ -15,7 +15,10 @@ pub enum SimCommand {
     /// Draws a world (walls, areas, objects, obstacles' paths) as PNG or SVG.
     Show(ShowArgs),
     /// Simulates some seconds under a fixed command pattern (360-beam laser at 10 Hz, the
-    /// world's moving obstacles) and prints the real-time factor as the last line.
+    /// world's moving obstacles) and prints the real-time factor of the fastest of
+    /// `--repeat` runs as the last line; with `--record`, also the recording overhead
+    /// (from the fastest recorded run against the fastest plain one, and from the time
+    /// measured inside the recorder's calls).
     Bench(BenchArgs),
     /// Records an episode under the fixed command pattern to MCAP, optionally with a plot.
     Record(RecordArgs),
@@ -49,6 +52,10 @@ pub struct BenchArgs {
     /// Also measure the run with MCAP recording (in memory) and print the overhead.
     #[arg(long)]
     pub record: bool,
+    /// Runs of each kind; the fastest counts (the machine is shared, so the others may
+    /// include other people's load).
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..))]
+    pub repeat: u32,
 }
 
 /// Arguments of `sim record`.
@@ -108,16 +115,30 @@ fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
         args.seconds
     );
     let world = load_world(&args.world)?;
-    let plain =
-        bench::run(&world, args.seconds, args.seed, false).context("running the benchmark")?;
-    if args.record {
-        let recorded = bench::run(&world, args.seconds, args.seed, true)
-            .context("running the benchmark with recording")?;
+    let fastest = |best: Option<bench::BenchResult>, run: bench::BenchResult| match best {
+        Some(b) if b.wall_seconds <= run.wall_seconds => Some(b),
+        _ => Some(run),
+    };
+    let (mut plain, mut recorded) = (None, None);
+    for _ in 0..args.repeat {
+        let run =
+            bench::run(&world, args.seconds, args.seed, false).context("running the benchmark")?;
+        plain = fastest(plain, run);
+        if args.record {
+            let run = bench::run(&world, args.seconds, args.seed, true)
+                .context("running the benchmark with recording")?;
+            recorded = fastest(recorded, run);
+        }
+    }
+    let plain = plain.expect("at least one run");
+    if let Some(recorded) = recorded {
         println!(
-            "recording: wall_seconds={:.4} bytes={} overhead_percent={:.1}",
+            "recording: wall_seconds={:.4} bytes={} overhead_percent={:.1} recorder_seconds={:.4} recorder_percent={:.1}",
             recorded.wall_seconds,
             recorded.recorded_bytes,
-            100.0 * (recorded.wall_seconds - plain.wall_seconds) / plain.wall_seconds
+            100.0 * (recorded.wall_seconds - plain.wall_seconds) / plain.wall_seconds,
+            recorded.recorder_seconds,
+            recorded.recorder_percent()
         );
     }
     println!(

@@ -3,7 +3,7 @@
 //! world's moving obstacles, optionally recording to MCAP in memory.
 
 use std::io::Cursor;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use crate::error::SimError;
 use crate::interface::RobotInterface;
@@ -32,6 +32,8 @@ pub struct BenchResult {
     pub wall_seconds: f64,
     /// Bytes of MCAP written (zero without recording).
     pub recorded_bytes: usize,
+    /// Wall-clock seconds spent inside the recorder's calls (zero without recording).
+    pub recorder_seconds: f64,
     /// Collisions during the run.
     pub collisions: u32,
 }
@@ -41,10 +43,17 @@ impl BenchResult {
     pub fn real_time_factor(&self) -> f64 {
         self.sim_seconds / self.wall_seconds
     }
+
+    /// The recorder's share: seconds inside the recorder's calls per second of the rest of
+    /// the run (simulation), in percent.
+    pub fn recorder_percent(&self) -> f64 {
+        100.0 * self.recorder_seconds / (self.wall_seconds - self.recorder_seconds)
+    }
 }
 
 /// Simulates `seconds` in `world` with seed `seed` under [`command_pattern`], recording to
-/// memory when `record` is set.
+/// memory when `record` is set (the time inside the recorder's calls is measured apart, so
+/// the recording overhead can be read from one run as well as from two).
 pub fn run(world: &World, seconds: f64, seed: u64, record: bool) -> Result<BenchResult, SimError> {
     let mut sim = Sim::new(world.clone(), SimConfig::with_seed(seed))?;
     let mut recorder = if record {
@@ -54,28 +63,39 @@ pub fn run(world: &World, seconds: f64, seed: u64, record: bool) -> Result<Bench
     };
     let periods = (seconds * sim.params().control_rate).ceil() as u64;
     let steps = sim.params().steps_per_control();
+    let mut in_recorder = Duration::ZERO;
     let start = Instant::now();
     for k in 0..periods {
         let cmd = command_pattern(k);
         sim.command(cmd);
         if let Some(r) = &mut recorder {
+            let t = Instant::now();
             r.record_command(sim.time(), cmd)?;
+            in_recorder += t.elapsed();
         }
         for _ in 0..steps {
             sim.step();
             if let Some(r) = &mut recorder {
+                let t = Instant::now();
                 r.record_step(&sim)?;
+                in_recorder += t.elapsed();
             }
         }
     }
     let recorded_bytes = match recorder {
-        Some(r) => r.finish()?.into_inner().len(),
+        Some(r) => {
+            let t = Instant::now();
+            let bytes = r.finish()?.into_inner().len();
+            in_recorder += t.elapsed();
+            bytes
+        }
         None => 0,
     };
     Ok(BenchResult {
         sim_seconds: sim.time(),
         wall_seconds: start.elapsed().as_secs_f64(),
         recorded_bytes,
+        recorder_seconds: in_recorder.as_secs_f64(),
         collisions: sim.collisions(),
     })
 }

@@ -37,6 +37,18 @@ pub enum SimError {
     /// A recorded message could not be encoded or decoded.
     #[error("recorded message: {0}")]
     Json(#[from] serde_json::Error),
+    /// A recorded message does not decode as its topic's message type.
+    #[error("recorded message {index} on {topic} (log time {log_time} ns): {source}")]
+    Decode {
+        /// The message's topic.
+        topic: String,
+        /// The message's position in the file (0-based, all topics counted).
+        index: usize,
+        /// The message's log time, nanoseconds.
+        log_time: u64,
+        /// What the JSON decoder said.
+        source: serde_json::Error,
+    },
     /// A file operation failed.
     #[error("{action} {path}: {source}")]
     Io {

@@ -46,6 +46,7 @@ pub mod error;
 pub mod faults;
 pub mod interface;
 pub mod laser;
+pub mod messages;
 mod obstacles;
 mod odometry;
 pub mod params;

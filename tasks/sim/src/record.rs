@@ -1,20 +1,28 @@
 //! The episode recorder: writes an MCAP file with JSON messages in Foxglove's schemas
 //! (pose, odometry, transforms, laser, map and moving objects) plus commands, detections
 //! and arbitrary event streams. Times are simulation times, so the same episode gives the
-//! same bytes.
+//! same bytes. Messages are the typed structs of [`crate::messages`], serialized straight
+//! into one reused buffer.
 
+use std::borrow::Cow;
 use std::collections::BTreeMap;
 use std::fs::File;
 use std::io::{BufWriter, Seek, Write};
 use std::path::Path;
 
-use serde_json::{Value, json};
+use serde::Serialize;
+use serde_json::Value;
 
 use crate::error::SimError;
 use crate::interface::RobotInterface;
+pub use crate::messages::nanos;
+use crate::messages::{
+    Color, DetectionsMsg, EventMsg, FrameTransform, LaserScanMsg, LinePrimitive, Pose, PoseInFrame,
+    SceneEntity, SceneUpdate, ShapePrimitive, Time, TwistMsg, Vector3,
+};
 use crate::schemas;
 use crate::sim::Sim;
-use crate::types::{LaserScan, Pose2, Twist};
+use crate::types::Twist;
 
 /// Topic of the pose estimate (`foxglove.PoseInFrame`, frame `map`).
 pub const POSE: &str = "/pose";
@@ -37,29 +45,11 @@ pub const SCENE: &str = "/scene";
 /// Prefix of the event streams (`sim.Event`).
 pub const EVENTS_PREFIX: &str = "/events/";
 
-/// Nanoseconds of a simulation time.
-pub fn nanos(t: f64) -> u64 {
-    (t * 1e9).round() as u64
-}
-
-fn stamp(t: f64) -> Value {
-    let ns = nanos(t);
-    json!({"sec": ns / 1_000_000_000, "nsec": ns % 1_000_000_000})
-}
-
-fn pose_json(p: &Pose2) -> Value {
-    let h = p.heading / 2.0;
-    json!({"position": {"x": p.position.x, "y": p.position.y, "z": 0.0},
-           "orientation": {"x": 0.0, "y": 0.0, "z": h.sin(), "w": h.cos()}})
-}
-
-fn identity_pose() -> Value {
-    pose_json(&Pose2::new(0.0, 0.0, 0.0))
-}
-
-fn color(r: f64, g: f64, b: f64) -> Value {
-    json!({"r": r, "g": g, "b": b, "a": 1.0})
-}
+const WALL_COLOR: Color = Color::rgb(0.3, 0.3, 0.3);
+const AREA_COLOR: Color = Color::rgb(0.2, 0.5, 0.9);
+const OBJECT_COLOR: Color = Color::rgb(0.9, 0.6, 0.1);
+const OBSTACLE_COLOR: Color = Color::rgb(0.8, 0.1, 0.1);
+const TARGET_COLOR: Color = Color::rgb(0.1, 0.7, 0.2);
 
 /// Writes one episode to MCAP. Call [`Recorder::record_step`] after every
 /// [`Sim::step`] (it writes what the step sampled), [`Recorder::record_command`] for each
@@ -69,6 +59,10 @@ pub struct Recorder<W: Write + Seek> {
     channels: BTreeMap<String, u16>,
     sequence: u32,
     map_written: bool,
+    /// The JSON of the message being written, reused across messages.
+    buffer: Vec<u8>,
+    /// The moving scene's spheres, reused across scenes.
+    spheres: Vec<ShapePrimitive>,
 }
 
 impl<W: Write + Seek> std::fmt::Debug for Recorder<W> {
@@ -105,6 +99,8 @@ impl<W: Write + Seek> Recorder<W> {
             channels: BTreeMap::new(),
             sequence: 0,
             map_written: false,
+            buffer: Vec::new(),
+            spheres: Vec::new(),
         };
         let fixed: [(&str, Value); 9] = [
             (POSE, schemas::pose_in_frame()),
@@ -134,16 +130,14 @@ impl<W: Write + Seek> Recorder<W> {
         Ok(id)
     }
 
-    fn write(&mut self, topic: &str, t: f64, msg: &Value) -> Result<(), SimError> {
-        let data = serde_json::to_vec(msg)?;
-        self.write_bytes(topic, t, &data)
-    }
-
-    fn write_bytes(&mut self, topic: &str, t: f64, data: &[u8]) -> Result<(), SimError> {
+    /// Serializes `msg` into the reused buffer and writes it on `topic` at time `t`.
+    fn write(&mut self, topic: &str, t: f64, msg: &impl Serialize) -> Result<(), SimError> {
         let channel_id = match self.channels.get(topic) {
             Some(&id) => id,
             None => self.add_channel(topic, &schemas::event())?,
         };
+        self.buffer.clear();
+        serde_json::to_writer(&mut self.buffer, msg)?;
         let header = mcap::records::MessageHeader {
             channel_id,
             sequence: self.sequence,
@@ -151,7 +145,7 @@ impl<W: Write + Seek> Recorder<W> {
             publish_time: nanos(t),
         };
         self.sequence += 1;
-        self.writer.write_to_known_channel(&header, data)?;
+        self.writer.write_to_known_channel(&header, &self.buffer)?;
         Ok(())
     }
 
@@ -160,47 +154,71 @@ impl<W: Write + Seek> Recorder<W> {
     pub fn record_step(&mut self, sim: &Sim) -> Result<(), SimError> {
         let t = sim.time();
         if !self.map_written {
-            self.write(MAP, t, &map_scene(sim, t))?;
+            self.write_map(sim, t)?;
             self.map_written = true;
         }
         let updates = sim.updates();
-        let truth = sim.true_pose();
-        let (map, ts) = ("map", stamp(t));
+        let truth = Pose::from_pose2(&sim.true_pose());
+        let timestamp = Time::from_seconds(t);
+        let map = Cow::Borrowed("map");
         self.write(
             GROUND_TRUTH,
             t,
-            &json!({"timestamp": ts, "frame_id": map, "pose": pose_json(&truth)}),
+            &PoseInFrame {
+                timestamp,
+                frame_id: map.clone(),
+                pose: truth,
+            },
         )?;
-        let q = pose_json(&truth);
         self.write(
             TF,
             t,
-            &json!({"timestamp": ts, "parent_frame_id": map, "child_frame_id": "base_link",
-            "translation": q["position"], "rotation": q["orientation"]}),
+            &FrameTransform {
+                timestamp,
+                parent_frame_id: map.clone(),
+                child_frame_id: Cow::Borrowed("base_link"),
+                translation: truth.position,
+                rotation: truth.orientation,
+            },
         )?;
         if updates.pose {
             let p = sim.pose();
             self.write(
                 POSE,
                 t,
-                &json!({"timestamp": stamp(p.stamp), "frame_id": map, "pose": pose_json(&p.pose)}),
+                &PoseInFrame {
+                    timestamp: Time::from_seconds(p.stamp),
+                    frame_id: map,
+                    pose: Pose::from_pose2(&p.pose),
+                },
             )?;
         }
         if updates.odometry {
             let o = sim.odometry();
-            self.write(ODOM, t, &json!({"timestamp": stamp(o.stamp), "frame_id": "odom", "pose": pose_json(&o.pose)}))?;
+            self.write(
+                ODOM,
+                t,
+                &PoseInFrame {
+                    timestamp: Time::from_seconds(o.stamp),
+                    frame_id: Cow::Borrowed("odom"),
+                    pose: Pose::from_pose2(&o.pose),
+                },
+            )?;
         }
         if updates.laser {
-            let s = sim.scan();
-            self.write_bytes(SCAN, t, &scan_json(s)?)?;
-            self.write(SCENE, t, &moving_scene(sim, t))?;
+            self.write(SCAN, t, &LaserScanMsg::from_scan(sim.scan()))?;
+            self.write_moving_scene(sim, t)?;
         }
         if updates.camera {
             let d = sim.detections();
             self.write(
                 DETECTIONS,
                 t,
-                &json!({"timestamp": stamp(d.stamp), "valid": d.valid, "items": d.items}),
+                &DetectionsMsg {
+                    timestamp: Time::from_seconds(d.stamp),
+                    valid: d.valid,
+                    items: Cow::Borrowed(&d.items),
+                },
             )?;
         }
         Ok(())
@@ -211,7 +229,11 @@ impl<W: Write + Seek> Recorder<W> {
         self.write(
             CMD_VEL,
             t,
-            &json!({"timestamp": stamp(t), "v": cmd.v, "omega": cmd.omega}),
+            &TwistMsg {
+                timestamp: Time::from_seconds(t),
+                v: cmd.v,
+                omega: cmd.omega,
+            },
         )
     }
 
@@ -221,7 +243,10 @@ impl<W: Write + Seek> Recorder<W> {
         self.write(
             &format!("{EVENTS_PREFIX}{stream}"),
             t,
-            &json!({"timestamp": stamp(t), "data": data}),
+            &EventMsg {
+                timestamp: Time::from_seconds(t),
+                data: Cow::Borrowed(data),
+            },
         )
     }
 
@@ -230,105 +255,105 @@ impl<W: Write + Seek> Recorder<W> {
         self.writer.finish()?;
         Ok(self.writer.into_inner())
     }
-}
 
-/// The JSON of a scan in `foxglove.LaserScan` form: ranges as 32-bit floats (like
-/// Foxglove's and ROS's messages), invalid beams as `null`.
-pub fn scan_json(s: &LaserScan) -> Result<Vec<u8>, serde_json::Error> {
-    #[derive(serde::Serialize)]
-    struct Scan<'a> {
-        timestamp: Value,
-        frame_id: &'a str,
-        pose: Value,
-        start_angle: f64,
-        end_angle: f64,
-        ranges: Vec<Option<f32>>,
-        intensities: [f32; 0],
-    }
-    let scan = Scan {
-        timestamp: stamp(s.stamp),
-        frame_id: "base_link",
-        pose: identity_pose(),
-        start_angle: s.angle_min,
-        end_angle: s.angle(s.ranges.len().saturating_sub(1)),
-        ranges: s
-            .ranges
+    /// The static map: walls as cubes, areas as line loops, objects as spheres.
+    fn write_map(&mut self, sim: &Sim, t: f64) -> Result<(), SimError> {
+        let w = sim.world();
+        let cubes: Vec<ShapePrimitive> = w
+            .walls
             .iter()
-            .map(|r| r.is_finite().then_some(*r as f32))
-            .collect(),
-        intensities: [],
-    };
-    serde_json::to_vec(&scan)
-}
-
-fn entity(t: f64, id: &str, body: Value) -> Value {
-    let mut e = json!({"timestamp": stamp(t), "frame_id": "map", "id": id,
-        "lifetime": {"sec": 0, "nsec": 0}, "frame_locked": false, "metadata": []});
-    e.as_object_mut()
-        .expect("an object")
-        .extend(body.as_object().expect("an object").clone());
-    e
-}
-
-fn sphere(x: f64, y: f64, radius: f64, c: Value) -> Value {
-    let d = 2.0 * radius;
-    json!({"pose": pose_json(&Pose2::new(x, y, 0.0)), "size": {"x": d, "y": d, "z": d}, "color": c})
-}
-
-fn map_scene(sim: &Sim, t: f64) -> Value {
-    let w = sim.world();
-    let cubes: Vec<Value> = w
-        .walls
-        .iter()
-        .map(|wall| {
-            let d = wall.b - wall.a;
-            let mid = nalgebra::center(&wall.a, &wall.b);
-            json!({"pose": pose_json(&Pose2::new(mid.x, mid.y, d.y.atan2(d.x))),
-                   "size": {"x": d.norm() + w.wall_thickness, "y": w.wall_thickness, "z": 1.0},
-                   "color": color(0.3, 0.3, 0.3)})
-        })
-        .collect();
-    let lines: Vec<Value> = w
-        .areas
-        .iter()
-        .map(|a| {
-            let pts: Vec<Value> = [
-                (a.min.x, a.min.y),
-                (a.max.x, a.min.y),
-                (a.max.x, a.max.y),
-                (a.min.x, a.max.y),
-            ]
-            .iter()
-            .map(|(x, y)| json!({"x": x, "y": y, "z": 0.0}))
+            .map(|wall| {
+                let d = wall.b - wall.a;
+                let mid = nalgebra::center(&wall.a, &wall.b);
+                ShapePrimitive {
+                    pose: Pose::planar(mid.x, mid.y, d.y.atan2(d.x)),
+                    size: Vector3 {
+                        x: d.norm() + w.wall_thickness,
+                        y: w.wall_thickness,
+                        z: 1.0,
+                    },
+                    color: WALL_COLOR,
+                }
+            })
             .collect();
-            json!({"type": 1, "pose": identity_pose(), "thickness": 0.03, "scale_invariant": false,
-                   "points": pts, "color": color(0.2, 0.5, 0.9), "colors": [], "indices": []})
-        })
-        .collect();
-    let objects: Vec<Value> = w
-        .objects
-        .iter()
-        .map(|o| sphere(o.position.x, o.position.y, 0.15, color(0.9, 0.6, 0.1)))
-        .collect();
-    json!({"deletions": [], "entities": [
-        entity(t, "walls", json!({"cubes": cubes, "spheres": [], "lines": []})),
-        entity(t, "areas", json!({"cubes": [], "spheres": [], "lines": lines})),
-        entity(t, "objects", json!({"cubes": [], "spheres": objects, "lines": []})),
-    ]})
-}
-
-fn moving_scene(sim: &Sim, t: f64) -> Value {
-    let w = sim.world();
-    let mut spheres: Vec<Value> = sim
-        .obstacle_positions()
-        .iter()
-        .zip(&w.obstacles)
-        .map(|(p, o)| sphere(p.x, p.y, o.radius, color(0.8, 0.1, 0.1)))
-        .collect();
-    if let (Some(p), Some(spec)) = (sim.target_position(), &w.target) {
-        spheres.push(sphere(p.x, p.y, spec.radius, color(0.1, 0.7, 0.2)));
+        let lines: Vec<LinePrimitive> = w
+            .areas
+            .iter()
+            .map(|a| LinePrimitive {
+                kind: 1,
+                pose: Pose::planar(0.0, 0.0, 0.0),
+                thickness: 0.03,
+                scale_invariant: false,
+                points: [
+                    (a.min.x, a.min.y),
+                    (a.max.x, a.min.y),
+                    (a.max.x, a.max.y),
+                    (a.min.x, a.max.y),
+                ]
+                .iter()
+                .map(|&(x, y)| Vector3 { x, y, z: 0.0 })
+                .collect(),
+                color: AREA_COLOR,
+                colors: [],
+                indices: [],
+            })
+            .collect();
+        let objects: Vec<ShapePrimitive> = w
+            .objects
+            .iter()
+            .map(|o| ShapePrimitive::sphere(o.position.x, o.position.y, 0.15, OBJECT_COLOR))
+            .collect();
+        let entities = [
+            SceneEntity {
+                cubes: &cubes,
+                ..SceneEntity::in_map(t, "walls")
+            },
+            SceneEntity {
+                lines: &lines,
+                ..SceneEntity::in_map(t, "areas")
+            },
+            SceneEntity {
+                spheres: &objects,
+                ..SceneEntity::in_map(t, "objects")
+            },
+        ];
+        self.write(
+            MAP,
+            t,
+            &SceneUpdate {
+                deletions: [],
+                entities: &entities,
+            },
+        )
     }
-    json!({"deletions": [], "entities": [
-        entity(t, "moving", json!({"cubes": [], "spheres": spheres, "lines": []})),
-    ]})
+
+    /// The moving obstacles (red) and the target (green) as spheres.
+    fn write_moving_scene(&mut self, sim: &Sim, t: f64) -> Result<(), SimError> {
+        let w = sim.world();
+        let mut spheres = std::mem::take(&mut self.spheres);
+        spheres.clear();
+        spheres.extend(
+            sim.obstacle_positions()
+                .iter()
+                .zip(&w.obstacles)
+                .map(|(p, o)| ShapePrimitive::sphere(p.x, p.y, o.radius, OBSTACLE_COLOR)),
+        );
+        if let (Some(p), Some(spec)) = (sim.target_position(), &w.target) {
+            spheres.push(ShapePrimitive::sphere(p.x, p.y, spec.radius, TARGET_COLOR));
+        }
+        let entities = [SceneEntity {
+            spheres: &spheres,
+            ..SceneEntity::in_map(t, "moving")
+        }];
+        let result = self.write(
+            SCENE,
+            t,
+            &SceneUpdate {
+                deletions: [],
+                entities: &entities,
+            },
+        );
+        self.spheres = spheres;
+        result
+    }
 }

@@ -1,11 +1,15 @@
 //! This crate's own MCAP reader: loads a recording's messages (topic, schema, time, JSON)
-//! and decodes the simulator's own channels back into its types.
+//! and decodes the simulator's own channels back into its types with the typed structs of
+//! [`crate::messages`]; a message that does not decode is an error naming its topic, index
+//! and log time, never a default value.
 
 use std::path::Path;
 
+use serde::Deserialize;
 use serde_json::Value;
 
 use crate::error::SimError;
+use crate::messages::{DetectionsMsg, EventMsg, LaserScanMsg, PoseInFrame, TwistMsg};
 use crate::record;
 use crate::types::{Detections, LaserScan, Pose2, Twist};
 
@@ -18,8 +22,26 @@ pub struct RecordedMessage {
     pub schema: String,
     /// Log time, nanoseconds of simulation time.
     pub log_time: u64,
+    /// Its position in the file (0-based, all topics counted).
+    pub index: usize,
     /// The decoded JSON.
     pub data: Value,
+}
+
+impl RecordedMessage {
+    /// Decodes the message as `T`, or says which message did not decode.
+    pub fn decode<'a, T: Deserialize<'a>>(&'a self) -> Result<T, SimError> {
+        T::deserialize(&self.data).map_err(|source| self.error(source))
+    }
+
+    fn error(&self, source: serde_json::Error) -> SimError {
+        SimError::Decode {
+            topic: self.topic.clone(),
+            index: self.index,
+            log_time: self.log_time,
+            source,
+        }
+    }
 }
 
 /// A whole recording, messages in file order.
@@ -29,34 +51,13 @@ pub struct Recording {
     pub messages: Vec<RecordedMessage>,
 }
 
-fn time_of(v: &Value) -> f64 {
-    let sec = v["sec"].as_u64().unwrap_or(0);
-    let nsec = v["nsec"].as_u64().unwrap_or(0);
-    sec as f64 + nsec as f64 * 1e-9
-}
-
-fn pose_of(v: &Value) -> Pose2 {
-    let p = &v["position"];
-    let q = &v["orientation"];
-    let heading = 2.0
-        * q["z"]
-            .as_f64()
-            .unwrap_or(0.0)
-            .atan2(q["w"].as_f64().unwrap_or(1.0));
-    Pose2::new(
-        p["x"].as_f64().unwrap_or(0.0),
-        p["y"].as_f64().unwrap_or(0.0),
-        heading,
-    )
-}
-
 impl Recording {
-    /// Reads a recording from bytes.
+    /// Reads a recording from bytes; a message that is not JSON is an error naming it.
     pub fn from_bytes(bytes: &[u8]) -> Result<Recording, SimError> {
         let mut messages = Vec::new();
-        for m in mcap::MessageStream::new(bytes)? {
+        for (index, m) in mcap::MessageStream::new(bytes)?.enumerate() {
             let m = m?;
-            messages.push(RecordedMessage {
+            let mut message = RecordedMessage {
                 topic: m.channel.topic.clone(),
                 schema: m
                     .channel
@@ -65,8 +66,11 @@ impl Recording {
                     .map(|s| s.name.clone())
                     .unwrap_or_default(),
                 log_time: m.log_time,
-                data: serde_json::from_slice(&m.data)?,
-            });
+                index,
+                data: Value::Null,
+            };
+            message.data = serde_json::from_slice(&m.data).map_err(|e| message.error(e))?;
+            messages.push(message);
         }
         Ok(Recording { messages })
     }
@@ -86,77 +90,48 @@ impl Recording {
         self.messages.iter().filter(move |m| m.topic == topic)
     }
 
-    /// The poses of a `foxglove.PoseInFrame` topic, with their stamps.
-    pub fn poses(&self, topic: &str) -> Vec<(f64, Pose2)> {
-        self.topic(topic)
-            .map(|m| (time_of(&m.data["timestamp"]), pose_of(&m.data["pose"])))
-            .collect()
+    /// Decodes every message of `topic` as `T` and maps it with `f`.
+    fn decode_all<'a, T: Deserialize<'a>, R>(
+        &'a self,
+        topic: &'a str,
+        f: impl Fn(T) -> R,
+    ) -> Result<Vec<R>, SimError> {
+        self.topic(topic).map(|m| m.decode().map(&f)).collect()
     }
 
-    /// The laser scans (beams recorded as `null` come back as NaN).
-    pub fn scans(&self) -> Vec<LaserScan> {
-        self.topic(record::SCAN)
-            .map(|m| {
-                let d = &m.data;
-                let ranges: Vec<f64> = d["ranges"]
-                    .as_array()
-                    .map(|a| a.iter().map(|r| r.as_f64().unwrap_or(f64::NAN)).collect())
-                    .unwrap_or_default();
-                let start = d["start_angle"].as_f64().unwrap_or(0.0);
-                let end = d["end_angle"].as_f64().unwrap_or(0.0);
-                let increment = if ranges.len() > 1 {
-                    (end - start) / (ranges.len() - 1) as f64
-                } else {
-                    0.0
-                };
-                LaserScan {
-                    stamp: time_of(&d["timestamp"]),
-                    angle_min: start,
-                    angle_increment: increment,
-                    range_min: 0.0,
-                    range_max: f64::INFINITY,
-                    ranges,
-                }
-            })
-            .collect()
+    /// The poses of a `foxglove.PoseInFrame` topic, with their stamps.
+    pub fn poses(&self, topic: &str) -> Result<Vec<(f64, Pose2)>, SimError> {
+        self.decode_all(topic, |p: PoseInFrame<'_>| {
+            (p.timestamp.seconds(), p.pose.to_pose2())
+        })
+    }
+
+    /// The laser scans, rebuilt as recorded (see [`LaserScanMsg::to_scan`]).
+    pub fn scans(&self) -> Result<Vec<LaserScan>, SimError> {
+        self.decode_all(record::SCAN, |s: LaserScanMsg<'_>| s.to_scan())
     }
 
     /// The velocity commands with their times.
-    pub fn commands(&self) -> Vec<(f64, Twist)> {
-        self.topic(record::CMD_VEL)
-            .map(|m| {
-                let d = &m.data;
-                (
-                    time_of(&d["timestamp"]),
-                    Twist::new(
-                        d["v"].as_f64().unwrap_or(0.0),
-                        d["omega"].as_f64().unwrap_or(0.0),
-                    ),
-                )
-            })
-            .collect()
+    pub fn commands(&self) -> Result<Vec<(f64, Twist)>, SimError> {
+        self.decode_all(record::CMD_VEL, |c: TwistMsg| {
+            (c.timestamp.seconds(), Twist::new(c.v, c.omega))
+        })
     }
 
     /// The camera frames.
     pub fn detections(&self) -> Result<Vec<Detections>, SimError> {
-        self.topic(record::DETECTIONS)
-            .map(|m| {
-                Ok(Detections {
-                    stamp: time_of(&m.data["timestamp"]),
-                    valid: m.data["valid"].as_bool().unwrap_or(false),
-                    items: serde_json::from_value(m.data["items"].clone())?,
-                })
-            })
-            .collect()
+        self.decode_all(record::DETECTIONS, |d: DetectionsMsg<'_>| Detections {
+            stamp: d.timestamp.seconds(),
+            valid: d.valid,
+            items: d.items.into_owned(),
+        })
     }
 
     /// The events of stream `/events/<stream>`: time and data.
-    pub fn events(&self, stream: &str) -> Vec<(f64, Value)> {
+    pub fn events(&self, stream: &str) -> Result<Vec<(f64, Value)>, SimError> {
         let topic = format!("{}{stream}", record::EVENTS_PREFIX);
-        self.messages
-            .iter()
-            .filter(|m| m.topic == topic)
-            .map(|m| (time_of(&m.data["timestamp"]), m.data["data"].clone()))
-            .collect()
+        self.decode_all(&topic, |e: EventMsg<'_>| {
+            (e.timestamp.seconds(), e.data.into_owned())
+        })
     }
 }

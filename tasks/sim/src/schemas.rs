@@ -47,13 +47,19 @@ pub fn frame_transform() -> Value {
         "rotation": quaternion()}})
 }
 
-/// `foxglove.LaserScan`; a beam without a valid return is `null`.
+/// `foxglove.LaserScan`; a beam without a valid return is `null`. Beyond Foxglove's
+/// fields, `angle_increment`, `range_min`, `range_max` and `dropped` (the indices of the
+/// `null` beams that were dropouts rather than no-returns) let the scan be read back exactly.
 pub fn laser_scan() -> Value {
     json!({"title": "foxglove.LaserScan", "type": "object", "properties": {
         "timestamp": time(), "frame_id": {"type": "string"}, "pose": pose(),
         "start_angle": {"type": "number"}, "end_angle": {"type": "number"},
         "ranges": {"type": "array", "items": {"type": ["number", "null"]}},
-        "intensities": {"type": "array", "items": {"type": "number"}}}})
+        "intensities": {"type": "array", "items": {"type": "number"}},
+        "angle_increment": {"type": "number"},
+        "range_min": {"type": "number"},
+        "range_max": {"type": "number"},
+        "dropped": {"type": "array", "items": {"type": "integer", "minimum": 0}}}})
 }
 
 /// `foxglove.SceneUpdate` with the primitives this crate uses (cubes, spheres, lines).

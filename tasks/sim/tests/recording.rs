@@ -7,7 +7,7 @@ use std::process::Command;
 use serde_json::json;
 use sim::bench::command_pattern;
 use sim::record::{self, Recorder};
-use sim::{Recording, RobotInterface, Sim, SimConfig, World};
+use sim::{LaserScan, Recording, RobotInterface, Sim, SimConfig, SimError, World};
 
 fn record_episode(seed: u64, seconds: u64) -> Vec<u8> {
     let mut sim = Sim::new(World::builtin("t2").unwrap(), SimConfig::with_seed(seed)).unwrap();
@@ -43,17 +43,22 @@ fn the_same_episode_gives_the_same_bytes() {
 fn the_own_reader_reads_back_what_was_recorded() {
     let bytes = record_episode(5, 10);
     let rec = Recording::from_bytes(&bytes).unwrap();
-    assert_eq!(rec.commands().len(), 100);
-    assert_eq!(rec.commands()[25].1, command_pattern(25));
-    let scans = rec.scans();
+    let commands = rec.commands().unwrap();
+    assert_eq!(commands.len(), 100);
+    assert_eq!(commands[25], (2.5, command_pattern(25)));
+    let scans = rec.scans().unwrap();
     assert_eq!(scans.len(), 100);
     assert_eq!(scans[0].ranges.len(), 360);
     assert!((scans[0].angle_increment - std::f64::consts::TAU / 360.0).abs() < 1e-12);
-    assert_eq!(rec.poses(record::GROUND_TRUTH).len(), 200);
-    assert_eq!(rec.poses(record::POSE).len(), 200);
+    assert_eq!(rec.poses(record::GROUND_TRUTH).unwrap().len(), 200);
+    assert_eq!(rec.poses(record::POSE).unwrap().len(), 200);
     assert_eq!(rec.detections().unwrap().len(), 100);
-    assert_eq!(rec.events("bt_status").len(), 10);
-    assert_eq!(rec.events("bt_status")[1].0, 1.0);
+    let events = rec.events("bt_status").unwrap();
+    assert_eq!(events.len(), 10);
+    assert_eq!(
+        events[1],
+        (1.0, json!({"node": "Root", "status": "RUNNING"}))
+    );
     assert_eq!(rec.topic(record::MAP).count(), 1);
     let scan_msg = rec.topic(record::SCAN).next().unwrap();
     assert_eq!(scan_msg.schema, "foxglove.LaserScan");
@@ -62,13 +67,145 @@ fn the_own_reader_reads_back_what_was_recorded() {
     sim.command(command_pattern(0));
     sim.step();
     sim.step();
-    let live = sim.scan();
-    for (a, b) in live.ranges.iter().zip(&scans[0].ranges) {
-        assert!(
-            *a as f32 == *b as f32 || (!a.is_finite() && b.is_nan()),
-            "{a} vs {b}"
-        );
+    let mut live = sim.scan().clone();
+    for r in &mut live.ranges {
+        if r.is_finite() {
+            *r = f64::from(*r as f32);
+        }
     }
+    assert_same_scan(&live, &scans[0]);
+    let truth = rec.poses(record::GROUND_TRUTH).unwrap()[1];
+    assert_eq!(truth.0, 0.1);
+    assert!(truth.1.distance_to(&sim.true_pose()) < 1e-12);
+}
+
+/// Equal scans, NaN beams matching NaN beams.
+fn assert_same_scan(a: &LaserScan, b: &LaserScan) {
+    let bits = |s: &LaserScan| -> Vec<u64> { s.ranges.iter().map(|r| r.to_bits()).collect() };
+    assert_eq!(bits(a), bits(b));
+    assert_eq!(
+        (
+            a.stamp,
+            a.angle_min,
+            a.angle_increment,
+            a.range_min,
+            a.range_max
+        ),
+        (
+            b.stamp,
+            b.angle_min,
+            b.angle_increment,
+            b.range_min,
+            b.range_max
+        )
+    );
+}
+
+#[test]
+fn scans_read_back_exactly_telling_dropouts_from_no_returns() {
+    let mut config = SimConfig::with_seed(8);
+    config.params.laser.range_max = 2.0;
+    config.params.laser.dropout_probability = 0.2;
+    let mut sim = Sim::new(World::builtin("t1").unwrap(), config).unwrap();
+    let mut rec = Recorder::new(Cursor::new(Vec::new())).unwrap();
+    let mut live = Vec::new();
+    for _ in 0..20 {
+        sim.command(command_pattern(0));
+        sim.step();
+        rec.record_step(&sim).unwrap();
+        if sim.updates().laser {
+            live.push(sim.scan().clone());
+        }
+    }
+    let read = Recording::from_bytes(&rec.finish().unwrap().into_inner()).unwrap();
+    let scans = read.scans().unwrap();
+    assert_eq!(scans.len(), live.len());
+    let (mut dropped, mut no_return) = (0, 0);
+    for (live, read) in live.iter_mut().zip(&scans) {
+        dropped += live.ranges.iter().filter(|r| r.is_nan()).count();
+        no_return += live.ranges.iter().filter(|r| **r == f64::INFINITY).count();
+        // Ranges are recorded as 32-bit floats, stamps to the nanosecond.
+        for r in &mut live.ranges {
+            if r.is_finite() {
+                *r = f64::from(*r as f32);
+            }
+        }
+        live.stamp = (live.stamp * 1e9).round() / 1e9;
+        assert_same_scan(live, read);
+    }
+    assert!(
+        dropped > 0 && no_return > 0,
+        "{dropped} dropouts, {no_return} no-returns"
+    );
+    // Foxglove sees both kinds as null; `dropped` tells them apart.
+    let msg = &read.topic(record::SCAN).next().unwrap().data;
+    let nulls = msg["ranges"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r.is_null())
+        .count();
+    let first = &live[0].ranges;
+    assert_eq!(nulls, first.iter().filter(|r| !r.is_finite()).count());
+    let nan_beams: Vec<usize> = (0..first.len()).filter(|&i| first[i].is_nan()).collect();
+    assert_eq!(msg["dropped"], json!(nan_beams));
+}
+
+/// An MCAP file with the messages `data` on `topic`, at log times 1.5 s + i ns.
+fn file_with(topic: &str, data: &[&[u8]]) -> Vec<u8> {
+    let mut w = mcap::Writer::new(Cursor::new(Vec::new())).unwrap();
+    let channel = w
+        .add_channel(0, topic, "json", &std::collections::BTreeMap::new())
+        .unwrap();
+    for (sequence, bytes) in (0..).zip(data) {
+        let header = mcap::records::MessageHeader {
+            channel_id: channel,
+            sequence,
+            log_time: 1_500_000_000 + u64::from(sequence),
+            publish_time: 0,
+        };
+        w.write_to_known_channel(&header, bytes).unwrap();
+    }
+    w.finish().unwrap();
+    w.into_inner().into_inner()
+}
+
+/// `e` is a decoding error of message `index` at `log_time`.
+fn assert_decode_error(e: &SimError, index: usize, log_time: u64) {
+    assert!(
+        matches!(e, SimError::Decode { index: i, log_time: t, .. } if *i == index && *t == log_time),
+        "{e}"
+    );
+}
+
+const GOOD_TWIST: &[u8] = br#"{"timestamp": {"sec": 1, "nsec": 0}, "v": 0.5, "omega": 0.0}"#;
+
+#[test]
+fn a_corrupt_message_is_an_error_naming_topic_index_and_time() {
+    // A foreign scan (Foxglove's fields only) is not decoded into a made-up scan.
+    let foreign = br#"{"timestamp": {"sec": 1, "nsec": 0}, "frame_id": "laser",
+        "pose": {"position": {"x": 0, "y": 0, "z": 0}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}},
+        "start_angle": 0, "end_angle": 1, "ranges": [1.0, null], "intensities": []}"#;
+    let rec = Recording::from_bytes(&file_with(record::SCAN, &[foreign])).unwrap();
+    let e = rec.scans().unwrap_err();
+    assert_decode_error(&e, 0, 1_500_000_000);
+    let text = e.to_string();
+    assert!(
+        text.contains("/scan") && text.contains("1500000000") && text.contains("angle_increment"),
+        "{text}"
+    );
+    // A field of the wrong type.
+    let wrong_type = br#"{"timestamp": {"sec": 1, "nsec": 0}, "v": "fast", "omega": 0}"#;
+    let rec =
+        Recording::from_bytes(&file_with(record::CMD_VEL, &[GOOD_TWIST, wrong_type])).unwrap();
+    let e = rec.commands().unwrap_err();
+    assert_decode_error(&e, 1, 1_500_000_001);
+    // A message that is not JSON at all fails when the file is read.
+    let truncated = br#"{"timestamp": {"sec": 1, "#;
+    let e =
+        Recording::from_bytes(&file_with(record::CMD_VEL, &[GOOD_TWIST, truncated])).unwrap_err();
+    assert_decode_error(&e, 1, 1_500_000_001);
+    assert!(e.to_string().contains("/cmd_vel"), "{e}");
 }
 
 const PY_READER: &str = r#"
