@@ -173,6 +173,7 @@ impl<O> Default for ObservationGroups<O> {
 
 impl<O: Eq + std::hash::Hash + Clone> ObservationGroups<O> {
     /// The group of `o`, a new one (numbered next) if it was not seen yet.
+    #[inline]
     fn group(&mut self, o: O) -> usize {
         let found = if self.observations.len() <= LINEAR_GROUPS {
             self.observations.iter().position(|x| *x == o)
@@ -478,12 +479,14 @@ where
         let a = self.policy.action(self.model, particles);
         let mut reward = 0.0;
         let mut seen = ObservationGroups::default();
+        let mut ended = false;
         ids.clear();
         for p in particles.iter_mut() {
             let mut rng = stream(self.seed, p.scenario, depth);
             let step = self.model.step(&p.state, &self.actions[a], &mut rng);
             reward += step.reward;
             let id = if self.model.is_terminal(&step.next) {
+                ended = true;
                 u32::MAX
             } else {
                 seen.group(step.observation) as u32
@@ -492,21 +495,27 @@ where
             p.state = step.next;
         }
         let future = if seen.observations.len() <= 1 {
-            let mut alive = ids.iter();
-            particles.retain(|_| alive.next() != Some(&u32::MAX));
+            if ended {
+                let mut alive = ids.iter();
+                particles.retain(|_| alive.next() != Some(&u32::MAX));
+            }
             self.rollout_in(particles, ids, depth + 1, steps - 1)
         } else {
-            let mut groups: Vec<Vec<Particle<M::State>>> =
-                (0..seen.observations.len()).map(|_| Vec::new()).collect();
-            for (p, &id) in particles.drain(..).zip(ids.iter()) {
-                if id != u32::MAX {
-                    groups[id as usize].push(p);
+            // The first group stays in place, the others move out.
+            let mut others: Vec<Vec<Particle<M::State>>> =
+                (1..seen.observations.len()).map(|_| Vec::new()).collect();
+            for (p, &id) in particles.iter().zip(ids.iter()) {
+                if id != u32::MAX && id > 0 {
+                    others[id as usize - 1].push(p.clone());
                 }
             }
-            groups
-                .iter_mut()
-                .map(|g| self.rollout_in(g, ids, depth + 1, steps - 1))
-                .sum()
+            let mut first = ids.iter();
+            particles.retain(|_| first.next() == Some(&0));
+            let mut future = self.rollout_in(particles, ids, depth + 1, steps - 1);
+            for g in &mut others {
+                future += self.rollout_in(g, ids, depth + 1, steps - 1);
+            }
+            future
         };
         reward * self.unit + self.gamma * future
     }

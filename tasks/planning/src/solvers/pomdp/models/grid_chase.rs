@@ -215,19 +215,13 @@ impl ChaseGrid {
     }
 }
 
-/// The most frequent value among `items` (ties to the smallest), counting into `counts`
-/// (one slot per possible value), or `None` without items.
-pub fn mode(items: impl Iterator<Item = usize>, counts: &mut [u32]) -> Option<usize> {
-    counts.fill(0);
-    let mut any = false;
-    for i in items {
-        counts[i] += 1;
-        any = true;
-    }
-    any.then(|| {
-        let max = counts.iter().copied().max().unwrap_or(0);
-        counts.iter().position(|&c| c == max).unwrap_or(0)
-    })
+/// The first index of the largest count (`None` when all are zero).
+fn most_frequent(counts: &[u32]) -> Option<usize> {
+    let (best, &top) = counts
+        .iter()
+        .enumerate()
+        .fold((0, &0), |best, c| if c.1 > best.1 { c } else { best });
+    (top > 0).then_some(best)
 }
 
 /// The state of a chase: robot cell, opponent cell, and whether the opponent is tagged
@@ -361,20 +355,33 @@ impl ChaseHeuristics {
         }
     }
 
-    /// The chase-the-mode action for a set of states.
-    pub fn policy_action<'a>(&self, states: impl Iterator<Item = &'a ChaseState> + Clone) -> usize {
+    /// The chase-the-mode action for a set of states: toward the most frequent opponent
+    /// cell from the most frequent robot cell (each ties to the lowest cell), tag when they
+    /// coincide or there are no states.
+    pub fn policy_action<'a>(&self, states: impl Iterator<Item = &'a ChaseState>) -> usize {
         let n = self.grid.num_cells();
-        let mut stack = [0u32; 128];
+        let mut stack = [[0u32; 128]; 2];
         let mut heap = Vec::new();
-        let counts = if n <= stack.len() {
-            &mut stack[..n]
+        let (robots, opponents) = if n <= 128 {
+            let [r, o] = &mut stack;
+            (&mut r[..n], &mut o[..n])
         } else {
-            heap.resize(n, 0);
-            &mut heap[..]
+            heap.resize(2 * n, 0);
+            heap.split_at_mut(n)
         };
-        let robot = mode(states.clone().map(|s| s.robot), counts);
-        let opponent = mode(states.map(|s| s.opponent), counts);
-        match (robot, opponent) {
+        // Runs of one robot cell (all of a node's states share it when the robot's cell is
+        // observed) are counted in a register, not by a chain of increments in memory.
+        let (mut run_cell, mut run) = (0, 0);
+        for s in states {
+            if s.robot != run_cell {
+                robots[run_cell] += run;
+                (run_cell, run) = (s.robot, 0);
+            }
+            run += 1;
+            opponents[s.opponent] += 1;
+        }
+        robots[run_cell] += run;
+        match (most_frequent(robots), most_frequent(opponents)) {
             (Some(r), Some(o)) => self.grid.chase_action(r, o),
             _ => TAG,
         }
@@ -440,6 +447,32 @@ mod tests {
         assert!((p(3, 3) - 0.4).abs() < 1e-12);
         // Moving up from row 3 at column 2 is blocked: that share stays.
         assert!((p(3, 2) - 0.6).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_policy_chases_the_most_frequent_cells_with_ties_to_the_lowest() {
+        let g = tag_grid();
+        let h = ChaseHeuristics::new(&g, 0.95);
+        let state = |robot, opponent| ChaseState {
+            robot,
+            opponent,
+            tagged: false,
+        };
+        // Robot cells 20 and 27 three times each (interleaved): 20; opponent 24 wins. The
+        // opponent lies east of 20 and west of 27.
+        let states = [
+            state(20, 24),
+            state(27, 24),
+            state(27, 1),
+            state(20, 24),
+            state(20, 1),
+            state(27, 4),
+        ];
+        assert_eq!(h.policy_action(states.iter()), EAST);
+        assert_eq!(g.chase_action(27, 24), WEST);
+        let on_it = [state(7, 7), state(7, 7), state(7, 2)];
+        assert_eq!(h.policy_action(on_it.iter()), TAG);
+        assert_eq!(h.policy_action([].iter()), TAG);
     }
 
     #[test]
