@@ -233,7 +233,8 @@ struct Search<'a, M: GenerativeModel, P, U> {
     rollout_depth: usize,
     rollout_particles: usize,
     unit: f64,
-    seed: u64,
+    /// [`scenario_seed`] of each scenario.
+    scenario_seeds: Vec<u64>,
     vnodes: Vec<VNode<M::State>>,
     qnodes: Vec<QNode<M::Observation>>,
 }
@@ -279,8 +280,14 @@ impl TryRng for ScenarioStream {
     }
 }
 
-fn stream(seed: u64, scenario: u32, depth: usize) -> ScenarioStream {
-    ScenarioStream(mix(mix(seed ^ u64::from(scenario)) ^ depth as u64))
+/// The seed of one scenario's streams.
+fn scenario_seed(seed: u64, scenario: usize) -> u64 {
+    mix(seed ^ scenario as u64)
+}
+
+/// The stream of the scenario whose seed is `scenario_seed` at `depth`.
+fn stream(scenario_seed: u64, depth: usize) -> ScenarioStream {
+    ScenarioStream(mix(scenario_seed ^ depth as u64))
 }
 
 impl<M, P, U> Despot<M, P, U>
@@ -323,7 +330,7 @@ where
             rollout_depth: self.config.rollout_depth,
             rollout_particles: self.config.rollout_particles,
             unit: 1.0 / k as f64,
-            seed,
+            scenario_seeds: (0..k).map(|i| scenario_seed(seed, i)).collect(),
             vnodes: Vec::new(),
             qnodes: Vec::new(),
         };
@@ -429,7 +436,7 @@ where
         let mut seen = ObservationGroups::default();
         let mut groups: Vec<Vec<Particle<M::State>>> = Vec::new();
         for p in particles {
-            let mut rng = stream(self.seed, p.scenario, depth);
+            let mut rng = stream(self.scenario_seeds[p.scenario as usize], depth);
             let step = self.model.step(&p.state, &self.actions[a], &mut rng);
             reward += step.reward;
             if self.model.is_terminal(&step.next) {
@@ -482,7 +489,7 @@ where
         let mut ended = false;
         ids.clear();
         for p in particles.iter_mut() {
-            let mut rng = stream(self.seed, p.scenario, depth);
+            let mut rng = stream(self.scenario_seeds[p.scenario as usize], depth);
             let step = self.model.step(&p.state, &self.actions[a], &mut rng);
             reward += step.reward;
             let id = if self.model.is_terminal(&step.next) {
