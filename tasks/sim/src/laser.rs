@@ -1,7 +1,6 @@
 //! The 2D laser scanner: one ray cast per beam from the robot's centre, Gaussian range
 //! noise, random dropouts (NaN) and whole-scan dropout faults.
 
-use nalgebra::Vector2;
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
@@ -37,23 +36,27 @@ pub(crate) fn sample(
 ) -> LaserScan {
     let (angle_min, angle_increment) = beam_layout(p);
     let mut ranges = Vec::with_capacity(p.beams);
-    let dirs = (0..p.beams).map(|i| {
-        let a = pose.heading + angle_min + i as f64 * angle_increment;
-        Vector2::new(a.cos(), a.sin())
-    });
-    physics.laser_pipeline(pose.position, dirs, p.range_max, |hit| {
-        let noise: f64 = rng.sample(StandardNormal);
-        let dropped = rng.random_bool(p.dropout_probability);
-        let r = if dropout_fault || dropped {
-            f64::NAN
-        } else {
-            match hit {
-                Some(d) => (d + p.noise_sigma * noise).clamp(p.range_min, p.range_max),
-                None => f64::INFINITY,
-            }
-        };
-        ranges.push(r);
-    });
+    let first = pose.heading + angle_min;
+    physics.laser_scan(
+        pose.position,
+        first,
+        angle_increment,
+        p.beams,
+        p.range_max,
+        |hit| {
+            let noise: f64 = rng.sample(StandardNormal);
+            let dropped = rng.random_bool(p.dropout_probability);
+            let r = if dropout_fault || dropped {
+                f64::NAN
+            } else {
+                match hit {
+                    Some(d) => (d + p.noise_sigma * noise).clamp(p.range_min, p.range_max),
+                    None => f64::INFINITY,
+                }
+            };
+            ranges.push(r);
+        },
+    );
     LaserScan {
         stamp,
         angle_min,

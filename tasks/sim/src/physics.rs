@@ -2,7 +2,11 @@
 //! obstacles and target, passage blockers, contact queries and ray casts. rapier's glam
 //! types stay in this module; everything it returns is in f64 and nalgebra.
 
+use std::f64::consts::TAU;
+
 use nalgebra::{Point2, Vector2};
+use rapier2d::parry::bounding_volume::{Aabb, BoundingVolume};
+use rapier2d::parry::query::PointQuery;
 use rapier2d::prelude::*;
 
 use crate::types::Pose2;
@@ -11,7 +15,9 @@ use crate::world::{Wall, World};
 /// What a ray cast may hit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum RayTargets {
-    /// Everything but the robot (the laser).
+    /// Everything but the robot (what the laser sees; [`Physics::laser_scan`] casts its
+    /// beams without the query pipeline, and the tests compare it with this).
+    #[cfg(test)]
     AllButRobot,
     /// Only walls and passage blockers (camera occlusion, line of sight).
     Walls,
@@ -27,6 +33,9 @@ pub(crate) struct Physics {
     obstacles: Vec<RigidBodyHandle>,
     target: Option<RigidBodyHandle>,
     blockers: Vec<(String, ColliderHandle)>,
+    /// Colliders inserted since the last step: rapier's query pipeline (its broad phase)
+    /// does not see them yet, and neither does the laser, to give the same results.
+    unindexed: Vec<ColliderHandle>,
     wall_thickness: f64,
 }
 
@@ -103,6 +112,7 @@ impl Physics {
             obstacles,
             target,
             blockers: Vec::new(),
+            unindexed: Vec::new(),
             wall_thickness: world.wall_thickness,
         }
     }
@@ -145,6 +155,7 @@ impl Physics {
             .world
             .insert_collider(segment_collider(a, b, self.wall_thickness), None);
         self.blockers.push((name.to_owned(), h));
+        self.unindexed.push(h);
     }
 
     /// Opens a blocked passage again (no-op when open).
@@ -163,6 +174,7 @@ impl Physics {
     /// Advances the physics by one fixed step.
     pub(crate) fn step(&mut self) {
         self.world.step();
+        self.unindexed.clear();
     }
 
     /// The solid colliders in contact with the robot (any contact point), sorted.
@@ -217,10 +229,10 @@ impl Physics {
         })
     }
 
-    /// Runs `f` with a query pipeline filtered for `targets`; for the laser, many rays can
-    /// share one pipeline through [`Physics::laser_pipeline`].
+    /// Runs `f` with a query pipeline filtered for `targets`.
     fn with_filter<R>(&self, targets: RayTargets, f: impl FnOnce(&QueryPipeline<'_>) -> R) -> R {
         let filter = match targets {
+            #[cfg(test)]
             RayTargets::AllButRobot => QueryFilter::default().exclude_rigid_body(self.robot),
             RayTargets::Walls => QueryFilter::only_fixed(),
             RayTargets::ForMover(mover) => {
@@ -236,20 +248,270 @@ impl Physics {
         f(&self.world.query_pipeline_with_filter(filter))
     }
 
-    /// Casts many rays from one origin for the laser: for each unit direction, the distance
-    /// to the first hit within `max`, or `None`.
-    pub(crate) fn laser_pipeline(
+    /// Casts the laser's beams from one origin: beam `i` points at `first + i * increment`
+    /// (radians, world frame); for each, in order, `out` gets the distance to the first hit
+    /// within `max`, or `None`. Everything but the robot is seen.
+    ///
+    /// The result is bit for bit that of rapier's query pipeline (see the test), but each
+    /// beam is tested only against the colliders whose bounding box lies within range and
+    /// within the beam's angle, nearest first, stopping once the nearest remaining box is
+    /// farther than the best hit: the same shape ray casts, far fewer of them.
+    pub(crate) fn laser_scan(
         &self,
         origin: Point2<f64>,
-        dirs: impl Iterator<Item = Vector2<f64>>,
+        first: f64,
+        increment: f64,
+        beams: usize,
         max: f64,
         mut out: impl FnMut(Option<f64>),
     ) {
-        self.with_filter(RayTargets::AllButRobot, |qp| {
-            for d in dirs {
-                let ray = Ray::new(v2(origin), Vector::new(d.x as f32, d.y as f32));
-                out(qp.cast_ray(&ray, max as f32, true).map(|(_, t)| t as f64));
+        let o = v2(origin);
+        let max = max as f32;
+        let mut candidates: Vec<BeamCandidate<'_>> = self
+            .world
+            .colliders
+            .iter()
+            .filter(|(h, co)| {
+                co.is_enabled() && co.parent() != Some(self.robot) && !self.unindexed.contains(h)
+            })
+            .filter_map(|(_, co)| {
+                let aabb = co.compute_aabb().loosened(LASER_MARGIN);
+                let near = aabb.distance_to_local_point(o, true);
+                (near <= max).then(|| BeamCandidate {
+                    shape: co.shape(),
+                    pose: co.position(),
+                    near,
+                    beams: beam_range(&aabb, origin, near, first, increment, beams),
+                })
+            })
+            .collect();
+        candidates.sort_by(|a, b| a.near.total_cmp(&b.near));
+        // Per beam, the candidates' indices nearest first (a counting sort by beam).
+        let mut start = vec![0u32; beams + 1];
+        for c in &candidates {
+            c.for_each_beam(beams, |i| start[i + 1] += 1);
+        }
+        for i in 0..beams {
+            start[i + 1] += start[i];
+        }
+        let mut fill = start.clone();
+        let mut lists = vec![0u16; start[beams] as usize];
+        for (k, c) in candidates.iter().enumerate() {
+            c.for_each_beam(beams, |i| {
+                lists[fill[i] as usize] = k as u16;
+                fill[i] += 1;
+            });
+        }
+        for i in 0..beams {
+            let a = first + i as f64 * increment;
+            let ray = Ray::new(o, Vector::new(a.cos() as f32, a.sin() as f32));
+            // As rapier's best-first search: a hit counts when strictly nearer than the best
+            // so far (at first `max`).
+            let mut best: Option<f32> = None;
+            let mut bound = max;
+            for &k in &lists[start[i] as usize..start[i + 1] as usize] {
+                let c = &candidates[k as usize];
+                if c.near > bound {
+                    break;
+                }
+                if let Some(t) = c.shape.cast_ray(c.pose, &ray, bound, true)
+                    && t < bound
+                {
+                    best = Some(t);
+                    bound = t;
+                }
             }
-        });
+            out(best.map(f64::from));
+        }
+    }
+}
+
+/// How much the laser enlarges bounding boxes, metres, so that rounding never makes a box
+/// look nearer or narrower than its shape.
+const LASER_MARGIN: f32 = 1e-3;
+
+/// How much the laser widens a box's angular extent, radians (far more than the rounding
+/// of a beam's direction).
+const LASER_ANGLE_MARGIN: f64 = 1e-4;
+
+/// A collider the laser may hit.
+struct BeamCandidate<'a> {
+    shape: &'a dyn Shape,
+    pose: &'a Pose,
+    /// Distance from the scan's origin to the collider's enlarged bounding box (0 inside).
+    near: f32,
+    /// The beams that may hit it: `None` for all, else inclusive index ranges (at most
+    /// three, for the box's angular extent shifted by -2 pi, 0 and 2 pi).
+    beams: Option<[(usize, usize); 3]>,
+}
+
+impl BeamCandidate<'_> {
+    fn for_each_beam(&self, beams: usize, mut f: impl FnMut(usize)) {
+        match self.beams {
+            None => (0..beams).for_each(f),
+            Some(ranges) => {
+                for (lo, hi) in ranges {
+                    (lo..=hi).filter(|&i| i < beams).for_each(&mut f);
+                }
+            }
+        }
+    }
+}
+
+/// The beams (`first + i * increment`, `i < beams`) whose direction lies within the angular
+/// extent of `aabb` seen from `origin` (widened by [`LASER_ANGLE_MARGIN`]); `None` for all
+/// beams (origin in or at the box, or a single beam).
+fn beam_range(
+    aabb: &Aabb,
+    origin: Point2<f64>,
+    near: f32,
+    first: f64,
+    increment: f64,
+    beams: usize,
+) -> Option<[(usize, usize); 3]> {
+    if near <= LASER_MARGIN || increment <= 0.0 || beams < 2 {
+        return None;
+    }
+    let angle = |p: Vector| (p.y as f64 - origin.y).atan2(p.x as f64 - origin.x);
+    let centre = angle(aabb.center());
+    let (mut lo, mut hi) = (0.0f64, 0.0f64);
+    for corner in aabb.vertices() {
+        let d = crate::types::normalize_angle(angle(corner) - centre);
+        lo = lo.min(d);
+        hi = hi.max(d);
+    }
+    let (lo, hi) = (
+        centre + lo - LASER_ANGLE_MARGIN,
+        centre + hi + LASER_ANGLE_MARGIN,
+    );
+    let last = (beams - 1) as f64;
+    let mut ranges = [(1, 0); 3];
+    for (range, shift) in ranges.iter_mut().zip([-TAU, 0.0, TAU]) {
+        let i_lo = ((lo + shift - first) / increment).ceil().max(0.0);
+        let i_hi = ((hi + shift - first) / increment).floor().min(last);
+        if i_lo <= i_hi {
+            *range = (i_lo as usize, i_hi as usize);
+        }
+    }
+    Some(ranges)
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    use super::*;
+    use crate::laser::beam_layout;
+    use crate::params::LaserParams;
+    use crate::world::World;
+
+    /// The laser's beams cast one by one through rapier's query pipeline.
+    fn pipeline_scan(physics: &Physics, pose: &Pose2, p: &LaserParams) -> Vec<Option<u64>> {
+        let (angle_min, increment) = beam_layout(p);
+        (0..p.beams)
+            .map(|i| {
+                let a = pose.heading + angle_min + i as f64 * increment;
+                physics
+                    .cast(
+                        pose.position,
+                        Vector2::new(a.cos(), a.sin()),
+                        p.range_max,
+                        RayTargets::AllButRobot,
+                    )
+                    .map(f64::to_bits)
+            })
+            .collect()
+    }
+
+    fn fast_scan(physics: &Physics, pose: &Pose2, p: &LaserParams) -> Vec<Option<u64>> {
+        let (angle_min, increment) = beam_layout(p);
+        let mut out = Vec::new();
+        physics.laser_scan(
+            pose.position,
+            pose.heading + angle_min,
+            increment,
+            p.beams,
+            p.range_max,
+            |hit| out.push(hit.map(f64::to_bits)),
+        );
+        out
+    }
+
+    /// Random poses all over each world (in walls too), several layouts (full circle, a
+    /// narrow field of view, one beam, long range), a passage closed just now: the laser's
+    /// own caster gives the query pipeline's results bit for bit.
+    #[test]
+    fn the_laser_caster_gives_the_query_pipelines_results_bit_for_bit() {
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let defaults = LaserParams {
+            beams: 360,
+            field_of_view: TAU,
+            range_min: 0.1,
+            range_max: 8.0,
+            noise_sigma: 0.0,
+            dropout_probability: 0.0,
+        };
+        let layouts = [
+            defaults.clone(),
+            LaserParams {
+                beams: 97,
+                field_of_view: 1.3,
+                ..defaults.clone()
+            },
+            LaserParams {
+                beams: 1,
+                field_of_view: 0.0,
+                ..defaults.clone()
+            },
+            LaserParams {
+                beams: 720,
+                range_max: 30.0,
+                ..defaults.clone()
+            },
+        ];
+        let mut hits = 0;
+        let mut misses = 0;
+        for name in crate::world::BUILTIN_WORLDS {
+            let world = World::builtin(name).unwrap();
+            let obstacles: Vec<(Point2<f64>, f64)> = world
+                .obstacles
+                .iter()
+                .map(|o| match &o.motion {
+                    crate::world::ObstacleMotion::Patrol(points) => (points[0], o.radius),
+                    crate::world::ObstacleMotion::Bounce { start, .. } => (*start, o.radius),
+                })
+                .collect();
+            let target = world.target.as_ref().map(|t| (t.start, t.radius));
+            let mut physics =
+                Physics::new(&world, &world.robot_start, 0.2, 0.05, &obstacles, target);
+            for round in 0..2 {
+                if let (1, Some(p)) = (round, world.passages.first()) {
+                    // Closed after the last step: neither caster sees it yet.
+                    physics.block(&p.name, p.a, p.b);
+                }
+                for _ in 0..150 {
+                    let pose = Pose2::new(
+                        rng.random_range(-0.5..world.width + 0.5),
+                        rng.random_range(-0.5..world.height + 0.5),
+                        rng.random_range(-4.0..4.0),
+                    );
+                    for p in &layouts {
+                        let expected = pipeline_scan(&physics, &pose, p);
+                        hits += expected.iter().filter(|h| h.is_some()).count();
+                        misses += expected.iter().filter(|h| h.is_none()).count();
+                        assert_eq!(fast_scan(&physics, &pose, p), expected, "{name} {pose:?}");
+                    }
+                }
+                for (i, (p, _)) in obstacles.iter().enumerate() {
+                    physics.move_obstacle(i, p + Vector2::new(0.3, -0.2));
+                }
+                physics.step();
+            }
+        }
+        assert!(
+            hits > 10_000 && misses > 10_000,
+            "{hits} hits, {misses} misses"
+        );
     }
 }
