@@ -1,6 +1,31 @@
 //! The real-time-factor benchmark shared by `harness sim bench` and the criterion bench:
 //! a fixed command pattern at the control rate, the default 360-beam laser at 10 Hz, the
 //! world's moving obstacles, optionally recording to MCAP in memory.
+//!
+//! # Measured figures
+//!
+//! `harness sim bench --world W --seconds 600 --record` (release build, fastest of 3 runs,
+//! one core), 2026-12-13 21:49 UTC, `uptime` load average 1.8 and falling (the machine
+//! otherwise idle):
+//!
+//! | world | real-time factor | recorded run, s | recorder, s | recorder / simulation | MCAP bytes |
+//! |---|---|---|---|---|---|
+//! | t1 | 4339 | 0.255 | 0.107 | 73 % | 38.9 M |
+//! | t2 | 3400 | 0.306 | 0.122 | 66 % | 43.5 M |
+//! | t3 | 4420 | 0.242 | 0.101 | 71 % | 38.9 M |
+//! | t4 | 4059 | 0.268 | 0.110 | 69 % | 40.0 M |
+//!
+//! Before the laser's own caster ([`crate::laser`], bit for bit the query pipeline's
+//! results) and the typed recorder ([`crate::messages`]), the same run of the code then in
+//! main gave, minutes apart at the same load, t2: real-time factor 1403 (0.428 s), recording
+//! +0.470 s (110 %). So the recorder is 3.9 times cheaper (0.47 s to 0.12 s per 600
+//! simulated seconds: 72,000 messages, 1.7 µs each) and the simulation 2.4 times faster.
+//! The recording overhead target (under 20 % of simulation time) is not met: the recorder
+//! now costs 66-73 % of the faster simulation (28 % of the old one). What remains is JSON
+//! number formatting (360 ranges as `f32` per scan, four poses as `f64` per step) and
+//! copying; less would need fewer digits (less data) or a binary encoding (CDR or
+//! protobuf schemas, which Foxglove also displays). With recording, the real-time factor
+//! is still about 2000 (t2: 600 / 0.306 s).
 
 use std::io::Cursor;
 use std::time::{Duration, Instant};
