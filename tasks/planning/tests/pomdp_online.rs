@@ -154,6 +154,30 @@ fn the_default_policy_bound_is_its_exact_value_to_the_depth_cut() {
 }
 
 #[test]
+fn reusing_the_parents_rollout_for_the_default_actions_children_changes_nothing() {
+    // With rollouts as long as the tree, cutting them at `max_depth` steps cuts nothing,
+    // so the plans with and without reuse (which needs uncut rollouts) must be identical.
+    let model = Tag::new();
+    let h = model.heuristics();
+    let mut rng = ChaCha8Rng::seed_from_u64(4);
+    let belief = ParticleBelief::initial(&model, 400, &mut rng);
+    let plan = |rollout_depth| {
+        let config = DespotConfig {
+            scenarios: 60,
+            max_depth: 30,
+            budget: SearchBudget::Trials(25),
+            rollout_depth,
+            ..DespotConfig::default()
+        };
+        Despot::new(&model, config, h.clone(), h.clone()).plan(&model, &belief)
+    };
+    let reused = plan(31);
+    assert_eq!(reused, plan(30));
+    assert_eq!(reused, plan(usize::MAX));
+    assert!(reused.nodes > 25, "{} nodes", reused.nodes);
+}
+
+#[test]
 fn a_cpu_time_budget_runs_trials_until_it_is_spent() {
     let model = Tag::new();
     let h = model.heuristics();

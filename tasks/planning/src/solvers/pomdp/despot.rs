@@ -201,6 +201,10 @@ struct VNode<S> {
     lower: f64,
     upper: f64,
     default_lower: f64,
+    /// The default policy's first action from this node and the rollout values of the
+    /// nodes it leads to (in observation first-seen order), when they are exactly what
+    /// those nodes' own rollouts would give.
+    default_children: Option<(usize, Vec<f64>)>,
     children: Vec<usize>,
     parent: Option<usize>,
 }
@@ -334,7 +338,7 @@ where
             vnodes: Vec::new(),
             qnodes: Vec::new(),
         };
-        search.add_vnode(particles, 0, None);
+        search.add_vnode(particles, 0, None, None);
         let mut trials = 0;
         loop {
             let done = match self.config.budget {
@@ -392,15 +396,31 @@ where
         particles: Vec<Particle<M::State>>,
         depth: usize,
         parent: Option<usize>,
+        known_lower: Option<f64>,
     ) -> usize {
         let weight = particles.len() as f64 * self.unit;
+        let mut default_children = None;
         let (lower, upper) = if depth >= self.max_depth {
             (0.0, 0.0)
         } else {
             let m = self.rollout_particles.max(1);
-            let lower = if particles.len() > m {
+            let lower = if let Some(known) = known_lower {
+                known
+            } else if particles.len() > m {
                 self.rollout(&particles[..m], depth, self.rollout_depth) * particles.len() as f64
                     / m as f64
+            } else if self.rollout_depth > self.max_depth {
+                // Uncut rollouts from the children equal the parts of this one.
+                let mut record = (0, Vec::new());
+                let value = self.rollout_in(
+                    &mut particles.clone(),
+                    &mut Vec::new(),
+                    depth,
+                    self.rollout_depth,
+                    Some(&mut record),
+                );
+                default_children = Some(record);
+                value
             } else {
                 self.rollout(&particles, depth, self.rollout_depth)
             };
@@ -418,6 +438,7 @@ where
             lower,
             upper,
             default_lower: lower,
+            default_children,
             children: Vec::new(),
             parent,
         });
@@ -460,18 +481,20 @@ where
 
     /// The default policy's value of a node's particles (weighted sum, from `depth`).
     fn rollout(&self, particles: &[Particle<M::State>], depth: usize, steps: usize) -> f64 {
-        self.rollout_in(&mut particles.to_vec(), &mut Vec::new(), depth, steps)
+        self.rollout_in(&mut particles.to_vec(), &mut Vec::new(), depth, steps, None)
     }
 
     /// [`Search::rollout`] stepping `particles` in place: they stay together while they
     /// share observations and are split into one set per observation when they do not.
-    /// `ids` is scratch space for the particles' groups.
+    /// `ids` is scratch space for the particles' groups; `record`, if given, receives the
+    /// first action and the value of each set it leads to.
     fn rollout_in(
         &self,
         particles: &mut Vec<Particle<M::State>>,
         ids: &mut Vec<u32>,
         depth: usize,
         steps: usize,
+        mut record: Option<&mut (usize, Vec<f64>)>,
     ) -> f64 {
         if particles.is_empty() || depth >= self.max_depth {
             return 0.0;
@@ -484,6 +507,9 @@ where
             return tail * self.unit;
         }
         let a = self.policy.action(self.model, particles);
+        if let Some(r) = record.as_deref_mut() {
+            r.0 = a;
+        }
         let mut reward = 0.0;
         let mut seen = ObservationGroups::default();
         let mut ended = false;
@@ -506,7 +532,13 @@ where
                 let mut alive = ids.iter();
                 particles.retain(|_| alive.next() != Some(&u32::MAX));
             }
-            self.rollout_in(particles, ids, depth + 1, steps - 1)
+            let value = self.rollout_in(particles, ids, depth + 1, steps - 1, None);
+            if let Some(r) = record
+                && !particles.is_empty()
+            {
+                r.1.push(value);
+            }
+            value
         } else {
             // The first group stays in place, the others move out.
             let mut others: Vec<Vec<Particle<M::State>>> =
@@ -518,9 +550,14 @@ where
             }
             let mut first = ids.iter();
             particles.retain(|_| first.next() == Some(&0));
-            let mut future = self.rollout_in(particles, ids, depth + 1, steps - 1);
+            let mut values = Vec::with_capacity(others.len() + 1);
+            values.push(self.rollout_in(particles, ids, depth + 1, steps - 1, None));
             for g in &mut others {
-                future += self.rollout_in(g, ids, depth + 1, steps - 1);
+                values.push(self.rollout_in(g, ids, depth + 1, steps - 1, None));
+            }
+            let future = values.iter().fold(0.0, |sum, v| sum + v);
+            if let Some(r) = record {
+                r.1 = values;
             }
             future
         };
@@ -530,9 +567,14 @@ where
     fn expand(&mut self, v: usize) {
         let depth = self.vnodes[v].depth;
         let particles = std::mem::take(&mut self.vnodes[v].particles);
+        let known = self.vnodes[v].default_children.take();
         let mut children = Vec::with_capacity(self.actions.len());
         for a in 0..self.actions.len() {
             let (reward, groups) = self.step_all(&particles, a, depth);
+            let lowers = known
+                .as_ref()
+                .filter(|(default, values)| *default == a && values.len() == groups.len())
+                .map(|(_, values)| values);
             let q = self.qnodes.len();
             self.qnodes.push(QNode {
                 parent: v,
@@ -542,8 +584,9 @@ where
                 upper: 0.0,
             });
             let mut kids = Vec::with_capacity(groups.len());
-            for (o, g) in groups {
-                kids.push((o, self.add_vnode(g, depth + 1, Some(q))));
+            for (i, (o, g)) in groups.into_iter().enumerate() {
+                let lower = lowers.map(|l| l[i]);
+                kids.push((o, self.add_vnode(g, depth + 1, Some(q), lower)));
             }
             self.qnodes[q].children = kids;
             self.update_qnode(q);
