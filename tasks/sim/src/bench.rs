@@ -5,8 +5,10 @@
 //! # Measured figures
 //!
 //! `harness sim bench --world W --seconds 600 --record` (release build, fastest of 3 runs,
-//! one core), 2026-12-13 21:49 UTC, `uptime` load average 1.8 and falling (the machine
-//! otherwise idle):
+//! one core), 2026-12-13 21:49 UTC, `uptime` load average 1.8 (another engineer's benchmark
+//! was running, two processes at about 60 % of a core each, so these may be a little low;
+//! a repeat at 21:59, load 1.1 with another benchmark starting, gave within 5 %: t1 4301,
+//! t2 3281, t3 4416, t4 3902, recorder 65-69 %):
 //!
 //! | world | real-time factor | recorded run, s | recorder, s | recorder / simulation | MCAP bytes |
 //! |---|---|---|---|---|---|
