@@ -295,10 +295,10 @@ impl Physics {
             start[i + 1] += start[i];
         }
         let mut fill = start.clone();
-        let mut lists = vec![0u16; start[beams] as usize];
+        let mut lists = vec![0u32; start[beams] as usize];
         for (k, c) in candidates.iter().enumerate() {
             c.for_each_beam(beams, |i| {
-                lists[fill[i] as usize] = k as u16;
+                lists[fill[i] as usize] = k as u32;
                 fill[i] += 1;
             });
         }
