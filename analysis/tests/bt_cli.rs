@@ -1,24 +1,13 @@
 //! `harness bt trace|bench|dot` as researchers and our checks use them.
 
 use std::io::Write;
-use std::process::{Command, Output};
 
-fn run_harness(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_harness"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the harness binary starts")
-}
+mod common;
 
-fn stdout(out: &std::process::Output) -> String {
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
+use common::{harness, scratch_path, stdout};
 
 fn temp_tree(name: &str, body: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("harness-bt-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(name);
+    let path = scratch_path("bt_cli", name);
     let mut f = std::fs::File::create(&path).unwrap();
     write!(
         f,
@@ -30,7 +19,7 @@ fn temp_tree(name: &str, body: &str) -> std::path::PathBuf {
 
 #[test]
 fn trace_prints_the_documented_example_exactly() {
-    let out = run_harness(&[
+    let out = harness(&[
         "bt",
         "trace",
         "tests/bt_trees/reactive_example.xml",
@@ -50,12 +39,12 @@ fn trace_prints_the_documented_example_exactly() {
 
 #[test]
 fn trace_uses_a_virtual_clock_of_dt_seconds_per_tick() {
-    let out = run_harness(&["bt", "trace", "tests/bt_trees/timeout.xml", "--ticks", "4"]);
+    let out = harness(&["bt", "trace", "tests/bt_trees/timeout.xml", "--ticks", "4"]);
     assert_eq!(
         stdout(&out),
         "tick 1: Slow:R -> RUNNING\ntick 2: Slow:R -> RUNNING\ntick 3: Slow:R -> RUNNING\ntick 4: ~Slow -> FAILURE\n"
     );
-    let out = run_harness(&[
+    let out = harness(&[
         "bt",
         "trace",
         "tests/bt_trees/timeout.xml",
@@ -73,7 +62,7 @@ fn trace_uses_a_virtual_clock_of_dt_seconds_per_tick() {
 #[test]
 fn a_tick_without_events_prints_an_empty_event_list() {
     let path = temp_tree("empty.xml", "<AlwaysSuccess/>");
-    let out = run_harness(&["bt", "trace", path.to_str().unwrap(), "--ticks", "2"]);
+    let out = harness(&["bt", "trace", path.to_str().unwrap(), "--ticks", "2"]);
     assert_eq!(stdout(&out), "tick 1: -> SUCCESS\ntick 2: -> SUCCESS\n");
 }
 
@@ -98,7 +87,7 @@ fn trace_errors_go_to_stderr_with_a_non_zero_exit() {
     ];
     for (file, body, message) in cases {
         let path = temp_tree(file, body);
-        let out = run_harness(&["bt", "trace", path.to_str().unwrap(), "--ticks", "1"]);
+        let out = harness(&["bt", "trace", path.to_str().unwrap(), "--ticks", "1"]);
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(!out.status.success(), "{file} should fail");
         assert!(err.contains(message), "{file}: {err}");
@@ -108,7 +97,7 @@ fn trace_errors_go_to_stderr_with_a_non_zero_exit() {
         );
         assert!(out.stdout.is_empty(), "{file}: nothing on stdout");
     }
-    let out = run_harness(&["bt", "trace", "/no/such.xml", "--ticks", "1"]);
+    let out = harness(&["bt", "trace", "/no/such.xml", "--ticks", "1"]);
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("/no/such.xml"));
 }
@@ -119,7 +108,7 @@ fn bench_prints_its_figures_as_the_last_line() {
         "bench.xml",
         "<Sequence><AlwaysSuccess/><AlwaysSuccess/><Inverter><AlwaysFailure/></Inverter></Sequence>",
     );
-    let out = run_harness(&["bt", "bench", path.to_str().unwrap(), "--ticks", "20000"]);
+    let out = harness(&["bt", "bench", path.to_str().unwrap(), "--ticks", "20000"]);
     assert!(
         out.status.success(),
         "{}",
@@ -142,7 +131,7 @@ fn bench_prints_its_figures_as_the_last_line() {
 
 #[test]
 fn dot_prints_a_digraph() {
-    let out = run_harness(&["bt", "dot", "tests/bt_trees/reactive_example.xml"]);
+    let out = harness(&["bt", "dot", "tests/bt_trees/reactive_example.xml"]);
     assert!(out.status.success());
     let text = stdout(&out);
     assert!(text.starts_with("digraph behavior_tree {"), "{text}");

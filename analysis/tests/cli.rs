@@ -1,17 +1,12 @@
 //! The harness binary as a new user meets it.
 
-use std::process::{Command, Output};
+mod common;
 
-fn run_harness(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_harness"))
-        .args(args)
-        .output()
-        .expect("the harness binary starts")
-}
+use common::harness;
 
 #[test]
 fn no_arguments_prints_help_and_lists_subcommands() {
-    let out = run_harness(&[]);
+    let out = harness(&[]);
     let text =
         String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr);
     assert!(
@@ -22,7 +17,7 @@ fn no_arguments_prints_help_and_lists_subcommands() {
 
 #[test]
 fn unknown_subcommand_is_an_error() {
-    let out = run_harness(&["no-such-command"]);
+    let out = harness(&["no-such-command"]);
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("no-such-command"));
 }

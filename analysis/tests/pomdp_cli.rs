@@ -2,7 +2,7 @@
 //! promise, deterministic fixed-effort runs, and clear errors for bad input.
 
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::Output;
 
 const TIGER: &str = "\
 # Tiger (Kaelbling, Littman and Cassandra 1998)
@@ -32,26 +32,13 @@ R: open-right : tiger-left : * : * 10
 R: open-right : tiger-right : * : * -100
 ";
 
-fn harness(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_harness"))
-        .args(args)
-        .output()
-        .expect("the harness binary starts")
-}
+mod common;
 
-fn stdout(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
+use common::{harness, scratch_path, stderr, stdout};
 
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
-
-/// Writes `text` to a file of this test's own under cargo's scratch directory.
+/// Writes `text` to a file of this test crate's own scratch directory.
 fn scratch_file(name: &str, text: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("pomdp_cli");
-    std::fs::create_dir_all(&dir).expect("scratch directory");
-    let path = dir.join(name);
+    let path = scratch_path("pomdp_cli", name);
     std::fs::write(&path, text).expect("scratch file");
     path
 }

@@ -1,34 +1,19 @@
 //! `harness sim show|bench` as researchers and our checks use them.
 
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::Output;
 
-fn run_harness(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_harness"))
-        .args(args)
-        .output()
-        .expect("the harness binary starts")
-}
+mod common;
 
-fn stdout(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
+use common::{harness, scratch_path, stderr, stdout};
 
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
-
-/// A fresh file path in this test run's own directory.
+/// A fresh file path in this test crate's own scratch directory.
 fn temp_file(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("harness-sim-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(name);
-    let _ = std::fs::remove_file(&path);
-    path
+    scratch_path("sim_cli", name)
 }
 
 fn show(world: &str, out: &std::path::Path) -> Output {
-    run_harness(&[
+    harness(&[
         "sim",
         "show",
         "--world",
@@ -117,7 +102,7 @@ fn last_line_figures(out: &Output) -> [f64; 3] {
 fn bench_t1_5s(extra: &[&str]) -> Output {
     let mut args = vec!["sim", "bench", "--world", "t1", "--seconds", "5"];
     args.extend(extra);
-    let out = run_harness(&args);
+    let out = harness(&args);
     let [s, w, r] = last_line_figures(&out);
     assert!((s - 5.0).abs() < 0.051, "{s}");
     // wall_seconds is printed to 0.1 ms, the factor to 0.1.
@@ -153,7 +138,7 @@ fn bench_with_recording_also_prints_the_overhead() {
 
 #[test]
 fn bench_refuses_a_non_positive_duration() {
-    let out = run_harness(&["sim", "bench", "--world", "t1", "--seconds", "0"]);
+    let out = harness(&["sim", "bench", "--world", "t1", "--seconds", "0"]);
     assert!(!out.status.success());
     assert!(stderr(&out).contains("--seconds"), "{}", stderr(&out));
 }
