@@ -165,6 +165,9 @@ fn bench_rejects_bad_budgets() {
     let out = bench("5", &["--simulations", "0"]);
     assert!(!out.status.success());
     assert!(stderr(&out).contains("--simulations"), "{}", stderr(&out));
+    let out = bench("5", &["--simulations", "5", "--lambda=-1"]);
+    assert!(!out.status.success());
+    assert!(stderr(&out).contains("--lambda"), "{}", stderr(&out));
     let out = bench("5", &["--simulations", "5", "--cpu-time"]);
     assert!(!out.status.success());
     assert!(stderr(&out).contains("--cpu-time"), "{}", stderr(&out));

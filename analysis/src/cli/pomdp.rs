@@ -95,6 +95,9 @@ pub struct BenchArgs {
     /// Particles a new node's default-policy value is estimated from at most.
     #[arg(long)]
     pub rollout_particles: Option<usize>,
+    /// DESPOT's regularization constant lambda (0: none).
+    #[arg(long, default_value_t = 0.0)]
+    pub lambda: f64,
     /// Episodes run in parallel.
     #[arg(long, default_value_t = 1)]
     pub threads: usize,
@@ -176,6 +179,12 @@ fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
         (None, Some(k)) if k > 0 => SearchBudget::Trials(k),
         _ => bail!("--simulations must be at least 1"),
     };
+    if !(args.lambda >= 0.0 && args.lambda.is_finite()) {
+        bail!(
+            "--lambda must be a finite number at least 0, got {}",
+            args.lambda
+        );
+    }
     if args.scenarios == 0 || args.particles == 0 || args.threads == 0 {
         bail!("--scenarios, --particles and --threads must be at least 1");
     }
@@ -185,6 +194,7 @@ fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
         budget,
         rollout_depth: args.rollout_depth.unwrap_or(defaults.rollout_depth),
         rollout_particles: args.rollout_particles.unwrap_or(defaults.rollout_particles),
+        lambda: args.lambda,
         ..defaults
     };
     let filter = FilterConfig {
@@ -193,7 +203,7 @@ fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
     };
     println!(
         "problem={:?} episodes={} budget={budget:?} scenarios={} particles={} max_steps={} \
-         seed={} threads={} rollout_depth={} rollout_particles={}",
+         seed={} threads={} rollout_depth={} rollout_particles={} lambda={}",
         args.problem,
         args.episodes,
         args.scenarios,
@@ -202,7 +212,8 @@ fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
         args.seed,
         args.threads,
         limit(despot.rollout_depth),
-        limit(despot.rollout_particles)
+        limit(despot.rollout_particles),
+        despot.lambda
     );
     let episodes = match args.problem {
         Problem::Tiger => {

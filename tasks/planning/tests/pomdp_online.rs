@@ -178,6 +178,42 @@ fn reusing_the_parents_rollout_for_the_default_actions_children_changes_nothing(
 }
 
 #[test]
+fn an_overwhelming_regularization_keeps_only_the_roots_lookahead() {
+    // With lambda beyond every value, each node below the root keeps its default policy,
+    // so a large tree chooses what a tree of just the root's children chooses; without
+    // lambda the large tree sometimes chooses otherwise.
+    let model = Tag::new();
+    let h = model.heuristics();
+    let plan = |belief: &ParticleBelief<ChaseState>, trials, xi, lambda| {
+        let config = DespotConfig {
+            scenarios: 80,
+            max_depth: 40,
+            budget: SearchBudget::Trials(trials),
+            xi,
+            lambda,
+            ..DespotConfig::default()
+        };
+        Despot::new(&model, config, h.clone(), h.clone())
+            .plan(&model, belief)
+            .action
+    };
+    let mut differing = 0;
+    for seed in 0..12 {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let belief = ParticleBelief::initial(&model, 300, &mut rng);
+        let lookahead = plan(&belief, 1, 1e9, 0.0);
+        assert_eq!(plan(&belief, 60, 0.95, 1e12), lookahead, "seed {seed}");
+        if plan(&belief, 60, 0.95, 0.0) != lookahead {
+            differing += 1;
+        }
+    }
+    assert!(
+        differing > 0,
+        "the search never changed the lookahead's choice"
+    );
+}
+
+#[test]
 fn a_cpu_time_budget_runs_trials_until_it_is_spent() {
     let model = Tag::new();
     let h = model.heuristics();

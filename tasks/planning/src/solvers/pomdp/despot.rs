@@ -113,6 +113,11 @@ pub struct DespotConfig {
     /// A new node's default-policy value is estimated from at most this many of its
     /// particles (the first ones, in scenario order), scaled to all of them.
     pub rollout_particles: usize,
+    /// Regularization constant lambda (Somani et al. 2013): the root action maximizes the
+    /// tree policy's value minus lambda per belief node where it departs from the default
+    /// policy (in discounted reward averaged over scenarios), so that small scenario sets
+    /// are not overfitted; 0 is plain DESPOT.
+    pub lambda: f64,
 }
 
 impl Default for DespotConfig {
@@ -125,6 +130,7 @@ impl Default for DespotConfig {
             seed: 0,
             rollout_depth: usize::MAX,
             rollout_particles: usize::MAX,
+            lambda: 0.0,
         }
     }
 }
@@ -360,12 +366,18 @@ where
             }
         }
         let root = &search.vnodes[0];
-        let best = root
-            .children
+        let values: Vec<f64> = if self.config.lambda > 0.0 {
+            search.regularized_action_values(self.config.lambda)
+        } else {
+            root.children
+                .iter()
+                .map(|&q| search.qnodes[q].lower)
+                .collect()
+        };
+        let best = values
             .iter()
             .enumerate()
-            .fold((0, f64::NEG_INFINITY), |best, (a, &q)| {
-                let l = search.qnodes[q].lower;
+            .fold((0, f64::NEG_INFINITY), |best, (a, &l)| {
                 if l > best.1 { (a, l) } else { best }
             })
             .0;
@@ -595,6 +607,33 @@ where
         self.vnodes[v].particles = particles;
         self.vnodes[v].children = children;
         self.update_vnode(v);
+    }
+
+    /// The value of each root action under the regularized objective: bottom-up, a node
+    /// takes the better of its default policy and its best action minus `lambda` (scaled
+    /// to the node's depth, since values are kept relative to their node).
+    fn regularized_action_values(&self, lambda: f64) -> Vec<f64> {
+        let mut value = vec![0.0; self.vnodes.len()];
+        let action_value = |q: usize, value: &[f64]| {
+            let node = &self.qnodes[q];
+            let future: f64 = node.children.iter().map(|&(_, c)| value[c]).sum();
+            node.reward + self.gamma * future
+        };
+        // Children are created after their parents, so they come later in the arena.
+        for v in (1..self.vnodes.len()).rev() {
+            let node = &self.vnodes[v];
+            let penalty = lambda / self.gamma.powi(node.depth as i32);
+            value[v] = node
+                .children
+                .iter()
+                .map(|&q| action_value(q, &value) - penalty)
+                .fold(node.default_lower, f64::max);
+        }
+        self.vnodes[0]
+            .children
+            .iter()
+            .map(|&q| action_value(q, &value))
+            .collect()
     }
 
     fn update_qnode(&mut self, q: usize) {
