@@ -11,13 +11,12 @@
 //!
 //! # Measured figures
 //!
-//! Release builds through `harness pomdp ...` on the shared 2-core machine while five other
-//! engineers were building and testing (load average 11 to 18), so wall-clock budgets
-//! bought much less CPU than on an idle machine: the offline Tag run below got 45.6 s of CPU
-//! in its 120 s. Facts about the problems: `shared/reference/pomdp-benchmarks.md`.
+//! Release builds through `harness pomdp ...` on the shared 2-core machine. Facts about the
+//! problems: `shared/reference/pomdp-benchmarks.md`.
 //!
 //! Offline solver (`pomdp solve`, defaults: precision 1e-3, trials aiming at half the
-//! current gap, depth 200):
+//! current gap, depth 200), measured at load average 11 to 18 (the offline Tag run got
+//! 45.6 s of CPU in its 120 s of wall-clock time):
 //! - Tiger (`data/tiger.pomdp`): lower 19.37082, upper 19.37176 (target 19.3713 within
 //!   1e-3) after 55 trials in 0.09 s; the policy graph has 5 nodes, the optimal
 //!   listen-until-two-ahead plan, with every door opening and every cancelling pair of
@@ -27,24 +26,44 @@
 //!   bound closes slowly, so the run ends at the time limit), 1175 trials, 442 alpha
 //!   vectors after pruning, 32872 upper-bound points.
 //!
-//! Online planner (`pomdp bench`, DESPOT with K = 500 scenarios, depth 90, xi = 0.95, no
-//! regularization, full-length rollouts of the default policy over all of a node's
-//! particles, 5000 belief particles with 5% reinvigoration, at most 100 steps, 0.1 s of
-//! wall-clock search per step). The budget is checked between trials, and under this load a
-//! single trial often took longer than the budget, so the search ran only about 2 trials per
-//! step on Tag: the figures measure the planner starved of CPU, not at its design point.
-//! - Tag, 500 episodes, seed 2026, 2 episodes in parallel: mean discounted reward -7.968,
-//!   stderr 0.262, 21.8 steps per episode, 2.1 trials per step, every episode ended with a
-//!   tag. This misses the target of -6.6 (published at 1 s per step: AR-DESPOT
-//!   -6.26 +- 0.28, POMCP -7.14 +- 0.28). Pilots (same settings unless noted): 30 episodes
-//!   seed 1, -6.74 +- 1.06; 40 episodes seed 7 with rollouts cut at 20 steps over 100
-//!   particles, -7.35 +- 0.82 (7.9 trials per step); the same with K = 100 and all
-//!   particles, -8.60 +- 0.79 (13.8 trials per step).
-//! - LaserTag, 500 episodes, seed 2026: mean discounted reward -10.262, stderr 0.287, 30.4
-//!   steps per episode, 59.8 trials per step, 473 episodes ended with a tag (a 100-episode
-//!   pilot with the same seed: -9.93 +- 0.59).
-//!   Published at 1 s per step: AR-DESPOT -9.34 +- 0.26, POMCP -19.58 +- 0.06 (on a
-//!   different random map).
+//! Online planner (`pomdp bench`): DESPOT with depth 90, xi = 0.95, full-length rollouts of
+//! the default policy over all of a node's particles, 5000 belief particles with 5%
+//! reinvigoration, at most 100 steps, 0.1 s of search per step. The budget is the planning
+//! thread's CPU time (`--cpu-time`): the machine was shared with builds and other
+//! benchmarks, and a wall-clock budget would have measured the load (the first session's
+//! figures, -7.97 on Tag, came from about 2 trials per step for that reason); on an idle
+//! core the two budgets buy the same search. A Tag trial costs about a third of what it did
+//! then (the opponent's walk by table lookup, rollouts stepped in place, each new node's
+//! rollout also valuing its default action's children).
+//! - Tag, the run declared in advance as the judged one: K = 100 scenarios, no
+//!   regularization, 500 episodes, seed 2026, 2 in parallel: mean discounted reward
+//!   -7.572, stderr 0.262, 20.8 steps per episode, 74.5 trials per step, every episode ended
+//!   with a tag. This misses the target of -6.6 (published at 1 s per step: AR-DESPOT
+//!   -6.26 +- 0.28, POMCP -7.14 +- 0.28).
+//! - Tag, other runs of the same planner at the same budget (each from its own seed, so
+//!   they differ in their episodes' starts): K = 200, 500 episodes, seed 1: -6.430 +-
+//!   0.267 (44.5 trials per step); seed 2, 200 episodes: K = 100 -6.567 +- 0.419 (72.0),
+//!   K = 200 -7.139 +- 0.407 (45.9). Over these 1400 episodes the mean is about -7.0: the
+//!   planner is near -7 at this budget, and a single 500-episode run can land half a point
+//!   either side. A QMDP default policy (the action maximizing the particles' summed MDP
+//!   Q-values) did worse than chasing the mode: -7.38 +- 0.58 against -5.62 +- 0.58, 100
+//!   episodes at a fixed 10 trials per step.
+//! - LaserTag, K = 500, no regularization, 500 episodes, seed 2026: -11.217, stderr 0.295,
+//!   35.8 steps per episode, 550 trials per step, 449 episodes ended with a tag. The first
+//!   session's run of the same seed, with about 60 trials per step, gave -10.262 +- 0.287:
+//!   more search did worse, the sign of a tree overfitting its scenarios that DESPOT's
+//!   regularization is for. Published at 1 s per step: AR-DESPOT -9.34 +- 0.26, POMCP
+//!   -19.58 +- 0.06 (on a different random map).
+//!
+//! Regularization (`--lambda`, the root's choice over the tree pruned at lambda per node),
+//! chosen on the first 100 episodes of seed 2026 against the unregularized run above
+//! (paired differences, Tag with K = 100): lambda 0.01 +0.20 +- 0.26, 0.1 +0.82 +- 0.56,
+//! 0.3 +1.39 +- 0.69, 1.0 +1.32 +- 0.74; LaserTag (K = 500) 0.01 +0.24 +- 0.57, 0.1
+//! +0.13 +- 0.60. Then, declared in advance on a fresh seed:
+//! - Tag, K = 100, lambda 0.3, 500 episodes, seed 2027: -6.988, stderr 0.268, 19.8 steps
+//!   per episode, 71.9 trials per step. Closer, but still short of the target of -6.6.
+//! - LaserTag, K = 500, lambda 0.3, the first 200 episodes of seed 2026: -10.403 +- 0.436
+//!   (589 trials per step), +0.72 +- 0.43 over the same episodes without regularization.
 //!
 //! The chase heuristics (both Tag and LaserTag) are the MDP values as upper bound and a
 //! chase-the-mode default policy (move along a shortest path from the most frequent robot
