@@ -113,10 +113,11 @@ pub struct DespotConfig {
     /// A new node's default-policy value is estimated from at most this many of its
     /// particles (the first ones, in scenario order), scaled to all of them.
     pub rollout_particles: usize,
-    /// Regularization constant lambda (Somani et al. 2013): the root action maximizes the
-    /// tree policy's value minus lambda per belief node where it departs from the default
-    /// policy (in discounted reward averaged over scenarios), so that small scenario sets
-    /// are not overfitted; 0 is plain DESPOT.
+    /// Regularization constant lambda (AR-DESPOT, Ye et al. 2017): a belief node's bounds
+    /// take the better of its default policy and its best action minus lambda (in
+    /// discounted reward averaged over scenarios, so scaled to the node's depth), which
+    /// both the search and the root's choice follow, so that small scenario sets are not
+    /// overfitted; 0 is plain DESPOT.
     pub lambda: f64,
 }
 
@@ -243,6 +244,7 @@ struct Search<'a, M: GenerativeModel, P, U> {
     rollout_depth: usize,
     rollout_particles: usize,
     unit: f64,
+    lambda: f64,
     /// [`scenario_seed`] of each scenario.
     scenario_seeds: Vec<u64>,
     vnodes: Vec<VNode<M::State>>,
@@ -340,6 +342,7 @@ where
             rollout_depth: self.config.rollout_depth,
             rollout_particles: self.config.rollout_particles,
             unit: 1.0 / k as f64,
+            lambda: self.config.lambda,
             scenario_seeds: (0..k).map(|i| scenario_seed(seed, i)).collect(),
             vnodes: Vec::new(),
             qnodes: Vec::new(),
@@ -366,18 +369,12 @@ where
             }
         }
         let root = &search.vnodes[0];
-        let values: Vec<f64> = if self.config.lambda > 0.0 {
-            search.regularized_action_values(self.config.lambda)
-        } else {
-            root.children
-                .iter()
-                .map(|&q| search.qnodes[q].lower)
-                .collect()
-        };
-        let best = values
+        let best = root
+            .children
             .iter()
             .enumerate()
-            .fold((0, f64::NEG_INFINITY), |best, (a, &l)| {
+            .fold((0, f64::NEG_INFINITY), |best, (a, &q)| {
+                let l = search.qnodes[q].lower;
                 if l > best.1 { (a, l) } else { best }
             })
             .0;
@@ -609,33 +606,6 @@ where
         self.update_vnode(v);
     }
 
-    /// The value of each root action under the regularized objective: bottom-up, a node
-    /// takes the better of its default policy and its best action minus `lambda` (scaled
-    /// to the node's depth, since values are kept relative to their node).
-    fn regularized_action_values(&self, lambda: f64) -> Vec<f64> {
-        let mut value = vec![0.0; self.vnodes.len()];
-        let action_value = |q: usize, value: &[f64]| {
-            let node = &self.qnodes[q];
-            let future: f64 = node.children.iter().map(|&(_, c)| value[c]).sum();
-            node.reward + self.gamma * future
-        };
-        // Children are created after their parents, so they come later in the arena.
-        for v in (1..self.vnodes.len()).rev() {
-            let node = &self.vnodes[v];
-            let penalty = lambda / self.gamma.powi(node.depth as i32);
-            value[v] = node
-                .children
-                .iter()
-                .map(|&q| action_value(q, &value) - penalty)
-                .fold(node.default_lower, f64::max);
-        }
-        self.vnodes[0]
-            .children
-            .iter()
-            .map(|&q| action_value(q, &value))
-            .collect()
-    }
-
     fn update_qnode(&mut self, q: usize) {
         let (mut lower, mut upper) = (0.0, 0.0);
         for &(_, c) in &self.qnodes[q].children {
@@ -651,11 +621,16 @@ where
         if self.vnodes[v].children.is_empty() {
             return;
         }
+        let penalty = if self.lambda > 0.0 {
+            self.lambda / self.gamma.powi(self.vnodes[v].depth as i32)
+        } else {
+            0.0
+        };
         let mut lower = self.vnodes[v].default_lower;
         let mut upper = f64::NEG_INFINITY;
         for &q in &self.vnodes[v].children {
-            lower = lower.max(self.qnodes[q].lower);
-            upper = upper.max(self.qnodes[q].upper);
+            lower = lower.max(self.qnodes[q].lower - penalty);
+            upper = upper.max(self.qnodes[q].upper - penalty);
         }
         let node = &mut self.vnodes[v];
         node.lower = lower;
