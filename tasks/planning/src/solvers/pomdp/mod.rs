@@ -55,15 +55,23 @@
 //!   regularization is for. Published at 1 s per step: AR-DESPOT -9.34 +- 0.26, POMCP
 //!   -19.58 +- 0.06 (on a different random map).
 //!
-//! Regularization (`--lambda`, the root's choice over the tree pruned at lambda per node),
-//! chosen on the first 100 episodes of seed 2026 against the unregularized run above
-//! (paired differences, Tag with K = 100): lambda 0.01 +0.20 +- 0.26, 0.1 +0.82 +- 0.56,
-//! 0.3 +1.39 +- 0.69, 1.0 +1.32 +- 0.74; LaserTag (K = 500) 0.01 +0.24 +- 0.57, 0.1
-//! +0.13 +- 0.60. Then, declared in advance on a fresh seed:
+//! Regularization (`--lambda`), first applied only to the root's choice (the tree pruned
+//! bottom-up at lambda per node, as in Somani et al. 2013), chosen on the first 100
+//! episodes of seed 2026 against the unregularized run above (paired differences, Tag with
+//! K = 100): lambda 0.01 +0.20 +- 0.26, 0.1 +0.82 +- 0.56, 0.3 +1.39 +- 0.69, 1.0 +1.32 +-
+//! 0.74; LaserTag (K = 500) 0.01 +0.24 +- 0.57, 0.1 +0.13 +- 0.60. Then, declared in
+//! advance on fresh episodes:
 //! - Tag, K = 100, lambda 0.3, 500 episodes, seed 2027: -6.988, stderr 0.268, 19.8 steps
 //!   per episode, 71.9 trials per step. Closer, but still short of the target of -6.6.
 //! - LaserTag, K = 500, lambda 0.3, the first 200 episodes of seed 2026: -10.403 +- 0.436
 //!   (589 trials per step), +0.72 +- 0.43 over the same episodes without regularization.
+//!
+//! The regularization now acts inside the search as in AR-DESPOT (Ye et al. 2017), so
+//! trials also stop refining subtrees that cannot pay for their size. Same pilot episodes:
+//! lambda 0.3 +1.61 +- 0.68, 1.0 +1.22 +- 0.75. Declared in advance:
+//! - Tag, K = 100, lambda 0.3, 500 episodes, seed 2028: -6.865, stderr 0.271, 19.6 steps
+//!   per episode, 47.1 trials per step (fewer than without regularization: trials end
+//!   sooner and reach deeper). Still short of the target of -6.6, by one stderr.
 //!
 //! The chase heuristics (both Tag and LaserTag) are the MDP values as upper bound and a
 //! chase-the-mode default policy (move along a shortest path from the most frequent robot
