@@ -163,6 +163,28 @@ const LINEAR_GROUPS: usize = 8;
 /// Particles grouped by the observation they produced.
 type Groups<O, S> = Vec<(O, Vec<Particle<S>>)>;
 
+/// The group id of a particle that reached a terminal state.
+const ENDED: u32 = u32::MAX;
+
+/// Splits `particles` by their group `ids` (from `groups` groups): group 0 stays in
+/// `particles`, the others are returned in order, each in the particles' order, and the
+/// [`ENDED`] ones are dropped.
+fn split_groups<S: Clone>(
+    particles: &mut Vec<Particle<S>>,
+    ids: &[u32],
+    groups: usize,
+) -> Vec<Vec<Particle<S>>> {
+    let mut others: Vec<Vec<Particle<S>>> = (1..groups).map(|_| Vec::new()).collect();
+    for (p, &id) in particles.iter().zip(ids) {
+        if id != ENDED && id > 0 {
+            others[id as usize - 1].push(p.clone());
+        }
+    }
+    let mut first = ids.iter();
+    particles.retain(|_| first.next() == Some(&0));
+    others
+}
+
 /// The distinct observations of one step in first-seen order, each one's index its group.
 struct ObservationGroups<O> {
     observations: Vec<O>,
@@ -462,30 +484,43 @@ where
         a: usize,
         depth: usize,
     ) -> (f64, Groups<M::Observation, M::State>) {
+        let mut first = particles.to_vec();
+        let mut ids = Vec::new();
+        let (reward, seen) = self.step_in_place(&mut first, a, depth, &mut ids);
+        let others = split_groups(&mut first, &ids, seen.observations.len());
+        let groups = (!first.is_empty())
+            .then_some(first)
+            .into_iter()
+            .chain(others);
+        (reward, seen.observations.into_iter().zip(groups).collect())
+    }
+
+    /// Steps every particle of `particles` with action `a` at `depth` where it stands:
+    /// the weighted reward and the distinct observations, with each particle's group in
+    /// `ids` ([`ENDED`] for one that reached a terminal state).
+    fn step_in_place(
+        &self,
+        particles: &mut [Particle<M::State>],
+        a: usize,
+        depth: usize,
+        ids: &mut Vec<u32>,
+    ) -> (f64, ObservationGroups<M::Observation>) {
         let mut reward = 0.0;
         let mut seen = ObservationGroups::default();
-        let mut groups: Vec<Vec<Particle<M::State>>> = Vec::new();
-        for p in particles {
+        ids.clear();
+        for p in particles.iter_mut() {
             let mut rng = stream(self.scenario_seeds[p.scenario as usize], depth);
             let step = self.model.step(&p.state, &self.actions[a], &mut rng);
             reward += step.reward;
-            if self.model.is_terminal(&step.next) {
-                continue;
-            }
-            let g = seen.group(step.observation);
-            if g == groups.len() {
-                let first = groups.is_empty();
-                groups.push(Vec::with_capacity(if first { particles.len() } else { 1 }));
-            }
-            groups[g].push(Particle {
-                state: step.next,
-                scenario: p.scenario,
-            });
+            let id = if self.model.is_terminal(&step.next) {
+                ENDED
+            } else {
+                seen.group(step.observation) as u32
+            };
+            ids.push(id);
+            p.state = step.next;
         }
-        (
-            reward * self.unit,
-            seen.observations.into_iter().zip(groups).collect(),
-        )
+        (reward * self.unit, seen)
     }
 
     /// The default policy's value of a node's particles (weighted sum, from `depth`).
@@ -503,7 +538,7 @@ where
         ids: &mut Vec<u32>,
         depth: usize,
         steps: usize,
-        mut record: Option<&mut (usize, Vec<f64>)>,
+        record: Option<&mut (usize, Vec<f64>)>,
     ) -> f64 {
         if particles.is_empty() || depth >= self.max_depth {
             return 0.0;
@@ -516,61 +551,21 @@ where
             return tail * self.unit;
         }
         let a = self.policy.action(self.model, particles);
-        if let Some(r) = record.as_deref_mut() {
-            r.0 = a;
-        }
-        let mut reward = 0.0;
-        let mut seen = ObservationGroups::default();
-        let mut ended = false;
-        ids.clear();
-        for p in particles.iter_mut() {
-            let mut rng = stream(self.scenario_seeds[p.scenario as usize], depth);
-            let step = self.model.step(&p.state, &self.actions[a], &mut rng);
-            reward += step.reward;
-            let id = if self.model.is_terminal(&step.next) {
-                ended = true;
-                u32::MAX
-            } else {
-                seen.group(step.observation) as u32
-            };
-            ids.push(id);
-            p.state = step.next;
-        }
-        let future = if seen.observations.len() <= 1 {
-            if ended {
-                let mut alive = ids.iter();
-                particles.retain(|_| alive.next() != Some(&u32::MAX));
-            }
-            let value = self.rollout_in(particles, ids, depth + 1, steps - 1, None);
-            if let Some(r) = record
-                && !particles.is_empty()
-            {
-                r.1.push(value);
-            }
-            value
-        } else {
-            // The first group stays in place, the others move out.
-            let mut others: Vec<Vec<Particle<M::State>>> =
-                (1..seen.observations.len()).map(|_| Vec::new()).collect();
-            for (p, &id) in particles.iter().zip(ids.iter()) {
-                if id != u32::MAX && id > 0 {
-                    others[id as usize - 1].push(p.clone());
-                }
-            }
-            let mut first = ids.iter();
-            particles.retain(|_| first.next() == Some(&0));
-            let mut values = Vec::with_capacity(others.len() + 1);
+        let (reward, seen) = self.step_in_place(particles, a, depth, ids);
+        // The first group stays in place, the others move out.
+        let mut others = split_groups(particles, ids, seen.observations.len());
+        let mut values = Vec::with_capacity(others.len() + 1);
+        if !particles.is_empty() {
             values.push(self.rollout_in(particles, ids, depth + 1, steps - 1, None));
-            for g in &mut others {
-                values.push(self.rollout_in(g, ids, depth + 1, steps - 1, None));
-            }
-            let future = values.iter().fold(0.0, |sum, v| sum + v);
-            if let Some(r) = record {
-                r.1 = values;
-            }
-            future
-        };
-        reward * self.unit + self.gamma * future
+        }
+        for g in &mut others {
+            values.push(self.rollout_in(g, ids, depth + 1, steps - 1, None));
+        }
+        let future = values.iter().fold(0.0, |sum, v| sum + v);
+        if let Some(r) = record {
+            *r = (a, values);
+        }
+        reward + self.gamma * future
     }
 
     fn expand(&mut self, v: usize) {
