@@ -12,18 +12,27 @@ const CDR_LE_HEADER: [u8; 4] = [0x00, 0x01, 0x00, 0x00];
 
 /// Serializes a message as ROS 2 does on the wire (encapsulation header included).
 pub fn encode<M: Message>(message: &M) -> Result<Vec<u8>> {
-    let body = ros2_client::dds::rustdds::cdr_encoding::to_vec::<M, LittleEndian>(message)
-        .map_err(|e| Error::Encoding {
-            type_name: M::TYPE_NAME,
-            detail: e.to_string(),
-        })?;
-    let mut bytes = Vec::with_capacity(4 + body.len());
-    bytes.extend_from_slice(&CDR_LE_HEADER);
-    bytes.extend_from_slice(&body);
+    let mut bytes = Vec::new();
+    encode_into(&mut bytes, message)?;
     Ok(bytes)
 }
 
-/// Deserializes a message serialized by [`encode`] (little-endian CDR only).
+/// Serializes a message as [`encode`] does, replacing the contents of `bytes`, so that a
+/// caller writing many messages reuses one buffer.
+pub fn encode_into<M: Message>(bytes: &mut Vec<u8>, message: &M) -> Result<()> {
+    bytes.clear();
+    bytes.extend_from_slice(&CDR_LE_HEADER);
+    // The serializer counts alignment from its own start, the body's first byte.
+    ros2_client::dds::rustdds::cdr_encoding::to_writer::<M, LittleEndian, _>(&mut *bytes, message)
+        .map_err(|e| Error::Encoding {
+            type_name: M::TYPE_NAME,
+            detail: e.to_string(),
+        })
+}
+
+/// Deserializes a message serialized by [`encode`] (little-endian CDR only). The bytes must
+/// hold one whole message: at most 3 bytes may follow it (the padding to a multiple of 4
+/// that ROS 2 adds), so a message of another type is an error rather than a misread.
 pub fn decode<M: Message>(bytes: &[u8]) -> Result<M> {
     let error = |detail: String| Error::Encoding {
         type_name: M::TYPE_NAME,
@@ -37,16 +46,22 @@ pub fn decode<M: Message>(bytes: &[u8]) -> Result<M> {
             ));
         }
     };
-    ros2_client::dds::rustdds::cdr_encoding::from_bytes::<M, LittleEndian>(body)
-        .map(|(message, _)| message)
-        .map_err(|e| error(e.to_string()))
+    let (message, used) =
+        ros2_client::dds::rustdds::cdr_encoding::from_bytes::<M, LittleEndian>(body)
+            .map_err(|e| error(e.to_string()))?;
+    match body.len() - used {
+        0..=3 => Ok(message),
+        extra => Err(error(format!("{extra} bytes after the message"))),
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::msg::builtin_interfaces::Time;
+    use crate::msg::geometry_msgs::{Point, Pose, PoseStamped};
     use crate::msg::sensor_msgs::LaserScan;
-    use crate::msg::std_msgs::String as RosString;
+    use crate::msg::std_msgs::{Header, String as RosString};
 
     #[test]
     fn a_string_encodes_as_ros2_does() {
@@ -66,5 +81,35 @@ mod tests {
         let decoded: LaserScan = decode(&encode(&scan).unwrap()).unwrap();
         assert_eq!(decoded, scan);
         assert!(decode::<LaserScan>(&[1, 2]).is_err());
+        // A scan is not a string with 40 bytes to spare.
+        let e = decode::<RosString>(&encode(&scan).unwrap()).unwrap_err();
+        assert!(e.to_string().contains("bytes after the message"), "{e}");
+    }
+
+    #[test]
+    fn encoding_into_a_used_buffer_aligns_from_the_body() {
+        let mut buffer = encode(&RosString {
+            data: "a longer message than the next".into(),
+        })
+        .unwrap();
+        let pose = PoseStamped {
+            header: Header {
+                stamp: Time { sec: 1, nanosec: 2 },
+                frame_id: "a".into(),
+            },
+            pose: Pose {
+                position: Point {
+                    x: 0.5,
+                    ..Point::default()
+                },
+                ..Pose::default()
+            },
+        };
+        encode_into(&mut buffer, &pose).unwrap();
+        // Body: stamp (8), frame id length (4), "a\0" (2), 2 bytes padding to the first f64
+        // at body offset 16, then seven f64. Aligning from the buffer's start would differ.
+        assert_eq!(buffer.len(), 4 + 16 + 7 * 8);
+        assert_eq!(buffer[20..28], 0.5f64.to_le_bytes());
+        assert_eq!(decode::<PoseStamped>(&buffer).unwrap(), pose);
     }
 }

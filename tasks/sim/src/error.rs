@@ -34,9 +34,12 @@ pub enum SimError {
     /// Writing or reading an MCAP recording failed.
     #[error("MCAP recording: {0}")]
     Mcap(#[from] mcap::McapError),
-    /// A recorded message could not be encoded or decoded.
+    /// A message could not be encoded as JSON.
     #[error("recorded message: {0}")]
     Json(#[from] serde_json::Error),
+    /// A message could not be encoded as CDR.
+    #[error("recorded message: {0}")]
+    Cdr(#[from] topic_service::Error),
     /// A recorded message does not decode as its topic's message type.
     #[error("recorded message {index} on {topic} (log time {log_time} ns): {source}")]
     Decode {
@@ -46,8 +49,8 @@ pub enum SimError {
         index: usize,
         /// The message's log time, nanoseconds.
         log_time: u64,
-        /// What the JSON decoder said.
-        source: serde_json::Error,
+        /// What the decoder said.
+        source: DecodeError,
     },
     /// A file operation failed.
     #[error("{action} {path}: {source}")]
@@ -66,5 +69,24 @@ pub enum SimError {
         path: PathBuf,
         /// What the drawing backend said.
         message: String,
+    },
+}
+
+/// Why a recorded message did not decode.
+#[derive(Debug, thiserror::Error)]
+pub enum DecodeError {
+    /// Its JSON does not parse, or does not fit the message type.
+    #[error(transparent)]
+    Json(#[from] serde_json::Error),
+    /// Its CDR does not decode as the message type.
+    #[error(transparent)]
+    Cdr(#[from] topic_service::Error),
+    /// It is in another encoding than its topic's messages are recorded in.
+    #[error("message encoding {found:?}, expected {expected:?}")]
+    Encoding {
+        /// The encoding of the message's channel.
+        found: String,
+        /// The encoding the topic is recorded in.
+        expected: &'static str,
     },
 }

@@ -1,8 +1,10 @@
-//! The episode recorder: writes an MCAP file with JSON messages in Foxglove's schemas
-//! (pose, odometry, transforms, laser, map and moving objects) plus commands, detections
-//! and arbitrary event streams. Times are simulation times, so the same episode gives the
-//! same bytes. Messages are the typed structs of [`crate::messages`], serialized straight
-//! into one reused buffer.
+//! The episode recorder: writes an MCAP file that Foxglove displays. The high-rate channels
+//! (true pose, `/tf`, pose estimate, odometry, laser, commands, detections) are ROS 2
+//! messages in CDR, made by the bridge's conversions ([`crate::bridge::convert`]) and
+//! described by their `.msg` definitions ([`crate::schemas`]); the map, the moving obstacles
+//! and target (`foxglove.SceneUpdate`) and arbitrary event streams (`sim.Event`) are JSON,
+//! from the typed structs of [`crate::messages`]. Every message is encoded into one reused
+//! buffer. Times are simulation times, so the same episode gives the same bytes.
 
 use std::borrow::Cow;
 use std::collections::BTreeMap;
@@ -12,38 +14,49 @@ use std::path::Path;
 
 use serde::Serialize;
 use serde_json::Value;
+use topic_service::cdr;
+use topic_service::msg::Message;
+use topic_service::msg::geometry_msgs::{PoseStamped, TwistStamped};
+use topic_service::msg::robot_msgs::DetectionArray;
+use topic_service::msg::sensor_msgs::LaserScan as LaserScanMsg;
+use topic_service::msg::tf2_msgs::TFMessage;
 
+use crate::bridge::convert;
 use crate::error::SimError;
 use crate::interface::RobotInterface;
 pub use crate::messages::nanos;
 use crate::messages::{
-    Color, DetectionsMsg, EventMsg, FrameTransform, LaserScanMsg, LinePrimitive, Pose, PoseInFrame,
-    SceneEntity, SceneUpdate, ShapePrimitive, Time, TwistMsg, Vector3,
+    Color, EventMsg, LinePrimitive, Pose, SceneEntity, SceneUpdate, ShapePrimitive, Time, Vector3,
 };
 use crate::schemas;
 use crate::sim::Sim;
-use crate::types::Twist;
+use crate::types::{Pose2, Twist};
 
-/// Topic of the pose estimate (`foxglove.PoseInFrame`, frame `map`).
+/// Topic of the pose estimate (`geometry_msgs/msg/PoseStamped`, frame `map`).
 pub const POSE: &str = "/pose";
-/// Topic of the true pose (`foxglove.PoseInFrame`, frame `map`).
+/// Topic of the true pose (`geometry_msgs/msg/PoseStamped`, frame `map`).
 pub const GROUND_TRUTH: &str = "/ground_truth";
-/// Topic of the odometry pose (`foxglove.PoseInFrame`, frame `odom`).
+/// Topic of the odometry pose (`geometry_msgs/msg/PoseStamped`, frame `odom`).
 pub const ODOM: &str = "/odom";
-/// Topic of the `map -> base_link` transform (`foxglove.FrameTransform`, true pose).
+/// Topic of the `map -> base_link` transform (`tf2_msgs/msg/TFMessage`, true pose).
 pub const TF: &str = "/tf";
-/// Topic of the laser (`foxglove.LaserScan`, frame `base_link`).
+/// Topic of the laser (`sensor_msgs/msg/LaserScan`, frame `base_link`).
 pub const SCAN: &str = "/scan";
-/// Topic of the velocity commands (`sim.Twist`).
+/// Topic of the velocity commands (`geometry_msgs/msg/TwistStamped`, frame `base_link`).
 pub const CMD_VEL: &str = "/cmd_vel";
-/// Topic of the camera detections (`sim.Detections`).
+/// Topic of the camera detections (`robot_msgs/msg/DetectionArray`, frame `base_link`).
 pub const DETECTIONS: &str = "/camera/detections";
-/// Topic of the static map (`foxglove.SceneUpdate`, written once).
+/// Topic of the static map (`foxglove.SceneUpdate` in JSON, written once).
 pub const MAP: &str = "/map";
-/// Topic of the moving obstacles and target (`foxglove.SceneUpdate`).
+/// Topic of the moving obstacles and target (`foxglove.SceneUpdate` in JSON).
 pub const SCENE: &str = "/scene";
-/// Prefix of the event streams (`sim.Event`).
+/// Prefix of the event streams (`sim.Event` in JSON).
 pub const EVENTS_PREFIX: &str = "/events/";
+
+/// The message encoding of the ROS 2 channels.
+pub const CDR: &str = "cdr";
+/// The message encoding of the JSON channels.
+pub const JSON: &str = "json";
 
 const WALL_COLOR: Color = Color::rgb(0.3, 0.3, 0.3);
 const AREA_COLOR: Color = Color::rgb(0.2, 0.5, 0.9);
@@ -56,10 +69,11 @@ const TARGET_COLOR: Color = Color::rgb(0.1, 0.7, 0.2);
 /// command, [`Recorder::event`] for other streams, then [`Recorder::finish`].
 pub struct Recorder<W: Write + Seek> {
     writer: mcap::Writer<W>,
+    /// Channel ids by topic.
     channels: BTreeMap<String, u16>,
     sequence: u32,
     map_written: bool,
-    /// The JSON of the message being written, reused across messages.
+    /// The encoded message being written, reused across messages.
     buffer: Vec<u8>,
     /// The moving scene's spheres, reused across scenes.
     spheres: Vec<ShapePrimitive>,
@@ -102,42 +116,59 @@ impl<W: Write + Seek> Recorder<W> {
             buffer: Vec::new(),
             spheres: Vec::new(),
         };
-        let fixed: [(&str, Value); 9] = [
-            (POSE, schemas::pose_in_frame()),
-            (GROUND_TRUTH, schemas::pose_in_frame()),
-            (ODOM, schemas::pose_in_frame()),
-            (TF, schemas::frame_transform()),
-            (SCAN, schemas::laser_scan()),
-            (CMD_VEL, schemas::twist()),
-            (DETECTIONS, schemas::detections()),
-            (MAP, schemas::scene_update()),
-            (SCENE, schemas::scene_update()),
+        let pose = schemas::pose_stamped();
+        let ros2: [(&str, &str, &str); 7] = [
+            (POSE, PoseStamped::TYPE_NAME, &pose),
+            (GROUND_TRUTH, PoseStamped::TYPE_NAME, &pose),
+            (ODOM, PoseStamped::TYPE_NAME, &pose),
+            (TF, TFMessage::TYPE_NAME, &schemas::tf_message()),
+            (SCAN, LaserScanMsg::TYPE_NAME, &schemas::laser_scan()),
+            (CMD_VEL, TwistStamped::TYPE_NAME, &schemas::twist_stamped()),
+            (
+                DETECTIONS,
+                DetectionArray::TYPE_NAME,
+                &schemas::detection_array(),
+            ),
         ];
-        for (topic, schema) in fixed {
-            r.add_channel(topic, &schema)?;
+        for (topic, name, definition) in ros2 {
+            r.add_channel(topic, name, "ros2msg", definition.as_bytes(), CDR)?;
+        }
+        for topic in [MAP, SCENE] {
+            r.add_json_channel(topic, &schemas::scene_update())?;
         }
         Ok(r)
     }
 
-    fn add_channel(&mut self, topic: &str, schema: &Value) -> Result<u16, SimError> {
-        let name = schema["title"].as_str().unwrap_or("sim.Event");
-        let data = serde_json::to_vec(schema)?;
-        let schema_id = self.writer.add_schema(name, "jsonschema", &data)?;
+    fn add_channel(
+        &mut self,
+        topic: &str,
+        schema: &str,
+        schema_encoding: &str,
+        schema_data: &[u8],
+        message_encoding: &str,
+    ) -> Result<u16, SimError> {
+        let schema_id = self
+            .writer
+            .add_schema(schema, schema_encoding, schema_data)?;
         let id = self
             .writer
-            .add_channel(schema_id, topic, "json", &BTreeMap::new())?;
+            .add_channel(schema_id, topic, message_encoding, &BTreeMap::new())?;
         self.channels.insert(topic.to_owned(), id);
         Ok(id)
     }
 
-    /// Serializes `msg` into the reused buffer and writes it on `topic` at time `t`.
-    fn write(&mut self, topic: &str, t: f64, msg: &impl Serialize) -> Result<(), SimError> {
+    fn add_json_channel(&mut self, topic: &str, schema: &Value) -> Result<u16, SimError> {
+        let name = schema["title"].as_str().unwrap_or("sim.Event");
+        let data = serde_json::to_vec(schema)?;
+        self.add_channel(topic, name, "jsonschema", &data, JSON)
+    }
+
+    /// Writes the encoded message in the buffer on the channel of `topic` at time `t`.
+    fn write_buffer(&mut self, topic: &str, t: f64) -> Result<(), SimError> {
         let channel_id = match self.channels.get(topic) {
             Some(&id) => id,
-            None => self.add_channel(topic, &schemas::event())?,
+            None => self.add_json_channel(topic, &schemas::event())?,
         };
-        self.buffer.clear();
-        serde_json::to_writer(&mut self.buffer, msg)?;
         let header = mcap::records::MessageHeader {
             channel_id,
             sequence: self.sequence,
@@ -149,6 +180,19 @@ impl<W: Write + Seek> Recorder<W> {
         Ok(())
     }
 
+    /// Writes `msg` in CDR on `topic` at time `t`.
+    fn write_cdr<M: Message>(&mut self, topic: &str, t: f64, msg: &M) -> Result<(), SimError> {
+        cdr::encode_into(&mut self.buffer, msg)?;
+        self.write_buffer(topic, t)
+    }
+
+    /// Writes `msg` in JSON on `topic` at time `t`.
+    fn write_json(&mut self, topic: &str, t: f64, msg: &impl Serialize) -> Result<(), SimError> {
+        self.buffer.clear();
+        serde_json::to_writer(&mut self.buffer, msg)?;
+        self.write_buffer(topic, t)
+    }
+
     /// Writes what the last step of `sim` produced: the map (first call only), the poses
     /// and transform, and each sensor sample taken.
     pub fn record_step(&mut self, sim: &Sim) -> Result<(), SimError> {
@@ -158,89 +202,48 @@ impl<W: Write + Seek> Recorder<W> {
             self.map_written = true;
         }
         let updates = sim.updates();
-        let truth = Pose::from_pose2(&sim.true_pose());
-        let timestamp = Time::from_seconds(t);
-        let map = Cow::Borrowed("map");
-        self.write(
+        let truth = sim.true_pose();
+        self.write_cdr(
             GROUND_TRUTH,
             t,
-            &PoseInFrame {
-                timestamp,
-                frame_id: map.clone(),
-                pose: truth,
-            },
+            &convert::pose_stamped(t, convert::MAP_FRAME, &truth),
         )?;
-        self.write(
+        self.write_cdr(
             TF,
             t,
-            &FrameTransform {
-                timestamp,
-                parent_frame_id: map.clone(),
-                child_frame_id: Cow::Borrowed("base_link"),
-                translation: truth.position,
-                rotation: truth.orientation,
-            },
+            &convert::transform(t, convert::MAP_FRAME, convert::BASE_FRAME, &truth),
         )?;
         if updates.pose {
-            let p = sim.pose();
-            self.write(
-                POSE,
-                t,
-                &PoseInFrame {
-                    timestamp: Time::from_seconds(p.stamp),
-                    frame_id: map,
-                    pose: Pose::from_pose2(&p.pose),
-                },
-            )?;
+            self.write_cdr(POSE, t, &convert::pose_estimate(&sim.pose()))?;
         }
         if updates.odometry {
             let o = sim.odometry();
-            self.write(
+            self.write_cdr(
                 ODOM,
                 t,
-                &PoseInFrame {
-                    timestamp: Time::from_seconds(o.stamp),
-                    frame_id: Cow::Borrowed("odom"),
-                    pose: Pose::from_pose2(&o.pose),
-                },
+                &convert::pose_stamped(o.stamp, convert::ODOM_FRAME, &o.pose),
             )?;
         }
         if updates.laser {
-            self.write(SCAN, t, &LaserScanMsg::from_scan(sim.scan()))?;
+            let scan_time = 1.0 / sim.params().rates.laser;
+            self.write_cdr(SCAN, t, &convert::laser_scan(sim.scan(), scan_time))?;
             self.write_moving_scene(sim, t)?;
         }
         if updates.camera {
-            let d = sim.detections();
-            self.write(
-                DETECTIONS,
-                t,
-                &DetectionsMsg {
-                    timestamp: Time::from_seconds(d.stamp),
-                    valid: d.valid,
-                    items: Cow::Borrowed(&d.items),
-                },
-            )?;
+            self.write_cdr(DETECTIONS, t, &convert::detections(sim.detections()))?;
         }
         Ok(())
     }
 
     /// Writes a velocity command given at time `t`.
     pub fn record_command(&mut self, t: f64, cmd: Twist) -> Result<(), SimError> {
-        self.write(
-            CMD_VEL,
-            t,
-            &TwistMsg {
-                timestamp: Time::from_seconds(t),
-                v: cmd.v,
-                omega: cmd.omega,
-            },
-        )
+        self.write_cdr(CMD_VEL, t, &convert::twist_stamped(t, cmd))
     }
 
     /// Writes an event on the stream `/events/<stream>` (behavior-tree status changes,
     /// topic traffic, anything JSON).
     pub fn event(&mut self, stream: &str, t: f64, data: &Value) -> Result<(), SimError> {
-        self.write(
+        self.write_json(
             &format!("{EVENTS_PREFIX}{stream}"),
             t,
             &EventMsg {
@@ -266,7 +269,7 @@ impl<W: Write + Seek> Recorder<W> {
                 let d = wall.b - wall.a;
                 let mid = nalgebra::center(&wall.a, &wall.b);
                 ShapePrimitive {
-                    pose: Pose::planar(mid.x, mid.y, d.y.atan2(d.x)),
+                    pose: convert::pose(&Pose2::new(mid.x, mid.y, d.y.atan2(d.x))),
                     size: Vector3 {
                         x: d.norm() + w.wall_thickness,
                         y: w.wall_thickness,
@@ -281,7 +284,7 @@ impl<W: Write + Seek> Recorder<W> {
             .iter()
             .map(|a| LinePrimitive {
                 kind: 1,
-                pose: Pose::planar(0.0, 0.0, 0.0),
+                pose: Pose::default(),
                 thickness: 0.03,
                 scale_invariant: false,
                 points: [
@@ -317,7 +320,7 @@ impl<W: Write + Seek> Recorder<W> {
                 ..SceneEntity::in_map(t, "objects")
             },
         ];
-        self.write(
+        self.write_json(
             MAP,
             t,
             &SceneUpdate {
@@ -345,7 +348,7 @@ impl<W: Write + Seek> Recorder<W> {
             spheres: &spheres,
             ..SceneEntity::in_map(t, "moving")
         }];
-        let result = self.write(
+        let result = self.write_json(
             SCENE,
             t,
             &SceneUpdate {

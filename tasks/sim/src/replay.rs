@@ -1,40 +1,68 @@
-//! This crate's own MCAP reader: loads a recording's messages (topic, schema, time, JSON)
-//! and decodes the simulator's own channels back into its types with the typed structs of
-//! [`crate::messages`]; a message that does not decode is an error naming its topic, index
-//! and log time, never a default value.
+//! This crate's own MCAP reader: loads a recording's messages (topic, schema, encoding,
+//! time, bytes) and decodes the simulator's own channels back into its types: the ROS 2
+//! channels from CDR into [`topic_service::msg`]'s types and through
+//! [`crate::bridge::convert`], the event streams from JSON with [`crate::messages`]. A
+//! message that does not decode (corrupt, foreign, or in another encoding) is an error
+//! naming its topic, index and log time, never a default value.
 
 use std::path::Path;
 
 use serde::Deserialize;
 use serde_json::Value;
+use topic_service::cdr;
+use topic_service::msg::Message;
+use topic_service::msg::geometry_msgs::{PoseStamped, TwistStamped};
+use topic_service::msg::robot_msgs::DetectionArray;
+use topic_service::msg::sensor_msgs::LaserScan as LaserScanMsg;
 
-use crate::error::SimError;
-use crate::messages::{DetectionsMsg, EventMsg, LaserScanMsg, PoseInFrame, TwistMsg};
+use crate::bridge::convert;
+use crate::error::{DecodeError, SimError};
+use crate::messages::EventMsg;
 use crate::record;
 use crate::types::{Detections, LaserScan, Pose2, Twist};
 
-/// One recorded message.
+/// One recorded message, as stored.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RecordedMessage {
     /// Its topic.
     pub topic: String,
-    /// Its schema's name (for example `foxglove.LaserScan`).
+    /// Its schema's name (for example `sensor_msgs/msg/LaserScan`).
     pub schema: String,
+    /// Its channel's message encoding (`cdr` or `json`).
+    pub encoding: String,
     /// Log time, nanoseconds of simulation time.
     pub log_time: u64,
     /// Its position in the file (0-based, all topics counted).
     pub index: usize,
-    /// The decoded JSON.
-    pub data: Value,
+    /// The encoded message.
+    pub data: Vec<u8>,
 }
 
 impl RecordedMessage {
-    /// Decodes the message as `T`, or says which message did not decode.
-    pub fn decode<'a, T: Deserialize<'a>>(&'a self) -> Result<T, SimError> {
-        T::deserialize(&self.data).map_err(|source| self.error(source))
+    /// Decodes a JSON message as `T`, or says which message did not decode.
+    pub fn decode_json<'a, T: Deserialize<'a>>(&'a self) -> Result<T, SimError> {
+        self.expect_encoding(record::JSON)?;
+        serde_json::from_slice(&self.data).map_err(|e| self.error(e.into()))
     }
 
-    fn error(&self, source: serde_json::Error) -> SimError {
+    /// Decodes a CDR message as `M`, or says which message did not decode.
+    pub fn decode_cdr<M: Message>(&self) -> Result<M, SimError> {
+        self.expect_encoding(record::CDR)?;
+        cdr::decode(&self.data).map_err(|e| self.error(e.into()))
+    }
+
+    fn expect_encoding(&self, expected: &'static str) -> Result<(), SimError> {
+        if self.encoding == expected {
+            Ok(())
+        } else {
+            Err(self.error(DecodeError::Encoding {
+                found: self.encoding.clone(),
+                expected,
+            }))
+        }
+    }
+
+    fn error(&self, source: DecodeError) -> SimError {
         SimError::Decode {
             topic: self.topic.clone(),
             index: self.index,
@@ -52,12 +80,12 @@ pub struct Recording {
 }
 
 impl Recording {
-    /// Reads a recording from bytes; a message that is not JSON is an error naming it.
+    /// Reads a recording from bytes (the messages are decoded by the typed accessors).
     pub fn from_bytes(bytes: &[u8]) -> Result<Recording, SimError> {
         let mut messages = Vec::new();
         for (index, m) in mcap::MessageStream::new(bytes)?.enumerate() {
             let m = m?;
-            let mut message = RecordedMessage {
+            messages.push(RecordedMessage {
                 topic: m.channel.topic.clone(),
                 schema: m
                     .channel
@@ -65,12 +93,11 @@ impl Recording {
                     .as_ref()
                     .map(|s| s.name.clone())
                     .unwrap_or_default(),
+                encoding: m.channel.message_encoding.clone(),
                 log_time: m.log_time,
                 index,
-                data: Value::Null,
-            };
-            message.data = serde_json::from_slice(&m.data).map_err(|e| message.error(e))?;
-            messages.push(message);
+                data: m.data.into_owned(),
+            });
         }
         Ok(Recording { messages })
     }
@@ -90,48 +117,53 @@ impl Recording {
         self.messages.iter().filter(move |m| m.topic == topic)
     }
 
-    /// Decodes every message of `topic` as `T` and maps it with `f`.
-    fn decode_all<'a, T: Deserialize<'a>, R>(
-        &'a self,
-        topic: &'a str,
-        f: impl Fn(T) -> R,
+    /// Decodes every CDR message of `topic` as `M` and maps it with `f`.
+    fn decode_all<M: Message, R>(
+        &self,
+        topic: &str,
+        f: impl Fn(M) -> R,
     ) -> Result<Vec<R>, SimError> {
-        self.topic(topic).map(|m| m.decode().map(&f)).collect()
+        self.topic(topic).map(|m| m.decode_cdr().map(&f)).collect()
     }
 
-    /// The poses of a `foxglove.PoseInFrame` topic, with their stamps.
+    /// The poses of a `geometry_msgs/msg/PoseStamped` topic ([`record::GROUND_TRUTH`],
+    /// [`record::POSE`], [`record::ODOM`]), with their stamps.
     pub fn poses(&self, topic: &str) -> Result<Vec<(f64, Pose2)>, SimError> {
-        self.decode_all(topic, |p: PoseInFrame<'_>| {
-            (p.timestamp.seconds(), p.pose.to_pose2())
+        self.decode_all(topic, |p: PoseStamped| {
+            (convert::seconds(&p.header.stamp), convert::planar(&p.pose))
         })
     }
 
-    /// The laser scans, rebuilt as recorded (see [`LaserScanMsg::to_scan`]).
+    /// The laser scans, rebuilt as recorded (see [`convert::scan`]).
     pub fn scans(&self) -> Result<Vec<LaserScan>, SimError> {
-        self.decode_all(record::SCAN, |s: LaserScanMsg<'_>| s.to_scan())
+        self.decode_all(record::SCAN, |s: LaserScanMsg| convert::scan(&s))
     }
 
     /// The velocity commands with their times.
     pub fn commands(&self) -> Result<Vec<(f64, Twist)>, SimError> {
-        self.decode_all(record::CMD_VEL, |c: TwistMsg| {
-            (c.timestamp.seconds(), Twist::new(c.v, c.omega))
+        self.decode_all(record::CMD_VEL, |c: TwistStamped| {
+            (
+                convert::seconds(&c.header.stamp),
+                convert::command(&c.twist),
+            )
         })
     }
 
     /// The camera frames.
     pub fn detections(&self) -> Result<Vec<Detections>, SimError> {
-        self.decode_all(record::DETECTIONS, |d: DetectionsMsg<'_>| Detections {
-            stamp: d.timestamp.seconds(),
-            valid: d.valid,
-            items: d.items.into_owned(),
+        self.decode_all(record::DETECTIONS, |d: DetectionArray| {
+            convert::detections_from(&d)
         })
     }
 
     /// The events of stream `/events/<stream>`: time and data.
     pub fn events(&self, stream: &str) -> Result<Vec<(f64, Value)>, SimError> {
         let topic = format!("{}{stream}", record::EVENTS_PREFIX);
-        self.decode_all(&topic, |e: EventMsg<'_>| {
-            (e.timestamp.seconds(), e.data.into_owned())
-        })
+        self.topic(&topic)
+            .map(|m| {
+                m.decode_json()
+                    .map(|e: EventMsg<'_>| (e.timestamp.seconds(), e.data.into_owned()))
+            })
+            .collect()
     }
 }

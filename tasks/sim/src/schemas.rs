@@ -1,8 +1,106 @@
-//! JSON Schemas of the recorded messages: Foxglove's `foxglove.PoseInFrame`,
-//! `foxglove.FrameTransform`, `foxglove.LaserScan` and `foxglove.SceneUpdate` (so Foxglove
-//! displays them), and this crate's own `sim.Twist`, `sim.Detections` and `sim.Event`.
+//! The schemas of the recorded channels. The high-rate channels are ROS 2 messages in CDR
+//! (schema encoding `ros2msg`): each schema is the message's `.msg` definition with its
+//! dependencies appended, each after a line of 80 `=` and a `MSG: package/Type` line, as
+//! rosbag2 writes them and the official readers parse them. The map, the moving scene and
+//! the event streams are JSON (schema encoding `jsonschema`): Foxglove's
+//! `foxglove.SceneUpdate` and this crate's `sim.Event`.
 
 use serde_json::{Value, json};
+
+/// The line between a definition and each of its dependencies.
+const SEPARATOR: &str =
+    "================================================================================";
+
+const TIME: (&str, &str) = ("builtin_interfaces/Time", "int32 sec\nuint32 nanosec\n");
+const HEADER: (&str, &str) = (
+    "std_msgs/Header",
+    "builtin_interfaces/Time stamp\nstring frame_id\n",
+);
+const POINT: (&str, &str) = ("geometry_msgs/Point", "float64 x\nfloat64 y\nfloat64 z\n");
+const VECTOR3: (&str, &str) = ("geometry_msgs/Vector3", "float64 x\nfloat64 y\nfloat64 z\n");
+const QUATERNION: (&str, &str) = (
+    "geometry_msgs/Quaternion",
+    "float64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n",
+);
+const POSE: (&str, &str) = (
+    "geometry_msgs/Pose",
+    "geometry_msgs/Point position\ngeometry_msgs/Quaternion orientation\n",
+);
+const TRANSFORM: (&str, &str) = (
+    "geometry_msgs/Transform",
+    "geometry_msgs/Vector3 translation\ngeometry_msgs/Quaternion rotation\n",
+);
+const TRANSFORM_STAMPED: (&str, &str) = (
+    "geometry_msgs/TransformStamped",
+    "std_msgs/Header header\nstring child_frame_id\ngeometry_msgs/Transform transform\n",
+);
+const TWIST: (&str, &str) = (
+    "geometry_msgs/Twist",
+    "geometry_msgs/Vector3 linear\ngeometry_msgs/Vector3 angular\n",
+);
+const DETECTION: (&str, &str) = (
+    "robot_msgs/Detection",
+    "string label\nfloat64 bearing\nfloat64 range\ngeometry_msgs/Point position\n",
+);
+
+/// A definition followed by its dependencies in the concatenated `ros2msg` form.
+fn concatenated(definition: &str, dependencies: &[(&str, &str)]) -> String {
+    let mut text = definition.to_owned();
+    for (name, dependency) in dependencies {
+        text.push_str(&format!("{SEPARATOR}\nMSG: {name}\n{dependency}"));
+    }
+    text
+}
+
+/// `geometry_msgs/msg/PoseStamped`.
+pub fn pose_stamped() -> String {
+    concatenated(
+        "std_msgs/Header header\ngeometry_msgs/Pose pose\n",
+        &[HEADER, TIME, POSE, POINT, QUATERNION],
+    )
+}
+
+/// `tf2_msgs/msg/TFMessage`.
+pub fn tf_message() -> String {
+    concatenated(
+        "geometry_msgs/TransformStamped[] transforms\n",
+        &[
+            TRANSFORM_STAMPED,
+            HEADER,
+            TIME,
+            TRANSFORM,
+            VECTOR3,
+            QUATERNION,
+        ],
+    )
+}
+
+/// `sensor_msgs/msg/LaserScan`.
+pub fn laser_scan() -> String {
+    concatenated(
+        "std_msgs/Header header\nfloat32 angle_min\nfloat32 angle_max\n\
+         float32 angle_increment\nfloat32 time_increment\nfloat32 scan_time\n\
+         float32 range_min\nfloat32 range_max\nfloat32[] ranges\nfloat32[] intensities\n",
+        &[HEADER, TIME],
+    )
+}
+
+/// `geometry_msgs/msg/TwistStamped`.
+pub fn twist_stamped() -> String {
+    concatenated(
+        "std_msgs/Header header\ngeometry_msgs/Twist twist\n",
+        &[HEADER, TIME, TWIST, VECTOR3],
+    )
+}
+
+/// `robot_msgs/msg/DetectionArray` (this project's own package, see
+/// [`topic_service::msg::robot_msgs`]).
+pub fn detection_array() -> String {
+    concatenated(
+        "std_msgs/Header header\nbool valid\nrobot_msgs/Detection[] detections\n",
+        &[HEADER, TIME, DETECTION, POINT],
+    )
+}
 
 fn time() -> Value {
     json!({"type": "object", "properties": {
@@ -29,37 +127,6 @@ fn color() -> Value {
     json!({"type": "object", "properties": {
         "r": {"type": "number"}, "g": {"type": "number"},
         "b": {"type": "number"}, "a": {"type": "number"}}})
-}
-
-/// `foxglove.PoseInFrame`.
-pub fn pose_in_frame() -> Value {
-    json!({"title": "foxglove.PoseInFrame", "type": "object", "properties": {
-        "timestamp": time(), "frame_id": {"type": "string"}, "pose": pose()}})
-}
-
-/// `foxglove.FrameTransform`.
-pub fn frame_transform() -> Value {
-    json!({"title": "foxglove.FrameTransform", "type": "object", "properties": {
-        "timestamp": time(),
-        "parent_frame_id": {"type": "string"},
-        "child_frame_id": {"type": "string"},
-        "translation": vector3(),
-        "rotation": quaternion()}})
-}
-
-/// `foxglove.LaserScan`; a beam without a valid return is `null`. Beyond Foxglove's
-/// fields, `angle_increment`, `range_min`, `range_max` and `dropped` (the indices of the
-/// `null` beams that were dropouts rather than no-returns) let the scan be read back exactly.
-pub fn laser_scan() -> Value {
-    json!({"title": "foxglove.LaserScan", "type": "object", "properties": {
-        "timestamp": time(), "frame_id": {"type": "string"}, "pose": pose(),
-        "start_angle": {"type": "number"}, "end_angle": {"type": "number"},
-        "ranges": {"type": "array", "items": {"type": ["number", "null"]}},
-        "intensities": {"type": "array", "items": {"type": "number"}},
-        "angle_increment": {"type": "number"},
-        "range_min": {"type": "number"},
-        "range_max": {"type": "number"},
-        "dropped": {"type": "array", "items": {"type": "integer", "minimum": 0}}}})
 }
 
 /// `foxglove.SceneUpdate` with the primitives this crate uses (cubes, spheres, lines).
@@ -93,23 +160,38 @@ pub fn scene_update() -> Value {
         "entities": {"type": "array", "items": entity}}})
 }
 
-/// `sim.Twist`: a velocity command.
-pub fn twist() -> Value {
-    json!({"title": "sim.Twist", "type": "object", "properties": {
-        "timestamp": time(), "v": {"type": "number"}, "omega": {"type": "number"}}})
-}
-
-/// `sim.Detections`: one camera frame's detections.
-pub fn detections() -> Value {
-    json!({"title": "sim.Detections", "type": "object", "properties": {
-        "timestamp": time(), "valid": {"type": "boolean"},
-        "items": {"type": "array", "items": {"type": "object", "properties": {
-            "label": {"type": "string"}, "bearing": {"type": "number"},
-            "distance": {"type": "number"}}}}}})
-}
-
 /// `sim.Event`: an arbitrary event (behavior-tree status change, topic traffic, ...).
 pub fn event() -> Value {
     json!({"title": "sim.Event", "type": "object", "properties": {
         "timestamp": time(), "data": {}}})
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_definition_lists_each_dependency_after_a_separator() {
+        let text = pose_stamped();
+        let parts: Vec<&str> = text.split(&format!("{SEPARATOR}\n")).collect();
+        assert_eq!(
+            parts[0],
+            "std_msgs/Header header\ngeometry_msgs/Pose pose\n"
+        );
+        let names: Vec<&str> = parts[1..]
+            .iter()
+            .map(|p| p.lines().next().unwrap())
+            .collect();
+        assert_eq!(
+            names,
+            [
+                "MSG: std_msgs/Header",
+                "MSG: builtin_interfaces/Time",
+                "MSG: geometry_msgs/Pose",
+                "MSG: geometry_msgs/Point",
+                "MSG: geometry_msgs/Quaternion"
+            ]
+        );
+        assert!(laser_scan().contains("float32[] ranges\nfloat32[] intensities\n"));
+    }
 }

@@ -1,4 +1,4 @@
-//! `geometry_msgs`: vectors, poses and velocities.
+//! `geometry_msgs`: vectors, poses, transforms and velocities.
 
 use serde::{Deserialize, Serialize};
 
@@ -114,6 +114,36 @@ impl Twist {
     }
 }
 
+/// `geometry_msgs/msg/TwistStamped`: a twist with a header.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct TwistStamped {
+    /// Time and frame.
+    pub header: Header,
+    /// The twist.
+    pub twist: Twist,
+}
+
+/// `geometry_msgs/msg/Transform`: where a child frame is in its parent frame.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Transform {
+    /// Position of the child frame's origin in the parent frame.
+    pub translation: Vector3,
+    /// Orientation of the child frame in the parent frame.
+    pub rotation: Quaternion,
+}
+
+/// `geometry_msgs/msg/TransformStamped`: a transform from the header's frame to a child
+/// frame, at the header's time.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct TransformStamped {
+    /// Time, and the parent frame.
+    pub header: Header,
+    /// The child frame.
+    pub child_frame_id: String,
+    /// The child frame in the parent frame.
+    pub transform: Transform,
+}
+
 /// `geometry_msgs/msg/PoseWithCovariance`: a pose with its 6x6 row-major covariance.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PoseWithCovariance {
@@ -159,6 +189,9 @@ impl_message!(
     Pose => "geometry_msgs/msg/Pose",
     PoseStamped => "geometry_msgs/msg/PoseStamped",
     Twist => "geometry_msgs/msg/Twist",
+    TwistStamped => "geometry_msgs/msg/TwistStamped",
+    Transform => "geometry_msgs/msg/Transform",
+    TransformStamped => "geometry_msgs/msg/TransformStamped",
     PoseWithCovariance => "geometry_msgs/msg/PoseWithCovariance",
     TwistWithCovariance => "geometry_msgs/msg/TwistWithCovariance",
 );

@@ -9,6 +9,7 @@ pub mod robot_msgs;
 pub mod rosgraph_msgs;
 pub mod sensor_msgs;
 pub mod std_msgs;
+pub mod tf2_msgs;
 
 mod fixed_array;
 

@@ -1,14 +1,18 @@
-//! Conversions from the simulator's robot-interface types to ROS 2 messages, and from
-//! `/cmd_vel` back to a velocity command.
+//! Conversions between the simulator's robot-interface types and ROS 2 messages: what the
+//! bridge publishes and the recorder writes, and back (`/cmd_vel` to a velocity command, and
+//! the recorded messages to the types the reader returns).
 
 use topic_service::msg::builtin_interfaces::Time;
-use topic_service::msg::geometry_msgs::{self, Point, Pose, PoseStamped, Quaternion};
+use topic_service::msg::geometry_msgs::{
+    self, Point, Pose, PoseStamped, Quaternion, Transform, TransformStamped, TwistStamped, Vector3,
+};
 use topic_service::msg::nav_msgs;
 use topic_service::msg::robot_msgs::{Detection, DetectionArray};
 use topic_service::msg::sensor_msgs;
 use topic_service::msg::std_msgs::Header;
+use topic_service::msg::tf2_msgs::TFMessage;
 
-use crate::types::{Detections, LaserScan, Odometry, Pose2, PoseEstimate, Twist};
+use crate::types::{self, Detections, LaserScan, Odometry, Pose2, PoseEstimate, Twist};
 
 /// The robot's body frame (the laser and camera sit at its centre).
 pub const BASE_FRAME: &str = "base_link";
@@ -22,6 +26,12 @@ pub fn stamp(seconds: f64) -> Time {
     Time::from_secs_f64(seconds)
 }
 
+/// A ROS time stamp as simulation seconds (the nearest `f64` to its nanosecond count, so
+/// a stamp made by [`stamp`] reads back as the rounded time).
+pub fn seconds(stamp: &Time) -> f64 {
+    stamp.as_nanos() as f64 / 1e9
+}
+
 fn header(seconds: f64, frame: &str) -> Header {
     Header {
         stamp: stamp(seconds),
@@ -29,7 +39,8 @@ fn header(seconds: f64, frame: &str) -> Header {
     }
 }
 
-fn pose(p: &Pose2) -> Pose {
+/// A planar pose as a 3D pose (z = 0, rotation about z).
+pub fn pose(p: &Pose2) -> Pose {
     Pose {
         position: Point {
             x: p.position.x,
@@ -37,6 +48,42 @@ fn pose(p: &Pose2) -> Pose {
             z: 0.0,
         },
         orientation: Quaternion::from_yaw(p.heading),
+    }
+}
+
+/// The planar pose of a 3D pose (position x, y and the rotation about z).
+pub fn planar(pose: &Pose) -> Pose2 {
+    Pose2::new(pose.position.x, pose.position.y, pose.orientation.yaw())
+}
+
+/// A planar pose in `frame` at time `seconds` as `geometry_msgs/msg/PoseStamped`.
+pub fn pose_stamped(seconds: f64, frame: &str, p: &Pose2) -> PoseStamped {
+    PoseStamped {
+        header: header(seconds, frame),
+        pose: pose(p),
+    }
+}
+
+/// The transform placing `child` at the planar pose `p` of `parent`, at time `seconds`, as
+/// the one transform of a `tf2_msgs/msg/TFMessage`.
+pub fn transform(seconds: f64, parent: &str, child: &str, p: &Pose2) -> TFMessage {
+    let Pose {
+        position,
+        orientation,
+    } = pose(p);
+    TFMessage {
+        transforms: vec![TransformStamped {
+            header: header(seconds, parent),
+            child_frame_id: child.to_owned(),
+            transform: Transform {
+                translation: Vector3 {
+                    x: position.x,
+                    y: position.y,
+                    z: position.z,
+                },
+                rotation: orientation,
+            },
+        }],
     }
 }
 
@@ -58,6 +105,20 @@ pub fn laser_scan(scan: &LaserScan, scan_time: f64) -> sensor_msgs::LaserScan {
     }
 }
 
+/// A scan back from `sensor_msgs/msg/LaserScan`: the ranges and geometry as the `f32` they
+/// were sent as, +inf and NaN kept, so a scan made by [`laser_scan`] reads back exactly up to
+/// that rounding (and the stamp's to the nanosecond).
+pub fn scan(msg: &sensor_msgs::LaserScan) -> LaserScan {
+    LaserScan {
+        stamp: seconds(&msg.header.stamp),
+        angle_min: f64::from(msg.angle_min),
+        angle_increment: f64::from(msg.angle_increment),
+        range_min: f64::from(msg.range_min),
+        range_max: f64::from(msg.range_max),
+        ranges: msg.ranges.iter().map(|&r| f64::from(r)).collect(),
+    }
+}
+
 /// Wheel odometry as `nav_msgs/msg/Odometry` (pose in `odom`, twist in `base_link`).
 pub fn odometry(odom: &Odometry) -> nav_msgs::Odometry {
     nav_msgs::Odometry {
@@ -76,10 +137,7 @@ pub fn odometry(odom: &Odometry) -> nav_msgs::Odometry {
 
 /// The pose estimate as `geometry_msgs/msg/PoseStamped` in `map`.
 pub fn pose_estimate(estimate: &PoseEstimate) -> PoseStamped {
-    PoseStamped {
-        header: header(estimate.stamp, MAP_FRAME),
-        pose: pose(&estimate.pose),
-    }
+    pose_stamped(estimate.stamp, MAP_FRAME, &estimate.pose)
 }
 
 /// A camera frame's detections as `robot_msgs/msg/DetectionArray` in `base_link`.
@@ -101,6 +159,32 @@ pub fn detections(frame: &Detections) -> DetectionArray {
                 },
             })
             .collect(),
+    }
+}
+
+/// A camera frame back from `robot_msgs/msg/DetectionArray` (labels, bearings, ranges).
+pub fn detections_from(msg: &DetectionArray) -> Detections {
+    Detections {
+        stamp: seconds(&msg.header.stamp),
+        valid: msg.valid,
+        items: msg
+            .detections
+            .iter()
+            .map(|d| types::Detection {
+                label: d.label.clone(),
+                bearing: d.bearing,
+                distance: d.range,
+            })
+            .collect(),
+    }
+}
+
+/// A velocity command given at time `seconds` as `geometry_msgs/msg/TwistStamped` in
+/// `base_link`.
+pub fn twist_stamped(seconds: f64, cmd: Twist) -> TwistStamped {
+    TwistStamped {
+        header: header(seconds, BASE_FRAME),
+        twist: geometry_msgs::Twist::planar(cmd.v, cmd.omega),
     }
 }
 
@@ -134,6 +218,41 @@ mod tests {
         assert_eq!(msg.angle_max, 1.0);
         assert_eq!(msg.ranges.len(), 5);
         assert!(msg.ranges[1].is_infinite() && msg.ranges[2].is_nan());
+        // Back: these values are exact in f32, so the scan returns unchanged.
+        let back = super::scan(&msg);
+        assert_eq!(back.ranges[..2], scan.ranges[..2]);
+        assert!(back.ranges[2].is_nan());
+        assert_eq!(back.ranges[3..], scan.ranges[3..]);
+        assert_eq!(
+            (back.stamp, back.angle_min, back.angle_increment),
+            (1.5, -1.0, 0.5)
+        );
+    }
+
+    #[test]
+    fn transforms_and_detections_carry_the_pose_and_the_frame() {
+        let p = Pose2::new(1.0, -2.0, 0.75);
+        let tf = transform(3.0, MAP_FRAME, BASE_FRAME, &p);
+        let t = &tf.transforms[0];
+        assert_eq!(
+            (t.header.frame_id.as_str(), t.child_frame_id.as_str()),
+            ("map", "base_link")
+        );
+        assert_eq!(
+            (t.transform.translation.x, t.transform.translation.y),
+            (1.0, -2.0)
+        );
+        assert_eq!(t.transform.rotation, Quaternion::from_yaw(0.75));
+        let frame = Detections {
+            stamp: 0.25,
+            valid: true,
+            items: vec![types::Detection {
+                label: "target".into(),
+                bearing: 0.5,
+                distance: 2.0,
+            }],
+        };
+        assert_eq!(detections_from(&detections(&frame)), frame);
     }
 
     #[test]
@@ -145,6 +264,10 @@ mod tests {
         let msg = pose_estimate(&estimate);
         assert_eq!(msg.header.frame_id, MAP_FRAME);
         assert!((msg.pose.orientation.yaw() - 0.75).abs() < 1e-12);
+        assert!((planar(&msg.pose).heading - 0.75).abs() < 1e-12);
+        assert_eq!(seconds(&msg.header.stamp), 2.0);
+        let cmd = twist_stamped(2.0, Twist::new(0.3, -0.2));
+        assert_eq!(cmd.header.frame_id, BASE_FRAME);
         assert_eq!(
             command(&geometry_msgs::Twist::planar(0.3, -0.2)),
             Twist::new(0.3, -0.2)
