@@ -73,10 +73,18 @@
 //!   per episode, 47.1 trials per step (fewer than without regularization: trials end
 //!   sooner and reach deeper). Still short of the target of -6.6, by one stderr.
 //!
-//! The chase heuristics (both Tag and LaserTag) are the MDP values as upper bound and a
-//! chase-the-mode default policy (move along a shortest path from the most frequent robot
-//! cell toward the most frequent opponent cell of the node's particles, tag when they
-//! coincide). The LaserTag map ([`models::laser_tag::LASER_TAG_MAP_SEED`] = 2013, `#` an
+//! Mode-MDP default policy (Tag, K = 100, lambda 0.3, 100 episodes each, against the
+//! chase-the-mode policy on the same seed): at a fixed 10 trials per step, seed 21, -7.206
+//! +- 0.538 against -8.146 +- 0.526 (paired +0.94 +- 0.72); at 0.1 s of CPU per step, seed
+//! 31, -5.692 +- 0.627 against -6.375 +- 0.649 (+0.68 +- 0.69, with a tie rule of the
+//! MDP's actions since changed to the first in action order).
+//!
+//! The chase heuristics (both Tag and LaserTag) are the MDP values as upper bound and,
+//! since those pilots, the mode-MDP default policy of DESPOT's own Tag (the MDP's action
+//! for the most frequent robot cell and the most frequent opponent cell of the node's
+//! particles). The runs before the pilots used a chase-the-mode policy (a shortest-path
+//! move from the most frequent robot cell toward the most frequent opponent cell, tag when
+//! they coincide). The LaserTag map ([`models::laser_tag::LASER_TAG_MAP_SEED`] = 2013, `#` an
 //! obstacle, row 0 at the top, 69 free cells):
 //!
 //! ```text

@@ -201,18 +201,6 @@ impl ChaseGrid {
             + usize::from(u >= 0.8);
         usize::from(self.opponent_next[robot * self.cells.len() + opponent][fifth])
     }
-
-    /// The action of the chase heuristic: tag when the robot is on `opponent`, otherwise a
-    /// move that shortens the path to it (the first such in action order).
-    pub fn chase_action(&self, robot: usize, opponent: usize) -> usize {
-        if robot == opponent {
-            return TAG;
-        }
-        let here = self.distance(robot, opponent);
-        (0..4)
-            .find(|&a| self.distance(self.move_robot(robot, a), opponent) < here)
-            .unwrap_or(NORTH)
-    }
 }
 
 /// The first index of the largest count (`None` when all are zero).
@@ -300,48 +288,84 @@ pub fn chase_step(
     )
 }
 
-/// Optimal values of the fully observable chase (robot and opponent cells known), indexed
-/// `robot * num_cells + opponent`: an upper bound of the partially observable value.
-pub fn chase_mdp_values(grid: &ChaseGrid, discount: f64) -> Vec<f64> {
-    let n = grid.num_cells();
-    let dynamics: Vec<Vec<ChaseOutcome>> = (0..n * n)
-        .map(|s| {
-            (0..5)
-                .map(|a| chase_transitions(grid, s / n, s % n, a))
-                .collect()
-        })
-        .collect();
-    let mut v = vec![0.0; n * n];
-    for _ in 0..10_000 {
-        let mut delta = 0.0f64;
-        for s in 0..n * n {
-            let best = dynamics[s]
-                .iter()
-                .map(|(r, next)| {
-                    let future: f64 = next
-                        .iter()
-                        .map(|(t, p)| t.map_or(0.0, |(rb, op)| p * v[rb * n + op]))
-                        .sum();
-                    r + discount * future
-                })
-                .fold(f64::NEG_INFINITY, f64::max);
-            delta = delta.max((best - v[s]).abs());
-            v[s] = best;
-        }
-        if delta < 1e-9 {
-            break;
-        }
-    }
-    v
+/// The fully observable chase (robot and opponent cells known) solved by value iteration:
+/// its optimal values, an upper bound of the partially observable values, and its greedy
+/// actions, both indexed `robot * num_cells + opponent`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChaseMdp {
+    cells: usize,
+    values: Vec<f64>,
+    actions: Vec<u8>,
 }
 
-/// The online planner's heuristics for a chase: the chase-the-mode default policy (move
-/// toward the most frequent opponent cell from the most frequent robot cell, tag when they
-/// coincide) and the MDP upper bound.
+impl ChaseMdp {
+    /// Solves the chase on `grid` with `discount` (to a change below 1e-9 per sweep).
+    pub fn solve(grid: &ChaseGrid, discount: f64) -> Self {
+        let n = grid.num_cells();
+        let dynamics: Vec<Vec<ChaseOutcome>> = (0..n * n)
+            .map(|s| {
+                (0..5)
+                    .map(|a| chase_transitions(grid, s / n, s % n, a))
+                    .collect()
+            })
+            .collect();
+        let q = |v: &[f64], (r, next): &ChaseOutcome| -> f64 {
+            let future: f64 = next
+                .iter()
+                .map(|(t, p)| t.map_or(0.0, |(rb, op)| p * v[rb * n + op]))
+                .sum();
+            r + discount * future
+        };
+        let mut values = vec![0.0; n * n];
+        for _ in 0..10_000 {
+            let mut delta = 0.0f64;
+            for s in 0..n * n {
+                let best = dynamics[s]
+                    .iter()
+                    .map(|outcome| q(&values, outcome))
+                    .fold(f64::NEG_INFINITY, f64::max);
+                delta = delta.max((best - values[s]).abs());
+                values[s] = best;
+            }
+            if delta < 1e-9 {
+                break;
+            }
+        }
+        let actions = dynamics
+            .iter()
+            .map(|outcomes| {
+                // The first action within 1e-9 of the best (value iteration's residue).
+                let qs: Vec<f64> = outcomes.iter().map(|o| q(&values, o)).collect();
+                let best = qs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                qs.iter().position(|&x| x >= best - 1e-9).unwrap_or(TAG) as u8
+            })
+            .collect();
+        ChaseMdp {
+            cells: n,
+            values,
+            actions,
+        }
+    }
+
+    /// The optimal value with the robot on `robot` and the opponent on `opponent`.
+    pub fn value(&self, robot: usize, opponent: usize) -> f64 {
+        self.values[robot * self.cells + opponent]
+    }
+
+    /// The optimal action with the robot on `robot` and the opponent on `opponent` (the
+    /// first in action order among equally good ones).
+    pub fn action(&self, robot: usize, opponent: usize) -> usize {
+        usize::from(self.actions[robot * self.cells + opponent])
+    }
+}
+
+/// The online planner's heuristics for a chase: the mode-MDP default policy (the MDP's
+/// action for the most frequent robot cell and the most frequent opponent cell, as in
+/// DESPOT's own Tag) and the MDP upper bound.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ChaseHeuristics {
-    grid: ChaseGrid,
-    mdp: Vec<f64>,
+    cells: usize,
+    mdp: ChaseMdp,
     discount: f64,
 }
 
@@ -349,17 +373,17 @@ impl ChaseHeuristics {
     /// The heuristics for `grid` with `discount`.
     pub fn new(grid: &ChaseGrid, discount: f64) -> Self {
         ChaseHeuristics {
-            grid: grid.clone(),
-            mdp: chase_mdp_values(grid, discount),
+            cells: grid.num_cells(),
+            mdp: ChaseMdp::solve(grid, discount),
             discount,
         }
     }
 
-    /// The chase-the-mode action for a set of states: toward the most frequent opponent
-    /// cell from the most frequent robot cell (each ties to the lowest cell), tag when they
-    /// coincide or there are no states.
+    /// The mode-MDP action for a set of states: the MDP's action for the most frequent
+    /// robot cell and the most frequent opponent cell (each ties to the lowest cell); tag
+    /// when there are no states.
     pub fn policy_action<'a>(&self, states: impl Iterator<Item = &'a ChaseState>) -> usize {
-        let n = self.grid.num_cells();
+        let n = self.cells;
         let mut stack = [[0u32; 128]; 2];
         let mut heap = Vec::new();
         let (robots, opponents) = if n <= 128 {
@@ -382,7 +406,7 @@ impl ChaseHeuristics {
         }
         robots[run_cell] += run;
         match (most_frequent(robots), most_frequent(opponents)) {
-            (Some(r), Some(o)) => self.grid.chase_action(r, o),
+            (Some(r), Some(o)) => self.mdp.action(r, o),
             _ => TAG,
         }
     }
@@ -397,7 +421,7 @@ impl ChaseHeuristics {
         if state.tagged {
             0.0
         } else {
-            self.mdp[state.robot * self.grid.num_cells() + state.opponent]
+            self.mdp.value(state.robot, state.opponent)
         }
     }
 }
@@ -450,7 +474,7 @@ mod tests {
     }
 
     #[test]
-    fn the_policy_chases_the_most_frequent_cells_with_ties_to_the_lowest() {
+    fn the_policy_takes_the_mdp_action_of_the_most_frequent_cells() {
         let g = tag_grid();
         let h = ChaseHeuristics::new(&g, 0.95);
         let state = |robot, opponent| ChaseState {
@@ -468,21 +492,41 @@ mod tests {
             state(20, 1),
             state(27, 4),
         ];
-        assert_eq!(h.policy_action(states.iter()), EAST);
-        assert_eq!(g.chase_action(27, 24), WEST);
+        let chosen = h.policy_action(states.iter());
+        assert_eq!(chosen, h.mdp.action(20, 24));
+        // That action closes in on the opponent, and from 27 the way is the other one.
+        assert!(g.distance(g.move_robot(20, chosen), 24) < g.distance(20, 24));
+        assert_eq!(chosen, EAST);
+        assert_eq!(h.mdp.action(27, 24), WEST);
         let on_it = [state(7, 7), state(7, 7), state(7, 2)];
         assert_eq!(h.policy_action(on_it.iter()), TAG);
         assert_eq!(h.policy_action([].iter()), TAG);
     }
 
     #[test]
-    fn mdp_values_reward_an_immediate_tag() {
+    fn the_mdp_is_solved_and_tags_only_on_the_opponent() {
         let g = tag_grid();
-        let v = chase_mdp_values(&g, 0.95);
+        let mdp = ChaseMdp::solve(&g, 0.95);
         let n = g.num_cells();
-        assert!((v[3 * n + 3] - TAG_REWARD).abs() < 1e-9);
+        assert!((mdp.value(3, 3) - TAG_REWARD).abs() < 1e-9);
         // From cell 0, an opponent one cell away is worth more than one in the far corner.
-        assert!(v[28] < v[1]);
-        assert_eq!(g.chase_action(3, 3), TAG);
+        assert!(mdp.value(0, 28) < mdp.value(0, 1));
+        for robot in 0..n {
+            for opponent in 0..n {
+                // Bellman's equation holds for the greedy action, which no action beats.
+                let q = |a| {
+                    let (r, next) = chase_transitions(&g, robot, opponent, a);
+                    r + 0.95
+                        * next
+                            .iter()
+                            .map(|(t, p)| t.map_or(0.0, |(rb, op)| p * mdp.value(rb, op)))
+                            .sum::<f64>()
+                };
+                let a = mdp.action(robot, opponent);
+                assert!((q(a) - mdp.value(robot, opponent)).abs() < 1e-6);
+                assert!((0..5).all(|b| q(b) <= q(a) + 1e-6));
+                assert_eq!(a == TAG, robot == opponent, "{robot} {opponent}");
+            }
+        }
     }
 }
