@@ -4,30 +4,32 @@
 //!
 //! # Measured figures
 //!
-//! `harness sim bench --world W --seconds 600 --record` (release build, fastest of 3 runs,
-//! one core), 2026-12-13 21:49 UTC, `uptime` load average 1.8 (another engineer's benchmark
-//! was running, two processes at about 60 % of a core each, so these may be a little low;
-//! a repeat at 21:59, load 1.1 with another benchmark starting, gave within 5 %: t1 4301,
-//! t2 3281, t3 4416, t4 3902, recorder 65-69 %):
+//! `harness sim bench --world W --seconds 600 --record --repeat 3` (release build, one
+//! core; each line prints the fastest of 3 runs), run 5 times per world, 2026-12-13 23:59
+//! UTC, `uptime` load average 2.7-2.8 (another engineer's benchmark held both cores, so runs
+//! were time-sliced with it; the recorder's share is measured inside each run, and the
+//! median of the 5 is given, with the range):
 //!
-//! | world | real-time factor | recorded run, s | recorder, s | recorder / simulation | MCAP bytes |
+//! | world | real-time factor | recorder, s | recorder / simulation | range of 5 | MCAP bytes |
 //! |---|---|---|---|---|---|
-//! | t1 | 4339 | 0.255 | 0.107 | 73 % | 38.9 M |
-//! | t2 | 3400 | 0.306 | 0.122 | 66 % | 43.5 M |
-//! | t3 | 4420 | 0.242 | 0.101 | 71 % | 38.9 M |
-//! | t4 | 4059 | 0.268 | 0.110 | 69 % | 40.0 M |
+//! | t1 | 4667 | 0.0195 | 14.8 % | 14.3-19.4 % | 17.7 M |
+//! | t2 | 3612 | 0.0211 | 12.5 % | 12.3-13.3 % | 20.3 M |
+//! | t3 | 4668 | 0.0194 | 14.9 % | 14.5-17.3 % | 17.7 M |
+//! | t4 | 4257 | 0.0198 | 13.6 % | 13.4-13.9 % | 18.3 M |
 //!
-//! Before the laser's own caster ([`crate::laser`], bit for bit the query pipeline's
-//! results) and the typed recorder ([`crate::messages`]), the same run of the code then in
-//! main gave, minutes apart at the same load, t2: real-time factor 1403 (0.428 s), recording
-//! +0.470 s (110 %). So the recorder is 3.9 times cheaper (0.47 s to 0.12 s per 600
-//! simulated seconds: 72,000 messages, 1.7 µs each) and the simulation 2.4 times faster.
-//! The recording overhead target (under 20 % of simulation time) is not met: the recorder
-//! now costs 66-73 % of the faster simulation (28 % of the old one). What remains is JSON
-//! number formatting (360 ranges as `f32` per scan, four poses as `f64` per step) and
-//! copying; less would need fewer digits (less data) or a binary encoding (CDR or
-//! protobuf schemas, which Foxglove also displays). With recording, the real-time factor
-//! is still about 2000 (t2: 600 / 0.306 s).
+//! So the recording overhead target (under 20 % of simulation time) is met, with the
+//! simulation itself at 3600-4700 times real time. The recorder writes about 72,000
+//! messages per 600 simulated seconds (true pose and `/tf` every 20 Hz step; pose, odometry,
+//! scan and scene at 10 or 20 Hz; commands; detections), 0.27 µs each. The JSON recorder
+//! before it (Foxglove's JSON schemas, `f64` and `f32` numbers as text) cost 0.115 s for
+//! t2 (64-73 % on the four worlds, 38.9-43.5 MB) at 23:25, load 3.7; ROS 2 messages in CDR
+//! for everything but the event streams (the scene too: as JSON its 56 numbers per message
+//! were 40 % of the remaining time) made it 0.029 s. Leaving out the chunk and data-section
+//! CRCs (see [`crate::record`]) saved another sixth: alternating runs of both
+//! builds at 23:57, load 3.3-3.7, gave medians of 15.6-23.4 % with CRCs and 13.6-21.2 %
+//! without. Of what remains (`perf record -g`, t1), about 60 % is the MCAP writer's record
+//! framing and the first touch of the in-memory output's pages, a tenth the scene, the
+//! rest CDR encoding and the conversions.
 
 use std::io::Cursor;
 use std::time::{Duration, Instant};

@@ -1,10 +1,10 @@
-//! The episode recorder: writes an MCAP file that Foxglove displays. The high-rate channels
-//! (true pose, `/tf`, pose estimate, odometry, laser, commands, detections) are ROS 2
+//! The episode recorder: writes an MCAP file that Foxglove displays. The simulator's channels
+//! (true pose, `/tf`, pose estimate, odometry, laser, commands, detections, and the map and
+//! the moving obstacles and target as Foxglove's `foxglove_msgs/msg/SceneUpdate`) are ROS 2
 //! messages in CDR, made by the bridge's conversions ([`crate::bridge::convert`]) and
-//! described by their `.msg` definitions ([`crate::schemas`]); the map, the moving obstacles
-//! and target (`foxglove.SceneUpdate`) and arbitrary event streams (`sim.Event`) are JSON,
-//! from the typed structs of [`crate::messages`]. Every message is encoded into one reused
-//! buffer. Times are simulation times, so the same episode gives the same bytes.
+//! described by their `.msg` definitions ([`crate::schemas`]); arbitrary event streams are
+//! JSON (`sim.Event`, [`crate::messages`]). Every message is encoded into one reused buffer.
+//! Times are simulation times, so the same episode gives the same bytes.
 
 use std::borrow::Cow;
 use std::collections::BTreeMap;
@@ -12,11 +12,13 @@ use std::fs::File;
 use std::io::{BufWriter, Seek, Write};
 use std::path::Path;
 
-use serde::Serialize;
 use serde_json::Value;
 use topic_service::cdr;
 use topic_service::msg::Message;
-use topic_service::msg::geometry_msgs::{PoseStamped, TwistStamped};
+use topic_service::msg::foxglove_msgs::{
+    Color, LinePrimitive, SceneEntity, SceneUpdate, ShapePrimitive,
+};
+use topic_service::msg::geometry_msgs::{Point, Pose, PoseStamped, TwistStamped, Vector3};
 use topic_service::msg::robot_msgs::DetectionArray;
 use topic_service::msg::sensor_msgs::LaserScan as LaserScanMsg;
 use topic_service::msg::tf2_msgs::TFMessage;
@@ -25,9 +27,7 @@ use crate::bridge::convert;
 use crate::error::SimError;
 use crate::interface::RobotInterface;
 pub use crate::messages::nanos;
-use crate::messages::{
-    Color, EventMsg, LinePrimitive, Pose, SceneEntity, SceneUpdate, ShapePrimitive, Time, Vector3,
-};
+use crate::messages::{EventMsg, Time};
 use crate::schemas;
 use crate::sim::Sim;
 use crate::types::{Pose2, Twist};
@@ -46,9 +46,9 @@ pub const SCAN: &str = "/scan";
 pub const CMD_VEL: &str = "/cmd_vel";
 /// Topic of the camera detections (`robot_msgs/msg/DetectionArray`, frame `base_link`).
 pub const DETECTIONS: &str = "/camera/detections";
-/// Topic of the static map (`foxglove.SceneUpdate` in JSON, written once).
+/// Topic of the static map (`foxglove_msgs/msg/SceneUpdate`, written once).
 pub const MAP: &str = "/map";
-/// Topic of the moving obstacles and target (`foxglove.SceneUpdate` in JSON).
+/// Topic of the moving obstacles and target (`foxglove_msgs/msg/SceneUpdate`).
 pub const SCENE: &str = "/scene";
 /// Prefix of the event streams (`sim.Event` in JSON).
 pub const EVENTS_PREFIX: &str = "/events/";
@@ -64,25 +64,41 @@ const OBJECT_COLOR: Color = Color::rgb(0.9, 0.6, 0.1);
 const OBSTACLE_COLOR: Color = Color::rgb(0.8, 0.1, 0.1);
 const TARGET_COLOR: Color = Color::rgb(0.1, 0.7, 0.2);
 
+/// The simulator's channels, in the order the recorder adds them.
+#[derive(Debug, Clone, Copy)]
+enum Channel {
+    Pose,
+    GroundTruth,
+    Odom,
+    Tf,
+    Scan,
+    CmdVel,
+    Detections,
+    Map,
+    Scene,
+}
+
 /// Writes one episode to MCAP. Call [`Recorder::record_step`] after every
 /// [`Sim::step`] (it writes what the step sampled), [`Recorder::record_command`] for each
 /// command, [`Recorder::event`] for other streams, then [`Recorder::finish`].
 pub struct Recorder<W: Write + Seek> {
     writer: mcap::Writer<W>,
-    /// Channel ids by topic.
-    channels: BTreeMap<String, u16>,
+    /// The ids of the simulator's channels, indexed by [`Channel`].
+    ids: [u16; 9],
+    /// The ids of the event streams' channels, by topic.
+    events: BTreeMap<String, u16>,
     sequence: u32,
     map_written: bool,
     /// The encoded message being written, reused across messages.
     buffer: Vec<u8>,
-    /// The moving scene's spheres, reused across scenes.
-    spheres: Vec<ShapePrimitive>,
+    /// The moving scene, its spheres reused across scenes.
+    scene: SceneUpdate,
 }
 
 impl<W: Write + Seek> std::fmt::Debug for Recorder<W> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Recorder")
-            .field("channels", &self.channels)
+            .field("events", &self.events)
             .field("messages", &self.sequence)
             .finish_non_exhaustive()
     }
@@ -103,21 +119,33 @@ impl Recorder<BufWriter<File>> {
 impl<W: Write + Seek> Recorder<W> {
     /// A recorder writing to `w`.
     pub fn new(w: W) -> Result<Self, SimError> {
+        // No CRCs of the chunks and the data section (MCAP makes them optional; readers skip
+        // a zero CRC): with uncompressed chunks the writer hashes every byte twice, a sixth of
+        // the recorder's time (see `crate::bench`), to guard files written and read on one
+        // machine. The small summary keeps its CRC.
         let writer = mcap::WriteOptions::new()
             .profile("")
             .library("sim")
             .compression(None)
+            .calculate_chunk_crcs(false)
+            .calculate_data_section_crc(false)
             .create(w)?;
         let mut r = Recorder {
             writer,
-            channels: BTreeMap::new(),
+            ids: [0; 9],
+            events: BTreeMap::new(),
             sequence: 0,
             map_written: false,
             buffer: Vec::new(),
-            spheres: Vec::new(),
+            scene: SceneUpdate {
+                deletions: Vec::new(),
+                entities: vec![entity_in_map(0.0, "moving")],
+            },
         };
         let pose = schemas::pose_stamped();
-        let ros2: [(&str, &str, &str); 7] = [
+        let scene = schemas::scene_update();
+        // In the order of `Channel`.
+        let ros2: [(&str, &str, &str); 9] = [
             (POSE, PoseStamped::TYPE_NAME, &pose),
             (GROUND_TRUTH, PoseStamped::TYPE_NAME, &pose),
             (ODOM, PoseStamped::TYPE_NAME, &pose),
@@ -129,12 +157,11 @@ impl<W: Write + Seek> Recorder<W> {
                 DetectionArray::TYPE_NAME,
                 &schemas::detection_array(),
             ),
+            (MAP, SceneUpdate::TYPE_NAME, &scene),
+            (SCENE, SceneUpdate::TYPE_NAME, &scene),
         ];
-        for (topic, name, definition) in ros2 {
-            r.add_channel(topic, name, "ros2msg", definition.as_bytes(), CDR)?;
-        }
-        for topic in [MAP, SCENE] {
-            r.add_json_channel(topic, &schemas::scene_update())?;
+        for (i, (topic, name, definition)) in ros2.into_iter().enumerate() {
+            r.ids[i] = r.add_channel(topic, name, "ros2msg", definition.as_bytes(), CDR)?;
         }
         Ok(r)
     }
@@ -150,25 +177,13 @@ impl<W: Write + Seek> Recorder<W> {
         let schema_id = self
             .writer
             .add_schema(schema, schema_encoding, schema_data)?;
-        let id = self
+        Ok(self
             .writer
-            .add_channel(schema_id, topic, message_encoding, &BTreeMap::new())?;
-        self.channels.insert(topic.to_owned(), id);
-        Ok(id)
+            .add_channel(schema_id, topic, message_encoding, &BTreeMap::new())?)
     }
 
-    fn add_json_channel(&mut self, topic: &str, schema: &Value) -> Result<u16, SimError> {
-        let name = schema["title"].as_str().unwrap_or("sim.Event");
-        let data = serde_json::to_vec(schema)?;
-        self.add_channel(topic, name, "jsonschema", &data, JSON)
-    }
-
-    /// Writes the encoded message in the buffer on the channel of `topic` at time `t`.
-    fn write_buffer(&mut self, topic: &str, t: f64) -> Result<(), SimError> {
-        let channel_id = match self.channels.get(topic) {
-            Some(&id) => id,
-            None => self.add_json_channel(topic, &schemas::event())?,
-        };
+    /// Writes the encoded message in the buffer on channel `channel_id` at time `t`.
+    fn write_buffer(&mut self, channel_id: u16, t: f64) -> Result<(), SimError> {
         let header = mcap::records::MessageHeader {
             channel_id,
             sequence: self.sequence,
@@ -180,17 +195,10 @@ impl<W: Write + Seek> Recorder<W> {
         Ok(())
     }
 
-    /// Writes `msg` in CDR on `topic` at time `t`.
-    fn write_cdr<M: Message>(&mut self, topic: &str, t: f64, msg: &M) -> Result<(), SimError> {
+    /// Writes `msg` in CDR on `channel` at time `t`.
+    fn write_cdr<M: Message>(&mut self, channel: Channel, t: f64, msg: &M) -> Result<(), SimError> {
         cdr::encode_into(&mut self.buffer, msg)?;
-        self.write_buffer(topic, t)
-    }
-
-    /// Writes `msg` in JSON on `topic` at time `t`.
-    fn write_json(&mut self, topic: &str, t: f64, msg: &impl Serialize) -> Result<(), SimError> {
-        self.buffer.clear();
-        serde_json::to_writer(&mut self.buffer, msg)?;
-        self.write_buffer(topic, t)
+        self.write_buffer(self.ids[channel as usize], t)
     }
 
     /// Writes what the last step of `sim` produced: the map (first call only), the poses
@@ -204,53 +212,72 @@ impl<W: Write + Seek> Recorder<W> {
         let updates = sim.updates();
         let truth = sim.true_pose();
         self.write_cdr(
-            GROUND_TRUTH,
+            Channel::GroundTruth,
             t,
             &convert::pose_stamped(t, convert::MAP_FRAME, &truth),
         )?;
         self.write_cdr(
-            TF,
+            Channel::Tf,
             t,
             &convert::transform(t, convert::MAP_FRAME, convert::BASE_FRAME, &truth),
         )?;
         if updates.pose {
-            self.write_cdr(POSE, t, &convert::pose_estimate(&sim.pose()))?;
+            self.write_cdr(Channel::Pose, t, &convert::pose_estimate(&sim.pose()))?;
         }
         if updates.odometry {
             let o = sim.odometry();
             self.write_cdr(
-                ODOM,
+                Channel::Odom,
                 t,
                 &convert::pose_stamped(o.stamp, convert::ODOM_FRAME, &o.pose),
             )?;
         }
         if updates.laser {
             let scan_time = 1.0 / sim.params().rates.laser;
-            self.write_cdr(SCAN, t, &convert::laser_scan(sim.scan(), scan_time))?;
+            self.write_cdr(
+                Channel::Scan,
+                t,
+                &convert::laser_scan(sim.scan(), scan_time),
+            )?;
             self.write_moving_scene(sim, t)?;
         }
         if updates.camera {
-            self.write_cdr(DETECTIONS, t, &convert::detections(sim.detections()))?;
+            self.write_cdr(
+                Channel::Detections,
+                t,
+                &convert::detections(sim.detections()),
+            )?;
         }
         Ok(())
     }
 
     /// Writes a velocity command given at time `t`.
     pub fn record_command(&mut self, t: f64, cmd: Twist) -> Result<(), SimError> {
-        self.write_cdr(CMD_VEL, t, &convert::twist_stamped(t, cmd))
+        self.write_cdr(Channel::CmdVel, t, &convert::twist_stamped(t, cmd))
     }
 
     /// Writes an event on the stream `/events/<stream>` (behavior-tree status changes,
     /// topic traffic, anything JSON).
     pub fn event(&mut self, stream: &str, t: f64, data: &Value) -> Result<(), SimError> {
-        self.write_json(
-            &format!("{EVENTS_PREFIX}{stream}"),
-            t,
+        let topic = format!("{EVENTS_PREFIX}{stream}");
+        let channel_id = match self.events.get(&topic) {
+            Some(&id) => id,
+            None => {
+                let schema = serde_json::to_vec(&schemas::event())?;
+                let id = self.add_channel(&topic, "sim.Event", "jsonschema", &schema, JSON)?;
+                self.events.insert(topic, id);
+                id
+            }
+        };
+        self.buffer.clear();
+        serde_json::to_writer(
+            &mut self.buffer,
             &EventMsg {
                 timestamp: Time::from_seconds(t),
                 data: Cow::Borrowed(data),
             },
-        )
+        )?;
+        self.write_buffer(channel_id, t)
     }
 
     /// Writes the summary and returns the underlying writer.
@@ -262,7 +289,7 @@ impl<W: Write + Seek> Recorder<W> {
     /// The static map: walls as cubes, areas as line loops, objects as spheres.
     fn write_map(&mut self, sim: &Sim, t: f64) -> Result<(), SimError> {
         let w = sim.world();
-        let cubes: Vec<ShapePrimitive> = w
+        let cubes = w
             .walls
             .iter()
             .map(|wall| {
@@ -279,11 +306,11 @@ impl<W: Write + Seek> Recorder<W> {
                 }
             })
             .collect();
-        let lines: Vec<LinePrimitive> = w
+        let lines = w
             .areas
             .iter()
             .map(|a| LinePrimitive {
-                kind: 1,
+                kind: LinePrimitive::LINE_LOOP,
                 pose: Pose::default(),
                 thickness: 0.03,
                 scale_invariant: false,
@@ -294,69 +321,78 @@ impl<W: Write + Seek> Recorder<W> {
                     (a.min.x, a.max.y),
                 ]
                 .iter()
-                .map(|&(x, y)| Vector3 { x, y, z: 0.0 })
+                .map(|&(x, y)| Point { x, y, z: 0.0 })
                 .collect(),
                 color: AREA_COLOR,
-                colors: [],
-                indices: [],
+                colors: Vec::new(),
+                indices: Vec::new(),
             })
             .collect();
-        let objects: Vec<ShapePrimitive> = w
+        let objects = w
             .objects
             .iter()
-            .map(|o| ShapePrimitive::sphere(o.position.x, o.position.y, 0.15, OBJECT_COLOR))
+            .map(|o| sphere(o.position.x, o.position.y, 0.15, OBJECT_COLOR))
             .collect();
-        let entities = [
-            SceneEntity {
-                cubes: &cubes,
-                ..SceneEntity::in_map(t, "walls")
-            },
-            SceneEntity {
-                lines: &lines,
-                ..SceneEntity::in_map(t, "areas")
-            },
-            SceneEntity {
-                spheres: &objects,
-                ..SceneEntity::in_map(t, "objects")
-            },
-        ];
-        self.write_json(
-            MAP,
-            t,
-            &SceneUpdate {
-                deletions: [],
-                entities: &entities,
-            },
-        )
+        let map = SceneUpdate {
+            deletions: Vec::new(),
+            entities: vec![
+                SceneEntity {
+                    cubes,
+                    ..entity_in_map(t, "walls")
+                },
+                SceneEntity {
+                    lines,
+                    ..entity_in_map(t, "areas")
+                },
+                SceneEntity {
+                    spheres: objects,
+                    ..entity_in_map(t, "objects")
+                },
+            ],
+        };
+        self.write_cdr(Channel::Map, t, &map)
     }
 
-    /// The moving obstacles (red) and the target (green) as spheres.
+    /// The moving obstacles (red) and the target (green) as spheres, in the reused scene.
     fn write_moving_scene(&mut self, sim: &Sim, t: f64) -> Result<(), SimError> {
         let w = sim.world();
-        let mut spheres = std::mem::take(&mut self.spheres);
-        spheres.clear();
-        spheres.extend(
+        let mut scene = std::mem::take(&mut self.scene);
+        let entity = &mut scene.entities[0];
+        entity.timestamp = convert::stamp(t);
+        entity.spheres.clear();
+        entity.spheres.extend(
             sim.obstacle_positions()
                 .iter()
                 .zip(&w.obstacles)
-                .map(|(p, o)| ShapePrimitive::sphere(p.x, p.y, o.radius, OBSTACLE_COLOR)),
+                .map(|(p, o)| sphere(p.x, p.y, o.radius, OBSTACLE_COLOR)),
         );
         if let (Some(p), Some(spec)) = (sim.target_position(), &w.target) {
-            spheres.push(ShapePrimitive::sphere(p.x, p.y, spec.radius, TARGET_COLOR));
+            entity
+                .spheres
+                .push(sphere(p.x, p.y, spec.radius, TARGET_COLOR));
         }
-        let entities = [SceneEntity {
-            spheres: &spheres,
-            ..SceneEntity::in_map(t, "moving")
-        }];
-        let result = self.write_json(
-            SCENE,
-            t,
-            &SceneUpdate {
-                deletions: [],
-                entities: &entities,
-            },
-        );
-        self.spheres = spheres;
+        let result = self.write_cdr(Channel::Scene, t, &scene);
+        self.scene = scene;
         result
+    }
+}
+
+/// An entity in frame `map` at time `t`, shown until replaced.
+fn entity_in_map(t: f64, id: &str) -> SceneEntity {
+    SceneEntity {
+        timestamp: convert::stamp(t),
+        frame_id: convert::MAP_FRAME.to_owned(),
+        id: id.to_owned(),
+        ..SceneEntity::default()
+    }
+}
+
+/// A sphere of `radius` at `(x, y)`.
+fn sphere(x: f64, y: f64, radius: f64, color: Color) -> ShapePrimitive {
+    let d = 2.0 * radius;
+    ShapePrimitive {
+        pose: convert::pose(&Pose2::new(x, y, 0.0)),
+        size: Vector3 { x: d, y: d, z: d },
+        color,
     }
 }

@@ -1,9 +1,9 @@
-//! The schemas of the recorded channels. The high-rate channels are ROS 2 messages in CDR
-//! (schema encoding `ros2msg`): each schema is the message's `.msg` definition with its
+//! The schemas of the recorded channels. All but the event streams are ROS 2 messages in
+//! CDR (schema encoding `ros2msg`): each schema is the message's `.msg` definition with its
 //! dependencies appended, each after a line of 80 `=` and a `MSG: package/Type` line, as
-//! rosbag2 writes them and the official readers parse them. The map, the moving scene and
-//! the event streams are JSON (schema encoding `jsonschema`): Foxglove's
-//! `foxglove.SceneUpdate` and this crate's `sim.Event`.
+//! rosbag2 writes them and the official readers parse them (Foxglove's scene is its
+//! `foxglove_msgs` package). The event streams are JSON (schema encoding `jsonschema`):
+//! this crate's `sim.Event`.
 
 use serde_json::{Value, json};
 
@@ -41,6 +41,64 @@ const TWIST: (&str, &str) = (
 const DETECTION: (&str, &str) = (
     "robot_msgs/Detection",
     "string label\nfloat64 bearing\nfloat64 range\ngeometry_msgs/Point position\n",
+);
+
+const DURATION: (&str, &str) = ("builtin_interfaces/Duration", "int32 sec\nuint32 nanosec\n");
+const COLOR: (&str, &str) = (
+    "foxglove_msgs/Color",
+    "float64 r\nfloat64 g\nfloat64 b\nfloat64 a\n",
+);
+const KEY_VALUE_PAIR: (&str, &str) = ("foxglove_msgs/KeyValuePair", "string key\nstring value\n");
+const SCENE_ENTITY_DELETION: (&str, &str) = (
+    "foxglove_msgs/SceneEntityDeletion",
+    "builtin_interfaces/Time timestamp\nuint8 MATCHING_ID=0\nuint8 ALL=1\nuint8 type\nstring id\n",
+);
+const SCENE_ENTITY: (&str, &str) = (
+    "foxglove_msgs/SceneEntity",
+    "builtin_interfaces/Time timestamp\nstring frame_id\nstring id\n\
+     builtin_interfaces/Duration lifetime\nbool frame_locked\n\
+     foxglove_msgs/KeyValuePair[] metadata\nfoxglove_msgs/ArrowPrimitive[] arrows\n\
+     foxglove_msgs/CubePrimitive[] cubes\nfoxglove_msgs/SpherePrimitive[] spheres\n\
+     foxglove_msgs/CylinderPrimitive[] cylinders\nfoxglove_msgs/LinePrimitive[] lines\n\
+     foxglove_msgs/TriangleListPrimitive[] triangles\nfoxglove_msgs/TextPrimitive[] texts\n\
+     foxglove_msgs/ModelPrimitive[] models\n",
+);
+const ARROW_PRIMITIVE: (&str, &str) = (
+    "foxglove_msgs/ArrowPrimitive",
+    "geometry_msgs/Pose pose\nfloat64 shaft_length\nfloat64 shaft_diameter\n\
+     float64 head_length\nfloat64 head_diameter\nfoxglove_msgs/Color color\n",
+);
+const CUBE_PRIMITIVE: (&str, &str) = (
+    "foxglove_msgs/CubePrimitive",
+    "geometry_msgs/Pose pose\ngeometry_msgs/Vector3 size\nfoxglove_msgs/Color color\n",
+);
+const SPHERE_PRIMITIVE: (&str, &str) = ("foxglove_msgs/SpherePrimitive", CUBE_PRIMITIVE.1);
+const CYLINDER_PRIMITIVE: (&str, &str) = (
+    "foxglove_msgs/CylinderPrimitive",
+    "geometry_msgs/Pose pose\ngeometry_msgs/Vector3 size\nfloat64 bottom_scale\n\
+     float64 top_scale\nfoxglove_msgs/Color color\n",
+);
+const LINE_PRIMITIVE: (&str, &str) = (
+    "foxglove_msgs/LinePrimitive",
+    "uint8 LINE_STRIP=0\nuint8 LINE_LOOP=1\nuint8 LINE_LIST=2\nuint8 type\n\
+     geometry_msgs/Pose pose\nfloat64 thickness\nbool scale_invariant\n\
+     geometry_msgs/Point[] points\nfoxglove_msgs/Color color\nfoxglove_msgs/Color[] colors\n\
+     uint32[] indices\n",
+);
+const TRIANGLE_LIST_PRIMITIVE: (&str, &str) = (
+    "foxglove_msgs/TriangleListPrimitive",
+    "geometry_msgs/Pose pose\ngeometry_msgs/Point[] points\nfoxglove_msgs/Color color\n\
+     foxglove_msgs/Color[] colors\nuint32[] indices\n",
+);
+const TEXT_PRIMITIVE: (&str, &str) = (
+    "foxglove_msgs/TextPrimitive",
+    "geometry_msgs/Pose pose\nbool billboard\nfloat64 font_size\nbool scale_invariant\n\
+     foxglove_msgs/Color color\nstring text\n",
+);
+const MODEL_PRIMITIVE: (&str, &str) = (
+    "foxglove_msgs/ModelPrimitive",
+    "geometry_msgs/Pose pose\ngeometry_msgs/Vector3 scale\nfoxglove_msgs/Color color\n\
+     bool override_color\nstring url\nstring media_type\nuint8[] data\n",
 );
 
 /// A definition followed by its dependencies in the concatenated `ros2msg` form.
@@ -102,62 +160,37 @@ pub fn detection_array() -> String {
     )
 }
 
+/// `foxglove_msgs/msg/SceneUpdate`, Foxglove's 3D scene.
+pub fn scene_update() -> String {
+    concatenated(
+        "foxglove_msgs/SceneEntityDeletion[] deletions\nfoxglove_msgs/SceneEntity[] entities\n",
+        &[
+            SCENE_ENTITY_DELETION,
+            TIME,
+            SCENE_ENTITY,
+            DURATION,
+            KEY_VALUE_PAIR,
+            ARROW_PRIMITIVE,
+            CUBE_PRIMITIVE,
+            SPHERE_PRIMITIVE,
+            CYLINDER_PRIMITIVE,
+            LINE_PRIMITIVE,
+            TRIANGLE_LIST_PRIMITIVE,
+            TEXT_PRIMITIVE,
+            MODEL_PRIMITIVE,
+            POSE,
+            POINT,
+            QUATERNION,
+            VECTOR3,
+            COLOR,
+        ],
+    )
+}
+
 fn time() -> Value {
     json!({"type": "object", "properties": {
         "sec": {"type": "integer", "minimum": 0},
         "nsec": {"type": "integer", "minimum": 0, "maximum": 999_999_999}}})
-}
-
-fn vector3() -> Value {
-    json!({"type": "object", "properties": {
-        "x": {"type": "number"}, "y": {"type": "number"}, "z": {"type": "number"}}})
-}
-
-fn quaternion() -> Value {
-    json!({"type": "object", "properties": {
-        "x": {"type": "number"}, "y": {"type": "number"},
-        "z": {"type": "number"}, "w": {"type": "number"}}})
-}
-
-fn pose() -> Value {
-    json!({"type": "object", "properties": {"position": vector3(), "orientation": quaternion()}})
-}
-
-fn color() -> Value {
-    json!({"type": "object", "properties": {
-        "r": {"type": "number"}, "g": {"type": "number"},
-        "b": {"type": "number"}, "a": {"type": "number"}}})
-}
-
-/// `foxglove.SceneUpdate` with the primitives this crate uses (cubes, spheres, lines).
-pub fn scene_update() -> Value {
-    let primitive = |extra: Value| {
-        let mut p = json!({"pose": pose(), "color": color()});
-        p.as_object_mut()
-            .expect("an object")
-            .extend(extra.as_object().expect("an object").clone());
-        json!({"type": "object", "properties": p})
-    };
-    let entity = json!({"type": "object", "properties": {
-        "timestamp": time(), "frame_id": {"type": "string"}, "id": {"type": "string"},
-        "lifetime": {"type": "object", "properties": {
-            "sec": {"type": "integer"}, "nsec": {"type": "integer"}}},
-        "frame_locked": {"type": "boolean"},
-        "metadata": {"type": "array", "items": {"type": "object", "properties": {
-            "key": {"type": "string"}, "value": {"type": "string"}}}},
-        "cubes": {"type": "array", "items": primitive(json!({"size": vector3()}))},
-        "spheres": {"type": "array", "items": primitive(json!({"size": vector3()}))},
-        "lines": {"type": "array", "items": primitive(json!({
-            "type": {"type": "integer", "enum": [0, 1, 2]},
-            "thickness": {"type": "number"},
-            "scale_invariant": {"type": "boolean"},
-            "points": {"type": "array", "items": vector3()},
-            "colors": {"type": "array", "items": color()},
-            "indices": {"type": "array", "items": {"type": "integer"}}}))}}});
-    json!({"title": "foxglove.SceneUpdate", "type": "object", "properties": {
-        "deletions": {"type": "array", "items": {"type": "object", "properties": {
-            "timestamp": time(), "type": {"type": "integer"}, "id": {"type": "string"}}}},
-        "entities": {"type": "array", "items": entity}}})
 }
 
 /// `sim.Event`: an arbitrary event (behavior-tree status change, topic traffic, ...).

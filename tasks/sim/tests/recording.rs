@@ -281,7 +281,7 @@ fn the_official_python_library_reads_the_file() {
     let mut config = SimConfig::with_seed(6);
     config.params.laser.range_max = 2.0;
     config.params.laser.dropout_probability = 0.2;
-    std::fs::write(&file, record_episode_with(config, 5)).unwrap();
+    std::fs::write(&file, record_episode_with(config.clone(), 5)).unwrap();
     let script = dir.join("read.py");
     std::fs::write(&script, PY_READER).unwrap();
     let out = Command::new(&python)
@@ -321,13 +321,38 @@ fn the_official_python_library_reads_the_file() {
         (record::POSE, "geometry_msgs/msg/PoseStamped", "cdr"),
         (record::CMD_VEL, "geometry_msgs/msg/TwistStamped", "cdr"),
         (record::DETECTIONS, "robot_msgs/msg/DetectionArray", "cdr"),
-        (record::MAP, "foxglove.SceneUpdate", "json"),
+        (record::MAP, "foxglove_msgs/msg/SceneUpdate", "cdr"),
+        (record::SCENE, "foxglove_msgs/msg/SceneUpdate", "cdr"),
         ("/events/bt_status", "sim.Event", "json"),
     ] {
         assert_eq!(v["schemas"][topic], schema, "{topic}");
         assert_eq!(v["encodings"][topic], encoding, "{topic}");
     }
     let first = &v["first"];
+    // The map's walls, and the moving obstacles where the simulator had them at the first
+    // scan (t = 0.1 s).
+    let world = World::builtin("t2").unwrap();
+    let walls = &first[record::MAP]["entities"][0];
+    assert_eq!(walls["id"], "walls");
+    assert_eq!(walls["cubes"].as_array().unwrap().len(), world.walls.len());
+    let mut sim = Sim::new(world, config).unwrap();
+    sim.command(command_pattern(0));
+    sim.step();
+    sim.step();
+    let spheres = first[record::SCENE]["entities"][0]["spheres"]
+        .as_array()
+        .unwrap()
+        .clone();
+    let obstacles = sim.obstacle_positions();
+    assert!(!obstacles.is_empty());
+    assert_eq!(
+        spheres.len(),
+        obstacles.len() + usize::from(sim.target_position().is_some())
+    );
+    for (sphere, p) in spheres.iter().zip(obstacles) {
+        assert_eq!(sphere["pose"]["position"]["x"], json!(p.x));
+        assert_eq!(sphere["pose"]["position"]["y"], json!(p.y));
+    }
     // The first scan, beam by beam, as this crate's reader reads it.
     let scan = &own.scans().unwrap()[0];
     let ranges: Vec<serde_json::Value> = scan.ranges.iter().map(|&r| python_number(r)).collect();

@@ -1,6 +1,7 @@
-//! `builtin_interfaces`: time stamps, the type of every header stamp and of `/clock`.
+//! `builtin_interfaces`: time stamps, the type of every header stamp and of `/clock`, and
+//! durations.
 
-use std::time::Duration;
+use std::time;
 
 use serde::{Deserialize, Serialize};
 
@@ -45,24 +46,34 @@ impl Time {
     }
 
     /// This time plus a duration.
-    pub fn after(self, duration: Duration) -> Time {
+    pub fn after(self, duration: time::Duration) -> Time {
         Time::from_nanos(self.as_nanos().saturating_add(duration_nanos(duration)))
     }
 
     /// How long after `earlier` this time is; zero if it is not later.
-    pub fn since(self, earlier: Time) -> Duration {
-        Duration::from_nanos(u64::try_from(self.as_nanos() - earlier.as_nanos()).unwrap_or(0))
+    pub fn since(self, earlier: Time) -> time::Duration {
+        time::Duration::from_nanos(u64::try_from(self.as_nanos() - earlier.as_nanos()).unwrap_or(0))
     }
 }
 
+/// `builtin_interfaces/msg/Duration`: a span of time, seconds and nanoseconds.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Duration {
+    /// Whole seconds.
+    pub sec: i32,
+    /// Nanoseconds within the second, below 1e9.
+    pub nanosec: u32,
+}
+
 /// A duration in nanoseconds, saturating at `i64::MAX`.
-pub(crate) fn duration_nanos(duration: Duration) -> i64 {
+pub(crate) fn duration_nanos(duration: time::Duration) -> i64 {
     i64::try_from(duration.as_nanos()).unwrap_or(i64::MAX)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::time::Duration;
 
     #[test]
     fn time_arithmetic_round_trips() {

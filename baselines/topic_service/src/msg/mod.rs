@@ -3,6 +3,7 @@
 
 pub mod builtin_interfaces;
 pub mod example_interfaces;
+pub mod foxglove_msgs;
 pub mod geometry_msgs;
 pub mod nav_msgs;
 pub mod robot_msgs;
