@@ -17,6 +17,12 @@
 //! | t3 | 4668 | 0.0194 | 14.9 % | 14.5-17.3 % | 17.7 M |
 //! | t4 | 4257 | 0.0198 | 13.6 % | 13.4-13.9 % | 18.3 M |
 //!
+//! Repeated on an idle machine (00:21 UTC, load average 0.3-0.6, 5 runs per world, medians
+//! with ranges): the recorder's share 14.2 % (14.0-14.8) on t1, 12.5 % (12.3-20.8) on t2,
+//! 15.9 % (14.7-21.1) on t3, 16.7 % (15.0-19.0) on t4; the recorded run's extra wall-clock
+//! time over the unrecorded one (`overhead_percent`, a difference of two 0.15 s runs, so
+//! noisier) 17.5 %, 16.4 %, 19.5 % and 18.3 %; real-time factors 4499, 3463, 3748, 3915.
+//!
 //! So the recording overhead target (under 20 % of simulation time) is met, with the
 //! simulation itself at 3600-4700 times real time. The recorder writes about 72,000
 //! messages per 600 simulated seconds (true pose and `/tf` every 20 Hz step; pose, odometry,

@@ -77,7 +77,34 @@
 //! chase-the-mode policy on the same seed): at a fixed 10 trials per step, seed 21, -7.206
 //! +- 0.538 against -8.146 +- 0.526 (paired +0.94 +- 0.72); at 0.1 s of CPU per step, seed
 //! 31, -5.692 +- 0.627 against -6.375 +- 0.649 (+0.68 +- 0.69, with a tie rule of the
-//! MDP's actions since changed to the first in action order).
+//! MDP's actions since changed to the first in action order). Declared in advance:
+//! - Tag, mode-MDP, K = 100, lambda 0.3, 500 episodes, seed 2029: -7.172, stderr 0.268,
+//!   20.0 steps per episode, 51.1 trials per step. The pilots' gain did not show; short of
+//!   the target of -6.6.
+//! - LaserTag, mode-MDP, K = 500, lambda 0.3, the first 200 episodes of seed 2026:
+//!   -10.888 +- 0.432 (63.4 trials per step). The chase policy with the same planner gives
+//!   -10.403 +- 0.436 there (164.7 trials per step), every episode exactly as with the
+//!   regularization at the root only: at lambda 0.3 and K = 500 the LaserTag tree seldom
+//!   beats its default policy, so the policy decides, and mode-MDP is 0.49 +- 0.40 worse.
+//!
+//! Where the budget goes (Tag, mode-MDP, lambda 0.3, seed 31, 100 episodes unless said):
+//! fixed 10, 25, 50 and 100 trials per step at K = 100 gave -6.94, -6.48, -6.91 and -6.82
+//! (stderr about 0.66 each); K = 500 at 100 trials per step, about ten times the search
+//! of 0.1 s, gave -6.60 over 93 episodes, +0.25 +- 0.78 over K = 100 at 100 trials on the
+//! same episodes. At 0.1 s of CPU (chase policy): K = 200 -6.38, K = 500 -6.95 (lambda
+//! 0.3) and -6.76 (lambda 0.01); K = 500 with rollouts estimated from 50 particles -7.62
+//! (46 trials per step). With the chase policy on seed 11, 400 trials per step did worse
+//! than 50 over 44 episodes (-0.52 +- 0.35). So past about 25 trials per step more search
+//! at K = 100 buys nothing measurable, and more scenarios at what 0.1 s pays for do not
+//! either: however the budget is spent, this DESPOT sits near -7.0 on Tag at 0.1 s.
+//!
+//! Tried and not adopted: skipping moves into walls in the search (such a move only waits
+//! while the opponent runs; 4 % of the steps of 30 traced episodes were such waits):
+//! +0.54 +- 0.32 at 25 fixed trials (seed 31), but +0.10 +- 0.23 at 0.1 s of CPU (seed 32,
+//! 200 episodes: -7.225 against -7.322). Scenarios drawn by systematic sampling over the
+//! belief's particles (as DESPOT's C++ code does) instead of independently: over 200 plans
+//! from one fixed belief (robot in a corner, opponent uniform, 25 trials) the root chose
+//! its most frequent action 137 times instead of 113, and no more often from a second one.
 //!
 //! The chase heuristics (both Tag and LaserTag) are the MDP values as upper bound and,
 //! since those pilots, the mode-MDP default policy of DESPOT's own Tag (the MDP's action
