@@ -157,7 +157,8 @@ fn the_default_policy_bound_is_its_exact_value_to_the_depth_cut() {
 fn reusing_the_parents_rollout_for_the_default_actions_children_changes_nothing() {
     // With rollouts as long as the tree, cutting them at `max_depth` steps cuts nothing,
     // so the plans with and without reuse (which needs uncut rollouts) must be identical.
-    let model = Tag::new();
+    // LaserTag's heuristics value new nodes by rollouts (Tag's by expected values).
+    let model = LaserTag::new();
     let h = model.heuristics();
     let mut rng = ChaCha8Rng::seed_from_u64(4);
     let belief = ParticleBelief::initial(&model, 400, &mut rng);

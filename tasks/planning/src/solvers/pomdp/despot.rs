@@ -42,6 +42,20 @@ pub trait DefaultPolicy<M: GenerativeModel> {
     fn tail_value(&self, _model: &M, _state: &M::State) -> f64 {
         0.0
     }
+
+    /// The policy's expected discounted reward from a node's particles over at most
+    /// `steps` steps, summed over the particles, when the problem can compute it from the
+    /// states alone (in expectation over the dynamics, as DESPOT's particle lower bounds
+    /// do); the search then values new nodes with it instead of rollouts along the
+    /// particles' random streams. The default, `None`, keeps the rollouts.
+    fn expected_value(
+        &self,
+        _model: &M,
+        _particles: &[Particle<M::State>],
+        _steps: usize,
+    ) -> Option<f64> {
+        None
+    }
 }
 
 /// A per-state upper bound of the optimal value (from that state, discounted).
@@ -108,7 +122,8 @@ pub struct DespotConfig {
     /// Seed of the planner's random numbers.
     pub seed: u64,
     /// Steps of a default-policy rollout at most; the rest is valued by
-    /// [`DefaultPolicy::tail_value`].
+    /// [`DefaultPolicy::tail_value`]. Rollouts are only run for a policy without
+    /// [`DefaultPolicy::expected_value`], as is this and the next setting.
     pub rollout_depth: usize,
     /// A new node's default-policy value is estimated from at most this many of its
     /// particles (the first ones, in scenario order), scaled to all of them.
@@ -435,8 +450,16 @@ where
             (0.0, 0.0)
         } else {
             let m = self.rollout_particles.max(1);
+            let expected = || {
+                let steps = self.max_depth - depth;
+                self.policy
+                    .expected_value(self.model, &particles, steps)
+                    .map(|v| v * self.unit)
+            };
             let lower = if let Some(known) = known_lower {
                 known
+            } else if let Some(value) = expected() {
+                value
             } else if particles.len() > m {
                 self.rollout(&particles[..m], depth, self.rollout_depth) * particles.len() as f64
                     / m as f64

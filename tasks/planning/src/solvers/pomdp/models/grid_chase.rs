@@ -192,6 +192,12 @@ impl ChaseGrid {
             .collect()
     }
 
+    /// The opponent's next cell for each fifth of `[0, 1)` (see [`Self::sample_opponent`]),
+    /// given the robot's cell before its move.
+    pub fn opponent_fifths(&self, robot: usize, opponent: usize) -> [usize; 5] {
+        self.opponent_next[robot * self.cells.len() + opponent].map(usize::from)
+    }
+
     /// Samples the opponent's next cell from a uniform number `u` in `[0, 1)`.
     #[inline]
     pub fn sample_opponent(&self, robot: usize, opponent: usize, u: f64) -> usize {
@@ -359,12 +365,32 @@ impl ChaseMdp {
     }
 }
 
+/// The first index whose mass is within rounding (relative to `scale`) of `top`.
+fn first_near(masses: &[f64], top: f64, scale: f64) -> usize {
+    masses
+        .iter()
+        .position(|&m| m >= top - 1e-9 * scale)
+        .unwrap_or(0)
+}
+
+/// One step of the opponent's distribution under a known robot cell.
+struct MassStep {
+    /// The expected reward.
+    reward: f64,
+    /// The robot's new cell.
+    robot: usize,
+    /// The mass now on the robot's cell (seen there, so tagged next).
+    caught: f64,
+    /// The rest of the mass, by opponent cell.
+    rest: Vec<f64>,
+}
+
 /// The online planner's heuristics for a chase: the mode-MDP default policy (the MDP's
 /// action for the most frequent robot cell and the most frequent opponent cell, as in
 /// DESPOT's own Tag) and the MDP upper bound.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ChaseHeuristics {
-    cells: usize,
+    grid: ChaseGrid,
     mdp: ChaseMdp,
     discount: f64,
 }
@@ -373,7 +399,7 @@ impl ChaseHeuristics {
     /// The heuristics for `grid` with `discount`.
     pub fn new(grid: &ChaseGrid, discount: f64) -> Self {
         ChaseHeuristics {
-            cells: grid.num_cells(),
+            grid: grid.clone(),
             mdp: ChaseMdp::solve(grid, discount),
             discount,
         }
@@ -383,7 +409,7 @@ impl ChaseHeuristics {
     /// robot cell and the most frequent opponent cell (each ties to the lowest cell); tag
     /// when there are no states.
     pub fn policy_action<'a>(&self, states: impl Iterator<Item = &'a ChaseState>) -> usize {
-        let n = self.cells;
+        let n = self.grid.num_cells();
         let mut stack = [[0u32; 128]; 2];
         let mut heap = Vec::new();
         let (robots, opponents) = if n <= 128 {
@@ -408,6 +434,107 @@ impl ChaseHeuristics {
         match (most_frequent(robots), most_frequent(opponents)) {
             (Some(r), Some(o)) => self.mdp.action(r, o),
             _ => TAG,
+        }
+    }
+
+    /// The expected discounted reward of the mode-MDP policy from `states` over at most
+    /// `steps` steps, summed over the states, when every step shows the robot its own cell
+    /// and whether the opponent shares it (Tag's observations). The policy acts on the
+    /// opponent's distribution as those observations shape it; the distribution is
+    /// propagated exactly, not sampled. Its first action is the one for all of `states`
+    /// ([`Self::policy_action`]); then the states split by what the robot sees.
+    pub fn observed_chase_value<'a>(
+        &self,
+        states: impl Iterator<Item = &'a ChaseState> + Clone,
+        steps: usize,
+    ) -> f64 {
+        if steps == 0 {
+            return 0.0;
+        }
+        let n = self.grid.num_cells();
+        let group = |groups: &mut Vec<(usize, Vec<f64>)>, robot: usize| -> usize {
+            match groups.iter().position(|g| g.0 == robot) {
+                Some(i) => i,
+                None => {
+                    groups.push((robot, vec![0.0; n]));
+                    groups.len() - 1
+                }
+            }
+        };
+        let mut start = Vec::new();
+        for s in states.clone().filter(|s| !s.tagged) {
+            let i = group(&mut start, s.robot);
+            start[i].1[s.opponent] += 1.0;
+        }
+        let first = self.policy_action(states);
+        let mut value = 0.0;
+        let mut seen = Vec::new();
+        for (robot, masses) in start {
+            let step = self.step_masses(robot, &masses, first);
+            value += step.reward;
+            if steps > 1 {
+                value += self.discount * TAG_REWARD * step.caught;
+            }
+            let i = group(&mut seen, step.robot);
+            for (total, m) in seen[i].1.iter_mut().zip(step.rest) {
+                *total += m;
+            }
+        }
+        let future: f64 = seen
+            .into_iter()
+            .map(|(robot, masses)| self.follow(robot, masses, steps - 1))
+            .sum();
+        value + self.discount * future
+    }
+
+    /// [`Self::observed_chase_value`] of the opponent masses seen from one robot cell.
+    fn follow(&self, mut robot: usize, mut masses: Vec<f64>, steps: usize) -> f64 {
+        let start: f64 = masses.iter().sum();
+        let (mut value, mut discount) = (0.0, 1.0);
+        for step in 0..steps {
+            // The first cell within rounding of the largest mass, so that ties go to the
+            // lowest cell however the sums were formed.
+            let top = masses.iter().copied().fold(0.0, f64::max);
+            if top <= 1e-12 * start {
+                break;
+            }
+            let opponent = first_near(&masses, top, start);
+            let next = self.step_masses(robot, &masses, self.mdp.action(robot, opponent));
+            value += discount * next.reward;
+            discount *= self.discount;
+            if step + 1 < steps {
+                value += discount * TAG_REWARD * next.caught;
+            }
+            (robot, masses) = (next.robot, next.rest);
+        }
+        value
+    }
+
+    /// One step of `action` from `robot` with the opponent's `masses` (untagged).
+    fn step_masses(&self, robot: usize, masses: &[f64], action: usize) -> MassStep {
+        let mass: f64 = masses.iter().sum();
+        let (reward, moved) = if action == TAG {
+            let hit = masses[robot];
+            let reward = TAG_REWARD * hit + FAILED_TAG_REWARD * (mass - hit);
+            (reward, robot)
+        } else {
+            (MOVE_REWARD * mass, self.grid.move_robot(robot, action))
+        };
+        let mut rest = vec![0.0; masses.len()];
+        for (o, &m) in masses.iter().enumerate().filter(|e| *e.1 > 0.0) {
+            if action == TAG && o == robot {
+                continue;
+            }
+            for cell in self.grid.opponent_fifths(robot, o) {
+                rest[cell] += 0.2 * m;
+            }
+        }
+        let caught = std::mem::take(&mut rest[moved]);
+        MassStep {
+            reward,
+            robot: moved,
+            caught,
+            rest,
         }
     }
 
@@ -501,6 +628,80 @@ mod tests {
         let on_it = [state(7, 7), state(7, 7), state(7, 2)];
         assert_eq!(h.policy_action(on_it.iter()), TAG);
         assert_eq!(h.policy_action([].iter()), TAG);
+    }
+
+    /// The mode-MDP policy's value by recursion over observation groups of weighted
+    /// states, the reference for [`ChaseHeuristics::observed_chase_value`].
+    fn grouped_value(h: &ChaseHeuristics, group: &[(ChaseState, f64)], steps: usize) -> f64 {
+        if steps == 0 || group.is_empty() {
+            return 0.0;
+        }
+        let n = h.grid.num_cells();
+        let (mut robots, mut opponents) = (vec![0.0; n], vec![0.0; n]);
+        for (s, w) in group {
+            robots[s.robot] += w;
+            opponents[s.opponent] += w;
+        }
+        let scale: f64 = group.iter().map(|g| g.1).sum();
+        let mode = |v: &[f64]| first_near(v, v.iter().copied().fold(0.0, f64::max), scale);
+        let action = h.mdp.action(mode(&robots), mode(&opponents));
+        let mut value = 0.0;
+        // Weighted next states by what the robot sees: its cell, and whether the opponent
+        // shares it.
+        type Seen = (usize, bool);
+        let mut next: Vec<(Seen, Vec<(ChaseState, f64)>)> = Vec::new();
+        for &(s, w) in group {
+            let (reward, outcomes) = chase_transitions(&h.grid, s.robot, s.opponent, action);
+            value += w * reward;
+            for (cells, p) in outcomes.into_iter().filter_map(|(t, p)| Some((t?, p))) {
+                let state = ChaseState {
+                    robot: cells.0,
+                    opponent: cells.1,
+                    tagged: false,
+                };
+                let seen = (state.robot, state.robot == state.opponent);
+                match next.iter_mut().find(|e| e.0 == seen) {
+                    Some(e) => e.1.push((state, w * p)),
+                    None => next.push((seen, vec![(state, w * p)])),
+                }
+            }
+        }
+        let future: f64 = next
+            .iter()
+            .map(|(_, g)| grouped_value(h, g, steps - 1))
+            .sum();
+        value + 0.95 * future
+    }
+
+    #[test]
+    fn the_expected_policy_value_matches_a_recursion_over_observations() {
+        use rand::{RngExt, SeedableRng};
+        let g = tag_grid();
+        let h = ChaseHeuristics::new(&g, 0.95);
+        let n = g.num_cells();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        for case in 0..40 {
+            // Half the cases share one robot cell (a node after the first step), half
+            // spread the robot too (the root).
+            let robots = if case % 2 == 0 { 1 } else { 3 };
+            let cells: Vec<usize> = (0..robots).map(|_| rng.random_range(0..n)).collect();
+            let states: Vec<ChaseState> = (0..12)
+                .map(|_| ChaseState {
+                    robot: cells[rng.random_range(0..robots)],
+                    opponent: rng.random_range(0..n),
+                    tagged: false,
+                })
+                .collect();
+            let weighted: Vec<(ChaseState, f64)> = states.iter().map(|&s| (s, 1.0)).collect();
+            for steps in [1, 2, 5, 9] {
+                let fast = h.observed_chase_value(states.iter(), steps);
+                let slow = grouped_value(&h, &weighted, steps);
+                assert!((fast - slow).abs() < 1e-9, "{case} {steps}: {fast} {slow}");
+            }
+            // Never above the MDP's values, the upper bound the search pairs it with.
+            let upper: f64 = states.iter().map(|s| h.upper_value(s)).sum();
+            assert!(h.observed_chase_value(states.iter(), 90) <= upper + 1e-9);
+        }
     }
 
     #[test]

@@ -202,6 +202,18 @@ impl DefaultPolicy<Tag> for TagHeuristics {
     fn tail_value(&self, _model: &Tag, _state: &ChaseState) -> f64 {
         self.0.tail_value()
     }
+
+    fn expected_value(
+        &self,
+        _model: &Tag,
+        particles: &[Particle<ChaseState>],
+        steps: usize,
+    ) -> Option<f64> {
+        Some(
+            self.0
+                .observed_chase_value(particles.iter().map(|p| &p.state), steps),
+        )
+    }
 }
 
 impl UpperBound<Tag> for TagHeuristics {
