@@ -381,8 +381,6 @@ struct MassStep {
     robot: usize,
     /// The mass now on the robot's cell (seen there, so tagged next).
     caught: f64,
-    /// The rest of the mass, by opponent cell.
-    rest: Vec<f64>,
 }
 
 /// The online planner's heuristics for a chase: the mode-MDP default policy (the MDP's
@@ -469,14 +467,15 @@ impl ChaseHeuristics {
         let first = self.policy_action(states);
         let mut value = 0.0;
         let mut seen = Vec::new();
+        let mut rest = vec![0.0; n];
         for (robot, masses) in start {
-            let step = self.step_masses(robot, &masses, first);
+            let step = self.step_masses(robot, &masses, first, &mut rest);
             value += step.reward;
             if steps > 1 {
                 value += self.discount * TAG_REWARD * step.caught;
             }
             let i = group(&mut seen, step.robot);
-            for (total, m) in seen[i].1.iter_mut().zip(step.rest) {
+            for (total, m) in seen[i].1.iter_mut().zip(&rest) {
                 *total += m;
             }
         }
@@ -491,6 +490,7 @@ impl ChaseHeuristics {
     fn follow(&self, mut robot: usize, mut masses: Vec<f64>, steps: usize) -> f64 {
         let start: f64 = masses.iter().sum();
         let (mut value, mut discount) = (0.0, 1.0);
+        let mut rest = vec![0.0; masses.len()];
         for step in 0..steps {
             // The first cell within rounding of the largest mass, so that ties go to the
             // lowest cell however the sums were formed.
@@ -499,19 +499,28 @@ impl ChaseHeuristics {
                 break;
             }
             let opponent = first_near(&masses, top, start);
-            let next = self.step_masses(robot, &masses, self.mdp.action(robot, opponent));
+            let action = self.mdp.action(robot, opponent);
+            let next = self.step_masses(robot, &masses, action, &mut rest);
             value += discount * next.reward;
             discount *= self.discount;
             if step + 1 < steps {
                 value += discount * TAG_REWARD * next.caught;
             }
-            (robot, masses) = (next.robot, next.rest);
+            robot = next.robot;
+            std::mem::swap(&mut masses, &mut rest);
         }
         value
     }
 
-    /// One step of `action` from `robot` with the opponent's `masses` (untagged).
-    fn step_masses(&self, robot: usize, masses: &[f64], action: usize) -> MassStep {
+    /// One step of `action` from `robot` with the opponent's `masses` (untagged); the
+    /// masses left to chase go to `rest`.
+    fn step_masses(
+        &self,
+        robot: usize,
+        masses: &[f64],
+        action: usize,
+        rest: &mut [f64],
+    ) -> MassStep {
         let mass: f64 = masses.iter().sum();
         let (reward, moved) = if action == TAG {
             let hit = masses[robot];
@@ -520,7 +529,7 @@ impl ChaseHeuristics {
         } else {
             (MOVE_REWARD * mass, self.grid.move_robot(robot, action))
         };
-        let mut rest = vec![0.0; masses.len()];
+        rest.fill(0.0);
         for (o, &m) in masses.iter().enumerate().filter(|e| *e.1 > 0.0) {
             if action == TAG && o == robot {
                 continue;
@@ -534,7 +543,6 @@ impl ChaseHeuristics {
             reward,
             robot: moved,
             caught,
-            rest,
         }
     }
 
