@@ -1,8 +1,10 @@
 //! The online planner: DESPOT (Somani et al. 2013; Ye et al. 2017) over a generative model.
 //! Each step samples scenarios (a start state plus a random stream per depth) from the
 //! particle belief, grows a sparse belief tree by trials guided by the upper bound and the
-//! weighted excess uncertainty, initializes new nodes with a default policy (lower bound)
-//! and a per-state upper bound, and returns the root action with the best lower bound.
+//! weighted excess uncertainty, initializes new nodes with a default policy's value (lower
+//! bound: a rollout along the scenarios' streams, or the policy's expected value where the
+//! problem computes one) and a per-state upper bound, and returns the root action with the
+//! best lower bound.
 //! With a fixed number of trials instead of a time budget the result depends only on the
 //! seed.
 

@@ -26,15 +26,36 @@
 //!   bound closes slowly, so the run ends at the time limit), 1175 trials, 442 alpha
 //!   vectors after pruning, 32872 upper-bound points.
 //!
-//! Online planner (`pomdp bench`): DESPOT with depth 90, xi = 0.95, full-length rollouts of
-//! the default policy over all of a node's particles, 5000 belief particles with 5%
-//! reinvigoration, at most 100 steps, 0.1 s of search per step. The budget is the planning
-//! thread's CPU time (`--cpu-time`): the machine was shared with builds and other
+//! Online planner (`pomdp bench`): DESPOT with depth 90, xi = 0.95, 5000 belief particles
+//! with 5% reinvigoration, at most 100 steps, 0.1 s of search per step. The budget is the
+//! planning thread's CPU time (`--cpu-time`): the machine was shared with builds and other
 //! benchmarks, and a wall-clock budget would have measured the load (the first session's
 //! figures, -7.97 on Tag, came from about 2 trials per step for that reason); on an idle
-//! core the two budgets buy the same search. A Tag trial costs about a third of what it did
-//! then (the opponent's walk by table lookup, rollouts stepped in place, each new node's
-//! rollout also valuing its default action's children).
+//! core the two budgets buy the same search.
+//!
+//! Tag, the current planner: new nodes are valued by the mode-MDP default policy's
+//! expected value ([`despot::DefaultPolicy::expected_value`]; the opponent's distribution
+//! propagated exactly through Tag's observations, a particle lower bound in DESPOT's
+//! terms), not by rollouts along the scenarios' random streams. At K = 500 a node's value
+//! then costs about a tenth of a rollout over its particles, so 0.1 s buys DESPOT's
+//! published K = 500 with about 67 trials per step instead of about 10. Declared in
+//! advance as the judged run:
+//! - Tag, expected values, K = 500, lambda 0.3, 500 episodes, seed 2030, 2 in parallel:
+//!   mean discounted reward -6.294, stderr 0.254, 18.2 steps per episode, 67.2 trials per
+//!   step, every episode ended with a tag. This meets the target of -6.6 at 0.1 s per step
+//!   (published at 1 s per step: AR-DESPOT -6.26 +- 0.28, POMCP -7.14 +- 0.28).
+//! - The pilots that chose it (seed 32, 200 episodes, 0.1 s of CPU, lambda 0.3): rollouts
+//!   at K = 100 -7.322 +- 0.435 (52.7 trials per step); expected values at K = 100
+//!   -7.223 +- 0.395 (92.5), K = 500 -6.222 +- 0.422 (66.8), K = 1000 -6.665 +- 0.408
+//!   (47.2). With the final code (first step's groups merged by what the robot sees, ties
+//!   of the opponent's mode by rounding), K = 500: lambda 0.1 -6.407 +- 0.420, 0.3 -6.376
+//!   +- 0.421, 1.0 -7.950 +- 0.412.
+//! - LaserTag keeps rollouts (its noisy laser readings would split the exact propagation
+//!   into too many observations); its figures below stand.
+//!
+//! The history of the Tag figures, with rollouts (a Tag trial then cost about a third of
+//! what it did in the first session: the opponent's walk by table lookup, rollouts stepped
+//! in place, each new node's rollout also valuing its default action's children):
 //! - Tag, the run declared in advance as the judged one: K = 100 scenarios, no
 //!   regularization, 500 episodes, seed 2026, 2 in parallel: mean discounted reward
 //!   -7.572, stderr 0.262, 20.8 steps per episode, 74.5 trials per step, every episode ended
@@ -95,8 +116,9 @@
 //! 0.3) and -6.76 (lambda 0.01); K = 500 with rollouts estimated from 50 particles -7.62
 //! (46 trials per step). With the chase policy on seed 11, 400 trials per step did worse
 //! than 50 over 44 episodes (-0.52 +- 0.35). So past about 25 trials per step more search
-//! at K = 100 buys nothing measurable, and more scenarios at what 0.1 s pays for do not
-//! either: however the budget is spent, this DESPOT sits near -7.0 on Tag at 0.1 s.
+//! at K = 100 buys nothing measurable, and more scenarios at what 0.1 s pays for with
+//! rollouts do not either: with rollouts, DESPOT sits near -7.0 on Tag at 0.1 s. What
+//! moved it was valuing nodes without rollouts, so that K = 500 gets its trials (above).
 //!
 //! Tried and not adopted: skipping moves into walls in the search (such a move only waits
 //! while the opponent runs; 4 % of the steps of 30 traced episodes were such waits):
