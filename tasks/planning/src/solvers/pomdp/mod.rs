@@ -51,7 +51,11 @@
 //!   of the opponent's mode by rounding), K = 500: lambda 0.1 -6.407 +- 0.420, 0.3 -6.376
 //!   +- 0.421, 1.0 -7.950 +- 0.412.
 //! - LaserTag keeps rollouts (its noisy laser readings would split the exact propagation
-//!   into too many observations); its figures below stand.
+//!   into too many observations). With the current code (mode-MDP rollouts), K = 500,
+//!   lambda 0.3, 500 episodes, seed 2026: -11.059, stderr 0.292, 33.6 steps per episode,
+//!   62.7 trials per step, 474 episodes ended with a tag (published at 1 s per step, on a
+//!   different random map: AR-DESPOT -9.34 +- 0.26, POMCP -19.58 +- 0.06). Its earlier
+//!   figures are below.
 //!
 //! The history of the Tag figures, with rollouts (a Tag trial then cost about a third of
 //! what it did in the first session: the opponent's walk by table lookup, rollouts stepped
