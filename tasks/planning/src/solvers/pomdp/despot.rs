@@ -124,8 +124,8 @@ pub struct DespotConfig {
     /// Seed of the planner's random numbers.
     pub seed: u64,
     /// Steps of a default-policy rollout at most; the rest is valued by
-    /// [`DefaultPolicy::tail_value`]. Rollouts are only run for a policy without
-    /// [`DefaultPolicy::expected_value`], as is this and the next setting.
+    /// [`DefaultPolicy::tail_value`]. This and the next setting concern rollouts, which
+    /// run only for a policy without [`DefaultPolicy::expected_value`].
     pub rollout_depth: usize,
     /// A new node's default-policy value is estimated from at most this many of its
     /// particles (the first ones, in scenario order), scaled to all of them.

@@ -265,7 +265,7 @@ impl ObservationLikelihood for LaserTag {
     }
 }
 
-/// LaserTag's default policy (chase the mode) and upper bound (MDP values).
+/// LaserTag's default policy (mode-MDP, valued by rollouts) and upper bound (MDP values).
 #[derive(Debug, Clone, PartialEq)]
 pub struct LaserTagHeuristics(ChaseHeuristics);
 

@@ -190,7 +190,7 @@ impl ObservationLikelihood for Tag {
     }
 }
 
-/// Tag's default policy (chase the mode) and upper bound (MDP values).
+/// Tag's default policy (mode-MDP, valued in expectation) and upper bound (MDP values).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TagHeuristics(ChaseHeuristics);
 
