@@ -64,7 +64,7 @@ const OBJECT_COLOR: Color = Color::rgb(0.9, 0.6, 0.1);
 const OBSTACLE_COLOR: Color = Color::rgb(0.8, 0.1, 0.1);
 const TARGET_COLOR: Color = Color::rgb(0.1, 0.7, 0.2);
 
-/// The simulator's channels, in the order the recorder adds them.
+/// The simulator's channels, each one's value its index in [`Recorder`]'s channel ids.
 #[derive(Debug, Clone, Copy)]
 enum Channel {
     Pose,
@@ -144,24 +144,45 @@ impl<W: Write + Seek> Recorder<W> {
         };
         let pose = schemas::pose_stamped();
         let scene = schemas::scene_update();
-        // In the order of `Channel`.
-        let ros2: [(&str, &str, &str); 9] = [
-            (POSE, PoseStamped::TYPE_NAME, &pose),
-            (GROUND_TRUTH, PoseStamped::TYPE_NAME, &pose),
-            (ODOM, PoseStamped::TYPE_NAME, &pose),
-            (TF, TFMessage::TYPE_NAME, &schemas::tf_message()),
-            (SCAN, LaserScanMsg::TYPE_NAME, &schemas::laser_scan()),
-            (CMD_VEL, TwistStamped::TYPE_NAME, &schemas::twist_stamped()),
+        let ros2: [(Channel, &str, &str, &str); 9] = [
+            (Channel::Pose, POSE, PoseStamped::TYPE_NAME, &pose),
             (
+                Channel::GroundTruth,
+                GROUND_TRUTH,
+                PoseStamped::TYPE_NAME,
+                &pose,
+            ),
+            (Channel::Odom, ODOM, PoseStamped::TYPE_NAME, &pose),
+            (
+                Channel::Tf,
+                TF,
+                TFMessage::TYPE_NAME,
+                &schemas::tf_message(),
+            ),
+            (
+                Channel::Scan,
+                SCAN,
+                LaserScanMsg::TYPE_NAME,
+                &schemas::laser_scan(),
+            ),
+            (
+                Channel::CmdVel,
+                CMD_VEL,
+                TwistStamped::TYPE_NAME,
+                &schemas::twist_stamped(),
+            ),
+            (
+                Channel::Detections,
                 DETECTIONS,
                 DetectionArray::TYPE_NAME,
                 &schemas::detection_array(),
             ),
-            (MAP, SceneUpdate::TYPE_NAME, &scene),
-            (SCENE, SceneUpdate::TYPE_NAME, &scene),
+            (Channel::Map, MAP, SceneUpdate::TYPE_NAME, &scene),
+            (Channel::Scene, SCENE, SceneUpdate::TYPE_NAME, &scene),
         ];
-        for (i, (topic, name, definition)) in ros2.into_iter().enumerate() {
-            r.ids[i] = r.add_channel(topic, name, "ros2msg", definition.as_bytes(), CDR)?;
+        for (channel, topic, name, definition) in ros2 {
+            r.ids[channel as usize] =
+                r.add_channel(topic, name, "ros2msg", definition.as_bytes(), CDR)?;
         }
         Ok(r)
     }
