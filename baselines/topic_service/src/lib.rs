@@ -44,7 +44,6 @@ mod executor;
 mod inproc;
 pub mod msg;
 mod names;
-pub mod netns;
 mod node;
 mod parameter;
 mod publisher;

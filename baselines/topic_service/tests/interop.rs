@@ -92,7 +92,7 @@ fn decoded(line: &str) -> LaserScan {
 #[test]
 fn a_cyclone_dds_peer_reads_our_scans_and_we_read_its_string() {
     // Installed before entering the namespace, where the package registry is unreachable.
-    let python = pyvenv::python_with(&[CYCLONEDDS]).unwrap_or_else(|e| panic!("{e}"));
+    let python = test_support::pyvenv::python_with(&[CYCLONEDDS]).unwrap_or_else(|e| panic!("{e}"));
     if !common::in_private_network("a_cyclone_dds_peer_reads_our_scans_and_we_read_its_string") {
         return;
     }

@@ -272,7 +272,7 @@ fn python_number(x: f64) -> serde_json::Value {
 
 #[test]
 fn the_official_python_library_reads_the_file() {
-    let python = pyvenv::python_with(&["mcap==1.6.0", "mcap-ros2-support==0.6.0"])
+    let python = test_support::pyvenv::python_with(&["mcap==1.6.0", "mcap-ros2-support==0.6.0"])
         .unwrap_or_else(|e| panic!("{e}"));
     let dir = std::env::temp_dir().join(format!("sim-mcap-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

@@ -6,7 +6,7 @@
 use std::process::{Child, Command, Output, Stdio};
 use std::time::Duration;
 
-use topic_service::netns;
+use test_support::netns;
 
 /// Set in the environment of a peer process, to its role.
 const ROLE: &str = "TOPIC_SERVICE_TEST_ROLE";

@@ -119,7 +119,8 @@ pub fn run(config: &DemoConfig) -> Result<DemoReport, DemoError> {
 
 #[cfg(test)]
 mod tests {
-    use topic_service::{DdsOptions, netns};
+    use test_support::netns;
+    use topic_service::DdsOptions;
 
     use super::*;
 

@@ -4,8 +4,8 @@
 //!
 //! ```no_run
 //! # fn dds_test() {
-//! if !topic_service::netns::is_inside() {
-//!     let run = topic_service::netns::run_test_inside("dds_test", std::time::Duration::from_secs(60)).unwrap();
+//! if !test_support::netns::is_inside() {
+//!     let run = test_support::netns::run_test_inside("dds_test", std::time::Duration::from_secs(60)).unwrap();
 //!     assert!(run.passed(), "{}\n{}", run.stdout, run.stderr);
 //!     return;
 //! }
@@ -17,7 +17,7 @@ use std::process::{Child, Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
 /// Set in the environment of a run inside the namespace (and inherited by its children).
-pub const INSIDE_ENV: &str = "TOPIC_SERVICE_NETNS";
+pub const INSIDE_ENV: &str = "TEST_SUPPORT_NETNS";
 
 /// Why a run inside the namespace could not be made.
 #[derive(Debug, thiserror::Error)]
