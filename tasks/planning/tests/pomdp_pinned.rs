@@ -1,0 +1,206 @@
+//! Tiger, Tag and LaserTag episodes and plans pinned bit for bit: the online planner, its
+//! heuristics and the episode runner compute exactly what they computed when these values
+//! were recorded, so a restructuring that changes any result fails here.
+
+use planning::solvers::pomdp::despot::{
+    DefaultPolicy, Despot, DespotConfig, FixedAction, SearchBudget, StateValues, UpperBound,
+};
+use planning::solvers::pomdp::mdp::mdp_values;
+use planning::solvers::pomdp::model::ObservationLikelihood;
+use planning::solvers::pomdp::models::{LaserTag, Tag, tiger};
+use planning::solvers::pomdp::particles::{FilterConfig, ParticleBelief};
+use planning::solvers::pomdp::simulate::run_episode;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+/// One episode: discounted reward (bits), steps, trials, whether it ended in a terminal
+/// state.
+type EpisodePin = (u64, usize, usize, bool);
+
+/// One plan: chosen action, root lower and upper bound (bits), and the bits of each root
+/// action's lower and upper bound.
+type PlanPin = (usize, u64, u64, Vec<(u64, u64)>);
+
+/// The episode seed of `pomdp bench`: episode `e` of a run with seed `seed`.
+fn episode_seed(seed: u64, e: u64) -> u64 {
+    seed.wrapping_mul(1_000_003).wrapping_add(e)
+}
+
+fn episodes<M, P, U>(
+    model: &M,
+    config: &DespotConfig,
+    heuristics: (&P, &U),
+    filter: &FilterConfig,
+    max_steps: usize,
+    seed: u64,
+    count: u64,
+) -> Vec<EpisodePin>
+where
+    M: ObservationLikelihood,
+    P: DefaultPolicy<M> + Clone,
+    U: UpperBound<M> + Clone,
+{
+    (0..count)
+        .map(|e| {
+            let ep = run_episode(
+                model,
+                config.clone(),
+                heuristics.0.clone(),
+                heuristics.1.clone(),
+                filter,
+                max_steps,
+                episode_seed(seed, e),
+            )
+            .expect("no depletion");
+            (
+                ep.discounted_reward.to_bits(),
+                ep.steps,
+                ep.trials,
+                ep.terminated,
+            )
+        })
+        .collect()
+}
+
+fn first_plan<M, P, U>(model: &M, config: &DespotConfig, policy: P, upper: U) -> PlanPin
+where
+    M: ObservationLikelihood,
+    P: DefaultPolicy<M>,
+    U: UpperBound<M>,
+{
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let belief = ParticleBelief::initial(model, 1000, &mut rng);
+    let plan = Despot::new(model, config.clone(), policy, upper).plan(model, &belief);
+    (
+        plan.action_index,
+        plan.lower.to_bits(),
+        plan.upper.to_bits(),
+        plan.action_bounds
+            .iter()
+            .map(|(l, u)| (l.to_bits(), u.to_bits()))
+            .collect(),
+    )
+}
+
+fn config(scenarios: usize, trials: usize, lambda: f64) -> DespotConfig {
+    DespotConfig {
+        scenarios,
+        budget: SearchBudget::Trials(trials),
+        lambda,
+        ..DespotConfig::default()
+    }
+}
+
+fn filter(particles: usize) -> FilterConfig {
+    FilterConfig {
+        num_particles: particles,
+        ..FilterConfig::default()
+    }
+}
+
+#[test]
+fn tiger_is_pinned() {
+    let model = tiger();
+    let upper = StateValues(mdp_values(&model, 1e-9));
+    let config = config(500, 20, 0.0);
+    let eps = episodes(
+        &model,
+        &config,
+        (&FixedAction(0), &upper),
+        &filter(5000),
+        20,
+        5,
+        3,
+    );
+    let plan = first_plan(&model, &config, FixedAction(0), upper);
+    assert_eq!(eps, TIGER_EPISODES);
+    assert_eq!(plan, tiger_plan());
+}
+
+#[test]
+fn tag_is_pinned() {
+    let model = Tag::new();
+    let h = model.heuristics();
+    let config = config(500, 10, 0.3);
+    let eps = episodes(&model, &config, (&h, &h), &filter(2000), 100, 2030, 3);
+    let plan = first_plan(&model, &config, h.clone(), h);
+    assert_eq!(eps, TAG_EPISODES);
+    assert_eq!(plan, tag_plan());
+}
+
+#[test]
+fn laser_tag_is_pinned() {
+    let model = LaserTag::new();
+    let h = model.heuristics();
+    let config = config(100, 5, 0.3);
+    let eps = episodes(&model, &config, (&h, &h), &filter(2000), 30, 2026, 2);
+    let plan = first_plan(&model, &config, h.clone(), h);
+    assert_eq!(eps, LASER_TAG_EPISODES);
+    assert_eq!(plan, laser_tag_plan());
+}
+
+/// Discounted rewards 15.3222, 22.1629, 18.3885
+const TIGER_EPISODES: [EpisodePin; 3] = [
+    (4624815257350337813, 20, 400, false),
+    (4626931514490556004, 20, 400, false),
+    (4625869107766844558, 20, 400, false),
+];
+
+/// Action 0, root bounds [-11.4686, 160.9309].
+fn tiger_plan() -> PlanPin {
+    (
+        0,
+        13846017876354702246,
+        4639866268840334848,
+        vec![
+            (13846017876354702246, 4639866268840334848),
+            (13857809834762389780, 4639181901526932355),
+            (13857052824187741860, 4639429599506437732),
+        ],
+    )
+}
+
+/// Discounted rewards -12.4897, -9.2454, -4.5997
+const TAG_EPISODES: [EpisodePin; 3] = [
+    (13846592718168165965, 28, 271, true),
+    (13844766364978297898, 21, 168, true),
+    (13840236899306732393, 14, 131, true),
+];
+
+/// Action 1, root bounds [-7.7772, -0.3535].
+fn tag_plan() -> PlanPin {
+    (
+        1,
+        13843814446295261948,
+        13823410967940798341,
+        vec![
+            (13844427878334512315, 13819229189905681272),
+            (13843719553845808473, 13823085961384618724),
+            (13844230716856431588, 13811236790812746384),
+            (13843939207564434649, 13823923143365422116),
+            (13848772066707340386, 13844153561201062910),
+        ],
+    )
+}
+
+/// Discounted rewards -15.7072, -10.2940
+const LASER_TAG_EPISODES: [EpisodePin; 2] = [
+    (13848404036334678747, 30, 133, false),
+    (13845356658155764996, 23, 85, true),
+];
+
+/// Action 2, root bounds [-2.1977, -1.9798].
+fn laser_tag_plan() -> PlanPin {
+    (
+        2,
+        13835503287353016188,
+        13834967242393208727,
+        vec![
+            (13836255556511262518, 13834301875950257937),
+            (13835503287353016188, 13833616162504997578),
+            (13835501001395092122, 13833646844697888209),
+            (13836042386219521046, 13834789079677331900),
+            (13845960259604639376, 13845569105012354238),
+        ],
+    )
+}
