@@ -2,6 +2,7 @@
 //! heuristics and the episode runner compute exactly what they computed when these values
 //! were recorded, so a restructuring that changes any result fails here.
 
+use planning::solvers::pomdp::bench::{BenchConfig, Benchmark, episode_seed, run_benchmark};
 use planning::solvers::pomdp::despot::{
     DefaultPolicy, Despot, DespotConfig, FixedAction, SearchBudget, StateValues, UpperBound,
 };
@@ -9,7 +10,7 @@ use planning::solvers::pomdp::mdp::mdp_values;
 use planning::solvers::pomdp::model::ObservationLikelihood;
 use planning::solvers::pomdp::models::{LaserTag, Tag, tiger};
 use planning::solvers::pomdp::particles::{FilterConfig, ParticleBelief};
-use planning::solvers::pomdp::simulate::run_episode;
+use planning::solvers::pomdp::simulate::{Episode, run_episode};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -21,11 +22,6 @@ type EpisodePin = (u64, usize, usize, bool);
 /// action's lower and upper bound.
 type PlanPin = (usize, u64, u64, Vec<(u64, u64)>);
 
-/// The episode seed of `pomdp bench`: episode `e` of a run with seed `seed`.
-fn episode_seed(seed: u64, e: u64) -> u64 {
-    seed.wrapping_mul(1_000_003).wrapping_add(e)
-}
-
 fn episodes<M, P, U>(
     model: &M,
     config: &DespotConfig,
@@ -33,16 +29,16 @@ fn episodes<M, P, U>(
     filter: &FilterConfig,
     max_steps: usize,
     seed: u64,
-    count: u64,
+    count: usize,
 ) -> Vec<EpisodePin>
 where
     M: ObservationLikelihood,
     P: DefaultPolicy<M> + Clone,
     U: UpperBound<M> + Clone,
 {
-    (0..count)
+    let episodes: Vec<Episode> = (0..count)
         .map(|e| {
-            let ep = run_episode(
+            run_episode(
                 model,
                 config.clone(),
                 heuristics.0.clone(),
@@ -51,7 +47,16 @@ where
                 max_steps,
                 episode_seed(seed, e),
             )
-            .expect("no depletion");
+            .expect("no depletion")
+        })
+        .collect();
+    pins(&episodes)
+}
+
+fn pins(episodes: &[Episode]) -> Vec<EpisodePin> {
+    episodes
+        .iter()
+        .map(|ep| {
             (
                 ep.discounted_reward.to_bits(),
                 ep.steps,
@@ -140,6 +145,51 @@ fn laser_tag_is_pinned() {
 }
 
 /// Discounted rewards 15.3222, 22.1629, 18.3885
+#[test]
+fn the_benchmark_runner_gives_the_pinned_episodes_on_any_number_of_threads() {
+    for (benchmark, scenarios, trials, lambda, max_steps, seed, pinned) in [
+        (Benchmark::Tiger, 500, 20, 0.0, 20, 5, &TIGER_EPISODES[..]),
+        (Benchmark::Tag, 500, 10, 0.3, 100, 2030, &TAG_EPISODES[..]),
+        (
+            Benchmark::LaserTag,
+            100,
+            5,
+            0.3,
+            30,
+            2026,
+            &LASER_TAG_EPISODES[..],
+        ),
+    ] {
+        for threads in [1, 2] {
+            let bench = BenchConfig {
+                episodes: pinned.len(),
+                max_steps,
+                seed,
+                threads,
+                despot: config(scenarios, trials, lambda),
+                filter: filter(if benchmark == Benchmark::Tiger {
+                    5000
+                } else {
+                    2000
+                }),
+            };
+            let seen = std::sync::Mutex::new(Vec::new());
+            let episodes = run_benchmark(benchmark, &bench, |e, _| {
+                seen.lock().unwrap().push(e);
+            })
+            .unwrap();
+            assert_eq!(
+                pins(&episodes),
+                pinned,
+                "{benchmark:?} on {threads} threads"
+            );
+            let mut seen = seen.into_inner().unwrap();
+            seen.sort();
+            assert_eq!(seen, (0..pinned.len()).collect::<Vec<_>>());
+        }
+    }
+}
+
 const TIGER_EPISODES: [EpisodePin; 3] = [
     (4624815257350337813, 20, 400, false),
     (4626931514490556004, 20, 400, false),

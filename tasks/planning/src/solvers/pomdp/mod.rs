@@ -151,6 +151,7 @@
 //! ```
 pub mod alpha;
 pub mod belief;
+pub mod bench;
 pub mod despot;
 pub mod mdp;
 pub mod model;
