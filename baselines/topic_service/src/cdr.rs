@@ -3,6 +3,8 @@
 //! bytes are exactly ROS 2's serialized messages.
 
 use byteorder::LittleEndian;
+use serde::Serialize;
+use serde::de::DeserializeOwned;
 
 use crate::error::{Error, Result};
 use crate::msg::Message;
@@ -28,6 +30,22 @@ pub fn encode_into<M: Message>(bytes: &mut Vec<u8>, message: &M) -> Result<()> {
             type_name: M::TYPE_NAME,
             detail: e.to_string(),
         })
+}
+
+/// Converts a value into another type with the same CDR layout by encoding and decoding it:
+/// how the DDS transport hands ros2-client's own action types to this crate's and back.
+pub(crate) fn transcode<A: Serialize, B: DeserializeOwned>(value: &A) -> Result<B> {
+    let error = |detail: String| Error::Encoding {
+        type_name: std::any::type_name::<B>(),
+        detail,
+    };
+    let mut body = Vec::new();
+    ros2_client::dds::rustdds::cdr_encoding::to_writer::<A, LittleEndian, _>(&mut body, value)
+        .map_err(|e| error(e.to_string()))?;
+    let (decoded, _) =
+        ros2_client::dds::rustdds::cdr_encoding::from_bytes::<B, LittleEndian>(&body)
+            .map_err(|e| error(e.to_string()))?;
+    Ok(decoded)
 }
 
 /// Deserializes a message serialized by [`encode`] (little-endian CDR only). The bytes must

@@ -8,7 +8,7 @@ use std::time::Duration;
 
 use ros2_client::{RmwRequestId, ServiceMapping};
 
-use crate::dds::{self, Wire};
+use crate::dds::{self, ClientPort, DdsNode};
 use crate::error::{Error, Result};
 use crate::executor::{Core, Entity, Readiness};
 use crate::inproc::{ReplyTo, ResponseSink};
@@ -37,7 +37,8 @@ impl<S: ServiceType> ResponseSink for ResponseQueue<S> {
     }
 }
 
-type Slot<R> = RefCell<Option<R>>;
+/// Where a response lands.
+pub(crate) type Slot<R> = RefCell<Option<R>>;
 
 /// A callback run with the response.
 type ResponseCallback<R> = Box<dyn FnOnce(&R)>;
@@ -47,24 +48,27 @@ struct Pending<R> {
     callback: Option<ResponseCallback<R>>,
 }
 
-type DdsClient<S> =
-    ros2_client::Client<Wire<<S as ServiceType>::Request>, Wire<<S as ServiceType>::Response>>;
+/// Makes the DDS endpoint of a client, given the node's DDS half and the resolved name.
+pub(crate) type MakeClientPort<S> = Box<
+    dyn FnOnce(
+        &DdsNode,
+        &str,
+    )
+        -> Result<ClientPort<<S as ServiceType>::Request, <S as ServiceType>::Response>>,
+>;
 
 struct ClientEntity<S: ServiceType> {
     node: NodeContext,
     name: String,
     queue: Rc<ResponseQueue<S>>,
     pending: RefCell<BTreeMap<RequestKey, Pending<S::Response>>>,
-    dds: Option<DdsClient<S>>,
+    dds: Option<ClientPort<S::Request, S::Response>>,
 }
 
 impl<S: ServiceType> Entity for ClientEntity<S> {
     fn fetch(&self, core: &Core) -> Result<()> {
-        if let Some(client) = &self.dds {
-            while let Some((id, Wire(response))) = client
-                .receive_response()
-                .map_err(|e| Error::dds(format!("read a response from {}", self.name), e))?
-            {
+        if let Some(port) = &self.dds {
+            while let Some((id, response)) = (port.receive)()? {
                 self.queue.items.borrow_mut().push_back((
                     core.next_seq(),
                     RequestKey::Dds(id),
@@ -120,6 +124,16 @@ impl<R> std::fmt::Debug for ResponseFuture<R> {
 }
 
 impl<R> ResponseFuture<R> {
+    /// An empty future for a response from `service`, and the slot that fills it.
+    pub(crate) fn pending(service: &str) -> (ResponseFuture<R>, Rc<Slot<R>>) {
+        let slot = Rc::new(RefCell::new(None));
+        let future = ResponseFuture {
+            slot: Rc::clone(&slot),
+            service: service.to_owned(),
+        };
+        (future, slot)
+    }
+
     /// Whether the response has arrived and not been taken.
     pub fn is_ready(&self) -> bool {
         self.slot.borrow().is_some()
@@ -151,7 +165,35 @@ impl<S: ServiceType> std::fmt::Debug for Client<S> {
 }
 
 impl<S: ServiceType> Client<S> {
+    /// A client whose DDS endpoint is an ordinary ros2-client client.
     pub(crate) fn new(node: &NodeContext, name: &str) -> Result<Client<S>> {
+        Client::with_port(
+            node,
+            name,
+            Box::new(|dds_node, name| {
+                let qos = Qos::services().to_ros2();
+                let client = dds_node
+                    .node
+                    .borrow_mut()
+                    .create_client(
+                        ServiceMapping::Enhanced,
+                        &dds::ros_name(name)?,
+                        &dds::service_type_name(S::TYPE_NAME),
+                        qos.clone(),
+                        qos,
+                    )
+                    .map_err(|e| Error::dds(format!("create a client of {name}"), e))?;
+                Ok(ClientPort::plain(client, name))
+            }),
+        )
+    }
+
+    /// A client whose DDS endpoint `make_port` makes.
+    pub(crate) fn with_port(
+        node: &NodeContext,
+        name: &str,
+        make_port: MakeClientPort<S>,
+    ) -> Result<Client<S>> {
         node.core.check_running()?;
         let name = node.resolve(name)?;
         let dds = match &node.dds {
@@ -167,21 +209,7 @@ impl<S: ServiceType> Client<S> {
                 }
                 None
             }
-            Some(dds_node) => {
-                let qos = Qos::services().to_ros2();
-                let client = dds_node
-                    .node
-                    .borrow_mut()
-                    .create_client(
-                        ServiceMapping::Enhanced,
-                        &dds::ros_name(&name)?,
-                        &dds::service_type_name(S::TYPE_NAME),
-                        qos.clone(),
-                        qos,
-                    )
-                    .map_err(|e| Error::dds(format!("create a client of {name}"), e))?;
-                Some(client)
-            }
+            Some(dds_node) => Some(make_port(dds_node, &name)?),
         };
         let entity = Rc::new(ClientEntity {
             node: node.clone(),
@@ -282,13 +310,9 @@ impl<S: ServiceType> Client<S> {
                 }
                 RequestKey::InProcess(id)
             }
-            Some(client) => RequestKey::Dds(
-                client
-                    .send_request(Wire(request.clone()))
-                    .map_err(|e| Error::dds(format!("send a request to {}", entity.name), e))?,
-            ),
+            Some(port) => RequestKey::Dds((port.send)(request)?),
         };
-        let slot = Rc::new(RefCell::new(None));
+        let (future, slot) = ResponseFuture::pending(&entity.name);
         entity.pending.borrow_mut().insert(
             key,
             Pending {
@@ -296,9 +320,6 @@ impl<S: ServiceType> Client<S> {
                 callback,
             },
         );
-        Ok(ResponseFuture {
-            slot,
-            service: entity.name.clone(),
-        })
+        Ok(future)
     }
 }

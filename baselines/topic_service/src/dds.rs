@@ -5,6 +5,7 @@
 use std::cell::RefCell;
 use std::time::{Duration, Instant};
 
+use ros2_client::RmwRequestId;
 use ros2_client::dds::rustdds::DomainParticipantBuilder;
 use serde::{Deserialize, Serialize};
 
@@ -22,6 +23,112 @@ const DISCOVERY_POLL: Duration = Duration::from_millis(5);
 pub(crate) struct Wire<M>(pub(crate) M);
 
 impl<M: Message> ros2_client::Message for Wire<M> {}
+
+/// Takes the next message of a kind, with its request id, if one has arrived.
+type Receive<T> = Box<dyn Fn() -> Result<Option<(RmwRequestId, T)>>>;
+
+/// The DDS endpoint of a service server: an ordinary ros2-client server, or a part of a
+/// ros2-client action server (whose endpoints carry ROS 2's action type names).
+pub(crate) struct ServerPort<Req, Resp> {
+    /// Takes the next request, if one has arrived.
+    pub(crate) receive: Receive<Req>,
+    /// Sends the response to a request.
+    pub(crate) respond: Box<dyn Fn(RmwRequestId, Resp) -> Result<()>>,
+}
+
+impl<Req: Message, Resp: Message> ServerPort<Req, Resp> {
+    /// The port of an ordinary server of the service `name`.
+    pub(crate) fn plain(
+        server: ros2_client::Server<Wire<Req>, Wire<Resp>>,
+        name: &str,
+    ) -> ServerPort<Req, Resp> {
+        let server = std::rc::Rc::new(server);
+        let reader = std::rc::Rc::clone(&server);
+        let (read_name, write_name) = (name.to_owned(), name.to_owned());
+        ServerPort {
+            receive: Box::new(move || {
+                Ok(reader
+                    .receive_request()
+                    .map_err(|e| Error::dds(format!("read a request to {read_name}"), e))?
+                    .map(|(id, Wire(request))| (id, request)))
+            }),
+            respond: Box::new(move |id, response| {
+                server
+                    .send_response(id, Wire(response))
+                    .map_err(|e| Error::dds(format!("respond on {write_name}"), e))
+            }),
+        }
+    }
+}
+
+/// Sends a request and returns its id.
+type Send<T> = Box<dyn Fn(&T) -> Result<RmwRequestId>>;
+
+/// The DDS endpoint of a service client (see [`ServerPort`]).
+pub(crate) struct ClientPort<Req, Resp> {
+    /// Sends a request and returns its id.
+    pub(crate) send: Send<Req>,
+    /// Takes the next response, to this client's request or another's.
+    pub(crate) receive: Receive<Resp>,
+}
+
+impl<Req: Message, Resp: Message> ClientPort<Req, Resp> {
+    /// The port of an ordinary client of the service `name`.
+    pub(crate) fn plain(
+        client: ros2_client::Client<Wire<Req>, Wire<Resp>>,
+        name: &str,
+    ) -> ClientPort<Req, Resp> {
+        let client = std::rc::Rc::new(client);
+        let reader = std::rc::Rc::clone(&client);
+        let (read_name, write_name) = (name.to_owned(), name.to_owned());
+        ClientPort {
+            send: Box::new(move |request| {
+                client
+                    .send_request(Wire(request.clone()))
+                    .map_err(|e| Error::dds(format!("send a request to {write_name}"), e))
+            }),
+            receive: Box::new(move || {
+                Ok(reader
+                    .receive_response()
+                    .map_err(|e| Error::dds(format!("read a response from {read_name}"), e))?
+                    .map(|(id, Wire(response))| (id, response)))
+            }),
+        }
+    }
+}
+
+/// The DDS endpoint of a publisher: writes one message (see [`ServerPort`]).
+pub(crate) type WriterPort<M> = Box<dyn Fn(&M) -> Result<()>>;
+
+/// The DDS endpoint of a subscription: takes the next message (see [`ServerPort`]).
+pub(crate) type ReaderPort<M> = Box<dyn Fn() -> Result<Option<M>>>;
+
+/// The port of an ordinary publisher on `topic`.
+pub(crate) fn plain_writer<M: Message>(
+    publisher: ros2_client::Publisher<Wire<M>>,
+    topic: &str,
+) -> WriterPort<M> {
+    let topic = topic.to_owned();
+    Box::new(move |message| {
+        publisher
+            .publish(Wire(message.clone()))
+            .map_err(|e| Error::dds(format!("publish on {topic}"), e))
+    })
+}
+
+/// The port of an ordinary subscription to `topic`.
+pub(crate) fn plain_reader<M: Message>(
+    subscription: ros2_client::Subscription<Wire<M>>,
+    topic: &str,
+) -> ReaderPort<M> {
+    let topic = topic.to_owned();
+    Box::new(move || {
+        Ok(subscription
+            .take()
+            .map_err(|e| Error::dds(format!("read {topic}"), e))?
+            .map(|(Wire(message), _info)| message))
+    })
+}
 
 /// The DDS half of a node: its own participant (a ros2-client `Context`) and node.
 pub(crate) struct DdsNode {
@@ -102,6 +209,15 @@ impl DdsNode {
             .iter()
             .filter(|w| w.publication_topic_data.topic_name == dds_topic)
             .count()
+    }
+
+    /// The participant's GUID prefix: 12 bytes unique on the domain.
+    pub(crate) fn guid_prefix(&self) -> [u8; 12] {
+        use ros2_client::dds::rustdds::RTPSEntity;
+        let guid = self.participant().guid().to_bytes();
+        let mut prefix = [0; 12];
+        prefix.copy_from_slice(&guid[..12]);
+        prefix
     }
 
     fn participant(&self) -> ros2_client::dds::rustdds::DomainParticipant {

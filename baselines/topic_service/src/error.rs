@@ -3,7 +3,7 @@
 use std::time::Duration;
 
 /// What went wrong in a call to the framework.
-#[derive(Debug, thiserror::Error)]
+#[derive(Debug, Clone, thiserror::Error)]
 pub enum Error {
     /// A node, topic, service or parameter name breaks the ROS 2 naming rules.
     #[error("invalid name {name:?}: {reason}")]
@@ -75,6 +75,34 @@ pub enum Error {
         type_name: &'static str,
         /// What the encoder said.
         detail: String,
+    },
+    /// An action server rejected a goal.
+    #[error("the action server of {action} rejected the goal {goal_id}")]
+    GoalRejected {
+        /// The action.
+        action: String,
+        /// The goal's id.
+        goal_id: String,
+    },
+    /// The action server a goal went to is gone (dropped, or its process ended) before the
+    /// goal ended; or a server goal handle was used after its server was dropped.
+    #[error("the action server of {action} is gone")]
+    ActionServerGone {
+        /// The action.
+        action: String,
+    },
+    /// A goal was asked to change to a state it cannot reach from its current one (for
+    /// example to succeed after it was canceled).
+    #[error("goal {goal_id} of {action} cannot go from {from} to {to}")]
+    InvalidGoalTransition {
+        /// The action.
+        action: String,
+        /// The goal's id.
+        goal_id: String,
+        /// Its current state.
+        from: &'static str,
+        /// The state asked for.
+        to: &'static str,
     },
     /// The DDS layer reported an error.
     #[error("DDS: {action}: {detail}")]

@@ -35,6 +35,9 @@
 //! local to the node (no remote parameter services).
 #![deny(missing_docs)]
 
+pub use serde;
+
+pub mod action;
 pub mod cdr;
 mod client;
 mod clock;
@@ -55,6 +58,7 @@ mod tap;
 mod timer;
 mod transport;
 
+pub use action::{ActionClient, ActionServer, ActionType, ActionTypeNames, GoalStatusCode};
 pub use client::{Client, ResponseFuture};
 pub use error::{Error, Result};
 pub use executor::{Executor, ShutdownHandle};
@@ -63,7 +67,7 @@ pub use node::{Node, NodeOptions};
 pub use parameter::{ParameterType, ParameterValue};
 pub use publisher::Publisher;
 pub use qos::{Durability, Qos, Reliability};
-pub use service::Service;
+pub use service::{Service, ServiceResponder};
 pub use subscription::Subscription;
 pub use tap::{Tap, TapRecord};
 pub use timer::Timer;

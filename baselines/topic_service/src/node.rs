@@ -6,6 +6,9 @@ use std::collections::BTreeMap;
 use std::rc::Rc;
 use std::time::Duration;
 
+use crate::action::{
+    ActionClient, ActionServer, ActionType, CancelResponse, GoalResponse, ServerGoalHandle,
+};
 use crate::client::Client;
 use crate::clock::NodeClock;
 use crate::dds::DdsNode;
@@ -18,7 +21,7 @@ use crate::names;
 use crate::parameter::{ParameterType, ParameterValue};
 use crate::publisher::Publisher;
 use crate::qos::Qos;
-use crate::service::Service;
+use crate::service::{Service, ServiceResponder};
 use crate::subscription::Subscription;
 use crate::timer::Timer;
 
@@ -209,14 +212,62 @@ impl Node {
     pub fn create_service<S: ServiceType>(
         &self,
         name: &str,
-        callback: impl FnMut(&S::Request) -> S::Response + 'static,
+        mut callback: impl FnMut(&S::Request) -> S::Response + 'static,
     ) -> Result<Service<S>> {
-        Service::new(&self.inner.context, name, Box::new(callback))
+        Service::new(
+            &self.inner.context,
+            name,
+            Box::new(move |request, responder| responder.send(callback(request))),
+        )
+    }
+
+    /// Creates a service server that answers later: `callback` gets each request with a
+    /// [`ServiceResponder`], which it keeps until the response is ready (rclcpp's deferred
+    /// responses). Requests are answered in whatever order their responders are used.
+    pub fn create_deferred_service<S: ServiceType>(
+        &self,
+        name: &str,
+        mut callback: impl FnMut(&S::Request, ServiceResponder<S>) + 'static,
+    ) -> Result<Service<S>> {
+        Service::new(
+            &self.inner.context,
+            name,
+            Box::new(move |request, responder| {
+                callback(request, responder);
+                Ok(())
+            }),
+        )
     }
 
     /// Creates a client of a service.
     pub fn create_client<S: ServiceType>(&self, name: &str) -> Result<Client<S>> {
         Client::new(&self.inner.context, name)
+    }
+
+    /// Creates an action server (rclcpp_action's `create_server`): `handle_goal` accepts or
+    /// rejects each new goal, `handle_cancel` each request to cancel an active one, and
+    /// `handle_accepted` gets the handle of every accepted goal, to keep and finish later
+    /// (see [`action`](crate::action)).
+    pub fn create_action_server<A: ActionType>(
+        &self,
+        name: &str,
+        handle_goal: impl FnMut(&crate::msg::unique_identifier_msgs::UUID, &A::Goal) -> GoalResponse
+        + 'static,
+        handle_cancel: impl FnMut(&ServerGoalHandle<A>) -> CancelResponse + 'static,
+        handle_accepted: impl FnMut(ServerGoalHandle<A>) + 'static,
+    ) -> Result<ActionServer<A>> {
+        ActionServer::new(
+            &self.inner.context,
+            name,
+            Box::new(handle_goal),
+            Box::new(handle_cancel),
+            Box::new(handle_accepted),
+        )
+    }
+
+    /// Creates an action client (rclcpp_action's `create_client`).
+    pub fn create_action_client<A: ActionType>(&self, name: &str) -> Result<ActionClient<A>> {
+        ActionClient::new(&self.inner.context, name)
     }
 
     /// Creates a timer that calls `callback` every `period` of node time (simulated time by

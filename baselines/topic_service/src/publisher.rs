@@ -6,7 +6,7 @@ use std::rc::Rc;
 use std::time::Duration;
 
 use crate::cdr;
-use crate::dds::{self, Wire};
+use crate::dds::{self, DdsNode, WriterPort};
 use crate::error::{Error, Result};
 use crate::inproc::PublisherHistory;
 use crate::msg::Message;
@@ -16,8 +16,11 @@ use crate::tap::TapRecord;
 
 enum Backend<M: Message> {
     InProcess(Rc<PublisherHistory>),
-    Dds(Box<ros2_client::Publisher<Wire<M>>>),
+    Dds(WriterPort<M>),
 }
+
+/// Makes the DDS endpoint of a publisher, given the node's DDS half and the resolved topic.
+pub(crate) type MakeWriterPort<M> = Box<dyn FnOnce(&DdsNode, &str) -> Result<WriterPort<M>>>;
 
 struct Inner<M: Message> {
     node: NodeContext,
@@ -51,7 +54,31 @@ impl<M: Message> std::fmt::Debug for Publisher<M> {
 }
 
 impl<M: Message> Publisher<M> {
+    /// A publisher whose DDS endpoint is an ordinary ros2-client publisher.
     pub(crate) fn new(node: &NodeContext, topic: &str, qos: Qos) -> Result<Publisher<M>> {
+        Publisher::with_port(
+            node,
+            topic,
+            qos,
+            Box::new(move |dds_node, topic| {
+                let dds_topic = dds_node.topic::<M>(topic, qos)?;
+                let publisher = dds_node
+                    .node
+                    .borrow_mut()
+                    .create_publisher(&dds_topic, None)
+                    .map_err(|e| Error::dds(format!("create a publisher on {topic}"), e))?;
+                Ok(dds::plain_writer(publisher, topic))
+            }),
+        )
+    }
+
+    /// A publisher whose DDS endpoint `make_port` makes.
+    pub(crate) fn with_port(
+        node: &NodeContext,
+        topic: &str,
+        qos: Qos,
+        make_port: MakeWriterPort<M>,
+    ) -> Result<Publisher<M>> {
         node.core.check_running()?;
         let topic = node.resolve(topic)?;
         let backend = if let Some(bus) = node.core.bus() {
@@ -63,13 +90,7 @@ impl<M: Message> Publisher<M> {
             Backend::InProcess(history)
         } else {
             let dds_node = node.dds.as_ref().ok_or(Error::Shutdown)?;
-            let dds_topic = dds_node.topic::<M>(&topic, qos)?;
-            let publisher = dds_node
-                .node
-                .borrow_mut()
-                .create_publisher(&dds_topic, None)
-                .map_err(|e| Error::dds(format!("create a publisher on {topic}"), e))?;
-            Backend::Dds(Box::new(publisher))
+            Backend::Dds(make_port(dds_node, &topic)?)
         };
         Ok(Publisher {
             inner: Rc::new(Inner {
@@ -121,9 +142,7 @@ impl<M: Message> Publisher<M> {
                 }
                 Ok(())
             }
-            Backend::Dds(publisher) => publisher
-                .publish(Wire(message.clone()))
-                .map_err(|e| Error::dds(format!("publish on {}", inner.topic), e)),
+            Backend::Dds(port) => port(message),
         }
     }
 

@@ -6,7 +6,7 @@ use std::collections::VecDeque;
 use std::rc::{Rc, Weak};
 use std::time::Duration;
 
-use crate::dds::{self, Wire};
+use crate::dds::{self, DdsNode, ReaderPort};
 use crate::error::{Error, Result};
 use crate::executor::{Core, Entity, Readiness};
 use crate::inproc::TopicSink;
@@ -46,21 +46,21 @@ impl<M: Message> TopicSink for MessageQueue<M> {
 
 type Callback<M> = Box<dyn FnMut(&M)>;
 
+/// Makes the DDS endpoint of a subscription, given the node's DDS half and the topic.
+pub(crate) type MakeReaderPort<M> = Box<dyn FnOnce(&DdsNode, &str) -> Result<ReaderPort<M>>>;
+
 struct SubscriptionEntity<M: Message> {
     node: NodeContext,
     topic: String,
     queue: Rc<MessageQueue<M>>,
     callback: RefCell<Callback<M>>,
-    dds: Option<ros2_client::Subscription<Wire<M>>>,
+    dds: Option<ReaderPort<M>>,
 }
 
 impl<M: Message> Entity for SubscriptionEntity<M> {
     fn fetch(&self, core: &Core) -> Result<()> {
-        if let Some(subscription) = &self.dds {
-            while let Some((Wire(message), _info)) = subscription
-                .take()
-                .map_err(|e| Error::dds(format!("read {}", self.topic), e))?
-            {
+        if let Some(port) = &self.dds {
+            while let Some(message) = port()? {
                 self.queue.push(core.next_seq(), message);
             }
         }
@@ -99,11 +99,37 @@ impl<M: Message> std::fmt::Debug for Subscription<M> {
 }
 
 impl<M: Message> Subscription<M> {
+    /// A subscription whose DDS endpoint is an ordinary ros2-client subscription.
     pub(crate) fn new(
         node: &NodeContext,
         topic: &str,
         qos: Qos,
         callback: Callback<M>,
+    ) -> Result<Subscription<M>> {
+        Subscription::with_port(
+            node,
+            topic,
+            qos,
+            callback,
+            Box::new(move |dds_node, topic| {
+                let dds_topic = dds_node.topic::<M>(topic, qos)?;
+                let subscription = dds_node
+                    .node
+                    .borrow_mut()
+                    .create_subscription(&dds_topic, None)
+                    .map_err(|e| Error::dds(format!("subscribe to {topic}"), e))?;
+                Ok(dds::plain_reader(subscription, topic))
+            }),
+        )
+    }
+
+    /// A subscription whose DDS endpoint `make_port` makes.
+    pub(crate) fn with_port(
+        node: &NodeContext,
+        topic: &str,
+        qos: Qos,
+        callback: Callback<M>,
+        make_port: MakeReaderPort<M>,
     ) -> Result<Subscription<M>> {
         node.core.check_running()?;
         let topic = node.resolve(topic)?;
@@ -123,13 +149,7 @@ impl<M: Message> Subscription<M> {
             None
         } else {
             let dds_node = node.dds.as_ref().ok_or(Error::Shutdown)?;
-            let dds_topic = dds_node.topic::<M>(&topic, qos)?;
-            let subscription = dds_node
-                .node
-                .borrow_mut()
-                .create_subscription(&dds_topic, None)
-                .map_err(|e| Error::dds(format!("subscribe to {topic}"), e))?;
-            Some(subscription)
+            Some(make_port(dds_node, &topic)?)
         };
         let entity = Rc::new(SubscriptionEntity {
             node: node.clone(),

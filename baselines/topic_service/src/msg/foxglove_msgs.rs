@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 
 use super::builtin_interfaces::{Duration, Time};
 use super::geometry_msgs::{Point, Pose, Vector3};
-use super::impl_message;
+use crate::impl_message;
 
 /// `foxglove_msgs/msg/Color`: an RGBA colour, each component from 0 to 1.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]

@@ -2,8 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::impl_message;
 use super::std_msgs::Header;
+use crate::impl_message;
 
 /// `geometry_msgs/msg/Vector3`: a free vector.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
@@ -87,6 +87,16 @@ pub struct PoseStamped {
     pub header: Header,
     /// The pose.
     pub pose: Pose,
+}
+
+/// `geometry_msgs/msg/PoseArray`: several poses in one frame (for example a particle set
+/// or the waypoints of a patrol).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct PoseArray {
+    /// Time and frame of all poses.
+    pub header: Header,
+    /// The poses.
+    pub poses: Vec<Pose>,
 }
 
 /// `geometry_msgs/msg/Twist`: linear and angular velocity (the `/cmd_vel` message).
@@ -188,6 +198,7 @@ impl_message!(
     Quaternion => "geometry_msgs/msg/Quaternion",
     Pose => "geometry_msgs/msg/Pose",
     PoseStamped => "geometry_msgs/msg/PoseStamped",
+    PoseArray => "geometry_msgs/msg/PoseArray",
     Twist => "geometry_msgs/msg/Twist",
     TwistStamped => "geometry_msgs/msg/TwistStamped",
     Transform => "geometry_msgs/msg/Transform",

@@ -3,11 +3,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::ServiceType;
 use super::geometry_msgs::{Point, PoseStamped};
-use super::impl_message;
 use super::nav_msgs::Path;
 use super::std_msgs::Header;
+use crate::{define_service, impl_message};
 
 /// `robot_msgs/msg/Detection`: one object the camera's detector reported.
 ///
@@ -58,19 +57,15 @@ pub struct PlanPathResponse {
     pub path: Path,
 }
 
-/// `robot_msgs/srv/PlanPath`: ask a planner for a path between two poses.
-#[derive(Debug, Clone, Copy)]
-pub struct PlanPath;
-
-impl ServiceType for PlanPath {
-    type Request = PlanPathRequest;
-    type Response = PlanPathResponse;
-    const TYPE_NAME: &'static str = "robot_msgs/srv/PlanPath";
+define_service! {
+    /// `robot_msgs/srv/PlanPath`: ask a planner for a path between two poses.
+    pub PlanPath: "robot_msgs/srv/PlanPath" {
+        request: PlanPathRequest,
+        response: PlanPathResponse,
+    }
 }
 
 impl_message!(
     Detection => "robot_msgs/msg/Detection",
     DetectionArray => "robot_msgs/msg/DetectionArray",
-    PlanPathRequest => "robot_msgs/srv/PlanPath_Request",
-    PlanPathResponse => "robot_msgs/srv/PlanPath_Response",
 );

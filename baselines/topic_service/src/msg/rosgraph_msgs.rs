@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::builtin_interfaces::Time;
-use super::impl_message;
+use crate::impl_message;
 
 /// `rosgraph_msgs/msg/Clock`: the current simulated time, published on `/clock`.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]

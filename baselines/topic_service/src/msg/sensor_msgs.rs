@@ -2,8 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::impl_message;
 use super::std_msgs::Header;
+use crate::impl_message;
 
 /// `sensor_msgs/msg/LaserScan`: one sweep of a planar range finder (the `/scan` message).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::geometry_msgs::TransformStamped;
-use super::impl_message;
+use crate::impl_message;
 
 /// `tf2_msgs/msg/TFMessage`: a batch of transforms (the `/tf` and `/tf_static` message).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
