@@ -1,10 +1,17 @@
-//! A ROS 2-style framework of nodes, topics, services, timers and parameters, with an
-//! in-process transport and a DDS transport that speaks real ROS 2 on the wire.
+//! A ROS 2-style framework of nodes, topics, services, actions, timers and parameters, with
+//! an in-process transport and a DDS transport that speaks real ROS 2 on the wire.
 //!
 //! The API follows rclcpp: an [`Executor`] creates [`Node`]s; a node creates typed
-//! [`Publisher`]s and [`Subscription`]s with a [`Qos`], [`Service`]s and [`Client`]s,
-//! [`Timer`]s on node time, and typed parameters. Node time is simulated by default: each
-//! node follows the `/clock` topic, as a ROS 2 node with `use_sim_time` does.
+//! [`Publisher`]s and [`Subscription`]s with a [`Qos`], [`Service`]s (answering at once or
+//! through a [`ServiceResponder`]) and [`Client`]s, [`action`] servers and clients shaped
+//! like rclcpp_action, [`Timer`]s on node time, and typed parameters. Node time is simulated
+//! by default: each node follows the `/clock` topic, as a ROS 2 node with `use_sim_time`
+//! does. [`msg`] holds the standard messages supported (a subset of ROS 2's, listed there)
+//! and the macros that define new messages, services and actions.
+//!
+//! Not supported: multi-threaded executors, callback groups, lifecycle nodes, remote
+//! parameter services, QoS deadlines, lifespans and liveliness, content-filtered topics,
+//! and `.msg` file parsing (types are Rust structs).
 //!
 //! ```
 //! use std::cell::RefCell;

@@ -1,8 +1,17 @@
-"""An independent ROS 2 peer for the interoperability test, written with Cyclone DDS.
+"""An independent ROS 2 peer for the interoperability tests, written with Cyclone DDS.
 
-Reads sensor_msgs/msg/LaserScan from rt/scan, printing each scan's fields as one JSON line,
-and writes std_msgs/msg/String on rt/from_cyclone until the Rust side acknowledges it (by
-publishing scans with frame_id "laser_ack") and at least three scans have arrived.
+Usage: cyclone_peer.py DOMAIN LIMIT_SECONDS MODE, MODE being
+
+- "scan": reads sensor_msgs/msg/LaserScan from rt/scan, printing each scan's fields as one
+  JSON line, and writes std_msgs/msg/String on rt/from_cyclone until the Rust side
+  acknowledges it (by publishing scans with frame_id "laser_ack") and at least three scans
+  have arrived;
+- "action": watches DDS discovery for the endpoints of the action /fibonacci, and reads its
+  feedback (example_interfaces/action/Fibonacci_FeedbackMessage) and status
+  (action_msgs/msg/GoalStatusArray), printing each as a JSON line, until it has seen the
+  action's eight topics with ROS 2's type names and three feedback messages; then prints
+  the endpoints it saw.
+
 Loopback-only configuration comes from CYCLONEDDS_URI, set by the test.
 """
 
@@ -11,10 +20,15 @@ import sys
 import time
 from dataclasses import dataclass
 
+from cyclonedds.builtin import (
+    BuiltinDataReader,
+    BuiltinTopicDcpsPublication,
+    BuiltinTopicDcpsSubscription,
+)
 from cyclonedds.core import Policy, Qos
 from cyclonedds.domain import DomainParticipant
 from cyclonedds.idl import IdlStruct
-from cyclonedds.idl.types import float32, int32, sequence, uint32
+from cyclonedds.idl.types import array, float32, int8, int32, sequence, uint8, uint32
 from cyclonedds.pub import DataWriter
 from cyclonedds.sub import DataReader
 from cyclonedds.topic import Topic
@@ -52,18 +66,110 @@ class String(IdlStruct, typename="std_msgs::msg::dds_::String_"):
     data: str
 
 
+@dataclass
+class UUID(IdlStruct, typename="unique_identifier_msgs::msg::dds_::UUID_"):
+    uuid: array[uint8, 16]
+
+
+@dataclass
+class FibonacciFeedback(IdlStruct, typename="example_interfaces::action::dds_::Fibonacci_Feedback_"):
+    sequence: sequence[int32]
+
+
+@dataclass
+class FibonacciFeedbackMessage(
+    IdlStruct, typename="example_interfaces::action::dds_::Fibonacci_FeedbackMessage_"
+):
+    goal_id: UUID
+    feedback: FibonacciFeedback
+
+
+@dataclass
+class GoalInfo(IdlStruct, typename="action_msgs::msg::dds_::GoalInfo_"):
+    goal_id: UUID
+    stamp: Time
+
+
+@dataclass
+class GoalStatus(IdlStruct, typename="action_msgs::msg::dds_::GoalStatus_"):
+    goal_info: GoalInfo
+    status: int8
+
+
+@dataclass
+class GoalStatusArray(IdlStruct, typename="action_msgs::msg::dds_::GoalStatusArray_"):
+    status_list: sequence[GoalStatus]
+
+
+def qos(durability=Policy.Durability.Volatile, depth=10) -> Qos:
+    return Qos(
+        Policy.Reliability.Reliable(max_blocking_time=duration(milliseconds=100)),
+        durability,
+        Policy.History.KeepLast(depth),
+        Policy.DataRepresentation(use_cdrv0_representation=True),
+    )
+
+
 def main() -> int:
     domain = int(sys.argv[1])
     limit = time.monotonic() + float(sys.argv[2])
-    qos = Qos(
-        Policy.Reliability.Reliable(max_blocking_time=duration(milliseconds=100)),
-        Policy.Durability.Volatile,
-        Policy.History.KeepLast(10),
-        Policy.DataRepresentation(use_cdrv0_representation=True),
-    )
     participant = DomainParticipant(domain)
-    reader = DataReader(participant, Topic(participant, "rt/scan", LaserScan), qos=qos)
-    writer = DataWriter(participant, Topic(participant, "rt/from_cyclone", String), qos=qos)
+    if sys.argv[3] == "action":
+        return action(participant, limit)
+    return scan(participant, limit)
+
+
+ACTION_ENDPOINTS = 8
+
+
+def action(participant: DomainParticipant, limit: float) -> int:
+    discovery = [
+        BuiltinDataReader(participant, BuiltinTopicDcpsPublication),
+        BuiltinDataReader(participant, BuiltinTopicDcpsSubscription),
+    ]
+    feedback_reader = DataReader(
+        participant,
+        Topic(participant, "rt/fibonacci/_action/feedback", FibonacciFeedbackMessage),
+        qos=qos(),
+    )
+    status_reader = DataReader(
+        participant,
+        Topic(participant, "rt/fibonacci/_action/status", GoalStatusArray),
+        qos=qos(Policy.Durability.TransientLocal, 1),
+    )
+    endpoints = set()
+    feedback = 0
+    while not (len(endpoints) >= ACTION_ENDPOINTS and feedback >= 3):
+        if time.monotonic() > limit:
+            print(f"timeout: {sorted(endpoints)}, {feedback} feedback", file=sys.stderr)
+            return 2
+        for reader in discovery:
+            for endpoint in reader.take(N=100):
+                if "fibonacci" in endpoint.topic_name:
+                    endpoints.add((endpoint.topic_name, endpoint.type_name))
+        for message in feedback_reader.take(N=10):
+            feedback += 1
+            print(json.dumps({
+                "kind": "feedback",
+                "goal_id": list(message.goal_id.uuid),
+                "sequence": list(message.feedback.sequence),
+            }), flush=True)
+        for message in status_reader.take(N=10):
+            print(json.dumps({
+                "kind": "status",
+                "status": [
+                    [list(s.goal_info.goal_id.uuid), s.status] for s in message.status_list
+                ],
+            }), flush=True)
+        time.sleep(0.01)
+    print(json.dumps({"kind": "endpoints", "endpoints": sorted(endpoints)}), flush=True)
+    return 0
+
+
+def scan(participant: DomainParticipant, limit: float) -> int:
+    reliable = qos()
+    reader = DataReader(participant, Topic(participant, "rt/scan", LaserScan), qos=reliable)
+    writer = DataWriter(participant, Topic(participant, "rt/from_cyclone", String), qos=reliable)
     scans = 0
     acknowledged = False
     next_write = 0.0

@@ -378,11 +378,16 @@ impl<A: ActionType> ServerGoalHandle<A> {
                 goal.ended = Some(server.clock.now());
                 goal.result = result;
             }
-            let response = goal.result.as_ref().map(|result| GetResultResponse::<A> {
-                status: to.as_i8(),
-                result: result.clone(),
-            });
-            (std::mem::take(&mut goal.waiting), response)
+            match &goal.result {
+                Some(result) => {
+                    let response = GetResultResponse::<A> {
+                        status: to.as_i8(),
+                        result: result.clone(),
+                    };
+                    (std::mem::take(&mut goal.waiting), Some(response))
+                }
+                None => (Vec::new(), None),
+            }
         };
         if to != GoalStatusCode::Canceling {
             server.publish_status()?;
