@@ -425,3 +425,58 @@ fn a_client_dropped_mid_goal_does_not_disturb_the_server() {
         a_client_dropped_mid_goal_leaves_the_server_working,
     );
 }
+
+#[test]
+fn a_server_process_that_ends_mid_goal_is_a_clear_error() {
+    const NAME: &str = "a_server_process_that_ends_mid_goal_is_a_clear_error";
+    if !common::in_private_network(NAME) {
+        return;
+    }
+    let transport = Transport::Dds(DdsOptions::loopback(38));
+    if common::role().as_deref() == Some("server") {
+        // Accept the goal, send one feedback, and end the process with the goal running.
+        let executor = Executor::new(transport);
+        let server = StepServer::new(&executor.create_node("fibonacci_server").unwrap(), false);
+        executor
+            .spin_until(|| !server.goals.borrow().is_empty(), WAIT)
+            .unwrap();
+        let (handle, _) = server.goals.borrow()[0].clone();
+        let feedback = FibonacciFeedback {
+            sequence: vec![0, 1, 1],
+        };
+        handle.publish_feedback(&feedback).unwrap();
+        executor.spin_for(Duration::from_millis(500)).unwrap();
+        return;
+    }
+    let executor = Executor::new(transport);
+    let node = executor.create_node("fibonacci_client").unwrap();
+    let client = node
+        .create_action_client::<Fibonacci>("/fibonacci")
+        .unwrap();
+    let peer = common::spawn_peer(NAME, "server");
+    client.wait_for_action_server(WAIT).unwrap();
+    let log: Log = Rc::default();
+    let sink = Rc::clone(&log);
+    let options = SendGoalOptions::new().feedback(move |_, feedback: &FibonacciFeedback| {
+        sink.borrow_mut().push(format!("{:?}", feedback.sequence))
+    });
+    let goal = client
+        .async_send_goal(&FibonacciGoal { order: 10 }, options)
+        .unwrap();
+    let handle = executor
+        .spin_until_future_complete(&goal, WAIT)
+        .unwrap()
+        .unwrap();
+    let result = client.async_get_result(&handle);
+    let outcome = executor.spin_until_future_complete(&result, WAIT).unwrap();
+    let error = outcome.unwrap_err();
+    assert!(matches!(error, Error::ActionServerGone { .. }), "{error}");
+    assert_eq!(*log.borrow(), ["[0, 1, 1]"]);
+    let output = common::wait_with_limit(peer, WAIT, "the server process");
+    assert!(
+        output.status.success(),
+        "server failed:\n{}\n{}",
+        String::from_utf8_lossy(&output.stdout),
+        String::from_utf8_lossy(&output.stderr)
+    );
+}

@@ -144,6 +144,41 @@ fn transient_local_latches_and_incompatible_qos_does_not_match() {
 }
 
 #[test]
+fn a_deferred_service_answers_later_and_in_any_order() {
+    let executor = Executor::default();
+    let server = executor.create_node("server").unwrap();
+    let held = Rc::new(RefCell::new(Vec::new()));
+    let keep = Rc::clone(&held);
+    let service = server
+        .create_deferred_service::<AddTwoInts>("add_two_ints", move |r, responder| {
+            keep.borrow_mut().push((r.a + r.b, responder))
+        })
+        .unwrap();
+    let client = server.create_client::<AddTwoInts>("add_two_ints").unwrap();
+    let first = client
+        .async_send_request(&AddTwoIntsRequest { a: 1, b: 1 })
+        .unwrap();
+    let second = client
+        .async_send_request(&AddTwoIntsRequest { a: 2, b: 2 })
+        .unwrap();
+    executor.spin_some(100).unwrap();
+    assert!(!first.is_ready() && !second.is_ready());
+    assert_eq!(held.borrow().len(), 2);
+    // Answer the second request first.
+    let (sum, responder) = held.borrow_mut().pop().unwrap();
+    responder.send(AddTwoIntsResponse { sum }).unwrap();
+    executor.spin_some(100).unwrap();
+    assert_eq!(second.take(), Some(AddTwoIntsResponse { sum: 4 }));
+    assert!(!first.is_ready());
+    // A responder outliving its service sends nothing and fails nothing.
+    drop(service);
+    let (sum, responder) = held.borrow_mut().pop().unwrap();
+    responder.send(AddTwoIntsResponse { sum }).unwrap();
+    executor.spin_some(100).unwrap();
+    assert!(!first.is_ready());
+}
+
+#[test]
 fn a_service_answers_through_a_future_and_through_a_callback() {
     let executor = Executor::default();
     let server = executor.create_node("server").unwrap();

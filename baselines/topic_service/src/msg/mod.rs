@@ -208,6 +208,37 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_macros_give_ros2_names() {
+        use super::std_srvs::{Trigger, TriggerRequest, TriggerResponse};
+        assert_eq!(<Trigger as ServiceType>::TYPE_NAME, "std_srvs/srv/Trigger");
+        assert_eq!(TriggerRequest::TYPE_NAME, "std_srvs/srv/Trigger_Request");
+        assert_eq!(TriggerResponse::TYPE_NAME, "std_srvs/srv/Trigger_Response");
+        use super::example_interfaces::{Fibonacci, FibonacciGoal};
+        use crate::action::{ActionType, FeedbackMessage, SendGoal};
+        assert_eq!(
+            FibonacciGoal::TYPE_NAME,
+            "example_interfaces/action/Fibonacci_Goal"
+        );
+        assert_eq!(
+            <SendGoal<Fibonacci> as ServiceType>::TYPE_NAME,
+            "example_interfaces/action/Fibonacci_SendGoal"
+        );
+        assert_eq!(
+            FeedbackMessage::<Fibonacci>::TYPE_NAME,
+            "example_interfaces/action/Fibonacci_FeedbackMessage"
+        );
+        assert_eq!(Fibonacci::TYPE_NAME, "example_interfaces/action/Fibonacci");
+    }
+
+    #[test]
+    fn empty_messages_carry_the_placeholder_byte_ros2_sends() {
+        let bytes = crate::cdr::encode(&std_msgs::Empty::default()).unwrap();
+        assert_eq!(bytes, [0, 1, 0, 0, 0]);
+        let request = crate::cdr::encode(&std_srvs::TriggerRequest::default()).unwrap();
+        assert_eq!(request, [0, 1, 0, 0, 0]);
+    }
+
+    #[test]
     fn type_names_split_into_package_and_type() {
         assert_eq!(
             split_type_name(sensor_msgs::LaserScan::TYPE_NAME),
