@@ -272,11 +272,17 @@ impl<A: ActionType> ClientState<A> {
         }
     }
 
-    /// Fails every pending goal: the server is gone.
+    /// Fails every pending goal that was sent to the server which is now gone.
     fn fail_pending(&self) {
-        let pending: Vec<_> = std::mem::take(&mut *self.goals.borrow_mut())
-            .into_values()
-            .collect();
+        let pending: Vec<_> = {
+            let mut goals = self.goals.borrow_mut();
+            let lost: Vec<UUID> = goals
+                .values()
+                .filter(|record| record.sent_to_server)
+                .map(|record| record.goal_id)
+                .collect();
+            lost.iter().filter_map(|id| goals.remove(id)).collect()
+        };
         let gone = || Error::ActionServerGone {
             action: self.action.clone(),
         };
