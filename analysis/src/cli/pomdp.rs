@@ -7,17 +7,14 @@ use std::time::Duration;
 
 use anyhow::{Context, bail};
 use clap::{Args, Subcommand, ValueEnum};
-use planning::solvers::pomdp::despot::{
-    DefaultPolicy, DespotConfig, FixedAction, SearchBudget, StateValues, UpperBound,
-};
-use planning::solvers::pomdp::mdp::mdp_values;
-use planning::solvers::pomdp::model::{DiscreteModel, ObservationLikelihood};
-use planning::solvers::pomdp::models::{LaserTag, Tag, tiger};
+use planning::solvers::pomdp::bench::{BenchConfig, Benchmark, run_benchmark};
+use planning::solvers::pomdp::despot::{DespotConfig, SearchBudget};
+use planning::solvers::pomdp::model::DiscreteModel;
 use planning::solvers::pomdp::parse::parse_pomdp;
 use planning::solvers::pomdp::particles::FilterConfig;
 use planning::solvers::pomdp::point_based::{SolverConfig, solve};
 use planning::solvers::pomdp::policy_graph::{GraphConfig, PolicyGraph};
-use planning::solvers::pomdp::simulate::{Episode, run_episode, summarize};
+use planning::solvers::pomdp::simulate::summarize;
 
 /// POMDP planners.
 #[derive(Debug, Subcommand)]
@@ -215,23 +212,25 @@ fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
         limit(despot.rollout_particles),
         despot.lambda
     );
-    let episodes = match args.problem {
-        Problem::Tiger => {
-            let model = tiger();
-            let upper = StateValues(mdp_values(&model, 1e-9));
-            bench(&model, &despot, &FixedAction(0), &upper, &filter, args)?
-        }
-        Problem::Tag => {
-            let model = Tag::new();
-            let h = model.heuristics();
-            bench(&model, &despot, &h, &h, &filter, args)?
-        }
-        Problem::Lasertag => {
-            let model = LaserTag::new();
-            let h = model.heuristics();
-            bench(&model, &despot, &h, &h, &filter, args)?
-        }
+    let benchmark = match args.problem {
+        Problem::Tiger => Benchmark::Tiger,
+        Problem::Tag => Benchmark::Tag,
+        Problem::Lasertag => Benchmark::LaserTag,
     };
+    let config = BenchConfig {
+        episodes: args.episodes,
+        max_steps: args.max_steps,
+        seed: args.seed,
+        threads: args.threads,
+        despot,
+        filter,
+    };
+    let episodes = run_benchmark(benchmark, &config, |e, ep| {
+        eprintln!(
+            "episode {e}: discounted_reward={:.4} steps={}",
+            ep.discounted_reward, ep.steps
+        );
+    })?;
     let summary = summarize(&episodes);
     let terminated = episodes.iter().filter(|e| e.terminated).count();
     println!(
@@ -252,61 +251,4 @@ fn limit(n: usize) -> String {
     } else {
         n.to_string()
     }
-}
-
-fn bench<M, P, U>(
-    model: &M,
-    despot: &DespotConfig,
-    policy: &P,
-    upper: &U,
-    filter: &FilterConfig,
-    args: &BenchArgs,
-) -> anyhow::Result<Vec<Episode>>
-where
-    M: ObservationLikelihood + Sync,
-    P: DefaultPolicy<M> + Clone + Send + Sync,
-    U: UpperBound<M> + Clone + Send + Sync,
-{
-    let threads = args.threads.min(args.episodes);
-    let results: Vec<anyhow::Result<Vec<(usize, Episode)>>> = std::thread::scope(|scope| {
-        let handles: Vec<_> = (0..threads)
-            .map(|t| {
-                scope.spawn(move || {
-                    (t..args.episodes)
-                        .step_by(threads)
-                        .map(|e| {
-                            let seed = args.seed.wrapping_mul(1_000_003).wrapping_add(e as u64);
-                            run_episode(
-                                model,
-                                despot.clone(),
-                                policy.clone(),
-                                upper.clone(),
-                                filter,
-                                args.max_steps,
-                                seed,
-                            )
-                            .map(|ep| {
-                                eprintln!(
-                                    "episode {e}: discounted_reward={:.4} steps={}",
-                                    ep.discounted_reward, ep.steps
-                                );
-                                (e, ep)
-                            })
-                            .with_context(|| format!("episode {e}"))
-                        })
-                        .collect()
-                })
-            })
-            .collect();
-        handles
-            .into_iter()
-            .map(|h| h.join().expect("episode thread panicked"))
-            .collect()
-    });
-    let mut all = Vec::with_capacity(args.episodes);
-    for r in results {
-        all.extend(r?);
-    }
-    all.sort_by_key(|(e, _)| *e);
-    Ok(all.into_iter().map(|(_, ep)| ep).collect())
 }
