@@ -2,9 +2,8 @@
 //! against exact Bayes on Tiger, and sensible actions on Tiger and Tag.
 
 use planning::solvers::pomdp::belief::DiscreteBelief;
-use planning::solvers::pomdp::despot::{
-    Despot, DespotConfig, FixedAction, SearchBudget, StateValues,
-};
+use planning::solvers::pomdp::bounds::{FixedAction, StateValues};
+use planning::solvers::pomdp::despot::{Despot, DespotConfig, SearchBudget};
 use planning::solvers::pomdp::mdp::mdp_values;
 use planning::solvers::pomdp::models::grid_chase::{ChaseState, EAST, SOUTH, TAG, WEST};
 use planning::solvers::pomdp::models::{LaserTag, Tag, tiger};

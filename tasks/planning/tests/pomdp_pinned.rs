@@ -3,9 +3,8 @@
 //! were recorded, so a restructuring that changes any result fails here.
 
 use planning::solvers::pomdp::bench::{BenchConfig, Benchmark, episode_seed, run_benchmark};
-use planning::solvers::pomdp::despot::{
-    DefaultPolicy, Despot, DespotConfig, FixedAction, SearchBudget, StateValues, UpperBound,
-};
+use planning::solvers::pomdp::bounds::{DefaultPolicy, FixedAction, StateValues, UpperBound};
+use planning::solvers::pomdp::despot::{Despot, DespotConfig, SearchBudget};
 use planning::solvers::pomdp::mdp::mdp_values;
 use planning::solvers::pomdp::model::ObservationLikelihood;
 use planning::solvers::pomdp::models::{LaserTag, Tag, tiger};

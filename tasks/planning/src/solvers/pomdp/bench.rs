@@ -27,7 +27,8 @@
 //! assert_eq!(summarize(&episodes).episodes, 2);
 //! ```
 
-use super::despot::{DefaultPolicy, DespotConfig, FixedAction, StateValues, UpperBound};
+use super::bounds::{DefaultPolicy, FixedAction, StateValues, UpperBound};
+use super::despot::DespotConfig;
 use super::mdp::mdp_values;
 use super::model::ObservationLikelihood;
 use super::models::{LaserTag, Tag, tiger};

@@ -18,84 +18,9 @@ use rand::SeedableRng;
 use rand::rand_core::TryRng;
 use rand_chacha::ChaCha8Rng;
 
+use super::bounds::{DefaultPolicy, Particle, UpperBound};
 use super::model::GenerativeModel;
 use super::particles::ParticleBelief;
-
-/// A scenario's current state in the search tree.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Particle<S> {
-    /// The state.
-    pub state: S,
-    /// The scenario it follows (its random streams).
-    pub scenario: u32,
-}
-
-/// The default policy that initializes lower bounds: one action for a whole set of
-/// particles (a node of the tree shares a history, so the policy may depend on the set but
-/// not on a single hidden state).
-pub trait DefaultPolicy<M: GenerativeModel> {
-    /// The action (an index into `model.actions()`) for the particles of one node.
-    fn action(&self, model: &M, particles: &[Particle<M::State>]) -> usize;
-
-    /// A lower bound of the value of `state` where a rollout is cut at
-    /// [`DespotConfig::rollout_depth`] (the value of some policy continuing from it). The
-    /// default 0 is right only for models whose rewards are never negative; rollouts are
-    /// not cut unless the configuration says so.
-    fn tail_value(&self, _model: &M, _state: &M::State) -> f64 {
-        0.0
-    }
-
-    /// The policy's expected discounted reward from a node's particles over at most
-    /// `steps` steps, summed over the particles, when the problem can compute it from the
-    /// states alone (in expectation over the dynamics, as DESPOT's particle lower bounds
-    /// do); the search then values new nodes with it instead of rollouts along the
-    /// particles' random streams. The default, `None`, keeps the rollouts.
-    fn expected_value(
-        &self,
-        _model: &M,
-        _particles: &[Particle<M::State>],
-        _steps: usize,
-    ) -> Option<f64> {
-        None
-    }
-}
-
-/// A per-state upper bound of the optimal value (from that state, discounted).
-pub trait UpperBound<M: GenerativeModel> {
-    /// An upper bound of the value of `state`.
-    fn value(&self, model: &M, state: &M::State) -> f64;
-}
-
-/// The default policy that always takes the same action.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct FixedAction(pub usize);
-
-impl<M: GenerativeModel> DefaultPolicy<M> for FixedAction {
-    fn action(&self, _model: &M, _particles: &[Particle<M::State>]) -> usize {
-        self.0
-    }
-}
-
-/// The same upper bound for every state, for example `max reward / (1 - discount)`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ConstantUpper(pub f64);
-
-impl<M: GenerativeModel> UpperBound<M> for ConstantUpper {
-    fn value(&self, _model: &M, _state: &M::State) -> f64 {
-        self.0
-    }
-}
-
-/// An upper bound looked up per state index (for models whose states are indices), for
-/// example the MDP values of a table model.
-#[derive(Debug, Clone, PartialEq)]
-pub struct StateValues(pub Vec<f64>);
-
-impl<M: GenerativeModel<State = usize>> UpperBound<M> for StateValues {
-    fn value(&self, _model: &M, state: &usize) -> f64 {
-        self.0[*state]
-    }
-}
 
 /// How much search each step gets.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -152,6 +152,7 @@
 pub mod alpha;
 pub mod belief;
 pub mod bench;
+pub mod bounds;
 pub mod despot;
 pub mod mdp;
 pub mod model;

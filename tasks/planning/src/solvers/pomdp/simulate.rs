@@ -4,7 +4,8 @@
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use super::despot::{DefaultPolicy, Despot, DespotConfig, UpperBound};
+use super::bounds::{DefaultPolicy, UpperBound};
+use super::despot::{Despot, DespotConfig};
 use super::model::{GenerativeModel, ObservationLikelihood};
 use super::particles::{DepletionError, FilterConfig, ParticleBelief};
 

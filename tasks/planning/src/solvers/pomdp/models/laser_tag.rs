@@ -6,7 +6,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::grid_chase::{ChaseGrid, ChaseHeuristics, ChaseState, TAG, chase_step};
-use crate::solvers::pomdp::despot::{DefaultPolicy, Particle, UpperBound};
+use crate::solvers::pomdp::bounds::{DefaultPolicy, Particle, UpperBound};
 use crate::solvers::pomdp::model::{GenerativeModel, ObservationLikelihood, Step, uniform01};
 
 /// Discount of LaserTag.

@@ -7,7 +7,7 @@ use rand::Rng;
 use super::grid_chase::{
     ACTION_NAMES, ChaseGrid, ChaseHeuristics, ChaseState, TAG, chase_step, chase_transitions,
 };
-use crate::solvers::pomdp::despot::{DefaultPolicy, Particle, UpperBound};
+use crate::solvers::pomdp::bounds::{DefaultPolicy, Particle, UpperBound};
 use crate::solvers::pomdp::model::{GenerativeModel, ObservationLikelihood, Step, uniform01};
 use crate::solvers::pomdp::table::{Labels, TableModel, TableParts};
 
