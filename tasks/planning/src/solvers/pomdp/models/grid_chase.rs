@@ -4,6 +4,8 @@
 
 use std::collections::VecDeque;
 
+use crate::solvers::pomdp::mdp::value_iteration;
+
 /// Action index: move north (row - 1).
 pub const NORTH: usize = 0;
 /// Action index: move east (column + 1).
@@ -305,7 +307,8 @@ pub struct ChaseMdp {
 }
 
 impl ChaseMdp {
-    /// Solves the chase on `grid` with `discount` (to a change below 1e-9 per sweep).
+    /// Solves the chase on `grid` with `discount` by [`value_iteration`] (to a change below
+    /// 1e-9 per sweep, at most 10000 sweeps).
     pub fn solve(grid: &ChaseGrid, discount: f64) -> Self {
         let n = grid.num_cells();
         let dynamics: Vec<Vec<ChaseOutcome>> = (0..n * n)
@@ -322,21 +325,7 @@ impl ChaseMdp {
                 .sum();
             r + discount * future
         };
-        let mut values = vec![0.0; n * n];
-        for _ in 0..10_000 {
-            let mut delta = 0.0f64;
-            for s in 0..n * n {
-                let best = dynamics[s]
-                    .iter()
-                    .map(|outcome| q(&values, outcome))
-                    .fold(f64::NEG_INFINITY, f64::max);
-                delta = delta.max((best - values[s]).abs());
-                values[s] = best;
-            }
-            if delta < 1e-9 {
-                break;
-            }
-        }
+        let values = value_iteration(n * n, 5, 1e-9, 10_000, |v, s, a| q(v, &dynamics[s][a]));
         let actions = dynamics
             .iter()
             .map(|outcomes| {
