@@ -117,6 +117,29 @@ fn start_forms() {
     assert_eq!(start("start include: s0 s2"), vec![0.5, 0.0, 0.5]);
 }
 
+#[test]
+fn reset_rows_restart_transitions_and_are_no_observation_rows() {
+    let head = "discount: 0.5\nstates: s0 s1 s2\nactions: go\nobservations: 3\nstart: s2\n";
+    let m = parse_pomdp(&format!(
+        "{head}T: go identity\nT: go : s0 reset\nO: go identity\n"
+    ))
+    .unwrap();
+    assert_eq!(m.transition(0, 0, 2), 1.0);
+    assert_eq!(m.transition(1, 0, 1), 1.0);
+    assert_eq!(m.observation(0, 1, 1), 1.0);
+    let (line, column, message) =
+        syntax_error(&format!("{head}T: go identity\nO: go : s0 reset\n"));
+    assert_eq!((line, column), (7, 12));
+    assert!(message.contains("expected a number"), "{message}");
+    let (_, _, message) = syntax_error(&format!(
+        "discount: 0.5\nstates: 2\nactions: 1\nobservations: 3\nO: 0 identity\n"
+    ));
+    assert!(
+        message.contains("as many observations as states"),
+        "{message}"
+    );
+}
+
 fn syntax_error(text: &str) -> (usize, usize, String) {
     match parse_pomdp(text) {
         Err(ParseError::Syntax {

@@ -136,6 +136,48 @@ impl Kind {
     }
 }
 
+/// The two tables of probabilities, which `T:` and `O:` entries fill in one shape.
+///
+/// `T:` entries are Cassandra's production
+///
+/// ```text
+/// trans_spec_tail : paction ':' state ':' state prob
+///                 | paction ':' state u_matrix
+///                 | paction ui_matrix
+/// u_matrix        : 'uniform' | 'reset' | prob_matrix
+/// ui_matrix       : 'uniform' | 'identity' | prob_matrix
+/// ```
+///
+/// (action, start state, end state). `O:` entries are
+///
+/// ```text
+/// obs_spec_tail : paction ':' state ':' obs prob
+///               | paction ':' state u_matrix
+///               | paction u_matrix
+/// ```
+///
+/// (action, end state, observation), where a row takes `uniform` or probabilities
+/// (`reset`, the start distribution over states, is no observation row and is refused) and
+/// the whole matrix `uniform`, `identity` (as many observations as states) or
+/// probabilities.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Table {
+    /// `T:`, rows over end states.
+    Transitions,
+    /// `O:`, rows over observations.
+    Observations,
+}
+
+impl Table {
+    /// What a row's columns are.
+    fn columns(self) -> Kind {
+        match self {
+            Table::Transitions => Kind::State,
+            Table::Observations => Kind::Observation,
+        }
+    }
+}
+
 /// One `R:` entry; `None` is a wildcard. Later entries override earlier ones.
 #[derive(Debug, Clone, Copy)]
 struct RewardRule {
@@ -422,8 +464,8 @@ impl Parser {
                     }
                 }
                 "start" => self.start_plain()?,
-                "T" => self.transition_entry()?,
-                "O" => self.observation_entry()?,
+                "T" => self.probability_entry(Table::Transitions)?,
+                "O" => self.probability_entry(Table::Observations)?,
                 _ => self.reward_entry()?,
             }
         }
@@ -516,112 +558,111 @@ impl Parser {
         }
     }
 
-    fn transition_entry(&mut self) -> Result<(), ParseError> {
-        let (ns, _, _) = self.ensure_tables()?;
+    /// A `T:` or `O:` entry after its keyword and colon, into `table` (the productions are
+    /// in [`Table`]'s docs). Both follow one shape: an action, then either a whole matrix,
+    /// or `: row` and the row's distribution, or `: row : column` and one probability.
+    fn probability_entry(&mut self, table: Table) -> Result<(), ParseError> {
+        let (ns, _, no) = self.ensure_tables()?;
+        let columns = match table {
+            Table::Transitions => ns,
+            Table::Observations => no,
+        };
         let actions = self.entity(Kind::Action)?;
         if !self.colon_next() {
-            let matrix: Vec<Vec<f64>> = if self.word_is("identity") {
-                self.pos += 1;
-                (0..ns)
-                    .map(|s| (0..ns).map(|t| f64::from(u8::from(s == t))).collect())
-                    .collect()
-            } else if self.word_is("uniform") {
-                self.pos += 1;
-                vec![vec![1.0 / ns as f64; ns]; ns]
-            } else {
-                let flat = self.probabilities(ns * ns)?;
-                flat.chunks(ns).map(<[f64]>::to_vec).collect()
-            };
+            let matrix = self.probability_matrix(ns, columns)?;
+            let rows = self.rows_mut(table);
             for &a in &actions {
                 for (s, row) in matrix.iter().enumerate() {
-                    Self::set_row(&mut self.transitions[a * ns + s], row);
+                    Self::set_row(&mut rows[a * ns + s], row);
                 }
             }
             return Ok(());
         }
         let states = self.entity(Kind::State)?;
         if !self.colon_next() {
-            let row = if self.word_is("uniform") {
-                self.pos += 1;
-                vec![1.0 / ns as f64; ns]
-            } else if self.word_is("reset") {
-                self.pos += 1;
-                self.reset_row(ns)
-            } else {
-                self.probabilities(ns)?
-            };
+            let row = self.probability_row(ns, columns, table)?;
+            let rows = self.rows_mut(table);
             for &a in &actions {
                 for &s in &states {
-                    Self::set_row(&mut self.transitions[a * ns + s], &row);
+                    Self::set_row(&mut rows[a * ns + s], &row);
                 }
             }
             return Ok(());
         }
-        let ends = self.entity(Kind::State)?;
+        let targets = self.entity(table.columns())?;
         let p = self.probability()?;
+        let rows = self.rows_mut(table);
         for &a in &actions {
             for &s in &states {
-                for &e in &ends {
-                    Self::set_entry(&mut self.transitions[a * ns + s], e, p);
+                for &t in &targets {
+                    Self::set_entry(&mut rows[a * ns + s], t, p);
                 }
             }
         }
         Ok(())
     }
 
-    fn observation_entry(&mut self) -> Result<(), ParseError> {
-        let (ns, _, no) = self.ensure_tables()?;
-        let actions = self.entity(Kind::Action)?;
-        if !self.colon_next() {
-            let matrix: Vec<Vec<f64>> = if self.word_is("uniform") {
-                self.pos += 1;
-                vec![vec![1.0 / no as f64; no]; ns]
-            } else if self.word_is("identity") {
-                if ns != no {
-                    return Err(self.err("'identity' needs as many observations as states"));
-                }
-                self.pos += 1;
-                (0..ns)
-                    .map(|s| (0..no).map(|o| f64::from(u8::from(s == o))).collect())
-                    .collect()
-            } else {
-                let flat = self.probabilities(ns * no)?;
-                flat.chunks(no).map(<[f64]>::to_vec).collect()
-            };
-            for &a in &actions {
-                for (s, row) in matrix.iter().enumerate() {
-                    Self::set_row(&mut self.observation_rows[a * ns + s], row);
-                }
-            }
-            return Ok(());
+    /// The rows of `table`, indexed `action * states + state`.
+    fn rows_mut(&mut self, table: Table) -> &mut [BTreeMap<usize, f64>] {
+        match table {
+            Table::Transitions => &mut self.transitions,
+            Table::Observations => &mut self.observation_rows,
         }
-        let ends = self.entity(Kind::State)?;
-        if !self.colon_next() {
-            let row = if self.word_is("uniform") {
-                self.pos += 1;
-                vec![1.0 / no as f64; no]
-            } else {
-                self.probabilities(no)?
-            };
-            for &a in &actions {
-                for &e in &ends {
-                    Self::set_row(&mut self.observation_rows[a * ns + e], &row);
-                }
-            }
-            return Ok(());
-        }
-        let observations = self.entity(Kind::Observation)?;
-        let p = self.probability()?;
-        for &a in &actions {
-            for &e in &ends {
-                for &o in &observations {
-                    Self::set_entry(&mut self.observation_rows[a * ns + e], o, p);
-                }
-            }
-        }
-        Ok(())
     }
 
+    /// A whole matrix of `rows` rows over `columns` columns: `uniform`, `identity` (a
+    /// square matrix only) or `rows * columns` probabilities, row by row.
+    fn probability_matrix(
+        &mut self,
+        rows: usize,
+        columns: usize,
+    ) -> Result<Vec<Vec<f64>>, ParseError> {
+        if self.word_is("uniform") {
+            self.pos += 1;
+            Ok(vec![vec![1.0 / columns as f64; columns]; rows])
+        } else if self.word_is("identity") {
+            if rows != columns {
+                return Err(self.err("'identity' needs as many observations as states"));
+            }
+            self.pos += 1;
+            Ok((0..rows)
+                .map(|r| (0..columns).map(|c| f64::from(u8::from(r == c))).collect())
+                .collect())
+        } else {
+            let flat = self.probabilities(rows * columns)?;
+            Ok(flat.chunks(columns).map(<[f64]>::to_vec).collect())
+        }
+    }
+
+    /// One row over `columns` columns: `uniform`, `reset` (where `table` takes it: the
+    /// start distribution over the `states` states) or `columns` probabilities.
+    fn probability_row(
+        &mut self,
+        states: usize,
+        columns: usize,
+        table: Table,
+    ) -> Result<Vec<f64>, ParseError> {
+        if self.word_is("uniform") {
+            self.pos += 1;
+            Ok(vec![1.0 / columns as f64; columns])
+        } else if table == Table::Transitions && self.word_is("reset") {
+            self.pos += 1;
+            Ok(self.reset_row(states))
+        } else {
+            self.probabilities(columns)
+        }
+    }
+
+    /// An `R:` entry after its keyword and colon, Cassandra's production
+    ///
+    /// ```text
+    /// reward_spec_tail : paction ':' state ':' state ':' obs number
+    ///                  | paction ':' state ':' state num_matrix
+    ///                  | paction ':' state num_matrix
+    /// ```
+    ///
+    /// (action, start state, end state, observation): one value, a row over observations,
+    /// or a matrix over end states and observations.
     fn reward_entry(&mut self) -> Result<(), ParseError> {
         let (ns, _, no) = self.ensure_tables()?;
         let actions = self.entity(Kind::Action)?;
