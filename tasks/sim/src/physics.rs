@@ -36,6 +36,8 @@ pub(crate) struct Physics {
     /// Colliders inserted since the last step: rapier's query pipeline (its broad phase)
     /// does not see them yet, and neither does the laser, to give the same results.
     unindexed: Vec<ColliderHandle>,
+    /// The solid colliders touching the robot after the last step, sorted.
+    contacts: Vec<ColliderHandle>,
     wall_thickness: f64,
 }
 
@@ -113,6 +115,7 @@ impl Physics {
             target,
             blockers: Vec::new(),
             unindexed: Vec::new(),
+            contacts: Vec::new(),
             wall_thickness: world.wall_thickness,
         }
     }
@@ -171,14 +174,27 @@ impl Physics {
         self.blockers.iter().map(|(n, _)| n.as_str())
     }
 
-    /// Advances the physics by one fixed step.
-    pub(crate) fn step(&mut self) {
+    /// Advances the physics by one fixed step: the number of solid colliders that touch
+    /// the robot now and did not before the step (the collisions that began).
+    pub(crate) fn step(&mut self) -> u32 {
         self.world.step();
         self.unindexed.clear();
+        let contacts = self.robot_contacts();
+        let began = contacts
+            .iter()
+            .filter(|c| !self.contacts.contains(c))
+            .count() as u32;
+        self.contacts = contacts;
+        began
+    }
+
+    /// Whether a solid collider touches the robot after the last step.
+    pub(crate) fn in_contact(&self) -> bool {
+        !self.contacts.is_empty()
     }
 
     /// The solid colliders in contact with the robot (any contact point), sorted.
-    pub(crate) fn robot_contacts(&self) -> Vec<ColliderHandle> {
+    fn robot_contacts(&self) -> Vec<ColliderHandle> {
         let mut out: Vec<ColliderHandle> = self
             .world
             .contact_pairs_with(self.robot_collider)

@@ -79,7 +79,6 @@ pub struct Sim {
     detections: Detections,
     updates: SensorUpdates,
     faults: ActiveFaults,
-    contacts: Vec<rapier2d::prelude::ColliderHandle>,
     collisions: u32,
     new_collisions: u32,
 }
@@ -177,7 +176,6 @@ impl Sim {
             detections: Detections::default(),
             updates: SensorUpdates::default(),
             faults: ActiveFaults::default(),
-            contacts: Vec::new(),
             collisions: 0,
             new_collisions: 0,
             step_index: 0,
@@ -248,7 +246,7 @@ impl Sim {
 
     /// Whether the robot is touching something now.
     pub fn in_contact(&self) -> bool {
-        !self.contacts.is_empty()
+        self.physics.in_contact()
     }
 
     /// The moving obstacles' positions, in world order.
@@ -318,17 +316,11 @@ impl Sim {
             let next = t.advance(&self.physics, before.position, &p.target, dt);
             self.physics.move_target(next);
         }
-        self.physics.step();
+        self.new_collisions = self.physics.step();
         self.step_index += 1;
         let after = self.physics.robot_pose();
         self.odometer.measure(&before, &after, dt, &p.odometry);
-        let contacts = self.physics.robot_contacts();
-        self.new_collisions = contacts
-            .iter()
-            .filter(|c| !self.contacts.contains(c))
-            .count() as u32;
         self.collisions += self.new_collisions;
-        self.contacts = contacts;
         self.apply_faults();
         self.sample_sensors(false);
     }
