@@ -1,6 +1,19 @@
 //! The LaserTag benchmark (Somani et al. 2013) on a 7 x 11 grid with 8 obstacles placed by a
 //! fixed seed: Tag's actions, rewards and opponent, an unknown start cell for the robot, and
 //! an 8-beam laser whose readings are only ever shortened by noise.
+//!
+//! The map of [`LaserTag::new`] ([`LASER_TAG_MAP_SEED`], `#` an obstacle, row 0 at the top,
+//! 69 free cells):
+//!
+//! ```text
+//! .....#.....
+//! #.......#..
+//! ..#......#.
+//! ...........
+//! ..#..#.....
+//! ......#....
+//! ...........
+//! ```
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -338,7 +351,7 @@ mod tests {
         assert_eq!(m.map_text(), MAP_TEXT);
     }
 
-    /// The map documented in the module docs of `solvers::pomdp`.
+    /// The map documented in this module's docs.
     const MAP_TEXT: &str = "\
 .....#.....
 #.......#..
