@@ -131,9 +131,8 @@ fn reset_rows_restart_transitions_and_are_no_observation_rows() {
         syntax_error(&format!("{head}T: go identity\nO: go : s0 reset\n"));
     assert_eq!((line, column), (7, 12));
     assert!(message.contains("expected a number"), "{message}");
-    let (_, _, message) = syntax_error(&format!(
-        "discount: 0.5\nstates: 2\nactions: 1\nobservations: 3\nO: 0 identity\n"
-    ));
+    let (_, _, message) =
+        syntax_error("discount: 0.5\nstates: 2\nactions: 1\nobservations: 3\nO: 0 identity\n");
     assert!(
         message.contains("as many observations as states"),
         "{message}"
