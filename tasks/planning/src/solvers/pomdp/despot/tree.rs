@@ -8,10 +8,15 @@ use crate::solvers::pomdp::bounds::Particle;
 /// A belief node: the particles of the scenarios that share one history.
 pub(super) struct VNode<S> {
     pub(super) particles: Vec<Particle<S>>,
+    /// Steps from the root.
     pub(super) depth: usize,
+    /// The share of all scenarios that reach this node.
     pub(super) weight: f64,
+    /// The bounds of the node's value, summed over its scenarios and divided by the number
+    /// of all scenarios (as every bound of the tree).
     pub(super) lower: f64,
     pub(super) upper: f64,
+    /// The default policy's value, the lower bound before any expansion.
     pub(super) default_lower: f64,
     /// The default policy's first action from this node and the rollout values of the
     /// nodes it leads to (in observation first-seen order), when they are exactly what
@@ -24,7 +29,9 @@ pub(super) struct VNode<S> {
 /// An action node: one action taken from a belief node, with a belief node per observation.
 pub(super) struct QNode<O> {
     pub(super) parent: usize,
+    /// The immediate reward, summed over the scenarios and divided by their number.
     pub(super) reward: f64,
+    /// The belief node reached for each observation, in first-seen order.
     pub(super) children: Vec<(O, usize)>,
     pub(super) lower: f64,
     pub(super) upper: f64,
