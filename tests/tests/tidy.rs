@@ -18,7 +18,7 @@ use std::path::{Path, PathBuf};
 use syn::visit::Visit;
 
 /// Crate names of the physics engine.
-const ENGINE: [&str; 5] = ["rapier2d", "parry2d", "parry", "glam", "rapier"];
+const ENGINE: [&str; 6] = ["rapier2d", "parry2d", "parry", "glam", "glamx", "rapier"];
 
 /// The only file that may name the physics engine.
 const PHYSICS: &str = "tasks/sim/src/physics.rs";
