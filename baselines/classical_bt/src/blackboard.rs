@@ -1,22 +1,89 @@
 //! The blackboard: typed entries shared by the nodes of a tree, one scope per tree and
 //! SubTree instance. Ports bound with `{key}` are resolved to entries when the tree is
 //! built, so reading and writing them in a tick is an index, not a lookup.
+//!
+//! Every entry counts its writes (BehaviorTree.CPP's `sequence_id`), which is what
+//! WasEntryUpdated, SkipUnlessUpdated and WaitValueUpdate compare; counting is one addition
+//! per write, so trees that never ask pay nothing more.
 
 use std::any::{Any, TypeId};
 use std::collections::HashMap;
 use std::fmt;
 
 use crate::error::BtErrorKind;
-use crate::ports::ParseFn;
+use crate::ports::{CloneFn, ParseFn};
 
 /// Index of an entry in a tree's blackboard.
 pub(crate) type EntryId = usize;
+
+/// The type a port fixed for an entry, with what the port knows how to do with it.
+#[derive(Clone, Copy)]
+pub(crate) struct Declared {
+    pub(crate) type_id: TypeId,
+    pub(crate) type_name: &'static str,
+    pub(crate) parse: Option<ParseFn>,
+    pub(crate) clone: Option<CloneFn>,
+}
 
 struct Entry {
     key: String,
     value: Option<Box<dyn Any>>,
     value_type: &'static str,
-    declared: Option<(TypeId, &'static str)>,
+    declared: Option<Declared>,
+    /// Writes since the entry was (re)created; 0 until the first.
+    sequence_id: u64,
+    /// Removed by UnsetBlackboard and not written since; `value` keeps its allocation for
+    /// the next write but reads as empty.
+    removed: bool,
+}
+
+impl Entry {
+    fn written(&mut self) {
+        if self.removed {
+            self.removed = false;
+            self.sequence_id = 0;
+        }
+        self.sequence_id += 1;
+    }
+
+    fn mismatch<T: 'static>(&self) -> BtErrorKind {
+        BtErrorKind::TypeMismatch {
+            name: self.key.clone(),
+            expected: std::any::type_name::<T>(),
+            found: self.value_type,
+        }
+    }
+
+    /// The value as a `T`, converting text once with `parse` (or the declared type's
+    /// parser) when it holds text.
+    fn typed_mut<T: 'static>(&mut self, parse: Option<ParseFn>) -> Result<&mut T, BtErrorKind> {
+        let parse = parse.or(self.declared.and_then(|d| d.parse));
+        let Some(value) = self.value.as_mut().filter(|_| !self.removed) else {
+            return Err(BtErrorKind::EmptyEntry {
+                port: self.key.clone(),
+                key: self.key.clone(),
+            });
+        };
+        if !value.is::<T>() {
+            let converted = match (value.downcast_ref::<String>(), parse) {
+                (Some(text), Some(parse)) => {
+                    parse(text).map_err(|reason| BtErrorKind::BadValue {
+                        port: self.key.clone(),
+                        text: text.clone(),
+                        reason,
+                    })?
+                }
+                _ => return Err(self.mismatch::<T>()),
+            };
+            if !converted.is::<T>() {
+                return Err(self.mismatch::<T>());
+            }
+            *value = converted;
+            self.value_type = std::any::type_name::<T>();
+        }
+        let value = self.value.as_mut().expect("checked above");
+        Ok(value.downcast_mut::<T>().expect("type checked above"))
+    }
 }
 
 /// All entries of one tree, and which key means which entry in each scope.
@@ -56,6 +123,8 @@ impl Blackboard {
             value: None,
             value_type: "nothing",
             declared: None,
+            sequence_id: 0,
+            removed: false,
         });
         let id = self.entries.len() - 1;
         self.scopes[scope].insert(key.to_owned(), id);
@@ -68,18 +137,17 @@ impl Blackboard {
     }
 
     /// Fixes the entry's type; on a conflict, returns the type it already has.
-    pub(crate) fn declare(
-        &mut self,
-        id: EntryId,
-        type_id: TypeId,
-        type_name: &'static str,
-    ) -> Result<(), &'static str> {
+    pub(crate) fn declare(&mut self, id: EntryId, declared: Declared) -> Result<(), &'static str> {
         let entry = &mut self.entries[id];
-        match entry.declared {
-            Some((t, _)) if t == type_id => Ok(()),
-            Some((_, first)) => Err(first),
+        match &mut entry.declared {
+            Some(first) if first.type_id == declared.type_id => {
+                first.parse = first.parse.or(declared.parse);
+                first.clone = first.clone.or(declared.clone);
+                Ok(())
+            }
+            Some(first) => Err(first.type_name),
             None => {
-                entry.declared = Some((type_id, type_name));
+                entry.declared = Some(declared);
                 Ok(())
             }
         }
@@ -90,6 +158,106 @@ impl Blackboard {
         let entry = &mut self.entries[id];
         entry.value = Some(Box::new(text.to_owned()));
         entry.value_type = std::any::type_name::<String>();
+        entry.written();
+    }
+
+    /// Writes text the way BehaviorTree.CPP's SetBlackboard does: parsed into the entry's
+    /// declared type when a port declared one that can be written as text, kept as text
+    /// otherwise (and converted on first typed read).
+    pub(crate) fn write_text(&mut self, id: EntryId, text: &str) -> Result<(), BtErrorKind> {
+        let entry = &mut self.entries[id];
+        match entry.declared {
+            Some(d) if d.type_id != TypeId::of::<String>() => {
+                let Some(parse) = d.parse else {
+                    return Err(BtErrorKind::TypeMismatch {
+                        name: entry.key.clone(),
+                        expected: d.type_name,
+                        found: std::any::type_name::<String>(),
+                    });
+                };
+                let value = parse(text).map_err(|reason| BtErrorKind::BadValue {
+                    port: entry.key.clone(),
+                    text: text.to_owned(),
+                    reason,
+                })?;
+                entry.value = Some(value);
+                entry.value_type = d.type_name;
+                entry.written();
+                Ok(())
+            }
+            _ => {
+                let text_entry = entry
+                    .value
+                    .as_mut()
+                    .and_then(|v| v.downcast_mut::<String>());
+                match text_entry {
+                    Some(current) => {
+                        current.clear();
+                        current.push_str(text);
+                    }
+                    None => {
+                        entry.value = Some(Box::new(text.to_owned()));
+                        entry.value_type = std::any::type_name::<String>();
+                    }
+                }
+                entry.written();
+                Ok(())
+            }
+        }
+    }
+
+    /// Copies the value of `from` into `to` (SetBlackboard with `value="{key}"`). False when
+    /// `from` is empty. The type must be one a port of either entry can clone (any type
+    /// given to [`crate::input_port`]) or text.
+    pub(crate) fn copy(&mut self, from: EntryId, to: EntryId) -> Result<bool, BtErrorKind> {
+        let source = &self.entries[from];
+        let Some(value) = source.value.as_ref().filter(|_| !source.removed) else {
+            return Ok(false);
+        };
+        if let Some(text) = value.downcast_ref::<String>() {
+            let text = text.clone();
+            self.write_text(to, &text)?;
+            return Ok(true);
+        }
+        let clone = [&self.entries[from], &self.entries[to]]
+            .iter()
+            .filter_map(|e| e.declared)
+            .find(|d| d.type_id == (**value).type_id())
+            .and_then(|d| d.clone);
+        let Some(clone) = clone else {
+            return Err(BtErrorKind::Logic(format!(
+                "cannot copy `{}`: its type {} is not one a text port declares, so it cannot                  be cloned",
+                source.key, source.value_type
+            )));
+        };
+        let copied = clone(&**value);
+        let value_type = source.value_type;
+        let target = &mut self.entries[to];
+        if let Some(d) = target.declared
+            && d.type_id != (*copied).type_id()
+        {
+            return Err(BtErrorKind::TypeMismatch {
+                name: target.key.clone(),
+                expected: d.type_name,
+                found: value_type,
+            });
+        }
+        target.value = Some(copied);
+        target.value_type = value_type;
+        target.written();
+        Ok(true)
+    }
+
+    /// Empties the entry (UnsetBlackboard): it reads as missing until written again, and
+    /// its write count starts over.
+    pub(crate) fn unset(&mut self, id: EntryId) {
+        self.entries[id].removed = true;
+    }
+
+    /// The entry's write count, or None when it was removed and not written since.
+    pub(crate) fn sequence_id(&self, id: EntryId) -> Option<u64> {
+        let entry = &self.entries[id];
+        (!entry.removed).then_some(entry.sequence_id)
     }
 
     pub(crate) fn with_value<T: 'static, R>(
@@ -98,52 +266,29 @@ impl Blackboard {
         parse: Option<ParseFn>,
         f: impl FnOnce(&T) -> R,
     ) -> Result<R, BtErrorKind> {
-        let entry = &mut self.entries[id];
-        let Some(value) = entry.value.as_mut() else {
-            return Err(BtErrorKind::EmptyEntry {
-                port: entry.key.clone(),
-                key: entry.key.clone(),
-            });
-        };
-        if !value.is::<T>() {
-            let converted = match (value.downcast_ref::<String>(), parse) {
-                (Some(text), Some(parse)) => {
-                    parse(text).map_err(|reason| BtErrorKind::BadValue {
-                        port: entry.key.clone(),
-                        text: text.clone(),
-                        reason,
-                    })?
-                }
-                _ => {
-                    return Err(BtErrorKind::TypeMismatch {
-                        name: entry.key.clone(),
-                        expected: std::any::type_name::<T>(),
-                        found: entry.value_type,
-                    });
-                }
-            };
-            if !converted.is::<T>() {
-                return Err(BtErrorKind::TypeMismatch {
-                    name: entry.key.clone(),
-                    expected: std::any::type_name::<T>(),
-                    found: entry.value_type,
-                });
-            }
-            *value = converted;
-            entry.value_type = std::any::type_name::<T>();
-        }
-        Ok(f(value.downcast_ref::<T>().expect("type checked above")))
+        self.entries[id].typed_mut(parse).map(|v| f(v))
+    }
+
+    /// Like [`Blackboard::with_value`], with the value mutable in place; not counted as a
+    /// write (BehaviorTree.CPP's locked port content, through which a loop pops its queue).
+    pub(crate) fn with_value_mut<T: 'static, R>(
+        &mut self,
+        id: EntryId,
+        parse: Option<ParseFn>,
+        f: impl FnOnce(&mut T) -> R,
+    ) -> Result<R, BtErrorKind> {
+        self.entries[id].typed_mut(parse).map(f)
     }
 
     pub(crate) fn write<T: 'static>(&mut self, id: EntryId, v: T) -> Result<(), BtErrorKind> {
         let entry = &mut self.entries[id];
-        if let Some((t, name)) = entry.declared
-            && t != TypeId::of::<T>()
+        if let Some(d) = entry.declared
+            && d.type_id != TypeId::of::<T>()
         {
             return Err(BtErrorKind::TypeMismatch {
                 name: entry.key.clone(),
                 expected: std::any::type_name::<T>(),
-                found: name,
+                found: d.type_name,
             });
         }
         match entry.value.as_mut().and_then(|b| b.downcast_mut::<T>()) {
@@ -153,6 +298,7 @@ impl Blackboard {
                 entry.value_type = std::any::type_name::<T>();
             }
         }
+        entry.written();
         Ok(())
     }
 
@@ -214,6 +360,22 @@ impl BlackboardScope<'_> {
     pub fn keys(&self) -> Vec<&str> {
         self.bb.keys(self.scope)
     }
+
+    /// How many times `key` was written since it was created (BehaviorTree.CPP's
+    /// `sequence_id`); None when there is no such entry or it was removed since.
+    pub fn sequence_id(&self, key: &str) -> Option<u64> {
+        self.bb
+            .lookup(self.scope, key)
+            .and_then(|id| self.bb.sequence_id(id))
+    }
+
+    /// Removes the value of `key` (as UnsetBlackboard does); nothing happens when there is
+    /// no such entry.
+    pub fn unset(&mut self, key: &str) {
+        if let Some(id) = self.bb.lookup(self.scope, key) {
+            self.bb.unset(id);
+        }
+    }
 }
 
 #[cfg(test)]
@@ -250,9 +412,75 @@ mod tests {
         let mut bb = Blackboard::default();
         let s = bb.new_scope();
         let id = bb.entry(s, "x");
-        bb.declare(id, TypeId::of::<u8>(), "u8").unwrap();
-        assert_eq!(bb.declare(id, TypeId::of::<i8>(), "i8"), Err("u8"));
+        let declared = |type_id, type_name| Declared {
+            type_id,
+            type_name,
+            parse: None,
+            clone: None,
+        };
+        bb.declare(id, declared(TypeId::of::<u8>(), "u8")).unwrap();
+        assert_eq!(
+            bb.declare(id, declared(TypeId::of::<i8>(), "i8")),
+            Err("u8")
+        );
         assert!(bb.write(id, 1_i8).is_err());
         assert!(bb.write(id, 1_u8).is_ok());
+    }
+
+    #[test]
+    fn writes_are_counted_and_removal_starts_the_count_over() {
+        let mut bb = Blackboard::default();
+        let s = bb.new_scope();
+        let id = bb.entry(s, "x");
+        assert_eq!(bb.sequence_id(id), Some(0));
+        bb.write(id, 1_i32).unwrap();
+        bb.write(id, 2_i32).unwrap();
+        bb.with_value_mut(id, None, |v: &mut i32| *v += 1).unwrap();
+        assert_eq!(
+            bb.sequence_id(id),
+            Some(2),
+            "in-place access is not a write"
+        );
+        bb.unset(id);
+        assert_eq!(bb.sequence_id(id), None);
+        assert!(matches!(
+            bb.get::<i32>(s, "x"),
+            Err(BtErrorKind::EmptyEntry { .. })
+        ));
+        bb.write_text(id, "7").unwrap();
+        assert_eq!(bb.sequence_id(id), Some(1));
+    }
+
+    #[test]
+    fn text_is_parsed_into_the_declared_type_and_copies_need_a_clone() {
+        let mut bb = Blackboard::default();
+        let s = bb.new_scope();
+        let n = bb.entry(s, "n");
+        let parse: ParseFn = |t| {
+            t.parse::<i32>()
+                .map(|v| Box::new(v) as Box<dyn Any>)
+                .map_err(|e| e.to_string())
+        };
+        let clone: CloneFn = |v| Box::new(*v.downcast_ref::<i32>().unwrap());
+        let declared = Declared {
+            type_id: TypeId::of::<i32>(),
+            type_name: "i32",
+            parse: Some(parse),
+            clone: Some(clone),
+        };
+        bb.declare(n, declared).unwrap();
+        bb.write_text(n, "41").unwrap();
+        assert_eq!(bb.get::<i32>(s, "n").unwrap(), 41);
+        assert!(matches!(
+            bb.write_text(n, "x"),
+            Err(BtErrorKind::BadValue { .. })
+        ));
+        let m = bb.entry(s, "m");
+        assert!(!bb.copy(m, n).unwrap(), "an empty source copies nothing");
+        assert!(bb.copy(n, m).unwrap());
+        assert_eq!(bb.get::<i32>(s, "m").unwrap(), 41);
+        let plain = bb.entry(s, "plain");
+        bb.write(plain, 1_u8).unwrap();
+        assert!(matches!(bb.copy(plain, m), Err(BtErrorKind::Logic(_))));
     }
 }

@@ -3,7 +3,7 @@
 
 use std::time::Duration;
 
-use crate::blackboard::BlackboardScope;
+use crate::blackboard::{Blackboard, BlackboardScope, EntryId};
 use crate::error::{BtError, BtErrorKind};
 use crate::status::Status;
 use crate::tree::{Binding, Shared, Slot, halt_slot, tick_slot};
@@ -183,6 +183,45 @@ impl<'a> TickCtx<'a> {
             }
         };
         result.map_err(|kind| self.error(kind))
+    }
+
+    /// Calls `f` with the value of in/out port `port` mutable in place, for nodes that
+    /// consume what an entry holds (a Loop popping its queue). Not counted as a write by
+    /// [`crate::BlackboardScope::sequence_id`], as in BehaviorTree.CPP. The port must be
+    /// remapped to an entry ([`TickCtx::is_remapped`]).
+    pub fn with_inout<T: 'static, R>(
+        &mut self,
+        port: &str,
+        f: impl FnOnce(&mut T) -> R,
+    ) -> Result<R, BtError> {
+        let id = self.entry_of(port)?;
+        let parse = self.shared.ports[self.binding(port)?].parse;
+        self.shared
+            .bb
+            .with_value_mut(id, parse, f)
+            .map_err(|kind| self.error(kind))
+    }
+
+    /// Whether port `port` is remapped to a blackboard entry (rather than given as text or
+    /// left out).
+    pub fn is_remapped(&self, port: &str) -> bool {
+        self.binding(port)
+            .is_ok_and(|i| matches!(self.shared.ports[i].binding, Binding::Entry(_)))
+    }
+
+    /// The entry port `port` is remapped to.
+    pub(crate) fn entry_of(&self, port: &str) -> Result<EntryId, BtError> {
+        match self.shared.ports[self.binding(port)?].binding {
+            Binding::Entry(id) => Ok(id),
+            Binding::Value(_) | Binding::Unbound => Err(self.error(BtErrorKind::Logic(format!(
+                "port `{port}` is not remapped to a blackboard entry"
+            )))),
+        }
+    }
+
+    /// The tree's blackboard, for the built-in blackboard nodes.
+    pub(crate) fn board(&mut self) -> &mut Blackboard {
+        &mut self.shared.bb
     }
 
     /// A clone of the value of input port `port`.

@@ -5,14 +5,14 @@ use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
 use std::rc::Rc;
 
-use crate::blackboard::Blackboard;
+use crate::blackboard::{Blackboard, Declared};
 use crate::clock::{Clock, SystemClock};
 use crate::context::TickCtx;
 use crate::document::{NodeSpec, TreeDocument};
 use crate::error::{BtError, LoadError, LoadErrorKind, Position};
 use crate::leaves::{SimpleAction, SimpleCondition, StatefulAction, StatefulNode};
 use crate::node::{NodeKind, TreeNode};
-use crate::ports::{PortDecl, PortDirection, blackboard_key};
+use crate::ports::{PortDecl, PortDirection, PortKind, blackboard_key};
 use crate::status::Status;
 use crate::subtree::SubTreeNode;
 use crate::tree::{Binding, NodeInfo, PortBinding, Shared, Slot, Tree};
@@ -94,22 +94,7 @@ struct Registration {
 const UNSUPPORTED_NODES: &[&str] = &[
     "Script",
     "ScriptCondition",
-    "Switch2",
-    "Switch3",
-    "Switch4",
-    "Switch5",
-    "Switch6",
     "Precondition",
-    "Sleep",
-    "SetBlackboard",
-    "UnsetBlackboard",
-    "WasEntryUpdated",
-    "SkipUnlessUpdated",
-    "WaitValueUpdate",
-    "LoopInt",
-    "LoopDouble",
-    "LoopString",
-    "LoopBool",
     "ManualSelector",
     "AsyncSequence",
     "AsyncFallback",
@@ -402,6 +387,11 @@ impl Builder<'_> {
                 (0, Some(0)) => "is a leaf and takes no children",
                 (1, Some(1)) => "takes exactly one child",
                 (2, Some(3)) => "takes two or three children",
+                (3, Some(3)) => "takes exactly three children (two cases and the default)",
+                (4, Some(4)) => "takes exactly four children (three cases and the default)",
+                (5, Some(5)) => "takes exactly five children (four cases and the default)",
+                (6, Some(6)) => "takes exactly six children (five cases and the default)",
+                (7, Some(7)) => "takes exactly seven children (six cases and the default)",
                 (_, None) => "takes at least one child",
                 _ => "takes another number of children",
             };
@@ -428,7 +418,7 @@ impl Builder<'_> {
         for port in &model.ports {
             let given = spec.attribute(&port.name).or(port.default.as_deref());
             let binding = match given {
-                None if port.direction == PortDirection::Input => {
+                None if port.direction == PortDirection::Input && !port.optional => {
                     return Err(self.err(
                         spec,
                         LoadErrorKind::MissingPort {
@@ -464,21 +454,33 @@ impl Builder<'_> {
         text: &str,
         scope: usize,
     ) -> Result<Binding, LoadError> {
+        if port.kind == PortKind::Key {
+            let key = blackboard_key(text).unwrap_or(text.trim());
+            let key = if key == "=" { port.name.as_str() } else { key };
+            return Ok(Binding::Entry(self.bb.entry(scope, key)));
+        }
         if let Some(key) = blackboard_key(text) {
             let key = if key == "=" { port.name.as_str() } else { key };
             let id = self.bb.entry(scope, key);
-            self.bb
-                .declare(id, port.type_id, port.type_name)
-                .map_err(|first| {
-                    self.err(
-                        spec,
-                        LoadErrorKind::EntryTypeConflict {
-                            key: key.to_owned(),
-                            first,
-                            second: port.type_name,
-                        },
-                    )
-                })?;
+            if port.kind == PortKind::Any {
+                return Ok(Binding::Entry(id));
+            }
+            let declared = Declared {
+                type_id: port.type_id,
+                type_name: port.type_name,
+                parse: port.parse,
+                clone: port.clone,
+            };
+            self.bb.declare(id, declared).map_err(|first| {
+                self.err(
+                    spec,
+                    LoadErrorKind::EntryTypeConflict {
+                        key: key.to_owned(),
+                        first,
+                        second: port.type_name,
+                    },
+                )
+            })?;
             return Ok(Binding::Entry(id));
         }
         let bad = |reason: String| LoadErrorKind::BadValue {
@@ -487,7 +489,12 @@ impl Builder<'_> {
             type_name: port.type_name,
             reason,
         };
-        if port.direction != PortDirection::Input {
+        let text_allowed = match port.direction {
+            PortDirection::Input => true,
+            PortDirection::InOut => port.parse.is_some(),
+            PortDirection::Output => false,
+        };
+        if !text_allowed {
             let reason = "an output port must name a blackboard entry as {key}".to_owned();
             return Err(self.err(spec, bad(reason)));
         }

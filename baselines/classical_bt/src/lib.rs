@@ -33,32 +33,56 @@
 //!
 //! # The supported subset of BehaviorTree.CPP v4
 //!
-//! - Statuses Idle, Running, Success, Failure (no SKIPPED).
+//! - Statuses Idle, Running, Success, Failure and Skipped. As in BehaviorTree.CPP 4.8.2, a
+//!   node that returns Skipped keeps the status it had, and every control node and
+//!   decorator treats a skipped child as BehaviorTree.CPP does (each node's docs have the
+//!   table): sequences and fallbacks pass over it and are skipped themselves when all
+//!   their children were; the parallels count it apart; a skipped IfThenElse or
+//!   WhileDoElse condition is an error.
 //! - Controls: Sequence, ReactiveSequence, SequenceWithMemory, Fallback, ReactiveFallback,
 //!   Parallel (`success_count`, `failure_count`), ParallelAll (`max_failures`),
-//!   IfThenElse, WhileDoElse.
+//!   IfThenElse, WhileDoElse, Switch2 .. Switch6 (`variable`, `case_N`).
 //! - Decorators: Inverter, ForceSuccess, ForceFailure, RetryUntilSuccessful
-//!   (`num_attempts`), Repeat (`num_cycles`), KeepRunningUntilFailure, RunOnce (only with
-//!   `then_skip="false"`), Timeout (`msec`), Delay (`delay_msec`), on an injectable
-//!   [`Clock`].
-//! - Leaves: AlwaysSuccess, AlwaysFailure, and registered actions and conditions.
+//!   (`num_attempts`), Repeat (`num_cycles`), KeepRunningUntilFailure, RunOnce
+//!   (`then_skip`, default true), Timeout (`msec`), Delay (`delay_msec`), LoopInt,
+//!   LoopDouble, LoopString, LoopBool (`queue` as `{key}` or a literal such as `1;2;3`,
+//!   `value`, `if_empty`), SkipUnlessUpdated and WaitValueUpdate (`entry`).
+//! - Leaves: AlwaysSuccess, AlwaysFailure, SetBlackboard (`value`, `output_key`),
+//!   UnsetBlackboard (`key`), WasEntryUpdated (`entry`), Sleep (`msec`), and registered
+//!   actions and conditions. Timeout, Delay and Sleep run on an injectable [`Clock`].
+//! - Blackboard entries count their writes, as BehaviorTree.CPP's `sequence_id`
+//!   ([`BlackboardScope::sequence_id`]); its wall-clock stamp of each write is not kept.
 //! - XML: `<root BTCPP_format="4" main_tree_to_execute="...">`, several
 //!   `<BehaviorTree ID>`, node elements by registered ID or in the explicit form
 //!   `<Action ID="...">`, `name` attributes, ports as attributes (literals parsed into the
 //!   port's type, `{key}` and `{=}` blackboard pointers, defaults), `<SubTree ID=...>` with
 //!   explicit remapping (`port="{key}"` or a literal).
 //! - Rejected with an "unsupported" error, never ignored: scripting (`Script`,
-//!   `ScriptCondition`, `Precondition`), attributes starting with `_` (`_skipIf`, `_while`,
-//!   `_successIf`, `_onSuccess`, `_autoremap`, ...), Switch nodes, SKIPPED (and so RunOnce's
-//!   default `then_skip="true"`), `<TreeNodesModel>`, `<include>`, and the other
-//!   BehaviorTree.CPP nodes not listed above.
+//!   `ScriptCondition`, `Precondition`), attributes starting with `_` (the pre- and
+//!   post-conditions `_skipIf`, `_while`, `_successIf`, `_onSuccess`, ..., and
+//!   `_autoremap`), `<TreeNodesModel>`, `<include>`, and the other BehaviorTree.CPP nodes
+//!   not listed above (ManualSelector, AsyncSequence, AsyncFallback, SubTreePlus,
+//!   PopFromQueue, TryCatch).
 //!
 //! Differences from BehaviorTree.CPP that do not change results: the observer reports one
 //! change per tick result (BehaviorTree.CPP also reports the intermediate Running that a
-//! control node sets at the start of its tick); Timeout checks its deadline at the start of
-//! each tick instead of from a timer thread. Wake-up signals work as in BehaviorTree.CPP:
-//! SequenceWithMemory, RetryUntilSuccessful and Repeat return Running with a wake-up after
-//! a child that finished synchronously, and `tick_once` ticks the root again at once.
+//! control node sets at the start of its tick, and a control node that then returns
+//! Skipped stays Running there, Idle here); Timeout checks its deadline at the start of
+//! each tick instead of from a timer thread, and Sleep at each tick instead of waking the
+//! tree up. Wake-up signals work as in BehaviorTree.CPP: SequenceWithMemory,
+//! RetryUntilSuccessful and Repeat return Running with a wake-up after a child that
+//! finished synchronously, and `tick_once` ticks the root again at once.
+//!
+//! Differences that do: halting SkipUnlessUpdated or WaitValueUpdate halts its running
+//! child (BehaviorTree.CPP 4.8.2 leaves it Running, never halted); SetBlackboard's
+//! `output_key` and UnsetBlackboard's `key` name the entry as `key` or `{key}`
+//! (BehaviorTree.CPP reads `{key}` there as an entry holding the name); SetBlackboard copies
+//! a `{key}` value only if it is text or of a type some [`input_port`] (or a Loop's
+//! `value`) declares, since other types cannot be cloned.
+//!
+//! The conformance tests (`tests/conformance/`, see its README) compare traces with
+//! BehaviorTree.CPP 4.8.2 itself for every node above except Sleep (tested on a manual
+//! clock in `tests/halting_and_time.rs`).
 //!
 //! # BehaviorTree.CPP versus the paper's Algorithms 6-8
 //!

@@ -2,10 +2,14 @@
 //! conversion of literal text values into port types.
 
 use std::any::{Any, TypeId};
+use std::collections::VecDeque;
 use std::time::Duration;
 
 /// Converts a boxed parsed value or explains why the text does not parse.
 pub(crate) type ParseFn = fn(&str) -> Result<Box<dyn Any>, String>;
+
+/// Clones a boxed value of the port's type.
+pub(crate) type CloneFn = fn(&dyn Any) -> Box<dyn Any>;
 
 /// Types that a port value can be written as text in XML, like BehaviorTree.CPP's
 /// `convertFromString`.
@@ -49,18 +53,38 @@ impl FromPortStr for Duration {
     }
 }
 
+/// The items of a `;`-separated list as BehaviorTree.CPP's `splitString` cuts them: none
+/// for empty text, and a `;` at the end ends the last item rather than starting an empty one.
+fn list_items(text: &str) -> impl Iterator<Item = &str> {
+    let body = text.strip_suffix(';').unwrap_or(text);
+    body.split(';').filter(move |_| !text.trim().is_empty())
+}
+
 /// A `;`-separated list, as BehaviorTree.CPP writes vectors.
 impl<T: FromPortStr> FromPortStr for Vec<T> {
     fn from_port_str(text: &str) -> Result<Self, String> {
-        if text.trim().is_empty() {
-            return Ok(Vec::new());
-        }
-        text.split(';').map(T::from_port_str).collect()
+        list_items(text).map(T::from_port_str).collect()
+    }
+}
+
+/// A `;`-separated queue, as BehaviorTree.CPP writes the queues of its Loop nodes.
+impl<T: FromPortStr> FromPortStr for VecDeque<T> {
+    fn from_port_str(text: &str) -> Result<Self, String> {
+        list_items(text).map(T::from_port_str).collect()
     }
 }
 
 fn parse_boxed<T: FromPortStr + 'static>(text: &str) -> Result<Box<dyn Any>, String> {
     T::from_port_str(text).map(|v| Box::new(v) as Box<dyn Any>)
+}
+
+fn clone_boxed<T: Clone + 'static>(value: &dyn Any) -> Box<dyn Any> {
+    Box::new(
+        value
+            .downcast_ref::<T>()
+            .expect("cloned as its own type")
+            .clone(),
+    )
 }
 
 /// Whether a port is read, written or both.
@@ -85,16 +109,31 @@ impl PortDirection {
     }
 }
 
+/// What a port's blackboard entries hold.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum PortKind {
+    /// Values of the port's type; `{key}` fixes the entry's type.
+    Typed,
+    /// Any type (BehaviorTree.CPP's `AnyTypeAllowed`): a literal is text, `{key}` leaves
+    /// the entry's type open.
+    Any,
+    /// The name of an entry, written `key` or `{key}`.
+    Key,
+}
+
 /// One port of a node type.
 #[derive(Clone, Debug)]
 pub struct PortDecl {
     pub(crate) name: String,
     pub(crate) direction: PortDirection,
+    pub(crate) kind: PortKind,
     pub(crate) type_id: TypeId,
     pub(crate) type_name: &'static str,
     pub(crate) default: Option<String>,
+    pub(crate) optional: bool,
     pub(crate) description: String,
     pub(crate) parse: Option<ParseFn>,
+    pub(crate) clone: Option<CloneFn>,
 }
 
 impl PortDecl {
@@ -102,12 +141,27 @@ impl PortDecl {
         Self {
             name: name.to_owned(),
             direction,
+            kind: PortKind::Typed,
             type_id: TypeId::of::<T>(),
             type_name: std::any::type_name::<T>(),
             default: None,
+            optional: false,
             description: String::new(),
             parse,
+            clone: None,
         }
+    }
+
+    pub(crate) fn cloning<T: Clone + Any>(mut self) -> Self {
+        self.clone = Some(clone_boxed::<T>);
+        self
+    }
+
+    /// An input port that may be left out even without a default (the node checks
+    /// [`crate::TickCtx::has_port`]), like the `case_N` ports of BehaviorTree.CPP's Switch.
+    pub fn optional(mut self) -> Self {
+        self.optional = true;
+        self
     }
 
     /// The default used when the port is not given (as text, parsed like an XML value).
@@ -149,8 +203,30 @@ impl PortDecl {
 }
 
 /// An input port whose value may be given as text in XML.
-pub fn input_port<T: FromPortStr + Any>(name: &str) -> PortDecl {
-    PortDecl::new::<T>(name, PortDirection::Input, Some(parse_boxed::<T>))
+pub fn input_port<T: FromPortStr + Clone + Any>(name: &str) -> PortDecl {
+    PortDecl::new::<T>(name, PortDirection::Input, Some(parse_boxed::<T>)).cloning::<T>()
+}
+
+/// A port that is read and written through a `{key}`, or given as text: then the node
+/// works on the parsed literal (as BehaviorTree.CPP's Loop nodes take their queue).
+pub fn inout_port_or_text<T: FromPortStr + Clone + Any>(name: &str) -> PortDecl {
+    PortDecl::new::<T>(name, PortDirection::InOut, Some(parse_boxed::<T>)).cloning::<T>()
+}
+
+/// An input port of any type (BehaviorTree.CPP's `AnyTypeAllowed`): a literal is read as
+/// text, and `{key}` does not fix the entry's type.
+pub fn input_port_any(name: &str) -> PortDecl {
+    let mut port = input_port::<String>(name);
+    port.kind = PortKind::Any;
+    port
+}
+
+/// A port that names a blackboard entry, as `key` or `{key}`, without reading it or fixing
+/// its type (the entry of SetBlackboard, UnsetBlackboard and the *Updated nodes).
+pub fn entry_port(name: &str) -> PortDecl {
+    let mut port = PortDecl::new::<String>(name, PortDirection::Input, None);
+    port.kind = PortKind::Key;
+    port
 }
 
 /// An input port of a type that cannot be written as text (a plan, a pose, ...): it must be
@@ -188,6 +264,17 @@ mod tests {
         assert_eq!(bool::from_port_str("0"), Ok(false));
         assert!(bool::from_port_str("yes").is_err());
         assert_eq!(Vec::<f64>::from_port_str("1;2.5"), Ok(vec![1.0, 2.5]));
+        assert_eq!(Vec::<i32>::from_port_str("1;2;"), Ok(vec![1, 2]));
+        assert_eq!(Vec::<i32>::from_port_str(""), Ok(vec![]));
+        assert!(Vec::<i32>::from_port_str(";1").is_err());
+        assert_eq!(
+            VecDeque::<String>::from_port_str("a;;b"),
+            Ok(VecDeque::from([
+                "a".to_owned(),
+                String::new(),
+                "b".to_owned()
+            ]))
+        );
         assert_eq!(
             Duration::from_port_str("250"),
             Ok(Duration::from_millis(250))

@@ -48,6 +48,7 @@ impl Scripted {
             .map(|letter| match letter.trim() {
                 "S" => Ok(Status::Success),
                 "F" => Ok(Status::Failure),
+                "K" => Ok(Status::Skipped),
                 "R" if allowed.contains('R') => Ok(Status::Running),
                 other => Err(format!(
                     "bad outcome `{other}` in `{text}` (expected one of {allowed})"
@@ -80,7 +81,8 @@ impl TreeNode for Scripted {
     }
 }
 
-/// Registers `TestAction` (outcomes from `S`, `F`, `R`) and `TestCondition` (`S`, `F`),
+/// Registers `TestAction` (outcomes from `S`, `F`, `R`, `K` for skipped) and
+/// `TestCondition` (`S`, `F`, `K`),
 /// both logging to `log`. Each tick consumes the next outcome; after the last one, the last
 /// repeats; a halt does not rewind the list.
 pub fn register_scripted_leaves(factory: &mut Factory, log: &ScriptLog) {
@@ -88,12 +90,12 @@ pub fn register_scripted_leaves(factory: &mut Factory, log: &ScriptLog) {
     let action_log = log.clone();
     factory.register(
         NodeModel::new("TestAction", NodeKind::Action, ports()),
-        move |args| Ok(Box::new(Scripted::build(args, &action_log, "S, F, R")?)),
+        move |args| Ok(Box::new(Scripted::build(args, &action_log, "S, F, R, K")?)),
     );
     let condition_log = log.clone();
     factory.register(
         NodeModel::new("TestCondition", NodeKind::Condition, ports()),
-        move |args| Ok(Box::new(Scripted::build(args, &condition_log, "S, F")?)),
+        move |args| Ok(Box::new(Scripted::build(args, &condition_log, "S, F, K")?)),
     );
 }
 
@@ -107,8 +109,9 @@ pub fn duplicate_scripted_name(tree: &Tree) -> Option<String> {
         .map(|n| n.name.clone())
 }
 
-/// One line of a trace: `tick K: EVENTS -> STATUS`, with events `NAME:S|F|R` for ticks and
-/// `~NAME` for halts, as `harness bt trace` and BehaviorTree.CPP's reference script print.
+/// One line of a trace: `tick K: EVENTS -> STATUS`, with events `NAME:S|F|R|K` for ticks and
+/// `~NAME` for halts, as `harness bt trace` and the BehaviorTree.CPP trace generator
+/// (`tests/conformance/btcpp_trace.py`) print.
 pub fn trace_line(k: usize, events: &[ScriptEvent], status: Status) -> String {
     let mut line = format!("tick {k}:");
     for event in events {
@@ -117,7 +120,8 @@ pub fn trace_line(k: usize, events: &[ScriptEvent], status: Status) -> String {
                 let letter = match s {
                     Status::Success => 'S',
                     Status::Failure => 'F',
-                    _ => 'R',
+                    Status::Skipped => 'K',
+                    Status::Running | Status::Idle => 'R',
                 };
                 let _ = write!(line, " {name}:{letter}");
             }

@@ -2,8 +2,9 @@
 
 use std::fmt;
 
-/// Result of ticking a node, as in BehaviorTree.CPP's `NodeStatus` (without `SKIPPED`,
-/// which this engine does not support).
+use crate::ports::FromPortStr;
+
+/// Result of ticking a node, as in BehaviorTree.CPP's `NodeStatus`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum Status {
     /// Not ticked since it was created, last finished or was halted.
@@ -15,6 +16,10 @@ pub enum Status {
     Success,
     /// Finished unsuccessfully.
     Failure,
+    /// Did not run this time (its parent goes on as if it were not there). Only ever a tick
+    /// result: a node that returns it keeps the status it had before the tick, as in
+    /// BehaviorTree.CPP.
+    Skipped,
 }
 
 impl Status {
@@ -23,13 +28,31 @@ impl Status {
         matches!(self, Status::Success | Status::Failure)
     }
 
-    /// The name BehaviorTree.CPP prints: `IDLE`, `RUNNING`, `SUCCESS`, `FAILURE`.
+    /// The name BehaviorTree.CPP prints: `IDLE`, `RUNNING`, `SUCCESS`, `FAILURE`, `SKIPPED`.
     pub fn as_str(self) -> &'static str {
         match self {
             Status::Idle => "IDLE",
             Status::Running => "RUNNING",
             Status::Success => "SUCCESS",
             Status::Failure => "FAILURE",
+            Status::Skipped => "SKIPPED",
+        }
+    }
+}
+
+/// BehaviorTree.CPP's names (`SUCCESS`, `FAILURE`, `SKIPPED`, ...), as ports such as a
+/// loop's `if_empty` are written.
+impl FromPortStr for Status {
+    fn from_port_str(text: &str) -> Result<Self, String> {
+        match text.trim() {
+            "IDLE" => Ok(Status::Idle),
+            "RUNNING" => Ok(Status::Running),
+            "SUCCESS" => Ok(Status::Success),
+            "FAILURE" => Ok(Status::Failure),
+            "SKIPPED" => Ok(Status::Skipped),
+            other => Err(format!(
+                "expected IDLE, RUNNING, SUCCESS, FAILURE or SKIPPED, found `{other}`"
+            )),
         }
     }
 }

@@ -98,10 +98,12 @@ pub(crate) fn tick_slot(
 ) -> Result<Status, BtError> {
     let mut ctx = TickCtx::new(uid, slot, rest, shared);
     let status = slot.node.tick(&mut ctx)?;
-    if status == Status::Idle {
-        return Err(ctx.error(BtErrorKind::ReturnedIdle));
+    match status {
+        Status::Idle => return Err(ctx.error(BtErrorKind::ReturnedIdle)),
+        // A skipped node keeps its status; only its parent learns that it was skipped.
+        Status::Skipped => {}
+        _ => set_status(slot, uid, status, shared),
     }
-    set_status(slot, uid, status, shared);
     Ok(status)
 }
 

@@ -1,7 +1,7 @@
 //! Conformance with BehaviorTree.CPP: every `tests/conformance/NAME.xml` is ticked 10
-//! times with scripted leaves, and the trace must equal `NAME.trace`, which was produced
-//! by BehaviorTree.CPP 4.8.2 itself (`shared/tools/btcpp_trace.py NAME.xml --ticks 10`,
-//! with the PyPI package behaviortreepy 0.1.4).
+//! times with scripted leaves, and the trace must equal the committed `NAME.trace`, which
+//! BehaviorTree.CPP 4.8.2 itself produced through `tests/conformance/btcpp_trace.py` (the
+//! folder's README has the command that regenerates them all). No Python runs here.
 
 use std::path::Path;
 
@@ -46,6 +46,6 @@ fn traces_match_behaviortree_cpp() {
             ));
         }
     }
-    assert!(cases >= 20, "conformance cases missing: found {cases}");
+    assert!(cases >= 50, "conformance cases missing: found {cases}");
     assert!(mismatches.is_empty(), "{}", mismatches.join("\n"));
 }

@@ -159,6 +159,44 @@ fn delay_waits_before_ticking_its_child() {
 }
 
 #[test]
+fn sleep_runs_for_its_time_on_the_injected_clock_and_halting_cancels_it() {
+    let counts = Rc::new(RefCell::new(Counts::default()));
+    let clock = ManualClock::new();
+    let f = factory(&counts, &clock);
+    let body = "<Sequence><Sleep msec=\"250\"/><Work ticks=\"0\"/></Sequence>";
+    let mut tree = f.build_from_xml(&wrap(body), "t").unwrap();
+    let mut statuses = Vec::new();
+    for _ in 0..5 {
+        statuses.push(tree.tick_once().unwrap());
+        clock.advance(Duration::from_millis(100));
+    }
+    use Status::*;
+    assert_eq!(statuses, vec![Running, Running, Running, Success, Running]);
+    assert_eq!(
+        counts.borrow().started,
+        1,
+        "the action ran once, after 300 ms"
+    );
+    tree.halt();
+    clock.advance(Duration::from_millis(1000));
+    assert_eq!(
+        tree.tick_once().unwrap(),
+        Running,
+        "a halted Sleep starts over"
+    );
+
+    let mut zero = f.build_from_xml(&wrap("<Sleep msec=\"0\"/>"), "t").unwrap();
+    assert_eq!(zero.tick_once().unwrap(), Success);
+    let status = tree.tick_while_running(Duration::from_millis(40)).unwrap();
+    assert_eq!(status, Success);
+    assert_eq!(
+        classical_bt::Clock::now(&clock),
+        Duration::from_millis(1780),
+        "tick_while_running slept until the 250 ms had passed"
+    );
+}
+
+#[test]
 fn tick_while_running_sleeps_on_the_injected_clock() {
     let counts = Rc::new(RefCell::new(Counts::default()));
     let clock = ManualClock::new();

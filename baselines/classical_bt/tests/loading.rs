@@ -97,8 +97,8 @@ fn unsupported_features_are_rejected_by_name() {
     for body in [
         "<Script code=\"x:=1\"/>",
         "<AlwaysSuccess _skipIf=\"x\"/>",
-        "<RunOnce><AlwaysSuccess/></RunOnce>",
-        "<Switch2 variable=\"{v}\"><AlwaysSuccess/><AlwaysSuccess/><AlwaysSuccess/></Switch2>",
+        "<Precondition if=\"x\" else=\"FAILURE\"><AlwaysSuccess/></Precondition>",
+        "<AsyncSequence><AlwaysSuccess/></AsyncSequence>",
     ] {
         let err = load_err(&wrap(body));
         assert!(err.to_string().contains("unsupported"), "{body}: {err}");

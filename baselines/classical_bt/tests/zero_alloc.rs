@@ -1,21 +1,31 @@
 //! Steady-state ticking allocates nothing: a counting global allocator watches thousands
 //! of ticks of a tree that uses every kind of built-in control node and decorator, ports
-//! read from literals and from the blackboard, and an observer.
+//! read from literals and from the blackboard, and an observer; and of a tree of the
+//! switch, loop and blackboard nodes (LoopString is left out: each item it takes is a new
+//! `String`).
 // A counting allocator has to implement the unsafe GlobalAlloc trait.
 #![allow(unsafe_code)]
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 use classical_bt::{Factory, Status, input_port, output_port};
 
 struct Counting;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    /// Allocations of this thread, so that tests running side by side do not count each
+    /// other's.
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        ALLOCATIONS.with(|n| n.set(n.get() + 1));
         unsafe { System.alloc(layout) }
     }
 
@@ -67,11 +77,46 @@ fn steady_state_ticks_do_not_allocate() {
     for _ in 0..10 {
         assert_eq!(tree.tick_once().unwrap(), Status::Success);
     }
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    let before = allocations();
     for _ in 0..5000 {
         assert_eq!(tree.tick_once().unwrap(), Status::Success);
     }
-    let after = ALLOCATIONS.load(Ordering::Relaxed);
+    let after = allocations();
     assert_eq!(after - before, 0, "allocations during steady-state ticking");
     assert!(changes.get() > 5000, "the observer was called");
+}
+
+#[test]
+fn steady_state_ticks_of_the_loop_switch_and_blackboard_nodes_do_not_allocate() {
+    let xml = r#"<root BTCPP_format="4">
+      <BehaviorTree ID="Main">
+        <Sequence>
+          <SetBlackboard value="b" output_key="v"/>
+          <Fallback><WasEntryUpdated entry="v"/><AlwaysSuccess/></Fallback>
+          <SkipUnlessUpdated entry="v"><AlwaysSuccess/></SkipUnlessUpdated>
+          <RunOnce><AlwaysFailure/></RunOnce>
+          <Sleep msec="0"/>
+          <Switch3 variable="{v}" case_1="a" case_2="b">
+            <AlwaysSuccess/><AlwaysSuccess/><AlwaysSuccess/><AlwaysSuccess/>
+          </Switch3>
+          <LoopInt queue="1;2;3" value="{n}"><AlwaysSuccess/></LoopInt>
+          <UnsetBlackboard key="n"/>
+        </Sequence>
+      </BehaviorTree>
+    </root>"#;
+    let mut tree = Factory::new().build_from_xml(xml, "alloc").unwrap();
+    for _ in 0..20 {
+        tree.tick_once().unwrap();
+    }
+    let before = allocations();
+    let mut successes = 0;
+    for _ in 0..5000 {
+        successes += usize::from(tree.tick_once().unwrap() == Status::Success);
+    }
+    let after = allocations();
+    assert_eq!(after - before, 0, "allocations during steady-state ticking");
+    assert!(
+        successes > 500,
+        "the tree went round: {successes} successes"
+    );
 }

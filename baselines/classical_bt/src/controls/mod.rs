@@ -8,6 +8,7 @@ mod reactive_fallback;
 mod reactive_sequence;
 mod sequence;
 mod sequence_with_memory;
+mod switch;
 mod while_do_else;
 
 pub use fallback::Fallback;
@@ -18,4 +19,6 @@ pub use reactive_fallback::ReactiveFallback;
 pub use reactive_sequence::ReactiveSequence;
 pub use sequence::Sequence;
 pub use sequence_with_memory::SequenceWithMemory;
+pub(crate) use switch::CASE_PORTS;
+pub use switch::Switch;
 pub use while_do_else::WhileDoElse;

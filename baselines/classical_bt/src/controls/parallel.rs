@@ -9,14 +9,15 @@ use crate::status::Status;
 /// its thresholds after each child (ports `success_count`, default -1, and
 /// `failure_count`, default 1; a negative count `k` means `N + k + 1`, so -1 is "all").
 ///
-/// | after a child finishes | Parallel |
+/// | after each child | Parallel |
 /// |---|---|
-/// | successes reach `success_count` | Success at once (later children not ticked); running children halted, all reset |
+/// | successes reach `success_count`, or (`success_count` negative) successes plus the children skipped in this tick do | Success at once (later children not ticked); running children halted, all reset |
 /// | failures reach `failure_count`, or too few children are left to reach `success_count` | Failure at once; running children halted, all reset |
-/// | neither | goes on; Running when all unfinished children have been ticked |
+/// | neither | goes on; after the last child, Skipped when every child was skipped in this tick, Running otherwise |
 ///
-/// Finished children are not ticked again until the Parallel finishes or is halted. A
-/// threshold larger than the number of children is an error.
+/// Finished children are not ticked again until the Parallel finishes or is halted; skipped
+/// ones are ticked again on the next tick. A threshold larger than the number of children
+/// is an error.
 #[derive(Debug, Clone)]
 pub struct Parallel {
     completed: Vec<bool>,
@@ -53,7 +54,8 @@ pub(crate) fn threshold(count: i32, children: usize) -> usize {
 impl TreeNode for Parallel {
     fn tick(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
         let n = ctx.child_count();
-        let need_success = threshold(ctx.input::<i32>("success_count")?, n);
+        let success_count = ctx.input::<i32>("success_count")?;
+        let need_success = threshold(success_count, n);
         let need_failure = threshold(ctx.input::<i32>("failure_count")?, n);
         if n < need_success || n < need_failure {
             return Err(ctx.error(BtErrorKind::Logic(format!(
@@ -61,9 +63,11 @@ impl TreeNode for Parallel {
                  failure {need_failure})"
             ))));
         }
+        let mut skipped = 0;
         for i in 0..n {
             if !self.completed[i] {
                 match ctx.tick_child(i)? {
+                    Status::Skipped => skipped += 1,
                     Status::Success => {
                         self.completed[i] = true;
                         self.successes += 1;
@@ -75,7 +79,9 @@ impl TreeNode for Parallel {
                     _ => {}
                 }
             }
-            if self.successes >= need_success {
+            if self.successes >= need_success
+                || success_count < 0 && self.successes + skipped >= need_success
+            {
                 self.clear();
                 ctx.reset_children();
                 return Ok(Status::Success);
@@ -86,7 +92,11 @@ impl TreeNode for Parallel {
                 return Ok(Status::Failure);
             }
         }
-        Ok(Status::Running)
+        Ok(if skipped == n {
+            Status::Skipped
+        } else {
+            Status::Running
+        })
     }
 
     fn halt(&mut self, _: &mut TickCtx<'_>) {

@@ -10,11 +10,12 @@ use super::parallel::threshold;
 /// Ticks every unfinished child on each tick until all have finished (port
 /// `max_failures`, default 1; negative counts as in [`crate::controls::Parallel`]).
 ///
-/// | when | ParallelAll |
+/// | after ticking every unfinished child | ParallelAll |
 /// |---|---|
-/// | some child still Running | Running (finished children are not ticked again) |
-/// | all finished, failures >= `max_failures` | Failure; children reset |
-/// | all finished, fewer failures | Success; children reset |
+/// | every child skipped in this tick | Skipped |
+/// | some child still Running | Running (finished children are not ticked again, skipped ones are) |
+/// | all finished or skipped, failures >= `max_failures` | Failure; children reset |
+/// | all finished or skipped, fewer failures | Success; children reset |
 #[derive(Debug, Clone)]
 pub struct ParallelAll {
     completed: Vec<bool>,
@@ -41,6 +42,7 @@ impl TreeNode for ParallelAll {
             ))));
         }
         let mut done = 0;
+        let mut skipped = 0;
         for i in 0..n {
             if !self.completed[i] {
                 match ctx.tick_child(i)? {
@@ -49,12 +51,16 @@ impl TreeNode for ParallelAll {
                         self.completed[i] = true;
                         self.failures += 1;
                     }
+                    Status::Skipped => skipped += 1,
                     _ => {}
                 }
             }
             done += usize::from(self.completed[i]);
         }
-        if done < n {
+        if skipped == n {
+            return Ok(Status::Skipped);
+        }
+        if done + skipped < n {
             return Ok(Status::Running);
         }
         ctx.reset_children();

@@ -11,7 +11,8 @@ use crate::status::Status;
 ///
 /// | child returns | ReactiveFallback |
 /// |---|---|
-/// | Failure | ticks the next child; Failure after the last (children reset) |
+/// | Failure | ticks the next child; after the last, Failure (children reset) |
+/// | Skipped | the child is reset and the next one ticked; after the last, Skipped when every child was skipped in this tick (children reset) |
 /// | Running | Running; every other child is halted |
 /// | Success | Success; all children reset (a running later child is halted) |
 #[derive(Debug, Default, Clone)]
@@ -19,8 +20,11 @@ pub struct ReactiveFallback;
 
 impl TreeNode for ReactiveFallback {
     fn tick(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
+        let mut all_skipped = true;
         for i in 0..ctx.child_count() {
-            match ctx.tick_child(i)? {
+            let status = ctx.tick_child(i)?;
+            all_skipped &= status == Status::Skipped;
+            match status {
                 Status::Running => {
                     for j in (0..ctx.child_count()).filter(|&j| j != i) {
                         ctx.halt_child(j);
@@ -31,10 +35,15 @@ impl TreeNode for ReactiveFallback {
                     ctx.reset_children();
                     return Ok(Status::Success);
                 }
+                Status::Skipped => ctx.halt_child(i),
                 _ => {}
             }
         }
         ctx.reset_children();
-        Ok(Status::Failure)
+        Ok(if all_skipped {
+            Status::Skipped
+        } else {
+            Status::Failure
+        })
     }
 }

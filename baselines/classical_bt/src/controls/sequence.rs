@@ -10,17 +10,24 @@ use crate::status::Status;
 /// | child returns | Sequence |
 /// |---|---|
 /// | Success | ticks the next child in the same tick; Success after the last |
+/// | Skipped | ticks the next child, as if this one were not there; Skipped after the last when every child of this run was skipped |
 /// | Running | Running; the next tick resumes at this child (earlier children are not re-ticked) |
 /// | Failure | Failure; all children reset, the next tick starts at the first |
 ///
-/// Halting it halts the running child and restarts it from the first child.
+/// Halting it halts the running child and restarts it from the first child. The count of
+/// skipped children starts over only when the Sequence starts from Idle (as in
+/// BehaviorTree.CPP, where a Sequence re-ticked after a Failure without a reset keeps it).
 #[derive(Debug, Default, Clone)]
 pub struct Sequence {
     current: usize,
+    skipped: usize,
 }
 
 impl TreeNode for Sequence {
     fn tick(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
+        if ctx.status() == Status::Idle {
+            self.skipped = 0;
+        }
         while self.current < ctx.child_count() {
             match ctx.tick_child(self.current)? {
                 Status::Running => return Ok(Status::Running),
@@ -29,15 +36,26 @@ impl TreeNode for Sequence {
                     self.current = 0;
                     return Ok(Status::Failure);
                 }
+                Status::Skipped => {
+                    self.current += 1;
+                    self.skipped += 1;
+                }
                 _ => self.current += 1,
             }
         }
+        let all_skipped = self.skipped == ctx.child_count();
         ctx.reset_children();
         self.current = 0;
-        Ok(Status::Success)
+        self.skipped = 0;
+        Ok(if all_skipped {
+            Status::Skipped
+        } else {
+            Status::Success
+        })
     }
 
     fn halt(&mut self, _: &mut TickCtx<'_>) {
         self.current = 0;
+        self.skipped = 0;
     }
 }

@@ -1,7 +1,7 @@
 //! WhileDoElse: a reactive IfThenElse whose condition is re-checked on every tick.
 
 use crate::context::TickCtx;
-use crate::error::BtError;
+use crate::error::{BtError, BtErrorKind};
 use crate::node::TreeNode;
 use crate::status::Status;
 
@@ -13,8 +13,10 @@ use crate::status::Status;
 /// | Running | Running |
 /// | Success | halts "else", ticks "do" and returns its status |
 /// | Failure | halts "do", ticks "else" and returns its status; Failure when there is no "else" |
+/// | Skipped | an error, as in BehaviorTree.CPP (where the node then returns Idle, which is refused) |
 ///
-/// When the ticked branch finishes, all children are reset.
+/// When the result is anything but Running (Skipped from a branch included), all children
+/// are reset.
 #[derive(Debug, Default, Clone)]
 pub struct WhileDoElse;
 
@@ -29,13 +31,18 @@ impl TreeNode for WhileDoElse {
                 }
                 ctx.tick_child(1)?
             }
+            Status::Skipped => {
+                return Err(ctx.error(BtErrorKind::Logic(
+                    "the condition of a WhileDoElse was skipped".to_owned(),
+                )));
+            }
             _ if three => {
                 ctx.halt_child(1);
                 ctx.tick_child(2)?
             }
             _ => Status::Failure,
         };
-        if status.is_completed() {
+        if status != Status::Running {
             ctx.reset_children();
         }
         Ok(status)

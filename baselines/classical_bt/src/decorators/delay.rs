@@ -13,7 +13,7 @@ use crate::status::Status;
 /// | when | Delay |
 /// |---|---|
 /// | waiting | Running (child not ticked) |
-/// | waited long enough | ticks the child: Running, or its result (child reset, next run waits again) |
+/// | waited long enough | ticks the child: Running, Skipped (the wait stays over), or its result (child reset, next run waits again) |
 ///
 /// Halting it cancels the wait.
 #[derive(Debug, Default, Clone)]

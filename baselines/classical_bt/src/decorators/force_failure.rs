@@ -8,14 +8,15 @@ use crate::status::Status;
 /// | child returns | ForceFailure |
 /// |---|---|
 /// | Success or Failure | Failure (child reset) |
-/// | Running | Running |
+/// | Running or Skipped | the same |
 #[derive(Debug, Default, Clone)]
 pub struct ForceFailure;
 
 impl TreeNode for ForceFailure {
     fn tick(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
-        if ctx.tick_child(0)? == Status::Running {
-            return Ok(Status::Running);
+        let status = ctx.tick_child(0)?;
+        if !status.is_completed() {
+            return Ok(status);
         }
         ctx.reset_children();
         Ok(Status::Failure)

@@ -9,7 +9,7 @@ use crate::status::Status;
 /// |---|---|
 /// | Success | Failure (child reset) |
 /// | Failure | Success (child reset) |
-/// | Running | Running |
+/// | Running or Skipped | the same |
 #[derive(Debug, Default, Clone)]
 pub struct Inverter;
 

@@ -10,6 +10,7 @@ use crate::status::Status;
 /// | Success | Running (child reset, ticked again next tick) |
 /// | Failure | Failure (child reset) |
 /// | Running | Running |
+/// | Skipped | Running (as in BehaviorTree.CPP, which returns the Running it set at the start of the tick) |
 #[derive(Debug, Default, Clone)]
 pub struct KeepRunningUntilFailure;
 
@@ -18,6 +19,7 @@ impl TreeNode for KeepRunningUntilFailure {
         let status = match ctx.tick_child(0)? {
             Status::Success => Status::Running,
             Status::Failure => Status::Failure,
+            Status::Skipped => return Ok(Status::Running),
             other => return Ok(other),
         };
         ctx.reset_children();

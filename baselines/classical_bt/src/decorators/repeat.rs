@@ -14,6 +14,7 @@ use crate::status::Status;
 /// | Success, last cycle | Success (count reset) |
 /// | Failure | Failure (count reset) |
 /// | Running | Running |
+/// | Skipped | Skipped (child reset, the count is kept) |
 ///
 /// Halting it resets the count.
 #[derive(Debug, Default, Clone)]
@@ -39,6 +40,10 @@ impl TreeNode for Repeat {
                     self.cycles = 0;
                     ctx.reset_children();
                     return Ok(Status::Failure);
+                }
+                Status::Skipped => {
+                    ctx.reset_children();
+                    return Ok(Status::Skipped);
                 }
                 other => return Ok(other),
             }

@@ -14,6 +14,7 @@ use crate::status::Status;
 /// | Failure, attempts left, child had been Running | child reset and ticked again at once |
 /// | Failure, no attempts left | Failure (count reset) |
 /// | Running | Running |
+/// | Skipped | Skipped (child reset, the count is kept) |
 ///
 /// Halting it resets the count.
 #[derive(Debug, Default, Clone)]
@@ -39,6 +40,10 @@ impl TreeNode for RetryUntilSuccessful {
                         ctx.emit_wake_up();
                         return Ok(Status::Running);
                     }
+                }
+                Status::Skipped => {
+                    ctx.reset_children();
+                    return Ok(Status::Skipped);
                 }
                 other => return Ok(other),
             }

@@ -17,6 +17,7 @@ use crate::status::Status;
 /// | time is up and the child is Running | child halted; Failure |
 /// | child returns Success or Failure | that result (child reset) |
 /// | child returns Running | Running |
+/// | child returns Skipped | Skipped (the time limit keeps counting) |
 #[derive(Debug, Default, Clone)]
 pub struct Timeout {
     started: Option<Duration>,
