@@ -10,19 +10,25 @@ pub enum Status {
     /// Not ticked since it was created, last finished or was halted.
     #[default]
     Idle,
+    /// Did not run this time (its parent goes on as if it were not there). Only ever a tick
+    /// result: a node that returns it keeps the status it had before the tick, as in
+    /// BehaviorTree.CPP. (Declared next to Idle so that the engine tells both apart from the
+    /// other results with one comparison.)
+    Skipped,
     /// Still working: tick again.
     Running,
     /// Finished successfully.
     Success,
     /// Finished unsuccessfully.
     Failure,
-    /// Did not run this time (its parent goes on as if it were not there). Only ever a tick
-    /// result: a node that returns it keeps the status it had before the tick, as in
-    /// BehaviorTree.CPP.
-    Skipped,
 }
 
 impl Status {
+    /// Idle or Skipped: the results after which a node's status stays as it was.
+    pub(crate) fn sets_no_status(self) -> bool {
+        (self as u8) <= (Status::Skipped as u8)
+    }
+
     /// Success or Failure.
     pub fn is_completed(self) -> bool {
         matches!(self, Status::Success | Status::Failure)

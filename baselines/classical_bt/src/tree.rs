@@ -98,12 +98,15 @@ pub(crate) fn tick_slot(
 ) -> Result<Status, BtError> {
     let mut ctx = TickCtx::new(uid, slot, rest, shared);
     let status = slot.node.tick(&mut ctx)?;
-    match status {
-        Status::Idle => return Err(ctx.error(BtErrorKind::ReturnedIdle)),
+    // One test on the common path: Idle and Skipped are the two results that set no status.
+    if status.sets_no_status() {
+        if status == Status::Idle {
+            return Err(ctx.error(BtErrorKind::ReturnedIdle));
+        }
         // A skipped node keeps its status; only its parent learns that it was skipped.
-        Status::Skipped => {}
-        _ => set_status(slot, uid, status, shared),
+        return Ok(status);
     }
+    set_status(slot, uid, status, shared);
     Ok(status)
 }
 

@@ -28,18 +28,24 @@ impl TreeNode for Fallback {
             self.skipped = 0;
         }
         while self.current < ctx.child_count() {
-            match ctx.tick_child(self.current)? {
+            let status = ctx.tick_child(self.current)?;
+            // The common case first, with one comparison.
+            if status == Status::Failure {
+                self.current += 1;
+                continue;
+            }
+            match status {
                 Status::Running => return Ok(Status::Running),
                 Status::Success => {
                     ctx.reset_children();
                     self.current = 0;
                     return Ok(Status::Success);
                 }
-                Status::Skipped => {
+                _ => {
+                    // Skipped (Idle is refused by the engine).
                     self.current += 1;
                     self.skipped += 1;
                 }
-                _ => self.current += 1,
             }
         }
         let all_skipped = self.skipped == ctx.child_count();
