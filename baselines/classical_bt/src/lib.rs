@@ -118,7 +118,10 @@
 //! | (c) binary tree of Sequences, depth 10 | 1023 | 10.9 µs | 10.6 ns | 139 µs |
 //!
 //! Loading a generated 10,000-node XML tree takes 76 ms. Steady-state ticks allocate
-//! nothing (`tests/zero_alloc.rs`).
+//! nothing (`tests/zero_alloc.rs`). SKIPPED changed the instructions per tick of these
+//! shapes by -0.6 % (a) and +2.2 % (c); the counts, and why a debug-built `harness bt
+//! bench` used to report more than this benchmark, are in the workspace's
+//! `docs/results.md` (issue 13).
 #![deny(missing_docs)]
 
 mod blackboard;
