@@ -145,10 +145,11 @@ impl std::fmt::Debug for Tree {
 impl Tree {
     /// Ticks the root once, and again at once while the root is Running and a node asked to
     /// be woken up (BehaviorTree.CPP's `tickOnce`). When the root finishes (Success or
-    /// Failure) it is reset, so the next tick starts the tree over.
+    /// Failure) it is reset, so the next tick starts the tree over. As in BehaviorTree.CPP, a
+    /// wake-up asked for in a tick that did not end Running is kept: the first later tick
+    /// that ends Running ticks the root again at once.
     pub fn tick_once(&mut self) -> Result<Status, BtError> {
         let (root, rest) = self.slots.split_first_mut().expect("a tree has a root");
-        self.shared.wake_up = false;
         let mut status = tick_slot(0, root, rest, &mut self.shared)?;
         while status == Status::Running && std::mem::take(&mut self.shared.wake_up) {
             status = tick_slot(0, root, rest, &mut self.shared)?;

@@ -46,6 +46,6 @@ fn traces_match_behaviortree_cpp() {
             ));
         }
     }
-    assert!(cases >= 50, "conformance cases missing: found {cases}");
+    assert!(cases >= 51, "conformance cases missing: found {cases}");
     assert!(mismatches.is_empty(), "{}", mismatches.join("\n"));
 }

@@ -493,11 +493,14 @@ proptest! {
         let mut tree = factory.build_from_xml(&xml, "random").unwrap();
         let mut reference = build(&spec, &mut 0);
         let mut running_leaves: HashMap<String, bool> = HashMap::new();
+        // A new tree has no wake-up pending (the flag is shared by all cases of this thread).
+        WAKE_UP.set(false);
         for tick in 1..=12 {
             log.borrow_mut().clear();
             let got = tree.tick_once().unwrap();
             let mut expected_log = Vec::new();
-            WAKE_UP.set(false);
+            // A wake-up left over from a tick that did not end Running is kept, as in
+            // BehaviorTree.CPP.
             let mut expected = reference.tick(&mut expected_log);
             while expected == Status::Running && WAKE_UP.replace(false) {
                 expected = reference.tick(&mut expected_log);
