@@ -2,13 +2,19 @@
 
 use std::fmt;
 
-/// Result of ticking a node, as in BehaviorTree.CPP's `NodeStatus` (without `SKIPPED`,
-/// which this engine does not support).
+use crate::ports::FromPortStr;
+
+/// Result of ticking a node, as in BehaviorTree.CPP's `NodeStatus`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum Status {
     /// Not ticked since it was created, last finished or was halted.
     #[default]
     Idle,
+    /// Did not run this time (its parent goes on as if it were not there). Only ever a tick
+    /// result: a node that returns it keeps the status it had before the tick, as in
+    /// BehaviorTree.CPP. (Declared next to Idle so that the engine tells both apart from the
+    /// other results with one comparison.)
+    Skipped,
     /// Still working: tick again.
     Running,
     /// Finished successfully.
@@ -18,18 +24,41 @@ pub enum Status {
 }
 
 impl Status {
+    /// Idle or Skipped: the results after which a node's status stays as it was.
+    pub(crate) fn sets_no_status(self) -> bool {
+        (self as u8) <= (Status::Skipped as u8)
+    }
+
     /// Success or Failure.
     pub fn is_completed(self) -> bool {
         matches!(self, Status::Success | Status::Failure)
     }
 
-    /// The name BehaviorTree.CPP prints: `IDLE`, `RUNNING`, `SUCCESS`, `FAILURE`.
+    /// The name BehaviorTree.CPP prints: `IDLE`, `RUNNING`, `SUCCESS`, `FAILURE`, `SKIPPED`.
     pub fn as_str(self) -> &'static str {
         match self {
             Status::Idle => "IDLE",
             Status::Running => "RUNNING",
             Status::Success => "SUCCESS",
             Status::Failure => "FAILURE",
+            Status::Skipped => "SKIPPED",
+        }
+    }
+}
+
+/// BehaviorTree.CPP's names (`SUCCESS`, `FAILURE`, `SKIPPED`, ...), as ports such as a
+/// loop's `if_empty` are written.
+impl FromPortStr for Status {
+    fn from_port_str(text: &str) -> Result<Self, String> {
+        match text.trim() {
+            "IDLE" => Ok(Status::Idle),
+            "RUNNING" => Ok(Status::Running),
+            "SUCCESS" => Ok(Status::Success),
+            "FAILURE" => Ok(Status::Failure),
+            "SKIPPED" => Ok(Status::Skipped),
+            other => Err(format!(
+                "expected IDLE, RUNNING, SUCCESS, FAILURE or SKIPPED, found `{other}`"
+            )),
         }
     }
 }
