@@ -77,6 +77,6 @@ pub use types::{
     Detection, Detections, LaserScan, Odometry, Pose2, PoseEstimate, Twist, normalize_angle,
 };
 pub use world::{
-    Area, BUILTIN_WORLDS, ObstacleMotion, ObstacleSpec, Passage, TargetSpec, Wall, World,
+    Area, BUILTIN_WORLDS, KnownMap, ObstacleMotion, ObstacleSpec, Passage, TargetSpec, Wall, World,
     WorldObject,
 };

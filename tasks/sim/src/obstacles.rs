@@ -41,11 +41,30 @@ pub(crate) fn free_distance(
         .fold(max, f64::min)
 }
 
+/// Position, heading and next waypoint of a patrol that has walked the fraction `phase` of
+/// its closed loop from the first waypoint.
+fn patrol_at(points: &[Point2<f64>], phase: f64) -> (Point2<f64>, f64, usize) {
+    let legs = || (0..points.len()).map(|i| (points[i], points[(i + 1) % points.len()]));
+    let length: f64 = legs().map(|(a, b)| (b - a).norm()).sum();
+    let mut left = phase * length;
+    for (i, (a, b)) in legs().enumerate() {
+        let d = b - a;
+        let leg = d.norm();
+        if left < leg {
+            let p = a + d * (left / leg);
+            return (p, d.y.atan2(d.x), (i + 1) % points.len());
+        }
+        left -= leg;
+    }
+    (points[0], 0.0, 1)
+}
+
 impl Obstacle {
     pub(crate) fn new(spec: ObstacleSpec, mut rng: ChaCha8Rng) -> Self {
         let speed = spec.speed * rng.random_range(0.8..=1.0);
         let (position, heading, next_waypoint) = match &spec.motion {
-            ObstacleMotion::Patrol(points) => (points[0], 0.0, 1),
+            ObstacleMotion::Patrol(points) if spec.phase == 0.0 => (points[0], 0.0, 1),
+            ObstacleMotion::Patrol(points) => patrol_at(points, spec.phase),
             ObstacleMotion::Bounce { start, heading } => (*start, *heading, 0),
         };
         Self {

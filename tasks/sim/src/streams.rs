@@ -16,6 +16,10 @@ pub const LOCALIZATION: u64 = 4;
 pub const TARGET: u64 = 5;
 /// Stream of random fault plans.
 pub const FAULTS: u64 = 6;
+/// Stream of a task scenario's seeded initial conditions (where targets, decoys and the
+/// evasive target are placed, the obstacles' phases); the simulator itself never draws
+/// from it.
+pub const SCENARIO: u64 = 7;
 /// Stream of obstacle `i` is `OBSTACLE_BASE + i`.
 pub const OBSTACLE_BASE: u64 = 1000;
 

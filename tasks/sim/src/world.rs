@@ -93,6 +93,24 @@ pub struct ObstacleSpec {
     pub speed: f64,
     /// The motion pattern.
     pub motion: ObstacleMotion,
+    /// Where a patrol starts, as the fraction of its closed loop already walked, in
+    /// `[0, 1)`: 0 starts at the first waypoint. Always 0 for a bouncing obstacle.
+    pub phase: f64,
+}
+
+impl ObstacleSpec {
+    /// Sets where a patrol starts along its loop (see [`ObstacleSpec::phase`]); an error
+    /// for a phase outside `[0, 1)` or a nonzero phase of a bouncing obstacle.
+    pub fn set_phase(&mut self, phase: f64) -> Result<(), String> {
+        if !(0.0..1.0).contains(&phase) {
+            return Err(format!("phase {phase} must lie in [0, 1)"));
+        }
+        if phase != 0.0 && matches!(self.motion, ObstacleMotion::Bounce { .. }) {
+            return Err("a bouncing obstacle has no phase (set its start instead)".to_owned());
+        }
+        self.phase = phase;
+        Ok(())
+    }
 }
 
 /// The moving target that evades the robot when it sees it (task 4).
@@ -133,6 +151,28 @@ pub struct World {
     pub obstacles: Vec<ObstacleSpec>,
     /// The evasive target, if the world has one.
     pub target: Option<TargetSpec>,
+}
+
+/// The map as a task lets its software know it (what a map server would serve): the
+/// world's extent, walls, named areas and passages, and the static objects the task
+/// reveals (its targets in task 1, none in the others). Never the moving obstacles or
+/// the evasive target.
+#[derive(Debug, Clone, PartialEq)]
+pub struct KnownMap {
+    /// Extent along x, metres.
+    pub width: f64,
+    /// Extent along y, metres.
+    pub height: f64,
+    /// Thickness of every wall, metres.
+    pub wall_thickness: f64,
+    /// The walls.
+    pub walls: Vec<Wall>,
+    /// Named areas.
+    pub areas: Vec<Area>,
+    /// Named passages.
+    pub passages: Vec<Passage>,
+    /// The revealed static objects.
+    pub objects: Vec<WorldObject>,
 }
 
 /// The names of the built-in worlds.
@@ -188,6 +228,87 @@ impl World {
     /// A passage by name.
     pub fn passage(&self, name: &str) -> Option<&Passage> {
         self.passages.iter().find(|p| p.name == name)
+    }
+
+    /// The map of this world as software may know it, revealing the objects for which
+    /// `reveal` holds.
+    pub fn known_map(&self, reveal: impl Fn(&WorldObject) -> bool) -> KnownMap {
+        KnownMap {
+            width: self.width,
+            height: self.height,
+            wall_thickness: self.wall_thickness,
+            walls: self.walls.clone(),
+            areas: self.areas.clone(),
+            passages: self.passages.clone(),
+            objects: self.objects.iter().filter(|o| reveal(o)).cloned().collect(),
+        }
+    }
+
+    /// Whether a point lies inside the world's extent.
+    pub fn contains(&self, p: &Point2<f64>) -> bool {
+        p.x.is_finite()
+            && p.y.is_finite()
+            && (0.0..=self.width).contains(&p.x)
+            && (0.0..=self.height).contains(&p.y)
+    }
+
+    /// Places the static object `name` at `position` (a scenario's seeded placement of
+    /// targets and decoys): moves it when the world has it, adds it with `kind` otherwise.
+    pub fn place_object(
+        &mut self,
+        name: &str,
+        kind: &str,
+        position: Point2<f64>,
+    ) -> Result<(), SimError> {
+        if !self.contains(&position) {
+            return Err(SimError::Config(format!(
+                "object {name:?} placed at ({}, {}) outside world {}",
+                position.x, position.y, self.name
+            )));
+        }
+        match self.objects.iter_mut().find(|o| o.name == name) {
+            Some(object) => {
+                object.kind = kind.to_owned();
+                object.position = position;
+            }
+            None => self.objects.push(WorldObject {
+                name: name.to_owned(),
+                kind: kind.to_owned(),
+                position,
+            }),
+        }
+        Ok(())
+    }
+
+    /// Sets where the evasive target starts.
+    pub fn set_target_start(&mut self, start: Point2<f64>) -> Result<(), SimError> {
+        let inside = self.contains(&start);
+        let name = self.name.clone();
+        let target = self
+            .target
+            .as_mut()
+            .ok_or_else(|| SimError::Config(format!("world {name} has no target")))?;
+        if !inside {
+            return Err(SimError::Config(format!(
+                "target start ({}, {}) outside world {name}",
+                start.x, start.y
+            )));
+        }
+        target.start = start;
+        Ok(())
+    }
+
+    /// Sets the starting phase of the moving obstacle `name` (see [`ObstacleSpec::phase`]).
+    pub fn set_obstacle_phase(&mut self, name: &str, phase: f64) -> Result<(), SimError> {
+        let world = self.name.clone();
+        let obstacle = self
+            .obstacles
+            .iter_mut()
+            .find(|o| o.name == name)
+            .ok_or_else(|| SimError::Config(format!("world {world} has no obstacle {name:?}")))?;
+        obstacle
+            .set_phase(phase)
+            .map_err(|m| SimError::Config(format!("obstacle {name:?}: {m}")))
     }
 }
 
@@ -272,6 +393,8 @@ struct RawObstacle {
     patrol: Option<Vec<P2>>,
     bounce_start: Option<P2>,
     bounce_heading: Option<f64>,
+    #[serde(default)]
+    phase: f64,
 }
 
 #[derive(Deserialize)]
@@ -428,12 +551,15 @@ impl RawWorld {
                     ));
                 }
             };
-            obstacles.push(ObstacleSpec {
+            let mut spec = ObstacleSpec {
                 name: r.name.clone(),
                 radius: r.radius,
                 speed: r.speed,
                 motion,
-            });
+                phase: 0.0,
+            };
+            spec.set_phase(r.phase).map_err(|m| err(&m))?;
+            obstacles.push(spec);
         }
         let target = match &self.target {
             None => None,

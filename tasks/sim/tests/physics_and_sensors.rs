@@ -241,3 +241,40 @@ fn obstacles_slower_than_the_robot_are_required() {
         .to_string();
     assert!(e.contains("slower"), "{e}");
 }
+
+#[test]
+fn a_scenario_places_objects_and_sets_starts_and_phases() {
+    let text = format!(
+        "{ROOM}\n[[obstacle]]\nname = \"walker\"\nradius = 0.1\nspeed = 0.3\npatrol = [[0.5, 3.0], [3.5, 3.0]]\n\n[[obstacle]]\nname = \"ball\"\nradius = 0.1\nspeed = 0.3\nbounce_start = [1.0, 1.0]\nbounce_heading = 0.0\n\n[target]\nname = \"runner\"\nstart = [3.0, 1.0]\nradius = 0.2\n"
+    );
+    let mut world = World::parse(&text, "test.toml").unwrap();
+    // phase 0 is the first waypoint; a quarter of the 6 m loop is the middle of the first leg
+    let first = Sim::new(world.clone(), SimConfig::with_seed(1)).unwrap();
+    assert_eq!(first.obstacle_positions()[0], Point2::new(0.5, 3.0));
+    world.set_obstacle_phase("walker", 0.25).unwrap();
+    world.set_target_start(Point2::new(1.0, 3.5)).unwrap();
+    world
+        .place_object("box", "target", Point2::new(3.5, 0.5))
+        .unwrap();
+    let sim = Sim::new(world.clone(), SimConfig::with_seed(1)).unwrap();
+    let walker = sim.obstacle_positions()[0];
+    assert!((walker - Point2::new(2.0, 3.0)).norm() < 1e-12, "{walker}");
+    assert_eq!(sim.target_position(), Some(Point2::new(1.0, 3.5)));
+    assert_eq!(sim.world().object("box").unwrap().kind, "target");
+    // bad placements are errors naming what was wrong
+    assert!(world.set_obstacle_phase("ball", 0.5).is_err());
+    assert!(world.set_obstacle_phase("walker", 1.0).is_err());
+    assert!(world.set_obstacle_phase("nobody", 0.1).is_err());
+    assert!(world.set_target_start(Point2::new(5.0, 1.0)).is_err());
+    let err = world
+        .place_object("box", "target", Point2::new(-1.0, 1.0))
+        .unwrap_err();
+    assert!(err.to_string().contains("box"), "{err}");
+    assert!(
+        World::parse(
+            &text.replace("speed = 0.3\nbounce", "speed = 0.3\nphase = 0.5\nbounce"),
+            "t.toml"
+        )
+        .is_err()
+    );
+}

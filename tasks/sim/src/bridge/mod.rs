@@ -10,6 +10,7 @@
 //! | `/pose` | `geometry_msgs/msg/PoseStamped` | out | pose-estimate rate (20 Hz) |
 //! | `/camera/detections` | `robot_msgs/msg/DetectionArray` | out | camera rate (10 Hz) |
 //! | `/cmd_vel` | `geometry_msgs/msg/Twist` | in | applied before the next physics step |
+//! | `/map` | `sim_msgs/msg/KnownMap` | out, latched ([`map_server`]) | once |
 //!
 //! The bridge does not run the simulator on its own: whoever owns the [`Sim`] calls
 //! [`RosBridge::step`] once per physics step and spins the executor in between (in real
@@ -18,6 +19,7 @@
 
 pub mod convert;
 pub mod demo;
+pub mod map_server;
 pub mod wander;
 
 use std::cell::Cell;
