@@ -1,0 +1,135 @@
+//! `harness run`: one episode of a task with one approach; prints a summary line, then the
+//! result as one JSON object on the last line (a failed episode is a result, not an error:
+//! the exit code is non-zero only when the episode could not be run). `--record` writes the MCAP recording and
+//! `--plot` the episode's plot; each file appears complete or not at all.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context, bail};
+use clap::Args;
+use tasks::runner::{RunOptions, run as run_episode};
+use tasks::{Approach, Task};
+use topic_service::{DdsOptions, Transport};
+
+use super::ros::TransportArg;
+
+/// Arguments of `harness run`.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// The task: t1, t2, t3 or t4.
+    #[arg(long)]
+    pub task: Task,
+    /// The approach: topic-service, classical-bt or structural-bt.
+    #[arg(long)]
+    pub approach: Approach,
+    /// The episode's seed.
+    #[arg(long)]
+    pub seed: u64,
+    /// The topic-service approach's transport (`dds` runs paced at real time on loopback).
+    #[arg(long, value_enum, default_value_t = TransportArg::Inproc)]
+    pub transport: TransportArg,
+    /// The DDS domain id (0-232), for `--transport dds`.
+    #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(u16).range(0..=232))]
+    pub domain: u16,
+    /// Write the episode's MCAP recording here.
+    #[arg(long, value_name = "FILE.mcap")]
+    pub record: Option<PathBuf>,
+    /// Draw the episode (map, path, targets) here, PNG or SVG by the extension.
+    #[arg(long, value_name = "FILE.png")]
+    pub plot: Option<PathBuf>,
+}
+
+/// A file written under a temporary name next to its destination and renamed into place
+/// when complete, so a failed run leaves no half-written file. Creating it checks that the
+/// destination's directory is writable before the episode runs.
+struct Output {
+    path: PathBuf,
+    partial: PathBuf,
+}
+
+impl Output {
+    fn new(path: &Path) -> anyhow::Result<Output> {
+        let name = path
+            .file_name()
+            .with_context(|| format!("{} is not a file name", path.display()))?;
+        let partial = path.with_file_name(format!(".partial-{}", name.to_string_lossy()));
+        std::fs::write(&partial, b"")
+            .with_context(|| format!("cannot write {}", path.display()))?;
+        Ok(Output {
+            path: path.to_owned(),
+            partial,
+        })
+    }
+
+    fn commit(&self) -> anyhow::Result<()> {
+        std::fs::rename(&self.partial, &self.path)
+            .with_context(|| format!("cannot write {}", self.path.display()))
+    }
+}
+
+impl Drop for Output {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.partial);
+    }
+}
+
+/// Runs one episode.
+pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
+    let transport = match args.transport {
+        TransportArg::Inproc => Transport::InProcess,
+        TransportArg::Dds => Transport::Dds(DdsOptions::loopback(args.domain)),
+    };
+    if let Some(plot) = &args.plot
+        && !matches!(
+            plot.extension().and_then(|e| e.to_str()),
+            Some("png" | "svg")
+        )
+    {
+        bail!("the plot {} must end in .png or .svg", plot.display());
+    }
+    let record = args.record.as_deref().map(Output::new).transpose()?;
+    let plot = args.plot.as_deref().map(Output::new).transpose()?;
+    let options = RunOptions {
+        transport,
+        record: record.is_some(),
+        trace: plot.is_some(),
+        ..RunOptions::default()
+    };
+    let result = run_episode(args.task, args.approach, args.seed, &options).with_context(|| {
+        format!(
+            "run --task {} --approach {} --seed {}",
+            args.task, args.approach, args.seed
+        )
+    })?;
+    if let (Some(output), Some(bytes)) = (&record, &result.recording) {
+        std::fs::write(&output.partial, bytes)
+            .with_context(|| format!("cannot write {}", output.path.display()))?;
+        output.commit()?;
+    }
+    if let (Some(output), Some(trace)) = (&plot, &result.trace) {
+        let title = format!(
+            "{} {} seed {}: {}",
+            result.task,
+            result.approach,
+            result.seed,
+            if result.success { "success" } else { "failure" }
+        );
+        sim::plot::plot(&result.world, Some(trace), &title, &output.partial)?;
+        output.commit()?;
+    }
+    println!(
+        "{} {} seed {}: {} after {:.1} s simulated, {} collision(s)",
+        result.task,
+        result.approach,
+        result.seed,
+        match &result.reason {
+            None => "success".to_owned(),
+            Some(reason) => format!("failure ({reason})"),
+        },
+        result.sim_time,
+        result.collisions
+    );
+    println!("{}", result.to_json());
+    Ok(ExitCode::SUCCESS)
+}

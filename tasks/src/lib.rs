@@ -1,0 +1,170 @@
+//! The experiment's robot tasks (paper section 6.1), each a scenario with its three
+//! implementations side by side, and the runner that plays an episode.
+//!
+//! - [`interface`]: the contract between the runner and an implementation (the only code
+//!   the implementations share besides each task's `domain.rs`, `planning` and `sim`).
+//! - [`scenario`]: what the runner needs of a task's scenario.
+//! - [`runner`]: one episode of a task with one approach ([`runner::run`]).
+//! - `tN_*/`: one folder per task: `mod.rs` the scenario, `domain.rs` the models the three
+//!   implementations share, then `topic_service.rs`, `classical_bt.rs` (with its tree XML)
+//!   and `structural_bt.rs`.
+//!
+//! ```no_run
+//! use tasks::runner::{RunOptions, run};
+//! use tasks::{Approach, Task};
+//!
+//! let result = run(Task::T1, Approach::StructuralBt, 7, &RunOptions::default()).unwrap();
+//! println!("{}", result.to_json());
+//! ```
+#![deny(missing_docs)]
+
+pub mod interface;
+pub mod runner;
+pub mod scenario;
+pub mod t1_navigation;
+
+use std::fmt;
+use std::str::FromStr;
+
+use interface::{EventLog, Implementation, Knowledge, Launch, Robot};
+use runner::RunError;
+use scenario::Scenario;
+
+/// The four tasks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Task {
+    /// Target navigation (hierarchical).
+    T1,
+    /// Target searching (reactive).
+    T2,
+    /// Target exploration (offline probabilistic).
+    T3,
+    /// Target chasing (online probabilistic).
+    T4,
+}
+
+impl Task {
+    /// All tasks, in order.
+    pub const ALL: [Task; 4] = [Task::T1, Task::T2, Task::T3, Task::T4];
+
+    /// Whether the task has its implementations (the others come in later issues).
+    pub fn is_implemented(self) -> bool {
+        self == Task::T1
+    }
+}
+
+/// The three approaches.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Approach {
+    /// ROS 2-style nodes, topics, services and actions (`topic_service`).
+    TopicService,
+    /// One behavior tree of stock nodes with task-written leaves (`classical_bt`).
+    ClassicalBt,
+    /// Compositions of S-P, P-A/S and S-A structures (`structural_bt`).
+    StructuralBt,
+}
+
+impl Approach {
+    /// All approaches, in order.
+    pub const ALL: [Approach; 3] = [
+        Approach::TopicService,
+        Approach::ClassicalBt,
+        Approach::StructuralBt,
+    ];
+}
+
+/// An unknown task or approach name.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown {what} {name:?} (expected one of: {expected})")]
+pub struct UnknownName {
+    /// `task` or `approach`.
+    pub what: &'static str,
+    /// The name given.
+    pub name: String,
+    /// The names accepted.
+    pub expected: &'static str,
+}
+
+impl fmt::Display for Task {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Task::T1 => "t1",
+            Task::T2 => "t2",
+            Task::T3 => "t3",
+            Task::T4 => "t4",
+        })
+    }
+}
+
+impl FromStr for Task {
+    type Err = UnknownName;
+
+    fn from_str(s: &str) -> Result<Task, UnknownName> {
+        Task::ALL
+            .into_iter()
+            .find(|t| t.to_string() == s)
+            .ok_or_else(|| UnknownName {
+                what: "task",
+                name: s.to_owned(),
+                expected: "t1, t2, t3, t4",
+            })
+    }
+}
+
+impl fmt::Display for Approach {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Approach::TopicService => "topic-service",
+            Approach::ClassicalBt => "classical-bt",
+            Approach::StructuralBt => "structural-bt",
+        })
+    }
+}
+
+impl FromStr for Approach {
+    type Err = UnknownName;
+
+    fn from_str(s: &str) -> Result<Approach, UnknownName> {
+        Approach::ALL
+            .into_iter()
+            .find(|a| a.to_string() == s)
+            .ok_or_else(|| UnknownName {
+                what: "approach",
+                name: s.to_owned(),
+                expected: "topic-service, classical-bt, structural-bt",
+            })
+    }
+}
+
+/// The scenario of `task` for `seed`.
+pub fn scenario(task: Task, seed: u64) -> Result<Box<dyn Scenario>, RunError> {
+    match task {
+        Task::T1 => Ok(Box::new(t1_navigation::Navigation::new(seed)?)),
+        other => Err(RunError::TaskNotImplemented(other)),
+    }
+}
+
+/// Builds a behavior-tree implementation of `task` on the robot handle.
+fn build_bt(
+    task: Task,
+    approach: Approach,
+    knowledge: &Knowledge,
+    robot: Robot,
+    log: EventLog,
+) -> Result<Box<dyn Implementation>, String> {
+    match (task, approach) {
+        (Task::T1, Approach::ClassicalBt) => Ok(Box::new(
+            t1_navigation::classical_bt::ClassicalBt::new(knowledge, robot, log)?,
+        )),
+        (Task::T1, Approach::StructuralBt) => Ok(Box::new(
+            t1_navigation::structural_bt::StructuralBt::new(knowledge, robot, log)?,
+        )),
+        _ => Err(format!("{approach} has no implementation of {task}")),
+    }
+}
+
+/// Builds a topic-service implementation of `task` in the launched executor.
+fn build_ros(task: Task, launch: Launch, log: EventLog) -> Result<Box<dyn Implementation>, String> {
+    drop((launch, log));
+    Err(format!("topic-service has no implementation of {task}"))
+}

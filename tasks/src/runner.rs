@@ -1,0 +1,314 @@
+//! The runner: plays one episode of a task with one approach. It sets up the scenario's
+//! world, builds the implementation from what the contract gives it (knowledge and robot
+//! handle, or the ROS bridge's executor and launch parameters), then per control period
+//! calls the implementation's step and advances the simulator one control period (10 Hz),
+//! letting the scenario observe the ground truth after every physics step. The episode
+//! ends when the implementation finishes or gives up, or at the time limit; the runner
+//! then judges it: the implementation's failure, the time limit and collisions first,
+//! then the scenario's judgement of the claimed outcome.
+//!
+//! With recording on, the MCAP holds the simulator's channels, the commands, and the
+//! implementation's events (tree status changes on `/events/bt`, topic traffic on
+//! `/events/topics`). In-process runs are deterministic: the same task, approach and seed
+//! give the same result and the same recording, bit for bit. Over DDS the run is paced at
+//! real time and is not.
+
+use std::cell::RefCell;
+use std::io::Cursor;
+use std::rc::Rc;
+use std::time::{Duration, Instant};
+
+use serde_json::{Value, json};
+use sim::bridge::RosBridge;
+use sim::bridge::map_server::{MapServer, launch_parameters};
+use sim::{FaultPlan, Recorder, Sim, SimError, Trace, World};
+use topic_service::{Executor, Transport};
+
+use crate::interface::{Claim, EventLog, Implementation, Launch, Progress, Robot};
+use crate::scenario::{Scenario, SetupError};
+use crate::{Approach, Task};
+
+/// How long DDS discovery may take before a run gives up.
+const DISCOVERY_TIMEOUT: Duration = Duration::from_secs(20);
+
+/// What to run besides the episode itself.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunOptions {
+    /// The topic-service approach's transport (in-process unless DDS is asked for).
+    pub transport: Transport,
+    /// Record the episode as MCAP.
+    pub record: bool,
+    /// Keep the ground-truth trace (for a plot).
+    pub trace: bool,
+    /// Faults injected into the episode.
+    pub faults: FaultPlan,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        Self {
+            transport: Transport::InProcess,
+            record: false,
+            trace: false,
+            faults: FaultPlan::none(),
+        }
+    }
+}
+
+/// Why an episode could not be run at all (a failed episode is a [`RunResult`]).
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    /// The task has no implementations yet.
+    #[error("task {0} is not implemented yet")]
+    TaskNotImplemented(Task),
+    /// Only the topic-service approach runs over DDS.
+    #[error("--transport dds is for the topic-service approach only, not {0}")]
+    TransportNotSupported(Approach),
+    /// The scenario could not set up its episode.
+    #[error("setting up the scenario: {0}")]
+    Setup(#[from] SetupError),
+    /// The simulator or its recorder failed.
+    #[error(transparent)]
+    Sim(#[from] SimError),
+    /// The ROS bridge or the executor failed.
+    #[error("ROS: {0}")]
+    Ros(#[from] topic_service::Error),
+    /// The implementation could not be built.
+    #[error("building the {approach} implementation: {reason}")]
+    Build {
+        /// The approach.
+        approach: Approach,
+        /// Why.
+        reason: String,
+    },
+}
+
+/// The outcome of one episode.
+#[derive(Debug, Clone)]
+pub struct RunResult {
+    /// The task.
+    pub task: Task,
+    /// The approach.
+    pub approach: Approach,
+    /// The seed.
+    pub seed: u64,
+    /// Whether the task was achieved.
+    pub success: bool,
+    /// Why not, when it was not.
+    pub reason: Option<String>,
+    /// Simulated time at the end, seconds.
+    pub sim_time: f64,
+    /// Collision events (each new contact counts once).
+    pub collisions: u32,
+    /// The task's own figures (a JSON object).
+    pub metrics: Value,
+    /// The MCAP recording, when asked for.
+    pub recording: Option<Vec<u8>>,
+    /// The ground-truth trace, when asked for.
+    pub trace: Option<Trace>,
+    /// The episode's world (with the seed's placements).
+    pub world: World,
+}
+
+impl RunResult {
+    /// The result as the one JSON object `harness run` prints.
+    pub fn to_json(&self) -> Value {
+        json!({
+            "task": self.task.to_string(),
+            "approach": self.approach.to_string(),
+            "seed": self.seed,
+            "success": self.success,
+            "reason": self.reason,
+            "sim_time": self.sim_time,
+            "collisions": self.collisions,
+            "metrics": self.metrics,
+        })
+    }
+}
+
+/// The recorder and trace of an episode, fed after every physics step.
+struct Observers {
+    recorder: Option<Recorder<Cursor<Vec<u8>>>>,
+    trace: Option<Trace>,
+    log: EventLog,
+}
+
+impl Observers {
+    fn new(options: &RunOptions) -> Result<Self, SimError> {
+        Ok(Self {
+            recorder: options
+                .record
+                .then(|| Recorder::new(Cursor::new(Vec::new())))
+                .transpose()?,
+            trace: options.trace.then(Trace::default),
+            log: if options.record {
+                EventLog::recording()
+            } else {
+                EventLog::default()
+            },
+        })
+    }
+
+    fn physics_step(&mut self, sim: &Sim) -> Result<(), SimError> {
+        if let Some(recorder) = &mut self.recorder {
+            recorder.record_step(sim)?;
+        }
+        if let Some(trace) = &mut self.trace {
+            trace.capture(sim);
+        }
+        Ok(())
+    }
+
+    fn control_step(&mut self, sim: &Sim) -> Result<(), SimError> {
+        let events = self.log.drain();
+        if let Some(recorder) = &mut self.recorder {
+            recorder.record_command(sim.time(), sim.last_command())?;
+            for event in events {
+                recorder.event(event.stream, sim.time(), &event.data)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// How the episode ended.
+enum End {
+    Finished(Claim),
+    Failed(String),
+    TimeLimit,
+}
+
+/// Plays one episode.
+pub fn run(
+    task: Task,
+    approach: Approach,
+    seed: u64,
+    options: &RunOptions,
+) -> Result<RunResult, RunError> {
+    if approach != Approach::TopicService && options.transport != Transport::InProcess {
+        return Err(RunError::TransportNotSupported(approach));
+    }
+    let mut scenario = crate::scenario(task, seed)?;
+    let mut config = scenario.config();
+    config.faults = options.faults.clone();
+    let sim = Rc::new(RefCell::new(Sim::new(scenario.world().clone(), config)?));
+    let mut observers = Observers::new(options)?;
+    observers.physics_step(&sim.borrow())?;
+    scenario.observe(&sim.borrow());
+    let knowledge = scenario.knowledge();
+    let build_error = |reason| RunError::Build { approach, reason };
+
+    type Advance = Box<dyn FnMut(&mut Sim) -> Result<(), topic_service::Error>>;
+    let (mut implementation, mut advance, paced): (Box<dyn Implementation>, Advance, _) =
+        if approach == Approach::TopicService {
+            let executor = Executor::new(options.transport.clone());
+            let bridge = RosBridge::new(&executor)?;
+            let map_server = MapServer::new(&executor, &knowledge.map)?;
+            let paced = !executor.is_in_process();
+            let launch = Launch {
+                executor,
+                parameters: launch_parameters(&knowledge.params, knowledge.seed),
+            };
+            let implementation =
+                crate::build_ros(task, launch, observers.log.clone()).map_err(build_error)?;
+            if paced {
+                bridge.wait_for_subscribers(1, DISCOVERY_TIMEOUT)?;
+                map_server.wait_for_subscribers(1, DISCOVERY_TIMEOUT)?;
+            }
+            bridge.publish_all(&sim.borrow())?;
+            let advance = move |sim: &mut Sim| {
+                let _serving = &map_server;
+                bridge.step(sim)
+            };
+            (implementation, Box::new(advance), paced.then(Instant::now))
+        } else {
+            let robot: Robot = sim.clone();
+            let implementation =
+                crate::build_bt(task, approach, &knowledge, robot, observers.log.clone())
+                    .map_err(build_error)?;
+            let advance = |sim: &mut Sim| {
+                sim.step();
+                Ok(())
+            };
+            (implementation, Box::new(advance), None)
+        };
+    let end = play(
+        &mut *scenario,
+        &sim,
+        &mut *implementation,
+        &mut observers,
+        &mut *advance,
+        paced,
+    )?;
+
+    let sim = sim.borrow();
+    let collisions = sim.collisions();
+    let judgement = scenario.judge(match &end {
+        End::Finished(claim) => Some(claim),
+        _ => None,
+    });
+    let reason = match end {
+        End::Failed(reason) => Some(format!("the implementation gave up: {reason}")),
+        End::TimeLimit => Some(format!(
+            "the time limit of {} s was reached",
+            scenario.time_limit()
+        )),
+        End::Finished(_) if collisions > 0 => Some(format!("{collisions} collision(s)")),
+        End::Finished(_) => judgement.reason,
+    };
+    let recording = match observers.recorder {
+        Some(recorder) => Some(recorder.finish()?.into_inner()),
+        None => None,
+    };
+    Ok(RunResult {
+        task,
+        approach,
+        seed,
+        success: reason.is_none(),
+        reason,
+        sim_time: sim.time(),
+        collisions,
+        metrics: judgement.metrics,
+        recording,
+        trace: observers.trace,
+        world: scenario.world().clone(),
+    })
+}
+
+/// The episode loop: step the implementation, record, stop on its end or the time limit,
+/// else advance the simulator one control period with `advance` (one physics step per
+/// call). With `paced_since`, each control period waits for its real-time deadline.
+fn play(
+    scenario: &mut dyn Scenario,
+    sim: &Rc<RefCell<Sim>>,
+    implementation: &mut dyn Implementation,
+    observers: &mut Observers,
+    advance: &mut dyn FnMut(&mut Sim) -> Result<(), topic_service::Error>,
+    paced_since: Option<Instant>,
+) -> Result<End, RunError> {
+    let steps = sim.borrow().params().steps_per_control();
+    loop {
+        let progress = implementation.step();
+        observers.control_step(&sim.borrow())?;
+        match progress {
+            Progress::Running => {}
+            Progress::Finished(claim) => return Ok(End::Finished(claim)),
+            Progress::Failed(reason) => return Ok(End::Failed(reason)),
+        }
+        if sim.borrow().time() >= scenario.time_limit() {
+            return Ok(End::TimeLimit);
+        }
+        for _ in 0..steps {
+            advance(&mut sim.borrow_mut())?;
+            let sim = sim.borrow();
+            scenario.observe(&sim);
+            observers.physics_step(&sim)?;
+        }
+        if let Some(started) = paced_since {
+            let deadline = started + Duration::from_secs_f64(sim.borrow().time());
+            if let Some(wait) = deadline.checked_duration_since(Instant::now()) {
+                std::thread::sleep(wait);
+            }
+        }
+    }
+}

@@ -1,0 +1,100 @@
+//! Task 1 end to end: the implementations agree seed by seed (same success, same visit
+//! order), an episode repeats bit for bit with its recording, and injected faults are
+//! survived or end the episode with a clear reason, never a panic.
+
+use sim::{Fault, FaultKind, FaultPlan};
+use tasks::runner::{RunOptions, RunResult, run};
+use tasks::{Approach, Task};
+
+/// The seeds checked here (the full acceptance sweep is `harness eval --task t1`).
+const SEEDS: [u64; 2] = [3, 11];
+/// The behavior-tree approaches.
+const APPROACHES: [Approach; 2] = [Approach::ClassicalBt, Approach::StructuralBt];
+
+fn episode(approach: Approach, seed: u64, options: &RunOptions) -> RunResult {
+    run(Task::T1, approach, seed, options).expect("the episode runs")
+}
+
+#[test]
+fn the_implementations_succeed_and_agree_on_the_visit_order() {
+    for seed in SEEDS {
+        let results: Vec<RunResult> = APPROACHES
+            .iter()
+            .map(|&a| episode(a, seed, &RunOptions::default()))
+            .collect();
+        for r in &results {
+            assert!(r.success, "seed {seed} {}: {:?}", r.approach, r.reason);
+            assert_eq!(r.collisions, 0, "seed {seed} {}", r.approach);
+            let driven = r.metrics["path_length"].as_f64().unwrap();
+            let optimal = r.metrics["optimal_tour_length"].as_f64().unwrap();
+            assert!(
+                driven > 0.8 * optimal && driven < 1.3 * optimal,
+                "seed {seed} {}: drove {driven:.1} m for a {optimal:.1} m tour",
+                r.approach
+            );
+        }
+        let order = &results[0].metrics["visit_order"];
+        assert_eq!(order.as_array().map(Vec::len), Some(5), "seed {seed}");
+        for r in &results[1..] {
+            assert_eq!(
+                &r.metrics["visit_order"], order,
+                "seed {seed} {}",
+                r.approach
+            );
+        }
+    }
+}
+
+#[test]
+fn an_episode_repeats_bit_for_bit_with_its_recording() {
+    let options = RunOptions {
+        record: true,
+        ..RunOptions::default()
+    };
+    let a = episode(Approach::StructuralBt, SEEDS[0], &options);
+    let b = episode(Approach::StructuralBt, SEEDS[0], &options);
+    assert_eq!(a.to_json(), b.to_json());
+    let recording = a.recording.expect("a recording");
+    assert!(recording.len() > 100_000, "{} bytes", recording.len());
+    assert!(recording == b.recording.expect("a recording"));
+}
+
+#[test]
+fn a_stalled_actuator_is_survived_and_a_blocked_door_ends_with_a_reason() {
+    let fault = |kind, start, duration| RunOptions {
+        faults: FaultPlan {
+            faults: vec![Fault {
+                kind,
+                start,
+                duration,
+            }],
+        },
+        ..RunOptions::default()
+    };
+    let stalled = episode(
+        Approach::ClassicalBt,
+        SEEDS[0],
+        &fault(FaultKind::ActuatorStall, 5.0, 4.0),
+    );
+    assert!(stalled.success, "{:?}", stalled.reason);
+    // Every door blocked for good: the tour that needs one cannot be driven.
+    let mut faults = Vec::new();
+    for door in ["door_nw", "door_n", "door_ne", "door_sw", "door_se"] {
+        faults.push(Fault {
+            kind: FaultKind::BlockedPassage(door.to_owned()),
+            start: 0.0,
+            duration: f64::INFINITY,
+        });
+    }
+    let options = RunOptions {
+        faults: FaultPlan { faults },
+        ..RunOptions::default()
+    };
+    let blocked = episode(Approach::StructuralBt, SEEDS[0], &options);
+    assert!(!blocked.success);
+    let reason = blocked.reason.expect("a reason");
+    assert!(
+        reason.contains("collision") || reason.contains("time limit"),
+        "{reason}"
+    );
+}
