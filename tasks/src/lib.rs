@@ -165,6 +165,10 @@ fn build_bt(
 
 /// Builds a topic-service implementation of `task` in the launched executor.
 fn build_ros(task: Task, launch: Launch, log: EventLog) -> Result<Box<dyn Implementation>, String> {
-    drop((launch, log));
-    Err(format!("topic-service has no implementation of {task}"))
+    match task {
+        Task::T1 => Ok(Box::new(t1_navigation::topic_service::TopicService::new(
+            launch, log,
+        )?)),
+        _ => Err(format!("topic-service has no implementation of {task}")),
+    }
 }

@@ -212,7 +212,8 @@ pub fn run(
             let implementation =
                 crate::build_ros(task, launch, observers.log.clone()).map_err(build_error)?;
             if paced {
-                bridge.wait_for_subscribers(1, DISCOVERY_TIMEOUT)?;
+                // The implementation's nodes have been discovered once one takes the map
+                // (which sensors they read is theirs to choose).
                 map_server.wait_for_subscribers(1, DISCOVERY_TIMEOUT)?;
             }
             bridge.publish_all(&sim.borrow())?;

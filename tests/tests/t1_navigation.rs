@@ -8,8 +8,6 @@ use tasks::{Approach, Task};
 
 /// The seeds checked here (the full acceptance sweep is `harness eval --task t1`).
 const SEEDS: [u64; 2] = [3, 11];
-/// The behavior-tree approaches.
-const APPROACHES: [Approach; 2] = [Approach::ClassicalBt, Approach::StructuralBt];
 
 fn episode(approach: Approach, seed: u64, options: &RunOptions) -> RunResult {
     run(Task::T1, approach, seed, options).expect("the episode runs")
@@ -18,7 +16,7 @@ fn episode(approach: Approach, seed: u64, options: &RunOptions) -> RunResult {
 #[test]
 fn the_implementations_succeed_and_agree_on_the_visit_order() {
     for seed in SEEDS {
-        let results: Vec<RunResult> = APPROACHES
+        let results: Vec<RunResult> = Approach::ALL
             .iter()
             .map(|&a| episode(a, seed, &RunOptions::default()))
             .collect();
@@ -51,12 +49,22 @@ fn an_episode_repeats_bit_for_bit_with_its_recording() {
         record: true,
         ..RunOptions::default()
     };
-    let a = episode(Approach::StructuralBt, SEEDS[0], &options);
-    let b = episode(Approach::StructuralBt, SEEDS[0], &options);
-    assert_eq!(a.to_json(), b.to_json());
-    let recording = a.recording.expect("a recording");
-    assert!(recording.len() > 100_000, "{} bytes", recording.len());
-    assert!(recording == b.recording.expect("a recording"));
+    for (approach, stream) in [
+        (Approach::StructuralBt, "/events/bt"),
+        (Approach::TopicService, "/events/topics"),
+    ] {
+        let a = episode(approach, SEEDS[0], &options);
+        let b = episode(approach, SEEDS[0], &options);
+        assert_eq!(a.to_json(), b.to_json());
+        let recording = a.recording.expect("a recording");
+        assert!(recording.len() > 100_000, "{} bytes", recording.len());
+        let text = String::from_utf8_lossy(&recording);
+        assert!(
+            text.contains(stream) && text.contains("/events/problem"),
+            "{approach}"
+        );
+        assert!(recording == b.recording.expect("a recording"), "{approach}");
+    }
 }
 
 #[test]

@@ -20,6 +20,7 @@
 pub mod classical_bt;
 pub mod domain;
 pub mod structural_bt;
+pub mod topic_service;
 
 use nalgebra::Point2;
 use planning::solvers::distances::distance_field;

@@ -1,0 +1,483 @@
+//! Task 1 in the topic-service framework: three ROS nodes in the style of ROSPlan and
+//! Nav2, on the simulator's bridge (`/pose`, `/cmd_vel`) and the latched `/map`.
+//!
+//! - `tour_planner` keeps the map and serves `/plan_tour`: it generates the tour problem
+//!   from the map's targets and the requested start pose, publishes it as PDDL on
+//!   `/problem_instance` (latched, as ROSPlan's problem interface does) and answers the
+//!   visit order of least cost.
+//! - `plan_dispatcher` asks for the plan on the first pose it hears, then dispatches the
+//!   tour: one `navigate_to` goal per target, the next when the previous one succeeded; it
+//!   records the targets reached.
+//! - `navigation` is the `navigate_to` action server: it plans a grid path from the latest
+//!   pose to the goal and follows it on a 10 Hz timer, publishing `/cmd_vel` and the
+//!   distance left as feedback; it succeeds on arrival and aborts when there is no path.
+//!
+//! Every node reads its parameters (the robot's radius and speed limits) from the launch
+//! parameters, and runs on simulated time (`/clock`).
+
+use std::cell::RefCell;
+use std::rc::Rc;
+use std::time::Duration;
+
+use nalgebra::Point2;
+use planning::skills::path_following::{FollowStatus, PathFollower};
+use planning::solvers::grid::OccupancyGrid;
+use planning::solvers::path_planner::plan_path;
+use planning::solvers::tour::held_karp::plan_tour;
+use planning::solvers::tour::problem::Waypoint;
+use serde::{Deserialize, Serialize};
+use serde_json::json;
+use sim::bridge::convert;
+use sim::bridge::map_server::{KnownMapMsg, MAP_TOPIC};
+use sim::{ModelParams, Twist};
+use topic_service::action::{CancelResponse, GoalResponse, SendGoalOptions, ServerGoalHandle};
+use topic_service::msg::geometry_msgs::{Point, PoseStamped, Twist as TwistMsg};
+use topic_service::msg::std_msgs::String as StringMsg;
+use topic_service::{
+    ActionClient, ActionServer, Client, Executor, GoalStatusCode, Node, NodeOptions, Publisher,
+    Qos, Service, Subscription, Timer, define_action, define_service, impl_message,
+};
+
+use super::domain;
+use crate::interface::{Claim, EventLog, Implementation, Launch, Progress};
+
+/// `t1_msgs/msg/TourStop`: a target of the tour (`string name`, `geometry_msgs/Point
+/// position`).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct TourStop {
+    /// The target's name.
+    pub name: String,
+    /// Where it is, in the map frame.
+    pub position: Point,
+}
+
+/// `t1_msgs/srv/PlanTour` request: `geometry_msgs/PoseStamped start`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct PlanTourRequest {
+    /// Where the tour starts.
+    pub start: PoseStamped,
+}
+
+/// `t1_msgs/srv/PlanTour` response: `bool success`, `string message`, `TourStop[] tour`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct PlanTourResponse {
+    /// Whether a tour was planned.
+    pub success: bool,
+    /// Why not, on failure.
+    pub message: String,
+    /// The targets in visiting order.
+    pub tour: Vec<TourStop>,
+}
+
+/// `t1_msgs/action/NavigateTo` goal: `TourStop target`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct NavigateToGoal {
+    /// Where to go.
+    pub target: TourStop,
+}
+
+/// `t1_msgs/action/NavigateTo` result: `bool success`, `string message`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct NavigateToResult {
+    /// Whether the target was reached.
+    pub success: bool,
+    /// Why not, on failure.
+    pub message: String,
+}
+
+/// `t1_msgs/action/NavigateTo` feedback: `float64 distance_left`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct NavigateToFeedback {
+    /// Straight-line distance to the target, metres.
+    pub distance_left: f64,
+}
+
+impl_message!(TourStop => "t1_msgs/msg/TourStop");
+
+define_service! {
+    /// `t1_msgs/srv/PlanTour`: plan the visit order of the map's targets from a start.
+    pub PlanTour: "t1_msgs/srv/PlanTour" { request: PlanTourRequest, response: PlanTourResponse }
+}
+
+define_action! {
+    /// `t1_msgs/action/NavigateTo`: drive to one target.
+    pub NavigateTo: "t1_msgs/action/NavigateTo" {
+        goal: NavigateToGoal, result: NavigateToResult, feedback: NavigateToFeedback
+    }
+}
+
+/// The control period of the navigation node, node (simulated) time.
+const CONTROL_PERIOD: Duration = Duration::from_millis(100);
+
+/// The robot parameters the nodes need, read from the launch parameters.
+fn robot_params(node: &Node) -> Result<ModelParams, topic_service::Error> {
+    let mut params = ModelParams::default();
+    params.robot.radius = node.declare_parameter("robot.radius", params.robot.radius)?;
+    params.robot.max_speed = node.declare_parameter("robot.max_speed", params.robot.max_speed)?;
+    params.robot.max_turn_rate =
+        node.declare_parameter("robot.max_turn_rate", params.robot.max_turn_rate)?;
+    Ok(params)
+}
+
+fn planar(p: &Point) -> Point2<f64> {
+    Point2::new(p.x, p.y)
+}
+
+/// The planner node's state: the map's grid and targets once `/map` arrived.
+#[derive(Default)]
+struct PlannerState {
+    grid: Option<(OccupancyGrid, Vec<Waypoint>)>,
+}
+
+/// `tour_planner`: problem generation and tour planning behind `/plan_tour`.
+struct TourPlannerNode {
+    _map: Subscription<KnownMapMsg>,
+    _service: Service<PlanTour>,
+    _problem: Rc<Publisher<StringMsg>>,
+}
+
+impl TourPlannerNode {
+    fn new(node: &Node, log: EventLog) -> Result<Self, topic_service::Error> {
+        let params = robot_params(node)?;
+        let state = Rc::new(RefCell::new(PlannerState::default()));
+        let keep = state.clone();
+        let map = node.create_subscription(MAP_TOPIC, Qos::latched(), move |m: &KnownMapMsg| {
+            let map = m.to_map();
+            keep.borrow_mut().grid = domain::grid(&map, params.robot.radius)
+                .ok()
+                .map(|grid| (grid, domain::targets(&map)));
+        })?;
+        let problem = Rc::new(node.create_publisher("/problem_instance", Qos::latched())?);
+        let publish = problem.clone();
+        let service = node.create_service::<PlanTour>("/plan_tour", move |request| {
+            let state = state.borrow();
+            let Some((grid, targets)) = &state.grid else {
+                return PlanTourResponse {
+                    message: "no map yet".to_owned(),
+                    ..PlanTourResponse::default()
+                };
+            };
+            let start = planar(&request.start.pose.position);
+            let planned = domain::problem(grid, start, targets).and_then(|problem| {
+                let pddl = domain::pddl_problem(&problem);
+                log.push("problem", json!({ "pddl": pddl }));
+                let _ = publish.publish(&StringMsg { data: pddl });
+                plan_tour(&problem).map(|plan| {
+                    plan.order
+                        .iter()
+                        .map(|&i| {
+                            let w = &problem.waypoints()[i];
+                            TourStop {
+                                name: w.name.clone(),
+                                position: Point {
+                                    x: w.position.x,
+                                    y: w.position.y,
+                                    z: 0.0,
+                                },
+                            }
+                        })
+                        .collect()
+                })
+            });
+            match planned {
+                Ok(tour) => PlanTourResponse {
+                    success: true,
+                    message: String::new(),
+                    tour,
+                },
+                Err(e) => PlanTourResponse {
+                    message: e.to_string(),
+                    ..PlanTourResponse::default()
+                },
+            }
+        })?;
+        Ok(TourPlannerNode {
+            _map: map,
+            _service: service,
+            _problem: problem,
+        })
+    }
+}
+
+/// Where the dispatcher stands.
+#[derive(Debug, Clone, PartialEq)]
+enum Dispatch {
+    /// Waiting for the first pose.
+    Idle,
+    /// Asked for the plan.
+    Planning,
+    /// Navigating to the tour's stops; `next` is the index of the stop being driven to.
+    Navigating { tour: Vec<TourStop>, next: usize },
+    /// Every stop reached.
+    Done,
+    /// Failed, with the reason.
+    Failed(String),
+}
+
+/// The dispatcher's state, shared with the implementation, which reports it.
+struct DispatchState {
+    dispatch: Dispatch,
+    visited: Vec<String>,
+}
+
+/// `plan_dispatcher`: asks for the plan, then dispatches one navigation goal per stop.
+struct DispatcherNode {
+    _pose: Subscription<PoseStamped>,
+    _planner: Rc<Client<PlanTour>>,
+    _navigation: Rc<ActionClient<NavigateTo>>,
+}
+
+/// Sends the goal of the stop `next` of `tour`, or finishes the tour.
+fn dispatch_next(
+    state: &Rc<RefCell<DispatchState>>,
+    navigation: &Rc<ActionClient<NavigateTo>>,
+    tour: Vec<TourStop>,
+    next: usize,
+) {
+    let Some(stop) = tour.get(next).cloned() else {
+        state.borrow_mut().dispatch = Dispatch::Done;
+        return;
+    };
+    state.borrow_mut().dispatch = Dispatch::Navigating {
+        tour: tour.clone(),
+        next,
+    };
+    let (done, client) = (state.clone(), navigation.clone());
+    let name = stop.name.clone();
+    let options = SendGoalOptions::<NavigateTo>::new().result(move |outcome| match outcome {
+        Ok(wrapped) if wrapped.code == GoalStatusCode::Succeeded => {
+            done.borrow_mut().visited.push(name);
+            dispatch_next(&done, &client, tour, next + 1);
+        }
+        Ok(wrapped) => {
+            done.borrow_mut().dispatch = Dispatch::Failed(format!(
+                "navigation to {name} ended {}: {}",
+                wrapped.code.name(),
+                wrapped.result.message
+            ))
+        }
+        Err(e) => {
+            done.borrow_mut().dispatch = Dispatch::Failed(format!("navigation to {name}: {e}"))
+        }
+    });
+    if let Err(e) = navigation.async_send_goal(&NavigateToGoal { target: stop }, options) {
+        state.borrow_mut().dispatch = Dispatch::Failed(format!("sending a goal: {e}"));
+    }
+}
+
+impl DispatcherNode {
+    fn new(node: &Node, state: Rc<RefCell<DispatchState>>) -> Result<Self, topic_service::Error> {
+        let planner = Rc::new(node.create_client::<PlanTour>("/plan_tour")?);
+        let navigation = Rc::new(node.create_action_client::<NavigateTo>("navigate_to")?);
+        let (client, actions) = (planner.clone(), navigation.clone());
+        let pose =
+            node.create_subscription("/pose", Qos::keep_last(10), move |m: &PoseStamped| {
+                if state.borrow().dispatch != Dispatch::Idle {
+                    return;
+                }
+                state.borrow_mut().dispatch = Dispatch::Planning;
+                let (planned, navigation) = (state.clone(), actions.clone());
+                let sent = client.async_send_request_with_callback(
+                    &PlanTourRequest { start: m.clone() },
+                    move |response: &PlanTourResponse| {
+                        if response.success {
+                            dispatch_next(&planned, &navigation, response.tour.clone(), 0);
+                        } else {
+                            planned.borrow_mut().dispatch =
+                                Dispatch::Failed(format!("planning failed: {}", response.message));
+                        }
+                    },
+                );
+                if let Err(e) = sent {
+                    state.borrow_mut().dispatch =
+                        Dispatch::Failed(format!("asking for a plan: {e}"));
+                }
+            })?;
+        Ok(DispatcherNode {
+            _pose: pose,
+            _planner: planner,
+            _navigation: navigation,
+        })
+    }
+}
+
+/// The navigation node's state: the grid, the latest pose, the goal being driven to.
+#[derive(Default)]
+struct NavigationState {
+    grid: Option<OccupancyGrid>,
+    pose: Option<sim::Pose2>,
+    goal: Option<(ServerGoalHandle<NavigateTo>, PathFollower)>,
+}
+
+/// `navigation`: the `navigate_to` action server following grid paths.
+struct NavigationNode {
+    _map: Subscription<KnownMapMsg>,
+    _pose: Subscription<PoseStamped>,
+    _server: ActionServer<NavigateTo>,
+    _timer: Timer,
+}
+
+impl NavigationNode {
+    fn new(node: &Node) -> Result<Self, topic_service::Error> {
+        let params = robot_params(node)?;
+        let pursuit = domain::pursuit(&params);
+        let state = Rc::new(RefCell::new(NavigationState::default()));
+        let keep = state.clone();
+        let map = node.create_subscription(MAP_TOPIC, Qos::latched(), move |m: &KnownMapMsg| {
+            keep.borrow_mut().grid = domain::grid(&m.to_map(), params.robot.radius).ok();
+        })?;
+        let keep = state.clone();
+        let pose =
+            node.create_subscription("/pose", Qos::keep_last(10), move |m: &PoseStamped| {
+                keep.borrow_mut().pose = Some(convert::planar(&m.pose));
+            })?;
+        let accepted = state.clone();
+        let server = node.create_action_server::<NavigateTo>(
+            "navigate_to",
+            |_, _| GoalResponse::AcceptAndExecute,
+            |_| CancelResponse::Accept,
+            move |handle| {
+                let mut state = accepted.borrow_mut();
+                let target = planar(&handle.goal().target.position);
+                let path = match (&state.grid, &state.pose) {
+                    (Some(grid), Some(pose)) => {
+                        plan_path(grid, pose.position, target, domain::SNAP_RINGS)
+                            .map_err(|e| e.to_string())
+                    }
+                    _ => Err("no map or pose yet".to_owned()),
+                };
+                match path.and_then(|p| PathFollower::new(p, pursuit).map_err(|e| e.to_string())) {
+                    Ok(follower) => state.goal = Some((handle, follower)),
+                    Err(message) => {
+                        let _ = handle.abort(NavigateToResult {
+                            success: false,
+                            message,
+                        });
+                    }
+                }
+            },
+        )?;
+        let cmd_vel: Publisher<TwistMsg> = node.create_publisher("/cmd_vel", Qos::keep_last(10))?;
+        let timer = node.create_timer(CONTROL_PERIOD, move || {
+            let mut state = state.borrow_mut();
+            let Some(pose) = state.pose else { return };
+            let Some((handle, follower)) = &mut state.goal else {
+                return;
+            };
+            let status = follower.step(&pose.isometry());
+            let left = nalgebra::distance(&pose.position, &planar(&handle.goal().target.position));
+            let command = match status {
+                FollowStatus::Driving(cmd) => Twist::new(cmd.linear, cmd.angular),
+                FollowStatus::Arrived => Twist::default(),
+            };
+            let mut twist = TwistMsg::default();
+            twist.linear.x = command.v;
+            twist.angular.z = command.omega;
+            let _ = cmd_vel.publish(&twist);
+            match status {
+                FollowStatus::Driving(_) => {
+                    let _ = handle.publish_feedback(&NavigateToFeedback {
+                        distance_left: left,
+                    });
+                }
+                FollowStatus::Arrived => {
+                    let _ = handle.succeed(NavigateToResult {
+                        success: true,
+                        message: String::new(),
+                    });
+                    state.goal = None;
+                }
+            }
+        })?;
+        Ok(NavigationNode {
+            _map: map,
+            _pose: pose,
+            _server: server,
+            _timer: timer,
+        })
+    }
+}
+
+/// The implementation: the three nodes in the launched executor, spun once per control
+/// period.
+pub struct TopicService {
+    executor: Executor,
+    _nodes: Vec<Node>,
+    state: Rc<RefCell<DispatchState>>,
+    _planner: TourPlannerNode,
+    _dispatcher: DispatcherNode,
+    _navigation: NavigationNode,
+}
+
+impl std::fmt::Debug for TopicService {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("TopicService")
+            .field("dispatch", &self.state.borrow().dispatch)
+            .finish_non_exhaustive()
+    }
+}
+
+impl TopicService {
+    /// Launches the nodes with the launch parameters; their topic traffic goes to `log`.
+    pub fn new(launch: Launch, log: EventLog) -> Result<Self, String> {
+        let Launch {
+            executor,
+            parameters,
+        } = launch;
+        let node = |name: &str| {
+            let options = parameters.iter().fold(NodeOptions::new(), |o, (k, v)| {
+                o.parameter_override(k, v.clone())
+            });
+            executor
+                .create_node_with_options(name, options)
+                .map_err(|e| e.to_string())
+        };
+        let state = Rc::new(RefCell::new(DispatchState {
+            dispatch: Dispatch::Idle,
+            visited: Vec::new(),
+        }));
+        let nodes = vec![
+            node("tour_planner")?,
+            node("plan_dispatcher")?,
+            node("navigation")?,
+        ];
+        let planner = TourPlannerNode::new(&nodes[0], log.clone()).map_err(|e| e.to_string())?;
+        let dispatcher =
+            DispatcherNode::new(&nodes[1], state.clone()).map_err(|e| e.to_string())?;
+        let navigation = NavigationNode::new(&nodes[2]).map_err(|e| e.to_string())?;
+        if log.is_recording() {
+            executor.set_tap(move |record| {
+                log.push(
+                    "topics",
+                    json!({
+                        "topic": record.topic,
+                        "type": record.type_name,
+                        "node": record.node,
+                    }),
+                )
+            });
+        }
+        Ok(TopicService {
+            executor,
+            _nodes: nodes,
+            state,
+            _planner: planner,
+            _dispatcher: dispatcher,
+            _navigation: navigation,
+        })
+    }
+}
+
+impl Implementation for TopicService {
+    fn step(&mut self) -> Progress {
+        if let Err(e) = self.executor.spin_some(usize::MAX) {
+            return Progress::Failed(e.to_string());
+        }
+        let state = self.state.borrow();
+        match &state.dispatch {
+            Dispatch::Done => Progress::Finished(Claim::VisitOrder(state.visited.clone())),
+            Dispatch::Failed(reason) => Progress::Failed(reason.clone()),
+            _ => Progress::Running,
+        }
+    }
+}
