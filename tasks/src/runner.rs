@@ -4,8 +4,8 @@
 //! calls the implementation's step and advances the simulator one control period (10 Hz),
 //! letting the scenario observe the ground truth after every physics step. The episode
 //! ends when the implementation finishes or gives up, or at the time limit; the runner
-//! then judges it: the implementation's failure, the time limit and collisions first,
-//! then the scenario's judgement of the claimed outcome.
+//! then judges it: the implementation's failure or the time limit, else the scenario's
+//! judgement of the claimed outcome, and any collision, each a reason of failure.
 //!
 //! With recording on, the MCAP holds the simulator's channels, the commands, and the
 //! implementation's events (tree status changes on `/events/bt`, topic traffic on
@@ -248,15 +248,18 @@ pub fn run(
         End::Finished(claim) => Some(claim),
         _ => None,
     });
-    let reason = match end {
-        End::Failed(reason) => Some(format!("the implementation gave up: {reason}")),
-        End::TimeLimit => Some(format!(
+    let mut reasons: Vec<String> = match end {
+        End::Failed(reason) => vec![format!("the implementation gave up: {reason}")],
+        End::TimeLimit => vec![format!(
             "the time limit of {} s was reached",
             scenario.time_limit()
-        )),
-        End::Finished(_) if collisions > 0 => Some(format!("{collisions} collision(s)")),
-        End::Finished(_) => judgement.reason,
+        )],
+        End::Finished(_) => judgement.reason.into_iter().collect(),
     };
+    if collisions > 0 {
+        reasons.push(format!("{collisions} collision(s)"));
+    }
+    let reason = (!reasons.is_empty()).then(|| reasons.join("; "));
     let recording = match observers.recorder {
         Some(recorder) => Some(recorder.finish()?.into_inner()),
         None => None,

@@ -101,8 +101,9 @@ fn a_stalled_actuator_is_survived_and_a_blocked_door_ends_with_a_reason() {
     let blocked = episode(Approach::StructuralBt, SEEDS[0], &options);
     assert!(!blocked.success);
     let reason = blocked.reason.expect("a reason");
+    assert!(reason.contains("time limit"), "{reason}");
     assert!(
-        reason.contains("collision") || reason.contains("time limit"),
+        blocked.collisions > 0 && reason.contains("collision"),
         "{reason}"
     );
 }
