@@ -86,11 +86,20 @@ impl Entry {
     }
 }
 
+/// A read-only view of one entry (see [`Blackboard::peek`]).
+pub(crate) struct EntryView<'a> {
+    pub(crate) value: Option<&'a dyn Any>,
+    pub(crate) declared: Option<TypeId>,
+    pub(crate) value_type: &'static str,
+}
+
 /// All entries of one tree, and which key means which entry in each scope.
 #[derive(Default)]
 pub struct Blackboard {
     entries: Vec<Entry>,
     scopes: Vec<HashMap<String, EntryId>>,
+    /// For each scope, the parent scope its keys fall through to (`_autoremap`).
+    autoremap: Vec<Option<usize>>,
 }
 
 impl fmt::Debug for Blackboard {
@@ -106,16 +115,44 @@ impl fmt::Debug for Blackboard {
 impl Blackboard {
     pub(crate) fn new_scope(&mut self) -> usize {
         self.scopes.push(HashMap::new());
+        self.autoremap.push(None);
         self.scopes.len() - 1
     }
 
-    pub(crate) fn lookup(&self, scope: usize, key: &str) -> Option<EntryId> {
-        self.scopes[scope].get(key).copied()
+    /// Makes the keys of `scope` that it does not define, except private ones (starting
+    /// with `_`), mean the keys of `parent` (BehaviorTree.CPP's `_autoremap`).
+    pub(crate) fn set_autoremap(&mut self, scope: usize, parent: usize) {
+        self.autoremap[scope] = Some(parent);
     }
 
-    /// The entry for `key` in `scope`, created (empty, untyped) if needed.
+    pub(crate) fn lookup(&self, scope: usize, key: &str) -> Option<EntryId> {
+        if let Some(root_key) = key.strip_prefix('@') {
+            return self.lookup(0, root_key);
+        }
+        match self.scopes[scope].get(key) {
+            Some(id) => Some(*id),
+            None => match self.autoremap[scope] {
+                Some(parent) if !key.starts_with('_') => self.lookup(parent, key),
+                _ => None,
+            },
+        }
+    }
+
+    /// The entry for `key` in `scope`, created (empty, untyped) if needed. `@key` is `key`
+    /// of the root scope; in an autoremapped scope, a new public key is created in the
+    /// parent scope.
     pub(crate) fn entry(&mut self, scope: usize, key: &str) -> EntryId {
+        if let Some(root_key) = key.strip_prefix('@') {
+            return self.entry(0, root_key);
+        }
         if let Some(id) = self.lookup(scope, key) {
+            return id;
+        }
+        if let Some(parent) = self.autoremap[scope]
+            && !key.starts_with('_')
+        {
+            let id = self.entry(parent, key);
+            self.alias(scope, key, id);
             return id;
         }
         self.entries.push(Entry {
@@ -129,6 +166,31 @@ impl Blackboard {
         let id = self.entries.len() - 1;
         self.scopes[scope].insert(key.to_owned(), id);
         id
+    }
+
+    /// What a script sees of an entry: its value (None if empty or removed), the
+    /// type a port declared for it, and the name of the type it holds.
+    pub(crate) fn peek(&self, id: EntryId) -> EntryView<'_> {
+        let e = &self.entries[id];
+        EntryView {
+            value: e.value.as_deref().filter(|_| !e.removed),
+            declared: e.declared.map(|d| d.type_id),
+            value_type: e.value_type,
+        }
+    }
+
+    /// Writes an entry through `write`, which gets its value slot (which may hold a value
+    /// of a removed entry, to reuse its allocation) and returns the name of the type it
+    /// stored; counts the write.
+    pub(crate) fn update<E>(
+        &mut self,
+        id: EntryId,
+        write: impl FnOnce(&mut Option<Box<dyn Any>>) -> Result<&'static str, E>,
+    ) -> Result<(), E> {
+        let e = &mut self.entries[id];
+        e.value_type = write(&mut e.value)?;
+        e.written();
+        Ok(())
     }
 
     /// Makes `key` in `scope` refer to an existing entry (SubTree remapping).
@@ -266,7 +328,20 @@ impl Blackboard {
         parse: Option<ParseFn>,
         f: impl FnOnce(&T) -> R,
     ) -> Result<R, BtErrorKind> {
-        self.entries[id].typed_mut(parse).map(|v| f(v))
+        let entry = &mut self.entries[id];
+        // A number a script wrote reads as text like BehaviorTree.CPP's `getInput<string>`
+        // (the check is a constant for every other `T`).
+        if TypeId::of::<T>() == TypeId::of::<String>()
+            && let Some(text) = entry
+                .value
+                .as_deref()
+                .filter(|_| !entry.removed)
+                .and_then(crate::script::number_text)
+        {
+            let text: &dyn Any = &text;
+            return Ok(f(text.downcast_ref::<T>().expect("T is String")));
+        }
+        entry.typed_mut(parse).map(|v| f(v))
     }
 
     /// Like [`Blackboard::with_value`], with the value mutable in place; not counted as a

@@ -6,17 +6,18 @@ use crate::controls::{
 };
 use crate::decorators::{
     Delay, EntryUpdated, ForceFailure, ForceSuccess, Inverter, KeepRunningUntilFailure, Loop,
-    Repeat, RetryUntilSuccessful, RunOnce, Timeout,
+    Precondition, Repeat, RetryUntilSuccessful, RunOnce, Timeout,
 };
 use crate::factory::{Factory, NodeModel};
 use crate::leaves::{
-    AlwaysFailure, AlwaysSuccess, SetBlackboard, Sleep, StatefulNode, UnsetBlackboard,
-    WasEntryUpdated,
+    AlwaysFailure, AlwaysSuccess, ScriptCondition, ScriptNode, SetBlackboard, Sleep, StatefulNode,
+    UnsetBlackboard, WasEntryUpdated,
 };
 use crate::node::{NodeKind, TreeNode};
 use crate::ports::{
     FromPortStr, entry_port, inout_port_or_text, input_port, input_port_any, output_port,
 };
+use crate::script::script_port;
 use crate::status::Status;
 
 /// The IDs of the built-in nodes, as BehaviorTree.CPP names them.
@@ -56,6 +57,9 @@ pub const BUILTIN_NODES: &[&str] = &[
     "WasEntryUpdated",
     "SkipUnlessUpdated",
     "WaitValueUpdate",
+    "Script",
+    "ScriptCondition",
+    "Precondition",
 ];
 
 fn simple<N: TreeNode + Default + 'static>(factory: &mut Factory, model: NodeModel) {
@@ -123,6 +127,7 @@ pub(crate) fn register_builtins(f: &mut Factory) {
     register_loop::<String>(f, "LoopString");
     register_loop::<bool>(f, "LoopBool");
     register_blackboard_nodes(f);
+    register_scripting(f);
 }
 
 fn register_switches(f: &mut Factory) {
@@ -186,4 +191,18 @@ fn register_blackboard_nodes(f: &mut Factory) {
         NodeModel::new("WaitValueUpdate", Decorator, entry()),
         |_| Ok(Box::new(EntryUpdated::new(Status::Running))),
     );
+}
+
+fn register_scripting(f: &mut Factory) {
+    use NodeKind::{Action, Condition, Decorator};
+    let code = || vec![script_port("code").described("the script")];
+    simple::<ScriptNode>(f, NodeModel::new("Script", Action, code()));
+    simple::<ScriptCondition>(f, NodeModel::new("ScriptCondition", Condition, code()));
+    let ports = vec![
+        script_port("if").described("the condition"),
+        input_port::<Status>("else")
+            .with_default("FAILURE")
+            .described("the status returned when the condition is false"),
+    ];
+    simple::<Precondition>(f, NodeModel::new("Precondition", Decorator, ports));
 }

@@ -21,6 +21,9 @@ pub struct TickCtx<'a> {
     pub(crate) scope: usize,
     pub(crate) rest: &'a mut [Slot],
     pub(crate) shared: &'a mut Shared,
+    /// Set by a node that halted itself in its tick (a `_while` that became false): the
+    /// Skipped it returns then leaves it Idle instead of keeping its status.
+    pub(crate) halted_self: bool,
 }
 
 impl std::fmt::Debug for TickCtx<'_> {
@@ -50,6 +53,7 @@ impl<'a> TickCtx<'a> {
             scope: slot.scope as usize,
             rest,
             shared,
+            halted_self: false,
         }
     }
 
@@ -133,7 +137,7 @@ impl<'a> TickCtx<'a> {
         }
     }
 
-    fn binding(&self, port: &str) -> Result<usize, BtError> {
+    pub(crate) fn binding(&self, port: &str) -> Result<usize, BtError> {
         let ports = &self.shared.ports[self.first_port..self.first_port + self.port_count];
         ports
             .iter()

@@ -15,6 +15,9 @@ pub struct NodeSpec {
     pub attributes: Vec<(String, String)>,
     /// Child elements.
     pub children: Vec<NodeSpec>,
+    /// Line and column of each attribute, in the order of `attributes` (empty when built
+    /// in code), so errors in a script name where its attribute is.
+    pub attribute_positions: Vec<(u32, u32)>,
     /// Where the element starts (line and column 0 when built in code).
     pub line: u32,
     /// Column of the element's start.
@@ -29,6 +32,7 @@ impl NodeSpec {
             name: None,
             attributes: Vec::new(),
             children: Vec::new(),
+            attribute_positions: Vec::new(),
             line: 0,
             column: 0,
         }
@@ -69,6 +73,15 @@ impl NodeSpec {
             .iter()
             .find(|(k, _)| k == key)
             .map(|(_, v)| v.as_str())
+    }
+
+    /// Line and column of attribute `key`; the element's own position when unknown.
+    pub fn attribute_position(&self, key: &str) -> (u32, u32) {
+        self.attributes
+            .iter()
+            .position(|(k, _)| k == key)
+            .and_then(|i| self.attribute_positions.get(i).copied())
+            .unwrap_or((self.line, self.column))
     }
 
     /// Number of nodes in this subtree of the description (SubTree contents not expanded).

@@ -102,6 +102,15 @@ pub enum BtErrorKind {
     /// larger than its number of children).
     #[error("{0}")]
     Logic(String),
+    /// A script failed: an undefined entry, a type mismatch, an operator applied to
+    /// values it does not take.
+    #[error("script `{script}`: {message}")]
+    Script {
+        /// The script's text.
+        script: String,
+        /// What went wrong.
+        message: String,
+    },
     /// An error of a user node.
     #[error("{0}")]
     Custom(Box<dyn std::error::Error + Send + Sync>),
@@ -207,6 +216,20 @@ pub enum LoadErrorKind {
     /// A tree includes itself through SubTrees.
     #[error("recursive SubTree: {0}")]
     RecursiveSubtree(String),
+    /// A script in an attribute does not parse.
+    #[error(
+        "attribute `{attribute}`: syntax error at column {column} of the script `{script}`: {message}"
+    )]
+    Script {
+        /// The attribute (`code`, `if`, `_skipIf`, ...).
+        attribute: String,
+        /// The script.
+        script: String,
+        /// The 1-based column in the script.
+        column: usize,
+        /// What is wrong.
+        message: String,
+    },
     /// A node builder refused its configuration.
     #[error("{0}")]
     Builder(String),

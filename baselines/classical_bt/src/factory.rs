@@ -7,12 +7,14 @@ use std::rc::Rc;
 
 use crate::blackboard::{Blackboard, Declared};
 use crate::clock::{Clock, SystemClock};
+use crate::conditions::{Conditioned, POST_CONDITIONS, PRE_CONDITIONS, is_condition};
 use crate::context::TickCtx;
 use crate::document::{NodeSpec, TreeDocument};
 use crate::error::{BtError, LoadError, LoadErrorKind, Position};
 use crate::leaves::{SimpleAction, SimpleCondition, StatefulAction, StatefulNode};
 use crate::node::{NodeKind, TreeNode};
-use crate::ports::{PortDecl, PortDirection, PortKind, blackboard_key};
+use crate::ports::{FromPortStr, PortDecl, PortDirection, PortKind, blackboard_key};
+use crate::script::{Enums, Script};
 use crate::status::Status;
 use crate::subtree::SubTreeNode;
 use crate::tree::{Binding, NodeInfo, PortBinding, Shared, Slot, Tree};
@@ -92,9 +94,6 @@ struct Registration {
 /// BehaviorTree.CPP v4 node types that this engine does not provide; loading them is an
 /// "unsupported" error rather than an unknown type.
 const UNSUPPORTED_NODES: &[&str] = &[
-    "Script",
-    "ScriptCondition",
-    "Precondition",
     "ManualSelector",
     "AsyncSequence",
     "AsyncFallback",
@@ -109,6 +108,7 @@ const UNSUPPORTED_NODES: &[&str] = &[
 pub struct Factory {
     registry: HashMap<String, Registration>,
     clock: Rc<dyn Clock>,
+    enums: Enums,
 }
 
 impl std::fmt::Debug for Factory {
@@ -131,6 +131,7 @@ impl Factory {
         let mut factory = Self {
             registry: HashMap::new(),
             clock: Rc::new(SystemClock::new()),
+            enums: Enums::default(),
         };
         crate::builtins::register_builtins(&mut factory);
         factory
@@ -139,6 +140,22 @@ impl Factory {
     /// Sets the clock given to the trees this factory builds.
     pub fn set_clock(&mut self, clock: Rc<dyn Clock>) {
         self.clock = clock;
+    }
+
+    /// Registers an enum name for scripts (BehaviorTree.CPP's `registerScriptingEnum`):
+    /// `name` then means `value` in every script of the trees built afterwards. Registering
+    /// a name again with another value is an error.
+    pub fn register_scripting_enum(&mut self, name: &str, value: i32) -> Result<(), LoadErrorKind> {
+        match self.enums.get(name) {
+            Some(&first) if first != value => Err(LoadErrorKind::Builder(format!(
+                "scripting enum `{name}` registered as {first} and again as {value}"
+            ))),
+            Some(_) => Ok(()),
+            None => {
+                Rc::make_mut(&mut self.enums).insert(name.to_owned(), value);
+                Ok(())
+            }
+        }
     }
 
     /// Registers (or replaces) a node type with a builder that makes one node instance.
@@ -301,12 +318,18 @@ impl Builder<'_> {
         parent: Option<usize>,
         parent_path: &str,
     ) -> Result<usize, LoadError> {
-        if let Some((key, _)) = spec.attributes.iter().find(|(k, _)| k.starts_with('_')) {
+        let reserved =
+            |k: &str| is_condition(k) || (k == "_autoremap" && spec.node_type == "SubTree");
+        if let Some((key, _)) = spec
+            .attributes
+            .iter()
+            .find(|(k, _)| k.starts_with('_') && !reserved(k))
+        {
             return Err(self.err(
                 spec,
                 LoadErrorKind::Unsupported(format!(
-                    "attribute `{key}` (BehaviorTree.CPP pre/post conditions and `_autoremap` \
-                     are not supported)"
+                    "attribute `{key}` (attributes starting with `_` are reserved; the \
+                     supported ones are the pre/post conditions and `_autoremap` on SubTree)"
                 )),
             ));
         }
@@ -327,6 +350,7 @@ impl Builder<'_> {
                 let (kind, node) = self.registered(spec, scope)?;
                 (kind, node, scope)
             };
+        let node = self.conditioned(spec, node, scope)?;
         self.slots.push(Slot {
             node,
             status: Status::Idle,
@@ -405,7 +429,7 @@ impl Builder<'_> {
             ));
         }
         for (key, _) in &spec.attributes {
-            if !model.ports.iter().any(|p| &p.name == key) {
+            if !is_condition(key) && !model.ports.iter().any(|p| &p.name == key) {
                 return Err(self.err(
                     spec,
                     LoadErrorKind::UnknownPort {
@@ -454,6 +478,11 @@ impl Builder<'_> {
         text: &str,
         scope: usize,
     ) -> Result<Binding, LoadError> {
+        if port.type_id == std::any::TypeId::of::<Script>() {
+            return self
+                .script(spec, &port.name, text, scope)
+                .map(|s| Binding::Value(Box::new(s)));
+        }
         if port.kind == PortKind::Key {
             let key = blackboard_key(text).unwrap_or(text.trim());
             let key = if key == "=" { port.name.as_str() } else { key };
@@ -532,7 +561,7 @@ impl Builder<'_> {
         }
         let scope = self.bb.new_scope();
         for (key, value) in &spec.attributes {
-            if key == "ID" {
+            if key == "ID" || key == "_autoremap" || is_condition(key) {
                 continue;
             }
             match blackboard_key(value) {
@@ -547,6 +576,83 @@ impl Builder<'_> {
                 }
             }
         }
+        if let Some(text) = spec.attribute("_autoremap") {
+            let on = bool::from_port_str(text).map_err(|reason| {
+                self.err(
+                    spec,
+                    LoadErrorKind::BadValue {
+                        port: "_autoremap".to_owned(),
+                        value: text.to_owned(),
+                        type_name: "bool",
+                        reason,
+                    },
+                )
+            })?;
+            if on {
+                self.bb.set_autoremap(scope, parent_scope);
+            }
+        }
         Ok(scope)
+    }
+
+    /// Parses the script of attribute `attribute` in `scope`.
+    fn script(
+        &mut self,
+        spec: &NodeSpec,
+        attribute: &str,
+        text: &str,
+        scope: usize,
+    ) -> Result<Script, LoadError> {
+        if blackboard_key(text).is_some() {
+            let (line, column) = spec.attribute_position(attribute);
+            return Err(LoadError {
+                position: self.doc.position(line, column),
+                kind: LoadErrorKind::Unsupported(format!(
+                    "a script read from the blackboard (`{attribute}=\"{text}\"`): scripts \
+                     are parsed when the tree is built, so they must be written out"
+                )),
+            });
+        }
+        Script::parse(text, &mut self.bb, scope, &self.factory.enums).map_err(|e| {
+            let (line, column) = spec.attribute_position(attribute);
+            LoadError {
+                position: self.doc.position(line, column),
+                kind: LoadErrorKind::Script {
+                    attribute: attribute.to_owned(),
+                    script: text.to_owned(),
+                    column: e.column_in(text),
+                    message: e.message,
+                },
+            }
+        })
+    }
+
+    /// Wraps `node` with the scripts of its pre- and post-condition attributes, if any.
+    fn conditioned(
+        &mut self,
+        spec: &NodeSpec,
+        node: Box<dyn TreeNode>,
+        scope: usize,
+    ) -> Result<Box<dyn TreeNode>, LoadError> {
+        if !spec.attributes.iter().any(|(k, _)| is_condition(k)) {
+            return Ok(node);
+        }
+        let mut parse = |names: [&str; 4]| -> Result<[Option<Script>; 4], LoadError> {
+            let mut scripts = [None, None, None, None];
+            for (slot, name) in scripts.iter_mut().zip(names) {
+                if let Some(text) = spec.attribute(name) {
+                    *slot = Some(self.script(spec, name, text, scope)?);
+                }
+            }
+            Ok(scripts)
+        };
+        let pre = parse(PRE_CONDITIONS)?;
+        let post = parse(POST_CONDITIONS)?;
+        Ok(Box::new(Conditioned {
+            inner: node,
+            pre,
+            post,
+            halt_error: None,
+        }))
     }
 }

@@ -57,12 +57,40 @@
 //!   `<Action ID="...">`, `name` attributes, ports as attributes (literals parsed into the
 //!   port's type, `{key}` and `{=}` blackboard pointers, defaults), `<SubTree ID=...>` with
 //!   explicit remapping (`port="{key}"` or a literal).
-//! - Rejected with an "unsupported" error, never ignored: scripting (`Script`,
-//!   `ScriptCondition`, `Precondition`), attributes starting with `_` (the pre- and
-//!   post-conditions `_skipIf`, `_while`, `_successIf`, `_onSuccess`, ..., and
-//!   `_autoremap`), `<TreeNodesModel>`, `<include>`, and the other BehaviorTree.CPP nodes
-//!   not listed above (ManualSelector, AsyncSequence, AsyncFallback, SubTreePlus,
-//!   PopFromQueue, TryCatch).
+//! - Scripting (BehaviorTree.CPP's scripting language, see below): Script, ScriptCondition
+//!   (`code`) and Precondition (`if`, `else`); the pre-conditions `_failureIf`,
+//!   `_successIf`, `_skipIf`, `_while` and post-conditions `_onSuccess`, `_onFailure`,
+//!   `_onHalted`, `_post` on any node; `_autoremap` on SubTree; enum names for scripts
+//!   ([`Factory::register_scripting_enum`]); [`script_port`] for scripts in custom nodes.
+//! - Rejected with an "unsupported" error, never ignored: a script read from the
+//!   blackboard (`code="{key}"`: scripts are parsed when the tree is built), other
+//!   attributes starting with `_`, `<TreeNodesModel>`, `<include>`, and the other
+//!   BehaviorTree.CPP nodes not listed above (ManualSelector, AsyncSequence, AsyncFallback,
+//!   SubTreePlus, PopFromQueue, TryCatch).
+//!
+//! # Scripts
+//!
+//! The language is BehaviorTree.CPP 4.8.2's, checked against it on thousands of random
+//! expressions (`tests/script_reference.rs`) and in conformance traces that print
+//! blackboard entries: assignment (`:=` creates an entry, `=` assigns an existing one,
+//! `+= -= *= /=`), arithmetic, comparison chains, `&& || !`, `& | ^ ~`, the ternary
+//! `?:`, parentheses, strings in single or double quotes joined with `..`, integers
+//! (also `0x..`), reals, `true`/`false`, registered enum names, keys (`@key` for the root
+//! tree), statements separated by `;`. Its typing is BehaviorTree.CPP's: arithmetic,
+//! comparisons and logic yield reals; an entry keeps the type of the port that declares it
+//! or of the first value a script assigns, and a later assignment converts without loss
+//! or is a tick error naming the script and the entry. BehaviorTree.CPP's grammar quirks
+//! are kept: `+ -` and `* /` group to the right (`2 - 3 - 4` is 3); one expression outside
+//! parentheses uses arithmetic, bitwise or `..` operators, not a mix; `&&` and `||` have one
+//! precedence and evaluate both sides; the ternary and assignments do not chain. Scripts
+//! are parsed once, when the tree is built: a syntax error is a load error with the file,
+//! line and column of the attribute and the column inside the script. Differences: an
+//! assignment whose left side is not an entry (`3 := 4`) is a load error (a tick error in
+//! BehaviorTree.CPP); assigning a value that does not convert to a port-declared type is
+//! an error when the script runs (BehaviorTree.CPP stores it and fails when the port is
+//! read); an `_onHalted` script's error is returned by the node's next tick, since a halt
+//! cannot fail. A node without condition attributes is not wrapped and costs nothing; a
+//! ScriptCondition comparing two numeric entries allocates nothing per tick.
 //!
 //! Differences from BehaviorTree.CPP that do not change results: the observer reports one
 //! change per tick result (BehaviorTree.CPP also reports the intermediate Running that a
@@ -124,6 +152,7 @@
 mod blackboard;
 mod builtins;
 mod clock;
+mod conditions;
 mod context;
 pub mod controls;
 pub mod decorators;
@@ -134,6 +163,7 @@ pub mod leaves;
 mod node;
 mod observer;
 mod ports;
+mod script;
 pub mod scripted;
 mod status;
 mod subtree;
@@ -153,6 +183,7 @@ pub use observer::{Observer, StatusChange};
 pub use ports::{
     FromPortStr, PortDecl, PortDirection, inout_port, input_port, input_port_of, output_port,
 };
+pub use script::script_port;
 pub use status::Status;
 pub use subtree::SubTreeNode;
 pub use tree::{NodeInfo, Tree};

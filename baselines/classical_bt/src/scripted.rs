@@ -133,3 +133,34 @@ pub fn trace_line(k: usize, events: &[ScriptEvent], status: Status) -> String {
     let _ = write!(line, " -> {status}");
     line
 }
+
+/// The root-blackboard keys that a trace prints after each tick: the words of the
+/// `trace_entries` attribute of the document's `<root>` element (none if it has none or
+/// the text is not XML).
+pub fn traced_entries(xml: &str) -> Vec<String> {
+    roxmltree::Document::parse(xml)
+        .ok()
+        .and_then(|doc| {
+            doc.root_element()
+                .attribute("trace_entries")
+                .map(|keys| keys.split_whitespace().map(str::to_owned).collect())
+        })
+        .unwrap_or_default()
+}
+
+/// The end of a trace line that shows entries: ` | KEY=VALUE ...` with each entry of the
+/// root blackboard as BehaviorTree.CPP converts it to a string, `-` when it does not exist
+/// or has no value (empty when `keys` is empty).
+pub fn entries_suffix(tree: &mut Tree, keys: &[String]) -> String {
+    let mut out = String::new();
+    if keys.is_empty() {
+        return out;
+    }
+    out.push_str(" |");
+    let board = tree.blackboard();
+    for key in keys {
+        let value = board.value_text(key).unwrap_or_else(|| "-".to_owned());
+        let _ = write!(out, " {key}={value}");
+    }
+    out
+}

@@ -100,6 +100,8 @@ pub(crate) fn tick_slot(
     let status = slot.node.tick(&mut ctx)?;
     match status {
         Status::Idle => return Err(ctx.error(BtErrorKind::ReturnedIdle)),
+        // A node that halted itself is Idle, as after any halt.
+        Status::Skipped if ctx.halted_self => set_status(slot, uid, Status::Idle, shared),
         // A skipped node keeps its status; only its parent learns that it was skipped.
         Status::Skipped => {}
         _ => set_status(slot, uid, status, shared),

@@ -1,23 +1,29 @@
 //! Conformance with BehaviorTree.CPP: every `tests/conformance/NAME.xml` is ticked 10
 //! times with scripted leaves, and the trace must equal the committed `NAME.trace`, which
 //! BehaviorTree.CPP 4.8.2 itself produced through `tests/conformance/btcpp_trace.py` (the
-//! folder's README has the command that regenerates them all). No Python runs here.
+//! folder's README has the command that regenerates them all). A case whose `<root>` has
+//! `trace_entries="KEY ..."` also prints those blackboard entries after each tick. No
+//! Python runs here.
 
 use std::path::Path;
 
 use classical_bt::Factory;
-use classical_bt::scripted::{ScriptLog, register_scripted_leaves, trace_line};
+use classical_bt::scripted::{
+    ScriptLog, entries_suffix, register_scripted_leaves, trace_line, traced_entries,
+};
 
 fn trace(xml: &str, source: &str, ticks: usize) -> String {
     let log = ScriptLog::default();
     let mut factory = Factory::new();
     register_scripted_leaves(&mut factory, &log);
     let mut tree = factory.build_from_xml(xml, source).unwrap();
+    let keys = traced_entries(xml);
     let mut out = String::new();
     for k in 1..=ticks {
         log.borrow_mut().clear();
         let status = tree.tick_once().unwrap();
         out.push_str(&trace_line(k, &log.borrow(), status));
+        out.push_str(&entries_suffix(&mut tree, &keys));
         out.push('\n');
     }
     out

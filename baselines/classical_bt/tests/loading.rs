@@ -95,9 +95,9 @@ fn subtree_errors_unknown_and_recursive() {
 #[test]
 fn unsupported_features_are_rejected_by_name() {
     for body in [
-        "<Script code=\"x:=1\"/>",
-        "<AlwaysSuccess _skipIf=\"x\"/>",
-        "<Precondition if=\"x\" else=\"FAILURE\"><AlwaysSuccess/></Precondition>",
+        "<Script code=\"{code}\"/>",
+        "<AlwaysSuccess _description=\"x\"/>",
+        "<Sequence _autoremap=\"true\"><AlwaysSuccess/></Sequence>",
         "<AsyncSequence><AlwaysSuccess/></AsyncSequence>",
     ] {
         let err = load_err(&wrap(body));
@@ -160,6 +160,7 @@ fn xml_round_trips_through_the_writer() {
             NodeSpec {
                 line: 0,
                 column: 0,
+                attribute_positions: Vec::new(),
                 children: s.children.iter().map(spec).collect(),
                 ..s.clone()
             }

@@ -2,14 +2,15 @@
 //! of ticks of a tree that uses every kind of built-in control node and decorator, ports
 //! read from literals and from the blackboard, and an observer; and of a tree of the
 //! switch, loop and blackboard nodes (LoopString is left out: each item it takes is a new
-//! `String`).
+//! `String`); and of scripts on numbers: a ScriptCondition comparing two entries, Script
+//! assignments, pre/post-condition attributes and Precondition (string scripts allocate).
 // A counting allocator has to implement the unsafe GlobalAlloc trait.
 #![allow(unsafe_code)]
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
-use classical_bt::{Factory, Status, input_port, output_port};
+use classical_bt::{Factory, Status, Tree, input_port, output_port};
 
 struct Counting;
 
@@ -36,6 +37,20 @@ unsafe impl GlobalAlloc for Counting {
 
 #[global_allocator]
 static GLOBAL: Counting = Counting;
+
+/// Ticks `tree` 20 times to warm up, then 5000 times: the allocations of those 5000 ticks
+/// and how many returned Success.
+fn steady_state(tree: &mut Tree) -> (usize, usize) {
+    for _ in 0..20 {
+        tree.tick_once().unwrap();
+    }
+    let before = allocations();
+    let mut successes = 0;
+    for _ in 0..5000 {
+        successes += usize::from(tree.tick_once().unwrap() == Status::Success);
+    }
+    (allocations() - before, successes)
+}
 
 #[test]
 fn steady_state_ticks_do_not_allocate() {
@@ -105,18 +120,30 @@ fn steady_state_ticks_of_the_loop_switch_and_blackboard_nodes_do_not_allocate() 
       </BehaviorTree>
     </root>"#;
     let mut tree = Factory::new().build_from_xml(xml, "alloc").unwrap();
-    for _ in 0..20 {
-        tree.tick_once().unwrap();
-    }
-    let before = allocations();
-    let mut successes = 0;
-    for _ in 0..5000 {
-        successes += usize::from(tree.tick_once().unwrap() == Status::Success);
-    }
-    let after = allocations();
-    assert_eq!(after - before, 0, "allocations during steady-state ticking");
+    let (allocated, successes) = steady_state(&mut tree);
+    assert_eq!(allocated, 0, "allocations during steady-state ticking");
     assert!(
         successes > 500,
         "the tree went round: {successes} successes"
     );
+}
+
+#[test]
+fn scripts_on_numbers_and_conditions_do_not_allocate() {
+    let xml = r#"<root BTCPP_format="4">
+      <BehaviorTree ID="Main">
+        <Sequence>
+          <RunOnce><Script code="a := 0; b := 2.5; n := 0"/></RunOnce>
+          <ScriptCondition code="a &lt;= b"/>
+          <Script code="a = a &lt; 2 ? a + 1 : 0; n += 1" _post="b = b"/>
+          <AlwaysSuccess _skipIf="a == 2" _failureIf="b &lt; 0"/>
+          <Precondition if="a != 1 &amp;&amp; n &gt; 0" else="SKIPPED"><AlwaysSuccess/></Precondition>
+        </Sequence>
+      </BehaviorTree>
+    </root>"#;
+    let mut tree = Factory::new().build_from_xml(xml, "alloc").unwrap();
+    let (allocated, successes) = steady_state(&mut tree);
+    assert_eq!(allocated, 0, "allocations while ticking scripts");
+    assert_eq!(successes, 5000);
+    assert_eq!(tree.blackboard().get::<i64>("n").unwrap(), 5020);
 }

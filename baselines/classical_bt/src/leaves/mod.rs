@@ -1,6 +1,8 @@
 //! Leaf nodes: actions and conditions, written as closures or small trait impls.
 
 mod always;
+mod script_condition;
+mod script_node;
 mod set_blackboard;
 mod simple_action;
 mod simple_condition;
@@ -10,6 +12,8 @@ mod unset_blackboard;
 mod was_entry_updated;
 
 pub use always::{AlwaysFailure, AlwaysSuccess};
+pub use script_condition::ScriptCondition;
+pub use script_node::ScriptNode;
 pub use set_blackboard::SetBlackboard;
 pub use simple_action::SimpleAction;
 pub use simple_condition::SimpleCondition;

@@ -17,7 +17,10 @@ struct Reader<'a> {
 
 impl Reader<'_> {
     fn pos(&self, node: roxmltree::Node<'_, '_>) -> (u32, u32) {
-        let offset = node.range().start;
+        self.pos_at(node.range().start)
+    }
+
+    fn pos_at(&self, offset: usize) -> (u32, u32) {
         let line = self.line_starts.partition_point(|&s| s <= offset);
         let start = self.line_starts[line - 1];
         let column = self.text[start..offset].chars().count() + 1;
@@ -65,9 +68,12 @@ impl Reader<'_> {
             match attr.name() {
                 "name" => spec.name = Some(attr.value().to_owned()),
                 "ID" if node_type != "SubTree" => {}
-                key => spec
-                    .attributes
-                    .push((key.to_owned(), attr.value().to_owned())),
+                key => {
+                    spec.attributes
+                        .push((key.to_owned(), attr.value().to_owned()));
+                    spec.attribute_positions
+                        .push(self.pos_at(attr.range().start));
+                }
             }
         }
         for child in self.element_children(el) {

@@ -13,7 +13,10 @@ list is used up. One line is printed per root tick:
     tick K: EVENTS -> STATUS
 
 where EVENTS lists, in order, `NAME:LETTER` for every tick of a scripted leaf and `~NAME`
-for every halt of a running one. This is what classical_bt's `scripted` module and
+for every halt of a running one. If the <root> element has an attribute
+`trace_entries="KEY KEY ..."`, each line ends with ` | KEY=VALUE ...`: those entries of the
+root blackboard after the tick, as BehaviorTree.CPP converts them to strings (`-` for an
+entry that does not exist or has no value). This is what classical_bt's `scripted` module and
 `harness bt trace` print for the same tree, so the two engines can be compared line by line.
 
 Needs Python 3.11 and `behaviortreepy==0.1.4` (the binding of BehaviorTree.CPP 4.8.2):
@@ -72,9 +75,20 @@ def scripts_of(root):
     return scripts
 
 
+def entry_text(board, key):
+    """The entry as BehaviorTree.CPP converts it to a string, or `-`."""
+    if key not in board.get_keys():
+        return "-"
+    try:
+        return board.get_string(key)
+    except RuntimeError:
+        return "-"
+
+
 def run(xml_text, ticks):
     """The trace lines of `ticks` root ticks of the tree."""
     root = ET.fromstring(xml_text)
+    traced = root.attrib.pop("trace_entries", "").split()
     scripts = scripts_of(root)
     used = {name: 0 for name in scripts}
     events = []
@@ -98,7 +112,11 @@ def run(xml_text, ticks):
     for k in range(1, ticks + 1):
         events.clear()
         status = tree.tick_once()
-        lines.append(" ".join([f"tick {k}:", *events, f"-> {PRINTED[status]}"]))
+        line = " ".join([f"tick {k}:", *events, f"-> {PRINTED[status]}"])
+        if traced:
+            board = tree.root_blackboard()
+            line += " | " + " ".join(f"{key}={entry_text(board, key)}" for key in traced)
+        lines.append(line)
     return lines
 
 
