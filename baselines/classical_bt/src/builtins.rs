@@ -1,8 +1,8 @@
 //! Registration of the built-in nodes under their BehaviorTree.CPP names.
 
 use crate::controls::{
-    CASE_PORTS, Fallback, IfThenElse, Parallel, ParallelAll, ReactiveFallback, ReactiveSequence,
-    Sequence, SequenceWithMemory, Switch, WhileDoElse,
+    AsyncFallback, AsyncSequence, CASE_PORTS, Fallback, IfThenElse, Parallel, ParallelAll,
+    ReactiveFallback, ReactiveSequence, Sequence, SequenceWithMemory, Switch, WhileDoElse,
 };
 use crate::decorators::{
     Delay, EntryUpdated, ForceFailure, ForceSuccess, Inverter, KeepRunningUntilFailure, Loop,
@@ -29,6 +29,8 @@ pub const BUILTIN_NODES: &[&str] = &[
     "SequenceWithMemory",
     "Fallback",
     "ReactiveFallback",
+    "AsyncSequence",
+    "AsyncFallback",
     "Parallel",
     "ParallelAll",
     "IfThenElse",
@@ -73,6 +75,8 @@ pub(crate) fn register_builtins(f: &mut Factory) {
     simple::<AlwaysFailure>(f, m("AlwaysFailure", Action, vec![]));
     simple::<Sequence>(f, m("Sequence", Control, vec![]));
     simple::<ReactiveSequence>(f, m("ReactiveSequence", Control, vec![]));
+    simple::<AsyncSequence>(f, m("AsyncSequence", Control, vec![]));
+    simple::<AsyncFallback>(f, m("AsyncFallback", Control, vec![]));
     simple::<SequenceWithMemory>(f, m("SequenceWithMemory", Control, vec![]));
     simple::<Fallback>(f, m("Fallback", Control, vec![]));
     simple::<ReactiveFallback>(f, m("ReactiveFallback", Control, vec![]));

@@ -93,14 +93,7 @@ struct Registration {
 
 /// BehaviorTree.CPP v4 node types that this engine does not provide; loading them is an
 /// "unsupported" error rather than an unknown type.
-const UNSUPPORTED_NODES: &[&str] = &[
-    "ManualSelector",
-    "AsyncSequence",
-    "AsyncFallback",
-    "SubTreePlus",
-    "PopFromQueue",
-    "TryCatch",
-];
+const UNSUPPORTED_NODES: &[&str] = &["ManualSelector", "SubTreePlus", "PopFromQueue", "TryCatch"];
 
 /// A registry of node builders. [`Factory::new`] registers the built-in nodes under their
 /// BehaviorTree.CPP names; users register their own actions and conditions, then build

@@ -41,7 +41,9 @@
 //!   WhileDoElse condition is an error.
 //! - Controls: Sequence, ReactiveSequence, SequenceWithMemory, Fallback, ReactiveFallback,
 //!   Parallel (`success_count`, `failure_count`), ParallelAll (`max_failures`),
-//!   IfThenElse, WhileDoElse, Switch2 .. Switch6 (`variable`, `case_N`).
+//!   IfThenElse, WhileDoElse, Switch2 .. Switch6 (`variable`, `case_N`), AsyncSequence
+//!   and AsyncFallback (a Sequence or Fallback that returns Running with a wake-up after a
+//!   child that finished in one tick, so that reactive ancestors re-check in between).
 //! - Decorators: Inverter, ForceSuccess, ForceFailure, RetryUntilSuccessful
 //!   (`num_attempts`), Repeat (`num_cycles`), KeepRunningUntilFailure, RunOnce
 //!   (`then_skip`, default true), Timeout (`msec`), Delay (`delay_msec`), LoopInt,
@@ -64,9 +66,10 @@
 //!   ([`Factory::register_scripting_enum`]); [`script_port`] for scripts in custom nodes.
 //! - Rejected with an "unsupported" error, never ignored: a script read from the
 //!   blackboard (`code="{key}"`: scripts are parsed when the tree is built), other
-//!   attributes starting with `_`, `<TreeNodesModel>`, `<include>`, and the other
-//!   BehaviorTree.CPP nodes not listed above (ManualSelector, AsyncSequence, AsyncFallback,
-//!   SubTreePlus, PopFromQueue, TryCatch).
+//!   attributes starting with `_`, `<TreeNodesModel>`, `<include>`, and the
+//!   BehaviorTree.CPP nodes that its `BehaviorTreeFactory` does not register by default
+//!   (ManualSelector, SubTreePlus, PopFromQueue, TryCatch). Every node that BehaviorTree.CPP
+//!   4.8.2's factory registers by default is provided.
 //!
 //! # Scripts
 //!

@@ -98,7 +98,7 @@ fn unsupported_features_are_rejected_by_name() {
         "<Script code=\"{code}\"/>",
         "<AlwaysSuccess _description=\"x\"/>",
         "<Sequence _autoremap=\"true\"><AlwaysSuccess/></Sequence>",
-        "<AsyncSequence><AlwaysSuccess/></AsyncSequence>",
+        "<ManualSelector><AlwaysSuccess/></ManualSelector>",
     ] {
         let err = load_err(&wrap(body));
         assert!(err.to_string().contains("unsupported"), "{body}: {err}");

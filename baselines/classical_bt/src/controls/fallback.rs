@@ -16,18 +16,27 @@ use crate::status::Status;
 ///
 /// Halting it halts the running child and restarts it from the first child. Skipped
 /// children are counted as in [`crate::controls::Sequence`].
+///
+/// `Fallback<true>` is [`AsyncFallback`].
 #[derive(Debug, Default, Clone)]
-pub struct Fallback {
+pub struct Fallback<const ASYNC: bool = false> {
     current: usize,
     skipped: usize,
 }
 
-impl TreeNode for Fallback {
+/// BehaviorTree.CPP's AsyncFallback: a [`Fallback`] that, when a child that was Idle
+/// finishes with Failure in one tick and more children follow, returns Running with a
+/// wake-up (so the tree ticks it again at once, and reactive ancestors re-check their
+/// conditions in between) instead of ticking the next child in the same tick.
+pub type AsyncFallback = Fallback<true>;
+
+impl<const ASYNC: bool> TreeNode for Fallback<ASYNC> {
     fn tick(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
         if ctx.status() == Status::Idle {
             self.skipped = 0;
         }
         while self.current < ctx.child_count() {
+            let was_idle = ASYNC && ctx.child_status(self.current) == Status::Idle;
             match ctx.tick_child(self.current)? {
                 Status::Running => return Ok(Status::Running),
                 Status::Success => {
@@ -39,7 +48,13 @@ impl TreeNode for Fallback {
                     self.current += 1;
                     self.skipped += 1;
                 }
-                _ => self.current += 1,
+                _ => {
+                    self.current += 1;
+                    if was_idle && self.current < ctx.child_count() {
+                        ctx.emit_wake_up();
+                        return Ok(Status::Running);
+                    }
+                }
             }
         }
         let all_skipped = self.skipped == ctx.child_count();

@@ -11,13 +11,13 @@ mod sequence_with_memory;
 mod switch;
 mod while_do_else;
 
-pub use fallback::Fallback;
+pub use fallback::{AsyncFallback, Fallback};
 pub use if_then_else::IfThenElse;
 pub use parallel::Parallel;
 pub use parallel_all::ParallelAll;
 pub use reactive_fallback::ReactiveFallback;
 pub use reactive_sequence::ReactiveSequence;
-pub use sequence::Sequence;
+pub use sequence::{AsyncSequence, Sequence};
 pub use sequence_with_memory::SequenceWithMemory;
 pub(crate) use switch::CASE_PORTS;
 pub use switch::Switch;

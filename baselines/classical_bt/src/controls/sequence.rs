@@ -17,18 +17,27 @@ use crate::status::Status;
 /// Halting it halts the running child and restarts it from the first child. The count of
 /// skipped children starts over only when the Sequence starts from Idle (as in
 /// BehaviorTree.CPP, where a Sequence re-ticked after a Failure without a reset keeps it).
+///
+/// `Sequence<true>` is [`AsyncSequence`].
 #[derive(Debug, Default, Clone)]
-pub struct Sequence {
+pub struct Sequence<const ASYNC: bool = false> {
     current: usize,
     skipped: usize,
 }
 
-impl TreeNode for Sequence {
+/// BehaviorTree.CPP's AsyncSequence: a [`Sequence`] that, when a child that was Idle
+/// finishes with Success in one tick and more children follow, returns Running with a
+/// wake-up (so the tree ticks it again at once, and reactive ancestors re-check their
+/// conditions in between) instead of ticking the next child in the same tick.
+pub type AsyncSequence = Sequence<true>;
+
+impl<const ASYNC: bool> TreeNode for Sequence<ASYNC> {
     fn tick(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
         if ctx.status() == Status::Idle {
             self.skipped = 0;
         }
         while self.current < ctx.child_count() {
+            let was_idle = ASYNC && ctx.child_status(self.current) == Status::Idle;
             match ctx.tick_child(self.current)? {
                 Status::Running => return Ok(Status::Running),
                 Status::Failure => {
@@ -40,7 +49,13 @@ impl TreeNode for Sequence {
                     self.current += 1;
                     self.skipped += 1;
                 }
-                _ => self.current += 1,
+                _ => {
+                    self.current += 1;
+                    if was_idle && self.current < ctx.child_count() {
+                        ctx.emit_wake_up();
+                        return Ok(Status::Running);
+                    }
+                }
             }
         }
         let all_skipped = self.skipped == ctx.child_count();
