@@ -100,6 +100,7 @@ impl<'a> TickCtx<'a> {
         self.child_count
     }
 
+    #[inline]
     fn child_uid(&self, index: usize) -> usize {
         assert!(index < self.child_count, "child index {index} out of range");
         self.shared.children[self.first_child + index] as usize
@@ -112,6 +113,7 @@ impl<'a> TickCtx<'a> {
     }
 
     /// Ticks child `index` and returns its status.
+    #[inline]
     pub fn tick_child(&mut self, index: usize) -> Result<Status, BtError> {
         let c = self.child_uid(index);
         let (slot, rest) = self.rest[c - self.uid - 1..]
@@ -122,6 +124,7 @@ impl<'a> TickCtx<'a> {
 
     /// Halts child `index` if it is Running (with its running descendants) and resets it to
     /// Idle, like BehaviorTree.CPP's `haltChild`.
+    #[inline]
     pub fn halt_child(&mut self, index: usize) {
         let c = self.child_uid(index);
         let (slot, rest) = self.rest[c - self.uid - 1..]

@@ -73,6 +73,7 @@ pub(crate) struct Shared {
     pub(crate) wake_up: bool,
 }
 
+#[inline]
 fn set_status(slot: &mut Slot, uid: usize, new: Status, shared: &mut Shared) {
     if slot.status != new {
         let previous = slot.status;
@@ -109,20 +110,28 @@ pub(crate) fn tick_slot(
     Ok(status)
 }
 
+/// Halts node `uid` if it is Running (its running descendants first) and resets it to
+/// Idle. The check is inlined into the callers, so resetting children that already
+/// finished (the common case) costs no call.
+#[inline]
 pub(crate) fn halt_slot(uid: usize, slot: &mut Slot, rest: &mut [Slot], shared: &mut Shared) {
     if slot.status == Status::Running {
-        let first = slot.first_child as usize;
-        for k in 0..slot.child_count as usize {
-            let c = shared.children[first + k] as usize;
-            let (child, child_rest) = rest[c - uid - 1..]
-                .split_first_mut()
-                .expect("child slot exists");
-            halt_slot(c, child, child_rest, shared);
-        }
-        let mut ctx = TickCtx::new(uid, slot, rest, shared);
-        slot.node.halt(&mut ctx);
+        halt_running(uid, slot, rest, shared);
     }
     set_status(slot, uid, Status::Idle, shared);
+}
+
+fn halt_running(uid: usize, slot: &mut Slot, rest: &mut [Slot], shared: &mut Shared) {
+    let first = slot.first_child as usize;
+    for k in 0..slot.child_count as usize {
+        let c = shared.children[first + k] as usize;
+        let (child, child_rest) = rest[c - uid - 1..]
+            .split_first_mut()
+            .expect("child slot exists");
+        halt_slot(c, child, child_rest, shared);
+    }
+    let mut ctx = TickCtx::new(uid, slot, rest, shared);
+    slot.node.halt(&mut ctx);
 }
 
 /// A behavior tree ready to tick. Build one with [`crate::Factory`].
