@@ -38,23 +38,27 @@ impl<const ASYNC: bool> TreeNode for Sequence<ASYNC> {
         }
         while self.current < ctx.child_count() {
             let was_idle = ASYNC && ctx.child_status(self.current) == Status::Idle;
-            match ctx.tick_child(self.current)? {
+            let status = ctx.tick_child(self.current)?;
+            // The common case first, with one comparison.
+            if status == Status::Success {
+                self.current += 1;
+                if was_idle && self.current < ctx.child_count() {
+                    ctx.emit_wake_up();
+                    return Ok(Status::Running);
+                }
+                continue;
+            }
+            match status {
                 Status::Running => return Ok(Status::Running),
                 Status::Failure => {
                     ctx.reset_children();
                     self.current = 0;
                     return Ok(Status::Failure);
                 }
-                Status::Skipped => {
+                _ => {
+                    // Skipped (Idle is refused by the engine).
                     self.current += 1;
                     self.skipped += 1;
-                }
-                _ => {
-                    self.current += 1;
-                    if was_idle && self.current < ctx.child_count() {
-                        ctx.emit_wake_up();
-                        return Ok(Status::Running);
-                    }
                 }
             }
         }
