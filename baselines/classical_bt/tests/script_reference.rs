@@ -129,7 +129,8 @@ fn ours(script: &str) -> String {
 
 #[test]
 fn random_expressions_evaluate_as_in_behaviortree_cpp() {
-    let python = pyvenv::python_with(&["behaviortreepy==0.1.4"]).unwrap_or_else(|e| panic!("{e}"));
+    let python = test_support::pyvenv::python_with(&["behaviortreepy==0.1.4"])
+        .unwrap_or_else(|e| panic!("{e}"));
     let mut generator = Gen(0x5eed_2026);
     let scripts: Vec<String> = (0..2000)
         .map(|_| format!("{PRELUDE}r := {}", generator.expr(2)))
