@@ -152,7 +152,10 @@
 //! nothing (`tests/zero_alloc.rs`). SKIPPED changed the instructions per tick of these
 //! shapes by -0.6 % (a) and +2.2 % (c); the counts, and why a debug-built `harness bt
 //! bench` used to report more than this benchmark, are in the workspace's
-//! `docs/results.md` (issue 13).
+//! `docs/results.md` (issue 13). Scripts add nothing to nodes without condition
+//! attributes; ticking against BehaviorTree.CPP 4.8.2 on shapes (a) and (c), about 20
+//! times fewer nanoseconds per node-tick (`benches/btcpp_speed.py`), is in
+//! `docs/results.md` (issue 20).
 #![deny(missing_docs)]
 
 mod blackboard;

@@ -110,6 +110,9 @@ fn syntax_errors_name_file_line_column_and_position_in_the_script() {
         ("a = b = 1", 7, "cannot be chained"),
         ("3 := 4", 1, "must be a blackboard entry"),
     ];
+    let deep = format!("x := {}1{}", "(".repeat(5000), ")".repeat(5000));
+    let minus = format!("x := {}1", "-".repeat(150));
+    let long = format!("x := 1{}", " + 1".repeat(5000));
     for (code, column, message) in cases {
         let xml = wrap(&format!(
             "<Sequence>\n      <Script name=\"s\" code=\"{code}\"/></Sequence>"
@@ -134,6 +137,20 @@ fn syntax_errors_name_file_line_column_and_position_in_the_script() {
         assert_eq!(*at, column, "{code}: {err}");
         assert!(m.contains(message), "{code}: {m}");
     }
+    let deep_paren = format!("x := {}1{}", "(".repeat(300), ")".repeat(300));
+    for (code, message) in [
+        (deep, "tokens"),
+        (deep_paren, "levels deep"),
+        (long, "tokens"),
+    ] {
+        let err = Factory::new()
+            .build_from_xml(&wrap(&format!("<Script code=\"{code}\"/>")), "t.xml")
+            .unwrap_err();
+        assert!(err.to_string().contains(message), "{err}");
+    }
+    let mut tree = build(&format!("<Script code=\"{minus}\"/>"));
+    tree.tick_once().unwrap();
+    assert_eq!(text(&mut tree, "x"), "1.000000");
     let err = Factory::new()
         .build_from_xml(&wrap("<AlwaysSuccess _failureIf=\"x ==\"/>"), "t.xml")
         .unwrap_err();

@@ -26,7 +26,14 @@ struct Parser<'a, R> {
     names: &'a mut R,
     /// The operator group the current expression uses, once it has used one.
     group: Option<Group>,
+    /// How deeply parentheses, ternaries and prefix operators are nested here.
+    depth: usize,
 }
+
+/// The deepest nesting a script may have, and its most tokens, so that parsing and
+/// evaluating it cannot overflow the stack.
+const MAX_DEPTH: usize = 200;
+const MAX_TOKENS: usize = 2000;
 
 /// The operator groups of BehaviorTree.CPP's grammar: one expression (outside
 /// parentheses) uses operators of one group only.
@@ -49,12 +56,19 @@ pub(crate) fn parse_statements<R: Resolve>(
     if tokens.is_empty() {
         return Err(SyntaxError::new(0, "empty script"));
     }
+    if let Some(token) = tokens.get(MAX_TOKENS) {
+        return Err(SyntaxError::new(
+            token.at,
+            format!("a script may have at most {MAX_TOKENS} tokens"),
+        ));
+    }
     let mut p = Parser {
         tokens,
         pos: 0,
         end,
         names,
         group: None,
+        depth: 0,
     };
     let mut statements = vec![p.nested()?];
     while p.pos < tokens.len() {
@@ -291,7 +305,7 @@ impl<R: Resolve> Parser<'_, R> {
             _ => return self.atom(),
         };
         self.grouped(group)?;
-        let operand = self.prefix()?;
+        let operand = self.deeper(Self::prefix)?;
         Ok(Expr::Unary(op, Box::new(operand)))
     }
 
@@ -299,9 +313,23 @@ impl<R: Resolve> Parser<'_, R> {
     /// use another operator group.
     fn nested(&mut self) -> Result<Expr, SyntaxError> {
         let outer = self.group.take();
-        let inner = self.expression();
+        let inner = self.deeper(Self::expression);
         self.group = outer;
         inner
+    }
+
+    /// Runs `parse` one nesting level deeper; an error past [`MAX_DEPTH`].
+    fn deeper(
+        &mut self,
+        parse: fn(&mut Self) -> Result<Expr, SyntaxError>,
+    ) -> Result<Expr, SyntaxError> {
+        if self.depth == MAX_DEPTH {
+            return Err(self.error_here(format!("nested more than {MAX_DEPTH} levels deep")));
+        }
+        self.depth += 1;
+        let result = parse(self);
+        self.depth -= 1;
+        result
     }
 
     fn atom(&mut self) -> Result<Expr, SyntaxError> {
