@@ -153,9 +153,9 @@
 //! shapes by -0.6 % (a) and +2.2 % (c); the counts, and why a debug-built `harness bt
 //! bench` used to report more than this benchmark, are in the workspace's
 //! `docs/results.md` (issue 13). Scripts add nothing to nodes without condition
-//! attributes; ticking against BehaviorTree.CPP 4.8.2 on shapes (a) and (c), about 20
-//! times fewer nanoseconds per node-tick (`benches/btcpp_speed.py`), is in
-//! `docs/results.md` (issue 20).
+//! attributes. Against BehaviorTree.CPP 4.8.2 in the same run (`benches/btcpp_speed.py`),
+//! classical_bt takes about 22 times fewer nanoseconds per node-tick on shape (a) and 17
+//! times fewer on shape (c) (`docs/results.md`, issue 20).
 #![deny(missing_docs)]
 
 mod blackboard;

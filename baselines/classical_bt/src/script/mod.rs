@@ -16,7 +16,8 @@
 //! port that declares it or by the first value a script assigns to it; a later assignment
 //! converts to that type when it can do so without loss and is otherwise an error naming
 //! the script and the entry. Scripts are parsed once, when the tree is built; a syntax
-//! error is a load error.
+//! error is a load error, and so is a script nested more than 200 levels deep or longer
+//! than 2000 tokens.
 
 mod ast;
 mod error;
