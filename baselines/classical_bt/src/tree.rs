@@ -78,17 +78,32 @@ fn set_status(slot: &mut Slot, uid: usize, new: Status, shared: &mut Shared) {
     if slot.status != new {
         let previous = slot.status;
         slot.status = new;
-        if let Some(observer) = shared.observer.as_mut() {
-            let meta = &shared.meta[uid];
-            observer(&StatusChange {
-                uid,
-                path: &meta.path,
-                node_type: &meta.node_type,
-                previous,
-                current: new,
-            });
+        if shared.observer.is_some() {
+            notify(uid, previous, new, shared);
         }
     }
+}
+
+/// Calls the observer; out of line, so that the tick path of a tree without one stays
+/// small.
+#[inline(never)]
+fn notify(uid: usize, previous: Status, current: Status, shared: &mut Shared) {
+    if let Some(observer) = shared.observer.as_mut() {
+        let meta = &shared.meta[uid];
+        observer(&StatusChange {
+            uid,
+            path: &meta.path,
+            node_type: &meta.node_type,
+            previous,
+            current,
+        });
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn returned_idle(ctx: &TickCtx<'_>) -> BtError {
+    ctx.error(BtErrorKind::ReturnedIdle)
 }
 
 pub(crate) fn tick_slot(
@@ -102,7 +117,7 @@ pub(crate) fn tick_slot(
     // One test on the common path: Idle and Skipped are the two results that set no status.
     if status.sets_no_status() {
         if status == Status::Idle {
-            return Err(ctx.error(BtErrorKind::ReturnedIdle));
+            return Err(returned_idle(&ctx));
         }
         // A node that halted itself is Idle, as after any halt.
         if ctx.halted_self {
