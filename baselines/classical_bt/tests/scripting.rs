@@ -214,3 +214,29 @@ fn autoremap_lets_a_subtree_use_the_parents_entries() {
     assert_eq!(text(&mut tree, "_private"), "-");
     assert_eq!(text(&mut tree, "k"), "-");
 }
+
+#[test]
+fn a_while_that_turns_false_halts_the_running_node_and_leaves_it_idle() {
+    let mut factory = Factory::new();
+    let log = classical_bt::scripted::ScriptLog::default();
+    classical_bt::scripted::register_scripted_leaves(&mut factory, &log);
+    let xml = wrap(
+        "<ReactiveSequence><Script code=\"n := 1\" _skipIf=\"true\"/>\
+         <TestAction name=\"Run\" outcomes=\"R\" _while=\"go == 1\" _onHalted=\"h := 1\"/>\
+         </ReactiveSequence>",
+    );
+    let mut tree = factory.build_from_xml(&xml, "t").unwrap();
+    tree.blackboard().set("go", 1_i64).unwrap();
+    assert_eq!(tree.tick_once().unwrap(), Status::Running);
+    assert_eq!(tree.node_status(2), Status::Running);
+    tree.blackboard().set("go", 0_i64).unwrap();
+    // Both children skipped: the ReactiveSequence is skipped too.
+    assert_eq!(tree.tick_once().unwrap(), Status::Skipped);
+    assert_eq!(tree.node_status(2), Status::Idle);
+    assert_eq!(text(&mut tree, "h"), "1");
+    let events = log.borrow();
+    assert!(
+        matches!(events.last(), Some(classical_bt::scripted::ScriptEvent::Halt(name)) if &**name == "Run"),
+        "{events:?}"
+    );
+}
