@@ -21,6 +21,9 @@ pub struct TickCtx<'a> {
     pub(crate) scope: usize,
     pub(crate) rest: &'a mut [Slot],
     pub(crate) shared: &'a mut Shared,
+    /// Set by a node that halted itself in its tick (a `_while` that became false): the
+    /// Skipped it returns then leaves it Idle instead of keeping its status.
+    pub(crate) halted_self: bool,
 }
 
 impl std::fmt::Debug for TickCtx<'_> {
@@ -50,6 +53,7 @@ impl<'a> TickCtx<'a> {
             scope: slot.scope as usize,
             rest,
             shared,
+            halted_self: false,
         }
     }
 
@@ -96,6 +100,7 @@ impl<'a> TickCtx<'a> {
         self.child_count
     }
 
+    #[inline]
     fn child_uid(&self, index: usize) -> usize {
         assert!(index < self.child_count, "child index {index} out of range");
         self.shared.children[self.first_child + index] as usize
@@ -108,6 +113,7 @@ impl<'a> TickCtx<'a> {
     }
 
     /// Ticks child `index` and returns its status.
+    #[inline]
     pub fn tick_child(&mut self, index: usize) -> Result<Status, BtError> {
         let c = self.child_uid(index);
         let (slot, rest) = self.rest[c - self.uid - 1..]
@@ -118,6 +124,7 @@ impl<'a> TickCtx<'a> {
 
     /// Halts child `index` if it is Running (with its running descendants) and resets it to
     /// Idle, like BehaviorTree.CPP's `haltChild`.
+    #[inline]
     pub fn halt_child(&mut self, index: usize) {
         let c = self.child_uid(index);
         let (slot, rest) = self.rest[c - self.uid - 1..]
@@ -133,7 +140,7 @@ impl<'a> TickCtx<'a> {
         }
     }
 
-    fn binding(&self, port: &str) -> Result<usize, BtError> {
+    pub(crate) fn binding(&self, port: &str) -> Result<usize, BtError> {
         let ports = &self.shared.ports[self.first_port..self.first_port + self.port_count];
         ports
             .iter()

@@ -41,7 +41,9 @@
 //!   WhileDoElse condition is an error.
 //! - Controls: Sequence, ReactiveSequence, SequenceWithMemory, Fallback, ReactiveFallback,
 //!   Parallel (`success_count`, `failure_count`), ParallelAll (`max_failures`),
-//!   IfThenElse, WhileDoElse, Switch2 .. Switch6 (`variable`, `case_N`).
+//!   IfThenElse, WhileDoElse, Switch2 .. Switch6 (`variable`, `case_N`), AsyncSequence
+//!   and AsyncFallback (a Sequence or Fallback that returns Running with a wake-up after a
+//!   child that finished in one tick, so that reactive ancestors re-check in between).
 //! - Decorators: Inverter, ForceSuccess, ForceFailure, RetryUntilSuccessful
 //!   (`num_attempts`), Repeat (`num_cycles`), KeepRunningUntilFailure, RunOnce
 //!   (`then_skip`, default true), Timeout (`msec`), Delay (`delay_msec`), LoopInt,
@@ -57,12 +59,41 @@
 //!   `<Action ID="...">`, `name` attributes, ports as attributes (literals parsed into the
 //!   port's type, `{key}` and `{=}` blackboard pointers, defaults), `<SubTree ID=...>` with
 //!   explicit remapping (`port="{key}"` or a literal).
-//! - Rejected with an "unsupported" error, never ignored: scripting (`Script`,
-//!   `ScriptCondition`, `Precondition`), attributes starting with `_` (the pre- and
-//!   post-conditions `_skipIf`, `_while`, `_successIf`, `_onSuccess`, ..., and
-//!   `_autoremap`), `<TreeNodesModel>`, `<include>`, and the other BehaviorTree.CPP nodes
-//!   not listed above (ManualSelector, AsyncSequence, AsyncFallback, SubTreePlus,
-//!   PopFromQueue, TryCatch).
+//! - Scripting (BehaviorTree.CPP's scripting language, see below): Script, ScriptCondition
+//!   (`code`) and Precondition (`if`, `else`); the pre-conditions `_failureIf`,
+//!   `_successIf`, `_skipIf`, `_while` and post-conditions `_onSuccess`, `_onFailure`,
+//!   `_onHalted`, `_post` on any node; `_autoremap` on SubTree; enum names for scripts
+//!   ([`Factory::register_scripting_enum`]); [`script_port`] for scripts in custom nodes.
+//! - Rejected with an "unsupported" error, never ignored: a script read from the
+//!   blackboard (`code="{key}"`: scripts are parsed when the tree is built), other
+//!   attributes starting with `_`, `<TreeNodesModel>`, `<include>`, and the
+//!   BehaviorTree.CPP nodes that its `BehaviorTreeFactory` does not register by default
+//!   (ManualSelector, SubTreePlus, PopFromQueue, TryCatch). Every node that BehaviorTree.CPP
+//!   4.8.2's factory registers by default is provided.
+//!
+//! # Scripts
+//!
+//! The language is BehaviorTree.CPP 4.8.2's, checked against it on thousands of random
+//! expressions (`tests/script_reference.rs`) and in conformance traces that print
+//! blackboard entries: assignment (`:=` creates an entry, `=` assigns an existing one,
+//! `+= -= *= /=`), arithmetic, comparison chains, `&& || !`, `& | ^ ~`, the ternary
+//! `?:`, parentheses, strings in single or double quotes joined with `..`, integers
+//! (also `0x..`), reals, `true`/`false`, registered enum names, keys (`@key` for the root
+//! tree), statements separated by `;`. Its typing is BehaviorTree.CPP's: arithmetic,
+//! comparisons and logic yield reals; an entry keeps the type of the port that declares it
+//! or of the first value a script assigns, and a later assignment converts without loss
+//! or is a tick error naming the script and the entry. BehaviorTree.CPP's grammar quirks
+//! are kept: `+ -` and `* /` group to the right (`2 - 3 - 4` is 3); one expression outside
+//! parentheses uses arithmetic, bitwise or `..` operators, not a mix; `&&` and `||` have one
+//! precedence and evaluate both sides; the ternary and assignments do not chain. Scripts
+//! are parsed once, when the tree is built: a syntax error is a load error with the file,
+//! line and column of the attribute and the column inside the script. Differences: an
+//! assignment whose left side is not an entry (`3 := 4`) is a load error (a tick error in
+//! BehaviorTree.CPP); assigning a value that does not convert to a port-declared type is
+//! an error when the script runs (BehaviorTree.CPP stores it and fails when the port is
+//! read); an `_onHalted` script's error is returned by the node's next tick, since a halt
+//! cannot fail. A node without condition attributes is not wrapped and costs nothing; a
+//! ScriptCondition comparing two numeric entries allocates nothing per tick.
 //!
 //! Differences from BehaviorTree.CPP that do not change results: the observer reports one
 //! change per tick result (BehaviorTree.CPP also reports the intermediate Running that a
@@ -121,12 +152,16 @@
 //! nothing (`tests/zero_alloc.rs`). SKIPPED changed the instructions per tick of these
 //! shapes by -0.6 % (a) and +2.2 % (c); the counts, and why a debug-built `harness bt
 //! bench` used to report more than this benchmark, are in the workspace's
-//! `docs/results.md` (issue 13).
+//! `docs/results.md` (issue 13). Scripts add nothing to nodes without condition
+//! attributes. Against BehaviorTree.CPP 4.8.2 in the same run (`benches/btcpp_speed.py`),
+//! classical_bt takes about 22 times fewer nanoseconds per node-tick on shape (a) and 17
+//! times fewer on shape (c) (`docs/results.md`, issue 20).
 #![deny(missing_docs)]
 
 mod blackboard;
 mod builtins;
 mod clock;
+mod conditions;
 mod context;
 pub mod controls;
 pub mod decorators;
@@ -137,6 +172,7 @@ pub mod leaves;
 mod node;
 mod observer;
 mod ports;
+mod script;
 pub mod scripted;
 mod status;
 mod subtree;
@@ -156,6 +192,7 @@ pub use observer::{Observer, StatusChange};
 pub use ports::{
     FromPortStr, PortDecl, PortDirection, inout_port, input_port, input_port_of, output_port,
 };
+pub use script::script_port;
 pub use status::Status;
 pub use subtree::SubTreeNode;
 pub use tree::{NodeInfo, Tree};

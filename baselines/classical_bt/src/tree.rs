@@ -73,21 +73,37 @@ pub(crate) struct Shared {
     pub(crate) wake_up: bool,
 }
 
+#[inline]
 fn set_status(slot: &mut Slot, uid: usize, new: Status, shared: &mut Shared) {
     if slot.status != new {
         let previous = slot.status;
         slot.status = new;
-        if let Some(observer) = shared.observer.as_mut() {
-            let meta = &shared.meta[uid];
-            observer(&StatusChange {
-                uid,
-                path: &meta.path,
-                node_type: &meta.node_type,
-                previous,
-                current: new,
-            });
+        if shared.observer.is_some() {
+            notify(uid, previous, new, shared);
         }
     }
+}
+
+/// Calls the observer; out of line, so that the tick path of a tree without one stays
+/// small.
+#[inline(never)]
+fn notify(uid: usize, previous: Status, current: Status, shared: &mut Shared) {
+    if let Some(observer) = shared.observer.as_mut() {
+        let meta = &shared.meta[uid];
+        observer(&StatusChange {
+            uid,
+            path: &meta.path,
+            node_type: &meta.node_type,
+            previous,
+            current,
+        });
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn returned_idle(ctx: &TickCtx<'_>) -> BtError {
+    ctx.error(BtErrorKind::ReturnedIdle)
 }
 
 pub(crate) fn tick_slot(
@@ -101,7 +117,11 @@ pub(crate) fn tick_slot(
     // One test on the common path: Idle and Skipped are the two results that set no status.
     if status.sets_no_status() {
         if status == Status::Idle {
-            return Err(ctx.error(BtErrorKind::ReturnedIdle));
+            return Err(returned_idle(&ctx));
+        }
+        // A node that halted itself is Idle, as after any halt.
+        if ctx.halted_self {
+            set_status(slot, uid, Status::Idle, shared);
         }
         // A skipped node keeps its status; only its parent learns that it was skipped.
         return Ok(status);
@@ -110,20 +130,28 @@ pub(crate) fn tick_slot(
     Ok(status)
 }
 
+/// Halts node `uid` if it is Running (its running descendants first) and resets it to
+/// Idle. The check is inlined into the callers, so resetting children that already
+/// finished (the common case) costs no call.
+#[inline]
 pub(crate) fn halt_slot(uid: usize, slot: &mut Slot, rest: &mut [Slot], shared: &mut Shared) {
     if slot.status == Status::Running {
-        let first = slot.first_child as usize;
-        for k in 0..slot.child_count as usize {
-            let c = shared.children[first + k] as usize;
-            let (child, child_rest) = rest[c - uid - 1..]
-                .split_first_mut()
-                .expect("child slot exists");
-            halt_slot(c, child, child_rest, shared);
-        }
-        let mut ctx = TickCtx::new(uid, slot, rest, shared);
-        slot.node.halt(&mut ctx);
+        halt_running(uid, slot, rest, shared);
     }
     set_status(slot, uid, Status::Idle, shared);
+}
+
+fn halt_running(uid: usize, slot: &mut Slot, rest: &mut [Slot], shared: &mut Shared) {
+    let first = slot.first_child as usize;
+    for k in 0..slot.child_count as usize {
+        let c = shared.children[first + k] as usize;
+        let (child, child_rest) = rest[c - uid - 1..]
+            .split_first_mut()
+            .expect("child slot exists");
+        halt_slot(c, child, child_rest, shared);
+    }
+    let mut ctx = TickCtx::new(uid, slot, rest, shared);
+    slot.node.halt(&mut ctx);
 }
 
 /// A behavior tree ready to tick. Build one with [`crate::Factory`].

@@ -95,10 +95,10 @@ fn subtree_errors_unknown_and_recursive() {
 #[test]
 fn unsupported_features_are_rejected_by_name() {
     for body in [
-        "<Script code=\"x:=1\"/>",
-        "<AlwaysSuccess _skipIf=\"x\"/>",
-        "<Precondition if=\"x\" else=\"FAILURE\"><AlwaysSuccess/></Precondition>",
-        "<AsyncSequence><AlwaysSuccess/></AsyncSequence>",
+        "<Script code=\"{code}\"/>",
+        "<AlwaysSuccess _description=\"x\"/>",
+        "<Sequence _autoremap=\"true\"><AlwaysSuccess/></Sequence>",
+        "<ManualSelector><AlwaysSuccess/></ManualSelector>",
     ] {
         let err = load_err(&wrap(body));
         assert!(err.to_string().contains("unsupported"), "{body}: {err}");
@@ -160,6 +160,7 @@ fn xml_round_trips_through_the_writer() {
             NodeSpec {
                 line: 0,
                 column: 0,
+                attribute_positions: Vec::new(),
                 children: s.children.iter().map(spec).collect(),
                 ..s.clone()
             }
