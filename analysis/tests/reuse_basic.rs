@@ -416,3 +416,90 @@ fn a_missing_rustfmt_is_a_note_not_a_failure() {
     assert!(!kinds.contains(&"not_rustfmt_clean"), "{kinds:?}");
     assert!(kinds.contains(&"rustfmt_skip"), "{kinds:?}");
 }
+
+/// A workspace written for one test under cargo's scratch folder, removed afterwards.
+struct Scratch(PathBuf);
+
+impl Scratch {
+    fn new(name: &str, files: &[(&str, &[u8])]) -> Scratch {
+        let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("reuse-{name}"));
+        let _ = std::fs::remove_dir_all(&dir);
+        for (path, bytes) in files {
+            let path = dir.join(path);
+            std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+            std::fs::write(path, bytes).unwrap();
+        }
+        Scratch(dir)
+    }
+
+    fn analyze(&self) -> Report {
+        analyze_file(&self.0.join("reuse.toml")).expect("the scratch config loads")
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+#[test]
+fn bad_input_becomes_located_diagnostics_and_the_rest_is_measured() {
+    let deep = format!(
+        "pub fn deep() -> u32 {{ {}1{} }}\n",
+        "(".repeat(3000),
+        ")".repeat(3000)
+    );
+    let scratch = Scratch::new(
+        "bad-input",
+        &[
+            (
+                "reuse.toml",
+                b"[crates]\nfw = \"fw/lib.rs\"\napp = \"app/lib.rs\"\n[analysis]\nrustfmt_check = false\n\
+                  [[approach]]\nid = \"a\"\nframeworks = [\"fw\"]\n[[approach]]\nid = \"b\"\nframeworks = [\"fw\"]\n\
+                  [[task]]\nid = \"t\"\ndomain = \"app/domain.rs\"\n\
+                  [[task.implementation]]\napproach = \"a\"\nfiles = [\"app/good.rs\"]\n\
+                  [[task.implementation]]\napproach = \"b\"\nfiles = [\"app/latin1.rs\"]\n",
+            ),
+            (
+                "fw/lib.rs",
+                b"pub struct A;\n#[path = \"lib.rs\"]\npub mod again;\npub mod deep;\n",
+            ),
+            ("fw/deep.rs", deep.as_bytes()),
+            (
+                "app/lib.rs",
+                b"pub mod domain;\npub mod good;\npub mod latin1;\n",
+            ),
+            ("app/domain.rs", b"pub fn helper() {}\n"),
+            (
+                "app/good.rs",
+                b"pub fn run() -> fw::A {\n    super::domain::helper();\n    fw::A\n}\n",
+            ),
+            ("app/latin1.rs", b"pub fn g() {}\n// caf\xe9\n"),
+        ],
+    );
+    let report = scratch.analyze();
+    let shown: Vec<String> = report.diagnostics.iter().map(|d| d.to_string()).collect();
+    assert_eq!(
+        shown,
+        [
+            // the lexer walks the 3000 parentheses; the 256th opens deeper than allowed
+            "warning fw/deep.rs:1:279: does not parse (brackets nest deeper than 256 levels \
+             here); its items are not counted",
+            "warning app/latin1.rs:2:7: source file is not valid UTF-8 (first invalid byte \
+             here); its items are not counted",
+            "warning fw/lib.rs:3:9: module `fw::again` is file fw/lib.rs, which already \
+             contains this declaration (a module cycle); not loaded again",
+            "warning app/domain.rs:1:1: domain item `app::domain::helper` of task `t` is not \
+             used by the b implementation (app/latin1.rs)",
+        ],
+        "{shown:#?}"
+    );
+    // the readable implementation is measured: fw::A 1, run 4, helper 1
+    let good = report.implementation("t", "a").unwrap();
+    assert_eq!(
+        (good.lines.framework, good.lines.glue, good.lines.domain),
+        (1, 4, 1)
+    );
+    assert_eq!(report.implementation("t", "b").unwrap().lines.glue, 0);
+}

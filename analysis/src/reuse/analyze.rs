@@ -19,8 +19,29 @@ use super::resolve::Resolver;
 use super::rustfmt;
 use super::xml;
 
-/// Runs the whole analysis described by a configuration.
+/// Stack size of the analysis thread: the parser and visitors recurse once per nesting
+/// level of the code they read (up to [`super::parse::MAX_NESTING`] brackets, and chains of
+/// operators or method calls), so the analysis does not run on a caller's small stack.
+const STACK_SIZE: usize = 256 << 20;
+
+/// Runs the whole analysis described by a configuration, on a thread with a large stack.
 pub fn analyze(config: &Config) -> Report {
+    std::thread::scope(|scope| {
+        let worker = std::thread::Builder::new()
+            .name("reuse-analysis".to_string())
+            .stack_size(STACK_SIZE)
+            .spawn_scoped(scope, || analyze_here(config));
+        match worker {
+            Ok(worker) => worker
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic)),
+            // no thread to be had: the caller's stack still serves ordinary code
+            Err(_) => analyze_here(config),
+        }
+    })
+}
+
+fn analyze_here(config: &Config) -> Report {
     let registration: HashSet<String> = config
         .analysis
         .registration_methods
@@ -42,7 +63,7 @@ pub fn analyze(config: &Config) -> Report {
         }
     }
     for file in wanted {
-        if loader.program.file_by_display(&file).is_some() {
+        if loader.program.file_by_display(&file).is_some() || loader.is_unreadable(&file) {
             continue;
         }
         if config.root.join(&file).is_file() {
@@ -82,7 +103,7 @@ pub fn analyze(config: &Config) -> Report {
         let mut domain_usage: Vec<(String, BTreeSet<ItemId>)> = Vec::new();
         for implementation in &task.implementations {
             let approach = config
-                .approach(&implementation.approach)
+                .approach(implementation.approach.get_ref())
                 .expect("validated by Config::parse");
             let (report, used_domain) = analysis.implementation(
                 task,
@@ -92,7 +113,7 @@ pub fn analyze(config: &Config) -> Report {
                 &mut diagnostics,
                 &mut measured_files,
             );
-            domain_usage.push((approach.id.clone(), used_domain));
+            domain_usage.push((implementation_label(implementation), used_domain));
             implementations.push(report);
         }
         analysis.domain_fairness(task, &domain_usage, &mut diagnostics);
@@ -136,6 +157,20 @@ pub fn analyze(config: &Config) -> Report {
         tasks,
         diagnostics,
     }
+}
+
+/// How messages name an implementation: its approach and its files.
+fn implementation_label(implementation: &Implementation) -> String {
+    let files: Vec<String> = implementation
+        .files
+        .iter()
+        .map(|f| normalize(f).display().to_string())
+        .collect();
+    format!(
+        "the {} implementation ({})",
+        implementation.approach.get_ref(),
+        files.join(", ")
+    )
 }
 
 /// Removes `.` components and folds `..` lexically, so configured and discovered paths
@@ -301,12 +336,16 @@ impl Analysis<'_> {
     ) -> Vec<Category> {
         let glue: HashSet<PathBuf> = implementation.files.iter().map(|f| normalize(f)).collect();
         let domain = normalize(&task.domain);
-        let frameworks: HashSet<&str> = approach.frameworks.iter().map(String::as_str).collect();
+        let frameworks: HashSet<&str> = approach
+            .frameworks
+            .iter()
+            .map(|f| f.get_ref().as_str())
+            .collect();
         let all_frameworks: HashSet<&str> = self
             .config
             .approaches
             .iter()
-            .flat_map(|a| a.frameworks.iter().map(String::as_str))
+            .flat_map(|a| a.frameworks.iter().map(|f| f.get_ref().as_str()))
             .collect();
         let modules = &self.config.modules;
         let under =
@@ -818,10 +857,10 @@ impl Analysis<'_> {
                     Diagnostic::warning(
                         Kind::DomainItemNotShared,
                         format!(
-                            "domain item `{}` of task `{}` is not used by: {}",
+                            "domain item `{}` of task `{}` is not used by {}",
                             self.program.item_path(id),
                             task.id,
-                            names.join(", ")
+                            names.join("; ")
                         ),
                     )
                     .at(display, item.first_line, 1),

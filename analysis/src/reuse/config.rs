@@ -7,6 +7,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
+use toml::Spanned;
 
 use super::error::ReuseError;
 
@@ -123,8 +124,9 @@ pub fn default_implicit_methods() -> Vec<String> {
 pub struct Approach {
     /// Identifier used by the tasks (for example `structural-bt`).
     pub id: String,
-    /// Crate names (keys of `[crates]`) whose reached items count as framework reuse (F).
-    pub frameworks: Vec<String>,
+    /// Crate names (keys of `[crates]`) whose reached items count as framework reuse (F),
+    /// each with its place in the file (for messages).
+    pub frameworks: Vec<Spanned<String>>,
     /// Tree XML element names that name no node type (`root`, `BehaviorTree`, ...).
     #[serde(default)]
     pub xml_ignore: Vec<String>,
@@ -196,8 +198,8 @@ pub struct Task {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Implementation {
-    /// The approach id.
-    pub approach: String,
+    /// The approach id, with its place in the file (for messages).
+    pub approach: Spanned<String>,
     /// The implementation's own Rust files (G).
     pub files: Vec<PathBuf>,
     /// The tree XML files it loads (G; their elements instantiate node types).
@@ -217,7 +219,7 @@ impl Config {
 
     /// Parses configuration text; `path` names the file in messages and gives the root.
     pub fn parse(text: &str, path: &Path) -> Result<Config, ReuseError> {
-        let mut config: Config = toml::from_str(text).map_err(|err| {
+        let config: Config = toml::from_str(text).map_err(|err| {
             let (line, column) = err
                 .span()
                 .map(|span| line_column(text, span.start))
@@ -229,13 +231,14 @@ impl Config {
                 message: err.message().to_string(),
             }
         })?;
+        let mut config = config;
         config.root = path
             .parent()
             .map(Path::to_path_buf)
             .filter(|p| !p.as_os_str().is_empty())
             .unwrap_or_else(|| PathBuf::from("."));
         config.file = path.to_path_buf();
-        config.validate()?;
+        config.validate(text)?;
         Ok(config)
     }
 
@@ -249,28 +252,41 @@ impl Config {
         self.approaches.iter().find(|a| a.id == id)
     }
 
-    fn validate(&self) -> Result<(), ReuseError> {
-        let bad = |message: String| ReuseError::Invalid {
-            path: self.file.clone(),
-            message,
+    fn validate(&self, text: &str) -> Result<(), ReuseError> {
+        let bad = |at: &Spanned<String>, message: String| {
+            let (line, column) = line_column(text, at.span().start);
+            ReuseError::Config {
+                path: self.file.clone(),
+                line,
+                column,
+                message,
+            }
         };
         for approach in &self.approaches {
             for crate_name in &approach.frameworks {
-                if !self.crates.contains_key(crate_name) {
-                    return Err(bad(format!(
-                        "approach `{}` names framework crate `{crate_name}`, which is not in [crates]",
-                        approach.id
-                    )));
+                if !self.crates.contains_key(crate_name.get_ref()) {
+                    return Err(bad(
+                        crate_name,
+                        format!(
+                            "approach `{}` names framework crate `{}`, which is not in [crates]",
+                            approach.id,
+                            crate_name.get_ref()
+                        ),
+                    ));
                 }
             }
         }
         for task in &self.tasks {
             for implementation in &task.implementations {
-                if self.approach(&implementation.approach).is_none() {
-                    return Err(bad(format!(
-                        "task `{}` has an implementation for unknown approach `{}`",
-                        task.id, implementation.approach
-                    )));
+                if self.approach(implementation.approach.get_ref()).is_none() {
+                    return Err(bad(
+                        &implementation.approach,
+                        format!(
+                            "task `{}` has an implementation for unknown approach `{}`",
+                            task.id,
+                            implementation.approach.get_ref()
+                        ),
+                    ));
                 }
             }
         }
@@ -309,6 +325,14 @@ mod tests {
         let text = "[crates]\n[[task]]\nid = \"t\"\ndomain = \"d.rs\"\n[[task.implementation]]\napproach = \"x\"\nfiles = []\n";
         let err = Config::parse(text, Path::new("a/reuse.toml")).unwrap_err();
         assert!(err.to_string().contains("unknown approach `x`"), "{err}");
+        assert!(err.to_string().starts_with("a/reuse.toml:6:12: "), "{err}");
+        let text = "[crates]\nfw = \"fw/lib.rs\"\n[[approach]]\nid = \"a\"\nframeworks = [\"fw\", \"nope\"]\n";
+        let err = Config::parse(text, Path::new("reuse.toml")).unwrap_err();
+        assert!(
+            err.to_string()
+                .starts_with("reuse.toml:5:21: approach `a` names framework crate `nope`"),
+            "{err}"
+        );
         let ok =
             Config::parse("[crates]\nc = \"c/lib.rs\"\n", Path::new("a/b/reuse.toml")).unwrap();
         assert_eq!(ok.resolve(&ok.crates["c"]), Path::new("a/b/c/lib.rs"));

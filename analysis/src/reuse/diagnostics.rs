@@ -22,8 +22,14 @@ pub enum Severity {
 pub enum Kind {
     /// A configured file does not exist or cannot be read.
     MissingFile,
-    /// A Rust or XML file does not parse; its items are not counted.
+    /// A Rust or XML file does not parse (or nests too deeply to parse); its items are not
+    /// counted.
     ParseError,
+    /// A source file that is not valid UTF-8; its items are not counted.
+    NotUtf8,
+    /// A `mod` declaration (through `#[path]`) naming a file that contains it; the module
+    /// is not loaded again.
+    ModuleCycle,
     /// A `mod name;` declaration whose file does not exist.
     MissingModule,
     /// A configured framework item (component item, constructor, XML node type) does not

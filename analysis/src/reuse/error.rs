@@ -14,7 +14,8 @@ pub enum ReuseError {
         /// The cause.
         source: std::io::Error,
     },
-    /// The configuration is not valid TOML or does not follow the schema.
+    /// The configuration is not valid TOML, does not follow the schema, or names a crate or
+    /// approach it does not define.
     #[error("{}:{line}:{column}: {message}", path.display())]
     Config {
         /// The configuration file.
@@ -23,14 +24,6 @@ pub enum ReuseError {
         line: usize,
         /// 1-based column (0 when unknown).
         column: usize,
-        /// What is wrong.
-        message: String,
-    },
-    /// The configuration parses but is inconsistent.
-    #[error("{}: {message}", path.display())]
-    Invalid {
-        /// The configuration file.
-        path: PathBuf,
         /// What is wrong.
         message: String,
     },

@@ -29,7 +29,15 @@ pub struct Loader<'a> {
     pub diagnostics: Vec<Diagnostic>,
     root: PathBuf,
     registration: &'a HashSet<String>,
+    /// Files being indexed, outermost first: a `mod` that names one of them is a cycle.
+    ancestry: Vec<PathBuf>,
+    /// Files that exist but could not be read as Rust source (diagnosed once).
+    unreadable: HashSet<PathBuf>,
 }
+
+/// Deepest nesting of brackets, braces and parentheses that a file may have: the parser
+/// and the visitors recurse once per level, so deeper files are diagnosed, not parsed.
+pub const MAX_NESTING: usize = 256;
 
 impl<'a> Loader<'a> {
     /// A loader resolving display paths against `root` (the configuration's folder).
@@ -39,6 +47,8 @@ impl<'a> Loader<'a> {
             diagnostics: Vec::new(),
             root: root.to_path_buf(),
             registration,
+            ancestry: Vec::new(),
+            unreadable: HashSet::new(),
         }
     }
 
@@ -52,9 +62,22 @@ impl<'a> Loader<'a> {
         self.program.crates.insert(name.to_string(), module);
         if let Some(ast) = ast {
             let dir = root_file.parent().unwrap_or(Path::new("")).to_path_buf();
-            self.index(&ast.items, module, file, &dir);
+            self.index_file(&ast.items, module, file, &dir);
         }
         true
+    }
+
+    /// Whether a file exists but was diagnosed as unreadable (not UTF-8, too deep).
+    pub fn is_unreadable(&self, display: &Path) -> bool {
+        self.unreadable.contains(display)
+    }
+
+    /// Indexes the items of a whole file, which is on the ancestry while its modules load.
+    fn index_file(&mut self, items: &[syn::Item], module: ModId, file: FileId, dir: &Path) {
+        let display = self.program.files[file].display.clone();
+        self.ancestry.push(display);
+        self.index(items, module, file, dir);
+        self.ancestry.pop();
     }
 
     /// Loads a file that no crate's module tree contains, as a module named by its file
@@ -78,7 +101,7 @@ impl<'a> Loader<'a> {
         let module = self.new_module(vec![root_name, stem.clone()], Some(root), file);
         self.define(root, &stem, Def::Module(module));
         if let Some(ast) = ast {
-            self.index(&ast.items, module, file, &folder.join(&stem));
+            self.index_file(&ast.items, module, file, &folder.join(&stem));
         }
         Some(file)
     }
@@ -98,12 +121,13 @@ impl<'a> Loader<'a> {
         id
     }
 
-    /// Opens and parses a file. `None` when it cannot be read (diagnosed when `required`);
-    /// `Some((id, None))` when it does not parse (diagnosed).
+    /// Opens and parses a file. `None` when it cannot be read (diagnosed when `required`)
+    /// or is not UTF-8 (diagnosed); `Some((id, None))` when it does not parse or nests too
+    /// deeply (diagnosed).
     fn open(&mut self, display: &Path, required: bool) -> Option<(FileId, Option<syn::File>)> {
         let path = self.root.join(display);
-        let text = match std::fs::read_to_string(&path) {
-            Ok(text) => text,
+        let bytes = match std::fs::read(&path) {
+            Ok(bytes) => bytes,
             Err(err) => {
                 if required {
                     self.diagnostics.push(
@@ -117,7 +141,24 @@ impl<'a> Loader<'a> {
                 return None;
             }
         };
-        let parsed = syn::parse_file(&text);
+        let text = match String::from_utf8(bytes) {
+            Ok(text) => text,
+            Err(err) => {
+                let valid = &err.as_bytes()[..err.utf8_error().valid_up_to()];
+                let valid = std::str::from_utf8(valid).unwrap_or_default();
+                let (line, column) = super::config::line_column(valid, valid.len());
+                self.diagnostics.push(
+                    Diagnostic::warning(
+                        Kind::NotUtf8,
+                        "source file is not valid UTF-8 (first invalid byte here); its items are not counted",
+                    )
+                    .at(display, line, column),
+                );
+                self.unreadable.insert(display.to_path_buf());
+                return None;
+            }
+        };
+        let parsed = parse_source(&text);
         let id = self.program.files.len();
         let mut file = SourceFile {
             path,
@@ -134,14 +175,13 @@ impl<'a> Loader<'a> {
                 file.rustfmt_skips = finder.lines;
                 Some(ast)
             }
-            Err(err) => {
-                let start = err.span().start();
+            Err((line, column, message)) => {
                 self.diagnostics.push(
                     Diagnostic::warning(
                         Kind::ParseError,
-                        format!("does not parse ({err}); its items are not counted"),
+                        format!("does not parse ({message}); its items are not counted"),
                     )
-                    .at(display, start.line, start.column + 1),
+                    .at(display, line, column),
                 );
                 None
             }
@@ -412,7 +452,23 @@ impl<'a> Loader<'a> {
                     );
                     return;
                 };
-                let found = found.clone();
+                let found = super::analyze::normalize(found);
+                if self.ancestry.contains(&found) {
+                    let here = self.program.files[file].display.clone();
+                    let start = m.ident.span().start();
+                    self.diagnostics.push(
+                        Diagnostic::warning(
+                            Kind::ModuleCycle,
+                            format!(
+                                "module `{}` is file {}, which already contains this declaration (a module cycle); not loaded again",
+                                path.join("::"),
+                                found.display()
+                            ),
+                        )
+                        .at(here, start.line, start.column + 1),
+                    );
+                    return;
+                }
                 let Some((child_file, ast)) = self.open(&found, true) else {
                     return;
                 };
@@ -426,11 +482,57 @@ impl<'a> Loader<'a> {
                     } else {
                         dir.join(&name)
                     };
-                    self.index(&ast.items, child, child_file, &child_dir);
+                    self.index_file(&ast.items, child, child_file, &child_dir);
                 }
             }
         }
     }
+}
+
+/// Parses Rust source text; on failure the 1-based line and column and a message. The
+/// text is lexed first (iteratively) to refuse nesting deeper than [`MAX_NESTING`], which
+/// would overflow the stack of the recursive parser.
+fn parse_source(text: &str) -> Result<syn::File, (usize, usize, String)> {
+    let located = |err: syn::Error| {
+        let start = err.span().start();
+        (start.line, start.column + 1, err.to_string())
+    };
+    let body = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let tokens: proc_macro2::TokenStream = match body.parse() {
+        Ok(tokens) => tokens,
+        // the lexer's error says what is wrong; syn places it (it lexes the same way)
+        Err(_) => return syn::parse_file(text).map_err(located),
+    };
+    if let Some(span) = too_deep(tokens, MAX_NESTING) {
+        let start = span.start();
+        return Err((
+            start.line,
+            start.column + 1,
+            format!("brackets nest deeper than {MAX_NESTING} levels here"),
+        ));
+    }
+    syn::parse_file(text).map_err(located)
+}
+
+/// The opening delimiter of the first group nested deeper than `limit`, walked with an
+/// explicit stack.
+fn too_deep(tokens: proc_macro2::TokenStream, limit: usize) -> Option<proc_macro2::Span> {
+    let mut stack = vec![tokens.into_iter()];
+    while let Some(top) = stack.last_mut() {
+        match top.next() {
+            Some(proc_macro2::TokenTree::Group(group)) => {
+                if stack.len() > limit {
+                    return Some(group.span_open());
+                }
+                stack.push(group.stream().into_iter());
+            }
+            Some(_) => {}
+            None => {
+                stack.pop();
+            }
+        }
+    }
+    None
 }
 
 /// Flattens a use tree into named entries and glob paths.
