@@ -503,3 +503,150 @@ fn bad_input_becomes_located_diagnostics_and_the_rest_is_measured() {
     );
     assert_eq!(report.implementation("t", "b").unwrap().lines.glue, 0);
 }
+
+/// The `rules` fixture: the component rule, the orderings, registrations, the XML reader,
+/// macros, scripts and the task crate's boundary, counted by hand (line numbers refer to
+/// the fixture files).
+fn rules() -> Report {
+    analyze_file(&fixture("rules").join("reuse.toml")).expect("the rules config loads")
+}
+
+#[test]
+fn the_component_rule_counts_the_named_components_own_lines() {
+    let report = rules();
+    let figures = |approach: &str| {
+        let i = report.implementation("t", approach).unwrap();
+        let l = &i.lines;
+        (
+            (l.framework, l.glue, l.domain),
+            (i.component_lines.table1, i.component_lines.all),
+            i.xml_reader_lines,
+        )
+    };
+    // classic, fw/src/lib.rs: Factory 1 + impl shell 2, register_action 3 and the register
+    // it calls 3, build 3, Spec 3 + shell 2 + new 5, Sequence 3 (built by
+    // `Spec::new("Sequence")`) and the Node trait its field names 3, SimpleAction 3 (behind
+    // register_action, its id "Check" used by `Spec::new("Check")`), helper_used 3 (the
+    // used registration's closure) = 34; helper_unused (the closure of "Unused") does not
+    // count. G: 8 lines, D: 3. C: Sequence 3; all components add SimpleAction 3.
+    assert_eq!(figures("classic"), ((34, 8, 3), (3, 6), 0));
+    // structural: Factory 1 + shell 2, sensor 4, structure 3, load_xml 3, register 3, the
+    // XML reader's parse 3, SensingNode 1 and Structure 1 (registered as "Look" and "Exec",
+    // which the XML uses), the script engine's eval 3 (`_skipIf`), Sequence 3 + Node 3 (the
+    // <Sequence/> element) = 30. G: 8 + 8 XML lines. C: Structure 1; all add Sequence 3.
+    assert_eq!(figures("structural"), ((30, 16, 3), (1, 4), 3));
+    // topics, msg/src/lib.rs: the `message!` macro 14 (reached by its invocation) with the
+    // Message trait 3 and encode 3 that its body names, Node 1, advertise 5 + shell 2,
+    // Publisher 3 = 31. G: 5. C: Publisher 3.
+    assert_eq!(figures("topics"), ((31, 5, 3), (3, 3), 0));
+    let structural = report.implementation("t", "structural").unwrap();
+    assert_eq!(structural.ratios.component, Some(1.0 / 20.0));
+    assert_eq!(structural.ratios.component_all, Some(4.0 / 23.0));
+    assert_eq!(structural.ratios.headline, Some(30.0 / 49.0));
+    assert_eq!(
+        structural.ratios.headline_without_xml_reader,
+        Some(27.0 / 46.0)
+    );
+    let classic = report.implementation("t", "classic").unwrap();
+    assert!(
+        classic
+            .reached
+            .framework
+            .iter()
+            .any(|p| p == "fw::SimpleAction")
+    );
+    assert!(
+        !classic
+            .reached
+            .framework
+            .iter()
+            .any(|p| p == "fw::helper_unused")
+    );
+    let freq = |approach: &str| -> Vec<(String, u32)> {
+        report
+            .implementation("t", approach)
+            .unwrap()
+            .components
+            .iter()
+            .map(|c| (c.name.clone(), c.frequency))
+            .collect()
+    };
+    // the P-A/S-like structure counts where the XML uses the name it was registered under
+    let pairs = |v: &[(&str, u32)]| -> Vec<(String, u32)> {
+        v.iter().map(|&(n, f)| (n.to_string(), f)).collect()
+    };
+    assert_eq!(freq("classic"), pairs(&[("Sequence", 1), ("Actions", 0)]));
+    assert_eq!(
+        freq("structural"),
+        pairs(&[("Structure", 1), ("Sequence", 1)])
+    );
+    assert_eq!(freq("topics"), pairs(&[("Topic", 1)]));
+}
+
+#[test]
+fn every_rule_orders_the_approaches_and_disagreements_are_explained() {
+    let report = rules();
+    let task = &report.tasks[0];
+    let order = |rule: &str| -> String {
+        task.orderings
+            .iter()
+            .find(|o| o.rule == rule)
+            .unwrap()
+            .text()
+    };
+    // component 3/14, 1/20, 3/11; all components 6/17, 4/23, 3/11
+    assert_eq!(order("component"), "topics > classic > structural");
+    assert_eq!(order("component_all"), "classic > topics > structural");
+    // 34/45, 30/49, 31/39
+    assert_eq!(order("headline"), "topics > classic > structural");
+    // type closure: classic 57/68 (all of Factory's and Spec's impls, Sequence's and
+    // SimpleAction's), structural 61/80, topics 31/39
+    assert_eq!(
+        order("headline_type_closure"),
+        "classic > topics > structural"
+    );
+    // reuse level 10/11, 11/13, 6/8; reference share 9/12, 4/7, 3/5
+    assert_eq!(order("reuse_level"), "classic > structural > topics");
+    assert_eq!(order("reference_share"), "classic > topics > structural");
+    let rules: Vec<&str> = task
+        .disagreements
+        .iter()
+        .map(|d| d.split('`').nth(1).unwrap())
+        .collect();
+    assert_eq!(
+        rules,
+        [
+            "component_all",
+            "headline_type_closure",
+            "reuse_level",
+            "reference_share"
+        ]
+    );
+    assert!(
+        task.disagreements[0].starts_with(
+            "`component_all` orders classic > topics > structural where Table 1 orders \
+             topics > classic > structural: classic above topics (6/17 against 3/11; under \
+             Table 1 3/14 against 3/11); C also counts"
+        ),
+        "{}",
+        task.disagreements[0]
+    );
+    let text = analysis::reuse::render::text(&report);
+    assert!(text.contains("disagrees: `reuse_level` orders"), "{text}");
+}
+
+#[test]
+fn rules_fixture_diagnostics_task_crate_boundary_and_token_scanned_macros() {
+    let report = rules();
+    let shown: Vec<String> = report.diagnostics.iter().map(|d| d.to_string()).collect();
+    assert_eq!(
+        shown,
+        [
+            "warning tasks/src/t/classic.rs:7:17: references `tasks::runner::secret` of \
+             tasks/src/runner.rs, task code outside the implementation's own files, its domain \
+             file and the runner's interface",
+            "note tasks/src/t/topics.rs:1:1: the body of macro `message!` does not parse as \
+             expressions; only the paths in its tokens are counted",
+        ]
+    );
+}

@@ -1,19 +1,22 @@
 //! The analysis itself: loads the configured crates, classifies every module for each
-//! implementation (G, D, F, T, L or not counted), runs the reachability twice (function
-//! granularity and type closure), counts lines, component instances and references, and
-//! raises the diagnostics and fairness flags.
+//! implementation (G, D, F, T, L or not counted), reads its tree XML, runs the reachability
+//! at function granularity and under the type closure, counts lines (with C, the named
+//! components' part of F), component instances and references, orders the approaches of
+//! each task under every rule, and raises the diagnostics and fairness flags. One
+//! implementation is measured in named steps ([`Analysis::implementation`]).
 
 use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 use std::path::{Component as PathComponent, Path, PathBuf};
 
 use super::config::{Approach, Config, Implementation, Task};
 use super::diagnostics::{self, Diagnostic, Kind};
-use super::model::{Def, FileId, ItemId, ItemKind, ModId, Program, RefKind};
+use super::model::{Def, FileId, ImplId, ItemId, ItemKind, ModId, Program, RefKind};
+use super::ordering;
 use super::parse::Loader;
-use super::reach::{Builders, Category, Reached, Resolution, Run, Target};
+use super::reach::{Builders, Category, Granularity, Reached, Ref, Resolution, Run, Target};
 use super::report::{
-    ClosureLines, ComponentReport, FrakesTerry, ImplementationReport, Lines, NewCode, Ratios,
-    ReachedItems, Report, SCHEMA_VERSION, TaskReport, ratio,
+    ClosureLines, ComponentLines, ComponentReport, FrakesTerry, ImplementationReport, Lines,
+    NewCode, Ratios, ReachedItems, Report, SCHEMA_VERSION, TaskReport, ratio,
 };
 use super::resolve::Resolver;
 use super::rustfmt;
@@ -96,6 +99,7 @@ fn analyze_here(config: &Config) -> Report {
         implicit: &implicit,
     };
     let components = analysis.resolve_components(&mut diagnostics);
+    let script_engine = analysis.resolve_script_engine(&mut diagnostics);
     let mut measured_files: BTreeSet<FileId> = BTreeSet::new();
     let mut tasks = Vec::new();
     for task in &config.tasks {
@@ -110,6 +114,7 @@ fn analyze_here(config: &Config) -> Report {
                 implementation,
                 approach,
                 &components[&approach.id],
+                &script_engine,
                 &mut diagnostics,
                 &mut measured_files,
             );
@@ -121,6 +126,8 @@ fn analyze_here(config: &Config) -> Report {
             id: task.id.clone(),
             name: task.name.clone(),
             domain: normalize(&task.domain),
+            orderings: ordering::orderings(&implementations),
+            disagreements: ordering::disagreements(&implementations),
             implementations,
         });
     }
@@ -202,6 +209,79 @@ struct ResolvedComponent {
     impl_traits: HashSet<ItemId>,
     compositions: HashMap<ItemId, u32>,
     xml_elements: HashSet<String>,
+    registered_elements: HashSet<ItemId>,
+    table1: bool,
+}
+
+/// An approach's resolved components and node builders.
+type ResolvedApproach = (Vec<ResolvedComponent>, Builders);
+
+/// One implementation under analysis: its task and approach, the category of every module,
+/// and its own and its domain file's items.
+struct Subject<'s> {
+    task: &'s Task,
+    implementation: &'s Implementation,
+    approach: &'s Approach,
+    categories: Vec<Category>,
+    glue_items: Vec<ItemId>,
+    domain_items: Vec<ItemId>,
+    glue_impls: Vec<ImplId>,
+}
+
+impl Subject<'_> {
+    fn category(&self, program: &Program, item: ItemId) -> Category {
+        self.categories[program.items[item].module]
+    }
+}
+
+/// What an implementation's tree XML holds.
+#[derive(Debug, Default)]
+struct Trees {
+    /// Code lines.
+    lines: usize,
+    /// Elements per name.
+    counts: BTreeMap<String, u32>,
+    /// Node types its elements instantiate.
+    instantiated: Vec<ItemId>,
+    /// The node ids the implementation uses: element names and its code's string literals.
+    used_ids: HashSet<String>,
+    /// Whether an element runs a script (a script element or attribute).
+    uses_script: bool,
+}
+
+/// What an implementation's registrations do.
+#[derive(Debug, Default)]
+struct Registered {
+    /// Node types instantiated because their registered id is used.
+    instantiated: Vec<ItemId>,
+    /// The literal ids registered through each registration function.
+    ids: HashMap<ItemId, BTreeSet<String>>,
+}
+
+/// Where a reachability run starts.
+#[derive(Debug)]
+struct Roots {
+    /// Items reached whatever their category.
+    items: Vec<ItemId>,
+    /// Types instantiated (and reached) by tree XML and registrations.
+    instantiated: Vec<ItemId>,
+    /// The node ids the implementation uses.
+    used_ids: HashSet<String>,
+}
+
+/// Which code measured code may enter: everything but other approaches' frameworks and
+/// uncounted code, and no framework from the domain file.
+fn measured_entry(from: Category, to: Category) -> bool {
+    match to {
+        Category::Glue | Category::Domain | Category::Skill | Category::Solver => true,
+        Category::Framework => from != Category::Domain,
+        Category::ForeignFramework | Category::Other => false,
+    }
+}
+
+/// Whether a module path is `prefix` or inside it.
+fn under(path: &str, prefix: &str) -> bool {
+    path == prefix || path.starts_with(&format!("{prefix}::"))
 }
 
 struct Analysis<'a> {
@@ -243,7 +323,7 @@ impl Analysis<'_> {
     fn resolve_components(
         &self,
         diagnostics: &mut Vec<Diagnostic>,
-    ) -> HashMap<String, (Vec<ResolvedComponent>, Builders)> {
+    ) -> HashMap<String, ResolvedApproach> {
         let mut out = HashMap::new();
         for approach in &self.config.approaches {
             let mut xml_nodes = HashMap::new();
@@ -261,8 +341,16 @@ impl Analysis<'_> {
                 let mut r = ResolvedComponent {
                     name: c.name.clone(),
                     xml_elements: c.xml_elements.iter().cloned().collect(),
+                    table1: c.table1,
                     ..Default::default()
                 };
+                for path in &c.registered_elements {
+                    if let Some(Def::Item(f)) =
+                        self.item("registration function", path, diagnostics)
+                    {
+                        r.registered_elements.insert(f);
+                    }
+                }
                 for path in &c.items {
                     match self.item("component item", path, diagnostics) {
                         Some(Def::Item(i) | Def::Variant(i)) => {
@@ -323,9 +411,53 @@ impl Analysis<'_> {
                     }
                 }
             }
+            for (path, types) in &approach.registrations {
+                let Some(Def::Item(f)) = self.item("registration function", path, diagnostics)
+                else {
+                    continue;
+                };
+                let name = self.program.items[f].name.clone();
+                builders.registration_names.insert(name, f);
+                let entry = builders.registrations.entry(f).or_default();
+                for t in types {
+                    if let Some(Def::Item(t)) = self.item("registered node type", t, diagnostics) {
+                        entry.push(t);
+                    }
+                }
+            }
             out.insert(approach.id.clone(), (components, builders));
         }
         out
+    }
+
+    /// The items a tree's script reaches: the configured items, and every item of the
+    /// configured modules.
+    fn resolve_script_engine(&self, diagnostics: &mut Vec<Diagnostic>) -> Vec<ItemId> {
+        let mut out = Vec::new();
+        for path in &self.config.analysis.script_engine {
+            match self.item("script engine item", path, diagnostics) {
+                Some(Def::Item(i) | Def::Variant(i)) => out.push(i),
+                Some(Def::Module(m)) => out.extend(
+                    (0..self.program.items.len())
+                        .filter(|&i| self.module_under(self.program.items[i].module, m)),
+                ),
+                _ => {}
+            }
+        }
+        out
+    }
+
+    /// Whether `module` is `ancestor` or inside it.
+    fn module_under(&self, mut module: ModId, ancestor: ModId) -> bool {
+        loop {
+            if module == ancestor {
+                return true;
+            }
+            match self.program.modules[module].parent {
+                Some(p) => module = p,
+                None => return false,
+            }
+        }
     }
 
     fn module_categories(
@@ -348,8 +480,6 @@ impl Analysis<'_> {
             .flat_map(|a| a.frameworks.iter().map(|f| f.get_ref().as_str()))
             .collect();
         let modules = &self.config.modules;
-        let under =
-            |path: &str, prefix: &str| path == prefix || path.starts_with(&format!("{prefix}::"));
         self.program
             .modules
             .iter()
@@ -414,103 +544,313 @@ impl Analysis<'_> {
         items + shells
     }
 
-    #[allow(clippy::too_many_lines)]
+    /// Measures one implementation, step by step; returns its report and the domain items
+    /// its own code uses.
+    #[allow(clippy::too_many_arguments)]
     fn implementation(
         &self,
         task: &Task,
         implementation: &Implementation,
         approach: &Approach,
-        components: &(Vec<ResolvedComponent>, Builders),
+        resolved: &ResolvedApproach,
+        script_engine: &[ItemId],
         diagnostics: &mut Vec<Diagnostic>,
         measured: &mut BTreeSet<FileId>,
     ) -> (ImplementationReport, BTreeSet<ItemId>) {
+        let (components, builders) = resolved;
+        let subject = self.subject(task, implementation, approach);
+        let trees = self.read_trees(&subject, builders, diagnostics);
+        let registered = self.registrations(&subject, builders, &trees, diagnostics);
+        let mut roots = Roots {
+            items: subject
+                .glue_items
+                .iter()
+                .chain(&subject.domain_items)
+                .copied()
+                .collect(),
+            instantiated: trees.instantiated.clone(),
+            used_ids: trees.used_ids.clone(),
+        };
+        roots.instantiated.extend(&registered.instantiated);
+        if trees.uses_script {
+            roots.items.extend(script_engine);
+        }
+        let fine = self.reach_measured(&subject, builders, &roots, Granularity::Function);
+        let coarse = self.reach_measured(&subject, builders, &roots, Granularity::TypeClosure);
+        let lines = self.lines(&subject, &fine, trees.lines);
+        let type_closure = ClosureLines {
+            framework: self.category_lines(&coarse, &subject.categories, Category::Framework),
+            skills: self.category_lines(&coarse, &subject.categories, Category::Skill),
+            solvers: self.category_lines(&coarse, &subject.categories, Category::Solver),
+        };
+        self.mark_measured(&subject, &fine, measured);
+        self.diagnose_unresolved(&fine, diagnostics);
+        self.diagnose_opaque_macros(&fine, diagnostics);
+        self.diagnose_references(&subject, diagnostics);
+        let frakes_terry = self.frakes_terry(&subject, &fine);
+        let component_reports: Vec<ComponentReport> = components
+            .iter()
+            .map(|c| ComponentReport {
+                name: c.name.clone(),
+                frequency: self.frequency(&subject, c, builders, &trees, &registered),
+                lines: self.component_lines(&subject, &fine, &[c]),
+            })
+            .collect();
+        let table1: Vec<&ResolvedComponent> = components.iter().filter(|c| c.table1).collect();
+        let all: Vec<&ResolvedComponent> = components.iter().collect();
+        let component_lines = ComponentLines {
+            table1: self.component_lines(&subject, &fine, &table1),
+            all: self.component_lines(&subject, &fine, &all),
+        };
+        let xml_reader_lines = self.xml_reader_lines(&subject, &fine);
+        let used_domain = self.domain_used_by_glue(&subject, builders, &roots);
+        let report = ImplementationReport {
+            approach: approach.id.clone(),
+            files: implementation.files.iter().map(|f| normalize(f)).collect(),
+            trees: implementation.trees.iter().map(|f| normalize(f)).collect(),
+            lines,
+            type_closure,
+            component_lines,
+            xml_reader_lines,
+            ratios: Ratios::new(lines, type_closure, component_lines, xml_reader_lines),
+            new_code: NewCode {
+                glue: lines.glue,
+                glue_and_domain: lines.glue + lines.domain,
+            },
+            frakes_terry,
+            components: component_reports,
+            reached: self.reached_paths(&subject, &fine),
+        };
+        (report, used_domain)
+    }
+
+    /// Step 1: the category of every module for this implementation, and its own items.
+    fn subject<'s>(
+        &self,
+        task: &'s Task,
+        implementation: &'s Implementation,
+        approach: &'s Approach,
+    ) -> Subject<'s> {
         let program = self.program;
         let categories = self.module_categories(task, implementation, approach);
-        let category = |item: ItemId| categories[program.items[item].module];
-        let glue_items: Vec<ItemId> = (0..program.items.len())
-            .filter(|&i| category(i) == Category::Glue)
-            .collect();
-        let domain_items: Vec<ItemId> = (0..program.items.len())
-            .filter(|&i| category(i) == Category::Domain)
-            .collect();
-        let glue_impls: Vec<usize> = (0..program.impls.len())
+        let in_category = |which: Category| -> Vec<ItemId> {
+            (0..program.items.len())
+                .filter(|&i| categories[program.items[i].module] == which)
+                .collect()
+        };
+        let glue_items = in_category(Category::Glue);
+        let domain_items = in_category(Category::Domain);
+        let glue_impls = (0..program.impls.len())
             .filter(|&i| categories[program.impls[i].module] == Category::Glue)
             .collect();
+        Subject {
+            task,
+            implementation,
+            approach,
+            categories,
+            glue_items,
+            domain_items,
+            glue_impls,
+        }
+    }
 
-        // Tree XML: lines, element instances, instantiated node types.
-        let (component_list, builders) = components;
-        let mut xml_lines = 0;
-        let mut xml_counts: HashMap<String, u32> = HashMap::new();
-        let mut xml_instantiated = Vec::new();
-        let glue_type_names: HashSet<&str> = glue_items
+    /// Step 2: the implementation's tree XML: its lines, element counts, the node types its
+    /// elements instantiate, the ids it uses, whether it runs scripts; elements that name
+    /// nothing known are diagnosed.
+    fn read_trees(
+        &self,
+        subject: &Subject<'_>,
+        builders: &Builders,
+        diagnostics: &mut Vec<Diagnostic>,
+    ) -> Trees {
+        let program = self.program;
+        let options = &self.config.analysis;
+        let mut trees = Trees::default();
+        // ids the code uses: its string literals
+        for &i in subject.glue_items.iter().chain(&subject.domain_items) {
+            trees
+                .used_ids
+                .extend(program.items[i].literals.iter().cloned());
+        }
+        let glue_type_names: HashSet<&str> = subject
+            .glue_items
             .iter()
             .filter(|&&i| program.items[i].kind.is_type())
             .map(|&i| program.items[i].name.as_str())
             .collect();
-        // Node types the implementation registers by name (a string literal in its files).
-        let glue_texts: Vec<&str> = implementation
-            .files
-            .iter()
-            .filter_map(|f| program.file_by_display(&normalize(f)))
-            .map(|f| program.files[f].lines.text())
+        let registered_ids: HashSet<String> = self
+            .registration_refs(subject, builders)
+            .filter_map(|(_, r)| r.literal.clone())
             .collect();
-        for tree in &implementation.trees {
+        for tree in &subject.implementation.trees {
             let display = normalize(tree);
-            match xml::read(&self.config.root, &display) {
-                Ok(parsed) => {
-                    xml_lines += parsed.code_lines;
-                    for element in parsed.elements {
-                        *xml_counts.entry(element.name.clone()).or_default() += 1;
-                        if approach.xml_ignore.contains(&element.name) {
-                            continue;
-                        }
-                        if let Some(&t) = builders.spec_nodes.get(&element.name) {
-                            xml_instantiated.push(t);
-                        } else if !glue_type_names.contains(element.name.as_str())
-                            && !glue_texts
-                                .iter()
-                                .any(|t| t.contains(&format!("\"{}\"", element.name)))
-                        {
-                            diagnostics.push(
-                                Diagnostic::warning(
-                                    Kind::UnknownXmlElement,
-                                    format!(
-                                        "element `{}` names neither a configured node type of `{}` nor a type of the implementation",
-                                        element.name, approach.id
-                                    ),
-                                )
-                                .at(&display, element.line, element.column),
-                            );
-                        }
-                    }
+            let parsed = match xml::read(&self.config.root, &display) {
+                Ok(parsed) => parsed,
+                Err(d) => {
+                    diagnostics.push(d);
+                    continue;
                 }
-                Err(d) => diagnostics.push(d),
+            };
+            trees.lines += parsed.code_lines;
+            for element in parsed.elements {
+                *trees.counts.entry(element.name.clone()).or_default() += 1;
+                let scripted = options.script_elements.contains(&element.name)
+                    || element
+                        .attributes
+                        .iter()
+                        .any(|a| options.script_attributes.contains(a));
+                trees.uses_script |= scripted;
+                trees.used_ids.insert(element.name.clone());
+                if subject.approach.xml_ignore.contains(&element.name) {
+                    continue;
+                }
+                if let Some(&t) = builders.spec_nodes.get(&element.name) {
+                    trees.instantiated.push(t);
+                } else if !glue_type_names.contains(element.name.as_str())
+                    && !registered_ids.contains(&element.name)
+                {
+                    diagnostics.push(
+                        Diagnostic::warning(
+                            Kind::UnknownXmlElement,
+                            format!(
+                                "element `{}` names neither a configured node type of `{}`, a type of the implementation nor an id it registers",
+                                element.name, subject.approach.id
+                            ),
+                        )
+                        .at(&display, element.line, element.column),
+                    );
+                }
             }
         }
+        trees
+    }
 
-        let allow = |from: Category, to: Category| match to {
-            Category::Glue | Category::Domain | Category::Skill | Category::Solver => true,
-            Category::Framework => from != Category::Domain,
-            Category::ForeignFramework | Category::Other => false,
-        };
-        let run = |closure: bool| {
-            let run = Run {
-                resolver: self.resolver,
-                resolution: self.resolution,
-                module_category: &categories,
-                allow: &allow,
-                closure,
-                implicit: self.implicit,
+    /// The references of the implementation and its domain file that call a registration
+    /// function, with the function.
+    fn registration_refs<'r>(
+        &'r self,
+        subject: &'r Subject<'_>,
+        builders: &'r Builders,
+    ) -> impl Iterator<Item = (ItemId, &'r Ref)> + 'r {
+        subject
+            .glue_items
+            .iter()
+            .chain(&subject.domain_items)
+            .flat_map(|&i| &self.resolution.items[i])
+            .filter_map(|r| builders.registration(r).map(|f| (f, r)))
+    }
+
+    /// Step 3: the node types behind the implementation's registrations, instantiated
+    /// where it uses the registered id (or at once for an id that is no literal), and the
+    /// ids each registration function registered.
+    fn registrations(
+        &self,
+        subject: &Subject<'_>,
+        builders: &Builders,
+        trees: &Trees,
+        diagnostics: &mut Vec<Diagnostic>,
+    ) -> Registered {
+        let mut out = Registered::default();
+        let file = |item: ItemId| &self.program.files[self.program.item_file(item)].display;
+        for &i in subject.glue_items.iter().chain(&subject.domain_items) {
+            for r in &self.resolution.items[i] {
+                let Some(f) = builders.registration(r) else {
+                    continue;
+                };
+                let types = builders.registrations.get(&f).into_iter().flatten();
+                match &r.literal {
+                    Some(id) => {
+                        out.ids.entry(f).or_default().insert(id.clone());
+                        if trees.used_ids.contains(id) {
+                            out.instantiated.extend(types);
+                        }
+                    }
+                    None => {
+                        out.instantiated.extend(types);
+                        diagnostics.push(
+                            Diagnostic::note(
+                                Kind::UnnamedRegistration,
+                                format!(
+                                    "`{}` registers a node under an id that is no string literal: its node type counts here, whether or not a tree uses it",
+                                    self.program.item_path(f)
+                                ),
+                            )
+                            .at(file(i), r.line, r.column),
+                        );
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    fn run<'r>(
+        &'r self,
+        subject: &'r Subject<'_>,
+        builders: &'r Builders,
+        allow: &'r dyn Fn(Category, Category) -> bool,
+        granularity: Granularity,
+        used_ids: &'r HashSet<String>,
+    ) -> Run<'r> {
+        Run {
+            resolver: self.resolver,
+            resolution: self.resolution,
+            module_category: &subject.categories,
+            allow,
+            granularity,
+            implicit: self.implicit,
+            builders,
+            used_ids,
+        }
+    }
+
+    /// Step 4: what the implementation and its domain file reach (F, T, L), at function
+    /// granularity or under the coarse type closure (the sensitivity figures).
+    fn reach_measured(
+        &self,
+        subject: &Subject<'_>,
+        builders: &Builders,
+        roots: &Roots,
+        granularity: Granularity,
+    ) -> Reached {
+        self.run(
+            subject,
+            builders,
+            &measured_entry,
+            granularity,
+            &roots.used_ids,
+        )
+        .run_with(roots.items.iter().copied(), &roots.instantiated)
+    }
+
+    /// Step 4b: the domain items the implementation's own code uses (for the fairness flag).
+    fn domain_used_by_glue(
+        &self,
+        subject: &Subject<'_>,
+        builders: &Builders,
+        roots: &Roots,
+    ) -> BTreeSet<ItemId> {
+        let domain_only =
+            |_: Category, to: Category| matches!(to, Category::Domain | Category::Glue);
+        let usage = self
+            .run(
+                subject,
                 builders,
-            };
-            run.run_with(
-                glue_items.iter().chain(&domain_items).copied(),
-                &xml_instantiated,
+                &domain_only,
+                Granularity::Function,
+                &roots.used_ids,
             )
-        };
-        let fine = run(false);
-        let coarse = run(true);
+            .run_with(subject.glue_items.iter().copied(), &[]);
+        usage
+            .items
+            .into_iter()
+            .filter(|&i| subject.category(self.program, i) == Category::Domain)
+            .collect()
+    }
 
+    /// Step 5: code lines per category.
+    fn lines(&self, subject: &Subject<'_>, fine: &Reached, tree_lines: usize) -> Lines {
+        let program = self.program;
         let file_lines = |files: &[PathBuf]| -> usize {
             files
                 .iter()
@@ -518,43 +858,52 @@ impl Analysis<'_> {
                 .map(|f| program.files[f].non_test_code())
                 .sum()
         };
-        let lines = Lines {
-            framework: self.category_lines(&fine, &categories, Category::Framework),
-            glue: file_lines(&implementation.files) + xml_lines,
-            domain: file_lines(std::slice::from_ref(&task.domain)),
-            skills: self.category_lines(&fine, &categories, Category::Skill),
-            solvers: self.category_lines(&fine, &categories, Category::Solver),
-        };
-        let closure = ClosureLines {
-            framework: self.category_lines(&coarse, &categories, Category::Framework),
-            skills: self.category_lines(&coarse, &categories, Category::Skill),
-            solvers: self.category_lines(&coarse, &categories, Category::Solver),
-        };
+        let categories = &subject.categories;
+        Lines {
+            framework: self.category_lines(fine, categories, Category::Framework),
+            glue: file_lines(&subject.implementation.files) + tree_lines,
+            domain: file_lines(std::slice::from_ref(&subject.task.domain)),
+            skills: self.category_lines(fine, categories, Category::Skill),
+            solvers: self.category_lines(fine, categories, Category::Solver),
+        }
+    }
 
-        // Files that hold measured lines.
-        for f in implementation
+    /// The files that hold measured lines (for the formatting checks).
+    fn mark_measured(
+        &self,
+        subject: &Subject<'_>,
+        fine: &Reached,
+        measured: &mut BTreeSet<FileId>,
+    ) {
+        let program = self.program;
+        let own = subject
+            .implementation
             .files
             .iter()
-            .chain(std::iter::once(&task.domain))
-        {
+            .chain(std::iter::once(&subject.task.domain));
+        for f in own {
             if let Some(id) = program.file_by_display(&normalize(f)) {
                 measured.insert(id);
             }
         }
         for &i in &fine.items {
             if matches!(
-                category(i),
+                subject.category(program, i),
                 Category::Framework | Category::Skill | Category::Solver
             ) {
                 measured.insert(program.item_file(i));
             }
         }
+    }
 
-        // Unresolved names and fairness of references.
-        let mut report_unresolved = |item: ItemId, refs: &[super::reach::Ref]| {
-            let file = &program.files[program.item_file(item)].display;
+    /// Unresolved names in reached code (token-scanned macro bodies excepted).
+    fn diagnose_unresolved(&self, fine: &Reached, diagnostics: &mut Vec<Diagnostic>) {
+        let program = self.program;
+        let mut report = |file: FileId, refs: &[Ref]| {
+            let file = &program.files[file].display;
             for r in refs {
                 if let Some(inside) = r.unresolved
+                    && !r.scanned
                     && worth_reporting(inside, &r.path)
                 {
                     diagnostics.push(
@@ -568,14 +917,17 @@ impl Analysis<'_> {
             }
         };
         for &i in &fine.items {
-            report_unresolved(i, &self.resolution.items[i]);
+            report(program.item_file(i), &self.resolution.items[i]);
         }
         for &imp in &fine.shells {
-            let item_in_file = program.impls[imp].methods.first().copied();
-            if let Some(m) = item_in_file {
-                report_unresolved(m, &self.resolution.shells[imp]);
-            }
+            let file = program.modules[program.impls[imp].module].file;
+            report(file, &self.resolution.shells[imp]);
         }
+    }
+
+    /// Macros in reached code whose bodies are read by token scan only.
+    fn diagnose_opaque_macros(&self, fine: &Reached, diagnostics: &mut Vec<Diagnostic>) {
+        let program = self.program;
         let opaque_items = fine.items.iter().map(|&i| {
             let file = program.item_file(i);
             (file, &program.items[i].opaque)
@@ -590,7 +942,7 @@ impl Analysis<'_> {
                     Diagnostic::note(
                         Kind::OpaqueMacro,
                         format!(
-                            "the body of macro `{}!` does not parse as expressions; references in it are not counted",
+                            "the body of macro `{}!` does not parse as expressions; only the paths in its tokens are counted",
                             m.name
                         ),
                     )
@@ -598,42 +950,90 @@ impl Analysis<'_> {
                 );
             }
         }
-        for &i in glue_items.iter().chain(&domain_items) {
-            let from = category(i);
-            let file = &program.files[program.item_file(i)].display;
-            for r in &self.resolution.items[i] {
+    }
+
+    /// The fairness flags of the references of the implementation and its domain file:
+    /// framework code named from the domain file, another approach's framework named from
+    /// the implementation, task code outside the implementation's own files, its domain
+    /// file and the runner's interface.
+    fn diagnose_references(&self, subject: &Subject<'_>, diagnostics: &mut Vec<Diagnostic>) {
+        let program = self.program;
+        let allowed_task_files: HashSet<PathBuf> = subject
+            .implementation
+            .files
+            .iter()
+            .chain(std::iter::once(&subject.task.domain))
+            .chain(&self.config.analysis.task_interface)
+            .map(|f| normalize(f))
+            .collect();
+        let task_crate = self.config.analysis.task_crate.as_deref();
+        let items = subject
+            .glue_items
+            .iter()
+            .chain(&subject.domain_items)
+            .map(|&i| {
+                (
+                    program.item_file(i),
+                    subject.category(program, i),
+                    &self.resolution.items[i],
+                )
+            });
+        let shells = subject.glue_impls.iter().map(|&imp| {
+            let module = program.impls[imp].module;
+            (
+                program.modules[module].file,
+                Category::Glue,
+                &self.resolution.shells[imp],
+            )
+        });
+        for (file, from, refs) in items.chain(shells) {
+            let file = &program.files[file].display;
+            for r in refs {
                 let Some(named) = r.named else { continue };
-                let to = category(named);
+                let to = subject.category(program, named);
+                let path = program.item_path(named);
+                let target_file = &program.files[program.item_file(named)].display;
                 let (kind, message) = match (from, to) {
                     (Category::Domain, Category::Framework | Category::ForeignFramework) => (
                         Kind::FrameworkInDomain,
-                        format!(
-                            "the domain file references framework item `{}`",
-                            program.item_path(named)
-                        ),
+                        format!("the domain file references framework item `{path}`"),
                     ),
                     (Category::Glue, Category::ForeignFramework) => (
                         Kind::ForeignFramework,
                         format!(
-                            "implementation under `{}` references `{}`, which belongs to another approach's framework",
-                            approach.id,
-                            program.item_path(named)
+                            "implementation under `{}` references `{path}`, which belongs to another approach's framework",
+                            subject.approach.id
                         ),
                     ),
+                    _ if task_crate == Some(program.crate_of(program.items[named].module))
+                        && !allowed_task_files.contains(target_file) =>
+                    {
+                        (
+                            Kind::OutsideTaskCode,
+                            format!(
+                                "references `{path}` of {}, task code outside the implementation's own files, its domain file and the runner's interface",
+                                target_file.display()
+                            ),
+                        )
+                    }
                     _ => continue,
                 };
                 diagnostics.push(Diagnostic::warning(kind, message).at(file, r.line, r.column));
             }
         }
+    }
 
-        // Frakes-Terry.
+    /// Step 6: the Frakes-Terry measures.
+    fn frakes_terry(&self, subject: &Subject<'_>, fine: &Reached) -> FrakesTerry {
+        let program = self.program;
+        let category = |i: ItemId| subject.category(program, i);
         let countable = |i: &ItemId| program.items[*i].kind != ItemKind::TraitMember;
         let framework_items = fine
             .items
             .iter()
             .filter(|&&i| category(i) == Category::Framework && countable(&i))
             .count();
-        let own_items = glue_items.iter().filter(|i| countable(i)).count();
+        let own_items = subject.glue_items.iter().filter(|i| countable(i)).count();
         let mut methods_by_name: HashMap<&str, Vec<ItemId>> = HashMap::new();
         for &i in &fine.items {
             if program.items[i].kind == ItemKind::Method {
@@ -645,11 +1045,7 @@ impl Analysis<'_> {
         }
         let mut framework_references = 0;
         let mut references = 0;
-        let glue_refs = glue_items
-            .iter()
-            .flat_map(|&i| &self.resolution.items[i])
-            .chain(glue_impls.iter().flat_map(|&i| &self.resolution.shells[i]));
-        for r in glue_refs.clone() {
+        for r in self.glue_refs(subject) {
             let target_category = match (&r.method, r.named) {
                 (Some(name), _) => {
                     let cats: HashSet<Category> = methods_by_name
@@ -676,156 +1072,185 @@ impl Analysis<'_> {
                 }
             }
         }
-        let frakes_terry = FrakesTerry {
+        FrakesTerry {
             reuse_level: ratio(framework_items, framework_items + own_items),
             reference_share: ratio(framework_references, references),
             framework_items,
             own_items,
             framework_references,
             references,
-        };
+        }
+    }
 
-        // Components.
-        let component_reports = component_list
+    /// The references of the implementation's own items and impl headers.
+    fn glue_refs<'r>(
+        &'r self,
+        subject: &'r Subject<'_>,
+    ) -> impl Iterator<Item = &'r Ref> + Clone + 'r {
+        subject
+            .glue_items
             .iter()
-            .map(|c| {
-                let mut frequency = 0u32;
-                for r in glue_refs.clone() {
-                    if let Some(name) = &r.method {
-                        if c.constructor_methods.contains(name) {
-                            frequency += 1;
-                        }
-                        continue;
-                    }
-                    let Some(named) = r.named else { continue };
-                    let creates = matches!(r.kind, RefKind::Call | RefKind::Construct)
-                        || r.targets.iter().any(|t| matches!(t, Target::Construct(_)));
-                    if creates && c.constructors.contains(&named) {
-                        frequency += 1;
-                    }
-                    if r.kind == RefKind::Call
-                        && let Some(weight) = c.compositions.get(&named)
-                    {
-                        frequency += weight;
-                    }
-                }
-                for &imp in &glue_impls {
-                    if let Some(Some(t)) = self.resolver.impl_trait[imp]
-                        && c.impl_traits.contains(&t)
-                    {
-                        frequency += 1;
-                    }
-                }
-                for element in &c.xml_elements {
-                    frequency += xml_counts.get(element).copied().unwrap_or(0);
-                }
-                for r in glue_refs.clone() {
-                    if builders.spec_node(r).is_some()
-                        && r.literal
-                            .as_ref()
-                            .is_some_and(|l| c.xml_elements.contains(l))
-                    {
-                        frequency += 1;
-                    }
-                }
-                let covered = |i: ItemId| {
-                    let it = &program.items[i];
-                    c.covers_items.contains(&i)
-                        || it.trait_of.is_some_and(|t| c.covers_items.contains(&t))
-                        || it.impl_of.is_some_and(|imp| self.impl_covered(c, imp))
-                        || self.module_covered(c, it.module)
-                };
-                let item_lines: usize = fine
-                    .items
+            .flat_map(|&i| &self.resolution.items[i])
+            .chain(
+                subject
+                    .glue_impls
                     .iter()
-                    .filter(|&&i| category(i) == Category::Framework && covered(i))
-                    .map(|&i| self.item_lines(i))
-                    .sum();
-                let shell_lines: usize = fine
-                    .shells
-                    .iter()
-                    .filter(|&&imp| {
-                        categories[program.impls[imp].module] == Category::Framework
-                            && (self.impl_covered(c, imp)
-                                || self.module_covered(c, program.impls[imp].module))
-                    })
-                    .map(|&imp| self.shell_lines(imp))
-                    .sum();
-                ComponentReport {
-                    name: c.name.clone(),
-                    frequency,
-                    lines: item_lines + shell_lines,
-                }
-            })
-            .collect();
+                    .flat_map(|&i| &self.resolution.shells[i]),
+            )
+    }
 
+    /// Step 7a: the instances of a component the implementation creates.
+    fn frequency(
+        &self,
+        subject: &Subject<'_>,
+        c: &ResolvedComponent,
+        builders: &Builders,
+        trees: &Trees,
+        registered: &Registered,
+    ) -> u32 {
+        let mut frequency = 0u32;
+        for r in self.glue_refs(subject) {
+            if let Some(name) = &r.method {
+                if c.constructor_methods.contains(name) {
+                    frequency += 1;
+                }
+                continue;
+            }
+            let Some(named) = r.named else { continue };
+            let creates = matches!(r.kind, RefKind::Call | RefKind::Construct)
+                || r.targets.iter().any(|t| matches!(t, Target::Construct(_)));
+            if creates && c.constructors.contains(&named) {
+                frequency += 1;
+            }
+            if r.kind == RefKind::Call
+                && let Some(weight) = c.compositions.get(&named)
+            {
+                frequency += weight;
+            }
+            if builders.spec_node(r).is_some()
+                && r.literal
+                    .as_ref()
+                    .is_some_and(|l| c.xml_elements.contains(l))
+            {
+                frequency += 1;
+            }
+        }
+        for &imp in &subject.glue_impls {
+            if let Some(Some(t)) = self.resolver.impl_trait[imp]
+                && c.impl_traits.contains(&t)
+            {
+                frequency += 1;
+            }
+        }
+        let registered_names: HashSet<&String> = c
+            .registered_elements
+            .iter()
+            .flat_map(|f| registered.ids.get(f).into_iter().flatten())
+            .collect();
+        for (element, &count) in &trees.counts {
+            if c.xml_elements.contains(element) || registered_names.contains(element) {
+                frequency += count;
+            }
+        }
+        frequency
+    }
+
+    /// Step 7b: the reached framework lines of the items these components cover (each
+    /// line once, however many of them cover it).
+    fn component_lines(
+        &self,
+        subject: &Subject<'_>,
+        fine: &Reached,
+        components: &[&ResolvedComponent],
+    ) -> usize {
+        let program = self.program;
+        let framework = |module: ModId| subject.categories[module] == Category::Framework;
+        let covered = |i: ItemId| {
+            let it = &program.items[i];
+            components.iter().any(|c| {
+                c.covers_items.contains(&i)
+                    || it.trait_of.is_some_and(|t| c.covers_items.contains(&t))
+                    || it.impl_of.is_some_and(|imp| self.impl_covered(c, imp))
+                    || self.module_covered(c, it.module)
+            })
+        };
+        let items: usize = fine
+            .items
+            .iter()
+            .filter(|&&i| framework(program.items[i].module) && covered(i))
+            .map(|&i| self.item_lines(i))
+            .sum();
+        let shells: usize = fine
+            .shells
+            .iter()
+            .filter(|&&imp| {
+                let module = program.impls[imp].module;
+                framework(module)
+                    && components
+                        .iter()
+                        .any(|c| self.impl_covered(c, imp) || self.module_covered(c, module))
+            })
+            .map(|&imp| self.shell_lines(imp))
+            .sum();
+        items + shells
+    }
+
+    /// Step 7c: the part of F in the XML reader's modules.
+    fn xml_reader_lines(&self, subject: &Subject<'_>, fine: &Reached) -> usize {
+        let program = self.program;
+        let reader = &self.config.analysis.xml_reader;
+        let in_reader = |module: ModId| {
+            subject.categories[module] == Category::Framework
+                && reader
+                    .iter()
+                    .any(|r| under(&program.modules[module].path_string(), r))
+        };
+        let items: usize = fine
+            .items
+            .iter()
+            .filter(|&&i| in_reader(program.items[i].module))
+            .map(|&i| self.item_lines(i))
+            .sum();
+        let shells: usize = fine
+            .shells
+            .iter()
+            .filter(|&&imp| in_reader(program.impls[imp].module))
+            .map(|&imp| self.shell_lines(imp))
+            .sum();
+        items + shells
+    }
+
+    /// Step 8: the full paths of the reached items per category.
+    fn reached_paths(&self, subject: &Subject<'_>, fine: &Reached) -> ReachedItems {
+        let program = self.program;
         let paths = |which: Category| -> Vec<String> {
             let mut v: Vec<String> = fine
                 .items
                 .iter()
-                .filter(|&&i| category(i) == which && countable(&i))
+                .filter(|&&i| {
+                    subject.category(program, i) == which
+                        && program.items[i].kind != ItemKind::TraitMember
+                })
                 .map(|&i| program.item_path(i))
                 .collect();
             v.sort();
             v
         };
-        let reached = ReachedItems {
+        ReachedItems {
             framework: paths(Category::Framework),
             skills: paths(Category::Skill),
             solvers: paths(Category::Solver),
-        };
-
-        // Domain items this implementation uses (reached from its own code alone).
-        let domain_only =
-            |_: Category, to: Category| matches!(to, Category::Domain | Category::Glue);
-        let usage = Run {
-            resolver: self.resolver,
-            resolution: self.resolution,
-            module_category: &categories,
-            allow: &domain_only,
-            closure: false,
-            implicit: self.implicit,
-            builders,
         }
-        .run_with(glue_items.iter().copied(), &[]);
-        let used_domain = usage
-            .items
-            .into_iter()
-            .filter(|&i| category(i) == Category::Domain)
-            .collect();
-
-        let report = ImplementationReport {
-            approach: approach.id.clone(),
-            files: implementation.files.iter().map(|f| normalize(f)).collect(),
-            trees: implementation.trees.iter().map(|f| normalize(f)).collect(),
-            lines,
-            type_closure: closure,
-            ratios: Ratios::new(lines, closure),
-            new_code: NewCode {
-                glue: lines.glue,
-                glue_and_domain: lines.glue + lines.domain,
-            },
-            frakes_terry,
-            components: component_reports,
-            reached,
-        };
-        (report, used_domain)
     }
 
-    fn impl_covered(&self, c: &ResolvedComponent, imp: usize) -> bool {
+    fn impl_covered(&self, c: &ResolvedComponent, imp: ImplId) -> bool {
         self.resolver.impl_self[imp].is_some_and(|t| c.covers_items.contains(&t))
     }
 
-    fn module_covered(&self, c: &ResolvedComponent, mut module: ModId) -> bool {
-        loop {
-            if c.covers_modules.contains(&module) {
-                return true;
-            }
-            match self.program.modules[module].parent {
-                Some(p) => module = p,
-                None => return false,
-            }
-        }
+    fn module_covered(&self, c: &ResolvedComponent, module: ModId) -> bool {
+        c.covers_modules
+            .iter()
+            .any(|&m| self.module_under(module, m))
     }
 
     /// Flags the domain items that not every implementation of the task uses.

@@ -69,6 +69,29 @@ pub struct AnalysisOptions {
     /// Run `rustfmt --check` on the measured files and flag those that are not formatted.
     #[serde(default = "default_true")]
     pub rustfmt_check: bool,
+    /// Modules of the tree XML reader: F is also reported without their reached lines, so
+    /// an implementation that loads XML and one that builds its tree in code compare alike.
+    #[serde(default)]
+    pub xml_reader: Vec<String>,
+    /// Items (or whole modules) of the script engine, reached when a tree uses a script:
+    /// an attribute of `script_attributes` or an element of `script_elements`.
+    #[serde(default)]
+    pub script_engine: Vec<String>,
+    /// Tree XML attributes whose value is a script.
+    #[serde(default = "default_script_attributes")]
+    pub script_attributes: Vec<String>,
+    /// Tree XML elements that run a script.
+    #[serde(default = "default_script_elements")]
+    pub script_elements: Vec<String>,
+    /// The crate that holds the tasks: an implementation or domain file that references
+    /// this crate's code outside its own files, its domain file and `task_interface` is
+    /// flagged.
+    #[serde(default)]
+    pub task_crate: Option<String>,
+    /// Files of the task crate every implementation may use (the runner's interface:
+    /// types and traits only).
+    #[serde(default)]
+    pub task_interface: Vec<PathBuf>,
 }
 
 impl Default for AnalysisOptions {
@@ -77,8 +100,37 @@ impl Default for AnalysisOptions {
             implicit_methods: default_implicit_methods(),
             registration_methods: Vec::new(),
             rustfmt_check: true,
+            xml_reader: Vec::new(),
+            script_engine: Vec::new(),
+            script_attributes: default_script_attributes(),
+            script_elements: default_script_elements(),
+            task_crate: None,
+            task_interface: Vec::new(),
         }
     }
+}
+
+fn strings(names: &[&str]) -> Vec<String> {
+    names.iter().map(|s| s.to_string()).collect()
+}
+
+/// The default script attributes: BehaviorTree.CPP v4's pre- and post-conditions.
+pub fn default_script_attributes() -> Vec<String> {
+    strings(&[
+        "_skipIf",
+        "_successIf",
+        "_failureIf",
+        "_while",
+        "_onSuccess",
+        "_onFailure",
+        "_onHalted",
+        "_post",
+    ])
+}
+
+/// The default script elements: BehaviorTree.CPP v4's script nodes.
+pub fn default_script_elements() -> Vec<String> {
+    strings(&["Script", "ScriptCondition", "Precondition"])
 }
 
 fn default_true() -> bool {
@@ -87,7 +139,7 @@ fn default_true() -> bool {
 
 /// The default list of implicitly called method names.
 pub fn default_implicit_methods() -> Vec<String> {
-    [
+    strings(&[
         "drop",
         "fmt",
         "deref",
@@ -112,10 +164,7 @@ pub fn default_implicit_methods() -> Vec<String> {
         "sub_assign",
         "mul_assign",
         "div_assign",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect()
+    ])
 }
 
 /// One development approach and the framework crates it may reuse.
@@ -143,6 +192,13 @@ pub struct Approach {
     /// function instantiates and reaches these types.
     #[serde(default)]
     pub instantiates: BTreeMap<String, Vec<String>>,
+    /// Registration functions (full path) and the framework node types behind them
+    /// (`classical_bt::Factory::register_simple_action` wraps the closure in a simple
+    /// action node): a registration in the implementation instantiates these types, and its
+    /// closures are followed, where the implementation uses the registered id (in tree XML
+    /// or as a string literal in its code), or at once when the id is no literal.
+    #[serde(default)]
+    pub registrations: BTreeMap<String, Vec<String>>,
     /// The named components whose reuse frequency is reported.
     #[serde(default, rename = "component")]
     pub components: Vec<Component>,
@@ -154,6 +210,10 @@ pub struct Approach {
 pub struct Component {
     /// The component's name in the tables.
     pub name: String,
+    /// Whether it is one of the components the paper's Table 1 counts (C of the component
+    /// ratio); the others count in its all-components variant only.
+    #[serde(default)]
+    pub table1: bool,
     /// The framework items that make up the component (paths such as
     /// `classical_bt::Sequence`); their reached lines are the component's lines.
     #[serde(default)]
@@ -176,6 +236,11 @@ pub struct Component {
     /// Tree XML element names each of which is one instance.
     #[serde(default)]
     pub xml_elements: Vec<String>,
+    /// Registration functions (full path): each tree XML element named by an id that the
+    /// implementation registers through one of them is one instance (a P-A/S structure
+    /// registered under a name the task chooses).
+    #[serde(default)]
+    pub registered_elements: Vec<String>,
 }
 
 /// One task: its shared domain file and its implementations.

@@ -50,6 +50,12 @@ pub enum Kind {
     FrameworkInDomain,
     /// Fairness: an implementation references another approach's framework.
     ForeignFramework,
+    /// Fairness: an implementation or domain file references task code outside its own
+    /// files, its domain file and the runner's interface.
+    OutsideTaskCode,
+    /// A registration under an id that is no string literal: its node type counts at the
+    /// registration.
+    UnnamedRegistration,
     /// Fairness: measured code that is not rustfmt-clean.
     NotRustfmtClean,
     /// Fairness: measured code that uses `#[rustfmt::skip]`.

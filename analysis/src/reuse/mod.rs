@@ -7,8 +7,9 @@
 //! builds the [`model`] (modules, items, impls, raw references collected by [`refs`]);
 //! [`resolve`] resolves names through `use` declarations; [`reach`] computes what each
 //! implementation reaches; [`lines`] counts code lines with tokei; [`analyze`] puts it all
-//! together into a [`report::Report`], with [`diagnostics`] for everything it could not
-//! do; [`render`] prints the tables.
+//! together into a [`report::Report`], with [`ordering`] ranking each task's approaches
+//! under every rule and [`diagnostics`] for everything it could not do; [`render`] prints
+//! the tables.
 
 pub mod analyze;
 pub mod config;
@@ -16,6 +17,7 @@ pub mod diagnostics;
 pub mod error;
 pub mod lines;
 pub mod model;
+pub mod ordering;
 pub mod parse;
 pub mod reach;
 pub mod refs;

@@ -129,6 +129,11 @@ pub enum ItemKind {
     Const,
     /// A static.
     Static,
+    /// A `macro_rules!` definition; its references are the paths its rules' bodies name.
+    Macro,
+    /// A macro invocation in item position (`name! { .. }` outside any function); its
+    /// references are the macro and what its body names.
+    MacroCall,
 }
 
 impl ItemKind {
@@ -152,9 +157,25 @@ pub struct RawRef {
     pub line: usize,
     /// 1-based column.
     pub column: usize,
-    /// For a call, its first argument when that is a string literal (a node type name
-    /// given to a tree-spec constructor such as `NodeSpec::new("Sequence")`).
+    /// For a call or a method call, its first argument when that is a string literal (a
+    /// node type name given to a tree-spec constructor such as `NodeSpec::new("Sequence")`,
+    /// or the id a node type is registered under).
     pub literal: Option<String>,
+    /// Found by scanning the tokens of a macro that does not parse as Rust (its unresolved
+    /// names are not reported: they may be the macro's own syntax).
+    pub scanned: bool,
+    /// The registration call whose closure or turbofish holds the reference, if any.
+    pub registration: Option<Registration>,
+}
+
+/// The registration call that holds a reference: such references are followed only from
+/// the implementation and the domain file, and only when the registered id is used.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Registration {
+    /// Registered under this string literal id.
+    Id(String),
+    /// Registered under an id that is no literal (a variable, a constant): always followed.
+    Unnamed,
 }
 
 /// The syntactic position of a reference.
@@ -173,6 +194,8 @@ pub enum RefKind {
     /// A method called by name (`x.name(..)`), or a trait method called by a qualified
     /// path whose receiver type is unknown.
     Method,
+    /// The macro of an invocation (`name!(..)`, `path::name! { .. }`).
+    Macro,
 }
 
 /// The resolution context of an item: where its names are looked up.
@@ -207,6 +230,8 @@ pub struct Item {
     pub scope: Scope,
     /// Macros in it whose bodies could not be read.
     pub opaque: Vec<OpaqueMacro>,
+    /// String literals in it (other than registration ids): the node ids it may use.
+    pub literals: Vec<String>,
 }
 
 /// An impl block.

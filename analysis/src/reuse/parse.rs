@@ -6,6 +6,7 @@
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
+use syn::parse::Parser;
 use syn::spanned::Spanned;
 use syn::visit::Visit;
 
@@ -17,8 +18,8 @@ use super::model::{
 };
 use super::refs::{Collector, OpaqueMacro};
 
-/// What a collector found: references, block-level uses, unreadable macros.
-type Collected = (Vec<RawRef>, Vec<UseEntry>, Vec<OpaqueMacro>);
+/// What a collector found: references, block-level uses, unreadable macros, literals.
+type Collected = (Vec<RawRef>, Vec<UseEntry>, Vec<OpaqueMacro>, Vec<String>);
 
 /// Builds the [`Program`] from source files.
 #[derive(Debug)]
@@ -207,7 +208,12 @@ impl<'a> Loader<'a> {
     fn collect(&mut self, node: impl FnOnce(&mut Collector<'_>)) -> Collected {
         let mut collector = Collector::new(self.registration);
         node(&mut collector);
-        (collector.refs, collector.local_uses, collector.opaque)
+        (
+            collector.refs,
+            collector.local_uses,
+            collector.opaque,
+            collector.literals,
+        )
     }
 
     #[allow(clippy::too_many_lines)]
@@ -257,22 +263,15 @@ impl<'a> Loader<'a> {
                 _ => None,
             };
             if let Some(((name, kind), generics)) = named {
-                let (refs, local_uses, opaque) = self.collect(|c| c.visit_item(item));
+                let collected = self.collect(|c| c.visit_item(item));
                 let is_trait = kind == ItemKind::Trait;
+                let item_def = module_item(name.clone(), kind, module, (first, last), collected);
                 let id = self.add_item(Item {
-                    name: name.clone(),
-                    kind,
-                    module,
-                    impl_of: None,
-                    trait_of: None,
-                    first_line: first,
-                    last_line: last,
-                    refs,
                     scope: Scope {
-                        local_uses,
-                        generics: generics.clone(),
+                        generics,
+                        ..item_def.scope
                     },
-                    opaque,
+                    ..item_def
                 });
                 self.define(module, &name, Def::Item(id));
                 if is_trait && let syn::Item::Trait(t) = item {
@@ -295,12 +294,14 @@ impl<'a> Loader<'a> {
                             refs: Vec::new(),
                             scope: Scope::default(),
                             opaque: Vec::new(),
+                            literals: Vec::new(),
                         });
                     }
                 }
                 continue;
             }
             match item {
+                syn::Item::Macro(m) => self.index_macro(m, module, file, dir, (first, last)),
                 syn::Item::Impl(imp) => self.index_impl(imp, module, file, first, last),
                 syn::Item::Mod(m) => self.index_mod(m, module, file, dir),
                 syn::Item::Use(u) => {
@@ -320,6 +321,61 @@ impl<'a> Loader<'a> {
                 }
                 _ => {}
             }
+        }
+    }
+
+    /// A `macro_rules!` definition becomes a [`ItemKind::Macro`] item (also defined at the
+    /// crate root when `#[macro_export]`ed) whose references are the paths its bodies name
+    /// (`$crate` as `crate`); any other invocation becomes a [`ItemKind::MacroCall`] item
+    /// that names the macro and what its body names, and a body that parses as items
+    /// defines them here.
+    fn index_macro(
+        &mut self,
+        m: &syn::ItemMacro,
+        module: ModId,
+        file: FileId,
+        dir: &Path,
+        (first, last): (usize, usize),
+    ) {
+        let is_definition = m.mac.path.is_ident("macro_rules");
+        let (name, kind, collected) = match (&m.ident, is_definition) {
+            (Some(name), true) => (
+                name.to_string(),
+                ItemKind::Macro,
+                (
+                    super::refs::scan_paths(m.mac.tokens.clone()),
+                    Vec::new(),
+                    Vec::new(),
+                    Vec::new(),
+                ),
+            ),
+            _ => {
+                let collected = self.collect(|c| c.visit_macro(&m.mac));
+                let name = m
+                    .mac
+                    .path
+                    .segments
+                    .last()
+                    .map_or_else(String::new, |s| format!("{}!", s.ident));
+                (name, ItemKind::MacroCall, collected)
+            }
+        };
+        let id = self.add_item(module_item(
+            name.clone(),
+            kind.clone(),
+            module,
+            (first, last),
+            collected,
+        ));
+        if kind == ItemKind::Macro {
+            self.define(module, &name, Def::Item(id));
+            let exported = m.attrs.iter().any(|a| a.path().is_ident("macro_export"));
+            let root = self.program.modules[module].crate_root;
+            if exported && root != module {
+                self.define(root, &name, Def::Item(id));
+            }
+        } else if let Ok(items) = parse_items.parse2(m.mac.tokens.clone()) {
+            self.index(&items, module, file, dir);
         }
     }
 
@@ -346,7 +402,7 @@ impl<'a> Loader<'a> {
             .map(|(_, path, _)| path.segments.iter().map(|s| s.ident.to_string()).collect());
         let generics = generics_of(&imp.generics);
         let impl_id = self.program.impls.len();
-        let (mut shell_refs, mut local_uses, mut shell_opaque) = self.collect(|c| {
+        let (mut shell_refs, mut local_uses, mut shell_opaque, _) = self.collect(|c| {
             c.visit_generics(&imp.generics);
             if let Some((_, path, _)) = &imp.trait_ {
                 c.path(None, path, RefKind::Type);
@@ -363,7 +419,7 @@ impl<'a> Loader<'a> {
             match member {
                 syn::ImplItem::Fn(f) => {
                     let (mfirst, mlast) = lines_of(member.span());
-                    let (refs, uses, opaque) = self.collect(|c| c.visit_impl_item_fn(f));
+                    let (refs, uses, opaque, literals) = self.collect(|c| c.visit_impl_item_fn(f));
                     let mut method_generics = generics.clone();
                     method_generics.extend(generics_of(&f.sig.generics));
                     let id = self.add_item(Item {
@@ -380,11 +436,12 @@ impl<'a> Loader<'a> {
                             generics: method_generics,
                         },
                         opaque,
+                        literals,
                     });
                     methods.push(id);
                 }
                 other => {
-                    let (refs, uses, opaque) = self.collect(|c| c.visit_impl_item(other));
+                    let (refs, uses, opaque, _) = self.collect(|c| c.visit_impl_item(other));
                     shell_refs.extend(refs);
                     local_uses.extend(uses);
                     shell_opaque.extend(opaque);
@@ -533,6 +590,41 @@ fn too_deep(tokens: proc_macro2::TokenStream, limit: usize) -> Option<proc_macro
         }
     }
     None
+}
+
+/// An item defined directly in a module (not in an impl block or a trait).
+fn module_item(
+    name: String,
+    kind: ItemKind,
+    module: ModId,
+    (first_line, last_line): (usize, usize),
+    (refs, local_uses, opaque, literals): Collected,
+) -> Item {
+    Item {
+        name,
+        kind,
+        module,
+        impl_of: None,
+        trait_of: None,
+        first_line,
+        last_line,
+        refs,
+        scope: Scope {
+            local_uses,
+            generics: Vec::new(),
+        },
+        opaque,
+        literals,
+    }
+}
+
+/// Items, as the body of an item-position macro may hold.
+fn parse_items(input: syn::parse::ParseStream<'_>) -> syn::Result<Vec<syn::Item>> {
+    let mut items = Vec::new();
+    while !input.is_empty() {
+        items.push(input.parse()?);
+    }
+    Ok(items)
 }
 
 /// Flattens a use tree into named entries and glob paths.

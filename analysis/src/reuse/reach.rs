@@ -3,12 +3,16 @@
 //! called by name and its type is reached (trait impl methods also need the type
 //! instantiated somewhere in reached code); a trait's definition when the trait is named.
 //! Which category may be entered from which is decided by the caller (framework code is not
-//! entered from the domain file, excluded code never). The coarse "type closure" mode makes
-//! a reached type bring all its impl blocks.
+//! entered from the domain file, excluded code never). The coarse [`Granularity::TypeClosure`]
+//! makes a reached type bring all its impl blocks. References inside a registration call
+//! are followed only from the implementation and the domain file, and only when the
+//! registered id is used.
 
 use std::collections::{BTreeSet, HashMap, HashSet};
 
-use super::model::{Def, ImplId, ItemId, ItemKind, ModId, Program, RawRef, RefKind, StructStyle};
+use super::model::{
+    Def, ImplId, ItemId, ItemKind, ModId, Program, RawRef, RefKind, Registration, StructStyle,
+};
 use super::resolve::{Context, Resolved, Resolver};
 
 /// The category of a module's code for one implementation.
@@ -57,6 +61,10 @@ pub struct Ref {
     pub path: Vec<String>,
     /// A call's first argument when it is a string literal.
     pub literal: Option<String>,
+    /// Found by a token scan of a macro body (never reported as unresolved).
+    pub scanned: bool,
+    /// The registration call that holds it, if any.
+    pub registration: Option<Registration>,
 }
 
 /// What a reference reaches.
@@ -119,6 +127,8 @@ fn resolve_ref(resolver: &Resolver<'_>, ctx: Context<'_>, raw: &RawRef) -> Ref {
         unresolved: None,
         path: raw.path.clone(),
         literal: raw.literal.clone(),
+        scanned: raw.scanned,
+        registration: raw.registration.clone(),
     };
     if raw.kind == RefKind::Method {
         out.method = raw.path.first().cloned();
@@ -198,12 +208,24 @@ pub struct Run<'a> {
     pub module_category: &'a [Category],
     /// Whether code of the first category may enter code of the second.
     pub allow: &'a dyn Fn(Category, Category) -> bool,
-    /// Type closure mode.
-    pub closure: bool,
+    /// What a reached type brings.
+    pub granularity: Granularity,
+    /// The node ids the implementation uses (tree XML elements, string literals of its
+    /// code): a registration under one of them is followed.
+    pub used_ids: &'a HashSet<String>,
     /// Implicitly called method names.
     pub implicit: &'a HashSet<String>,
     /// How the approach builds nodes by name and by builder functions.
     pub builders: &'a Builders,
+}
+
+/// What a reached type brings.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Granularity {
+    /// Only the methods called by name (and trait methods of instantiated types).
+    Function,
+    /// All its impl blocks, inherent and trait (the coarse sensitivity check).
+    TypeClosure,
 }
 
 /// An approach's node builders: tree-spec constructors with the node type each literal
@@ -216,6 +238,11 @@ pub struct Builders {
     pub spec_nodes: HashMap<String, ItemId>,
     /// Functions whose reach instantiates these types.
     pub instantiates: HashMap<ItemId, Vec<ItemId>>,
+    /// Registration functions and the node types behind them, instantiated where the
+    /// registered id is used.
+    pub registrations: HashMap<ItemId, Vec<ItemId>>,
+    /// Registration functions by name, for calls by method name.
+    pub registration_names: HashMap<String, ItemId>,
 }
 
 impl Builders {
@@ -227,12 +254,24 @@ impl Builders {
         }
         self.spec_nodes.get(r.literal.as_deref()?).copied()
     }
+
+    /// The registration function a reference calls, if any (by item for a path call, by
+    /// name for a method call).
+    pub fn registration(&self, r: &Ref) -> Option<ItemId> {
+        match (&r.method, r.named) {
+            (Some(name), _) => self.registration_names.get(name).copied(),
+            (None, Some(f)) if r.kind == RefKind::Call => {
+                self.registrations.contains_key(&f).then_some(f)
+            }
+            _ => None,
+        }
+    }
 }
 
 impl std::fmt::Debug for Run<'_> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Run")
-            .field("closure", &self.closure)
+            .field("granularity", &self.granularity)
             .finish()
     }
 }
@@ -306,7 +345,8 @@ impl Run<'_> {
             state.reached.instantiated.insert(t);
             self.enter(state, t);
         }
-        if self.closure && it.kind.is_type() {
+        let closure = self.granularity == Granularity::TypeClosure;
+        if closure && it.kind.is_type() {
             for &imp in self.resolver.impls_by_type.get(&item).into_iter().flatten() {
                 for &m in &program.impls[imp].methods {
                     self.enter(state, m);
@@ -328,7 +368,21 @@ impl Run<'_> {
         }
     }
 
+    /// Whether a reference in a registration call is followed from code of `from`.
+    fn follows(&self, from: Category, registration: &Registration) -> bool {
+        matches!(from, Category::Glue | Category::Domain)
+            && match registration {
+                Registration::Id(id) => self.used_ids.contains(id),
+                Registration::Unnamed => true,
+            }
+    }
+
     fn apply(&self, state: &mut State, from: Category, r: &Ref) {
+        if let Some(registration) = &r.registration
+            && !self.follows(from, registration)
+        {
+            return;
+        }
         if let Some(t) = self.builders.spec_node(r)
             && (self.allow)(from, self.category(t))
         {
@@ -373,7 +427,9 @@ impl Run<'_> {
             let type_ok = match self_type {
                 Some(t) => {
                     reached.items.contains(&t)
-                        && (trait_of.is_none() || self.closure || reached.instantiated.contains(&t))
+                        && (trait_of.is_none()
+                            || self.granularity == Granularity::TypeClosure
+                            || reached.instantiated.contains(&t))
                 }
                 None => matches!(trait_of, Some(Some(_))),
             };

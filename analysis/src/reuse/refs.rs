@@ -1,8 +1,10 @@
 //! Collects the raw references of one item with a syn visitor: paths in types, expressions,
-//! calls, struct literals and patterns, methods called by name, and references inside macro
-//! bodies that parse as expressions or statements. Attributes and visibilities are not
-//! references. Arguments of registration calls (their turbofish types and closures) are
-//! skipped: registering a node builder reaches nothing.
+//! calls, struct literals and patterns, methods called by name, the macro of each
+//! invocation, and references inside macro bodies (parsed as expressions or statements, or
+//! else scanned token by token for paths). Attributes and visibilities are not references.
+//! The turbofish types and closures of registration calls are marked with the registration
+//! they belong to: registering a node builder reaches nothing until the registered id is
+//! used. String literals are collected too: they are the node ids an item may use.
 
 use std::collections::HashSet;
 
@@ -12,7 +14,7 @@ use syn::punctuated::Punctuated;
 use syn::visit::{self, Visit};
 use syn::{Expr, Token};
 
-use super::model::{RawRef, RefKind, UseEntry};
+use super::model::{RawRef, RefKind, Registration, UseEntry};
 use super::parse::flatten_use;
 
 /// A macro whose body the collector could not read.
@@ -35,7 +37,11 @@ pub struct Collector<'a> {
     pub local_uses: Vec<UseEntry>,
     /// Macros whose bodies were not readable.
     pub opaque: Vec<OpaqueMacro>,
+    /// String literals (registration ids excepted).
+    pub literals: Vec<String>,
     registration: &'a HashSet<String>,
+    /// The registration call being visited, if any.
+    inside: Option<Registration>,
 }
 
 impl<'a> Collector<'a> {
@@ -45,7 +51,9 @@ impl<'a> Collector<'a> {
             refs: Vec::new(),
             local_uses: Vec::new(),
             opaque: Vec::new(),
+            literals: Vec::new(),
             registration,
+            inside: None,
         }
     }
 
@@ -57,7 +65,20 @@ impl<'a> Collector<'a> {
             line: start.line,
             column: start.column + 1,
             literal: None,
+            scanned: false,
+            registration: self.inside.clone(),
         });
+    }
+
+    /// Visits `visit` as part of the registration call whose first argument is `id`.
+    fn in_registration(&mut self, id: Option<&Expr>, visit: impl FnOnce(&mut Self)) {
+        let outer = self.inside.take();
+        self.inside = Some(match string_literal(id) {
+            Some(id) => Registration::Id(id),
+            None => Registration::Unnamed,
+        });
+        visit(self);
+        self.inside = outer;
     }
 
     /// Records a path of this kind (and visits its generic arguments).
@@ -115,6 +136,7 @@ impl<'a> Collector<'a> {
         if name == "macro_rules" {
             return;
         }
+        self.path_with(None, &mac.path, RefKind::Macro, false);
         let tokens = mac.tokens.clone();
         if tokens.is_empty() {
             return;
@@ -144,6 +166,11 @@ impl<'a> Collector<'a> {
             }
             return;
         }
+        let mut scanned = scan_paths(mac.tokens.clone());
+        for r in &mut scanned {
+            r.registration = self.inside.clone();
+        }
+        self.refs.extend(scanned);
         let start = mac
             .path
             .segments
@@ -154,6 +181,105 @@ impl<'a> Collector<'a> {
             line: start.line,
             column: start.column + 1,
         });
+    }
+}
+
+/// The value of a string literal expression.
+fn string_literal(expr: Option<&Expr>) -> Option<String> {
+    match expr? {
+        Expr::Lit(syn::ExprLit {
+            lit: syn::Lit::Str(s),
+            ..
+        }) => Some(s.value()),
+        _ => None,
+    }
+}
+
+/// Words that start no path.
+const KEYWORDS: &[&str] = &[
+    "as", "async", "await", "break", "const", "continue", "dyn", "else", "enum", "extern", "false",
+    "fn", "for", "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub", "ref",
+    "return", "static", "struct", "trait", "true", "type", "union", "unsafe", "use", "where",
+    "while",
+];
+
+/// The paths in tokens that do not parse as Rust (a macro's rules, an unusual invocation):
+/// every `a::b::C` outside a `$metavariable`, `$crate` read as `crate`, a path before a
+/// parenthesized group as a call, a name after `.` before one as a method call. Walked with
+/// an explicit stack; every reference is marked as scanned.
+pub fn scan_paths(tokens: proc_macro2::TokenStream) -> Vec<RawRef> {
+    use proc_macro2::TokenTree;
+    let mut out = Vec::new();
+    let mut pending = vec![tokens];
+    while let Some(stream) = pending.pop() {
+        let tokens: Vec<TokenTree> = stream.into_iter().collect();
+        let punct = |i: usize, c: char| matches!(tokens.get(i), Some(TokenTree::Punct(p)) if p.as_char() == c);
+        let ident = |i: usize| match tokens.get(i) {
+            Some(TokenTree::Ident(id)) => Some(id.to_string()),
+            _ => None,
+        };
+        let paren = |i: usize| matches!(tokens.get(i), Some(TokenTree::Group(g)) if g.delimiter() == proc_macro2::Delimiter::Parenthesis);
+        let mut i = 0;
+        while i < tokens.len() {
+            if let TokenTree::Group(g) = &tokens[i] {
+                pending.push(g.stream());
+                i += 1;
+                continue;
+            }
+            let start = tokens[i].span().start();
+            let mut segments = Vec::new();
+            if punct(i, '$') {
+                if ident(i + 1).as_deref() == Some("crate") {
+                    segments.push("crate".to_string());
+                }
+                i += 2;
+                if segments.is_empty() {
+                    continue;
+                }
+            } else if let Some(word) = ident(i) {
+                let after_dot = i > 0 && punct(i - 1, '.');
+                i += 1;
+                if after_dot {
+                    if paren(i) {
+                        out.push(scanned(RefKind::Method, vec![word], start));
+                    }
+                    continue;
+                }
+                let starts_path = punct(i, ':') && punct(i + 1, ':');
+                let special = ["self", "super", "crate", "Self"].contains(&word.as_str());
+                if KEYWORDS.contains(&word.as_str()) || (special && !starts_path) {
+                    continue;
+                }
+                segments.push(word);
+            } else {
+                i += 1;
+                continue;
+            }
+            while punct(i, ':') && punct(i + 1, ':') {
+                let Some(next) = ident(i + 2) else { break };
+                segments.push(next);
+                i += 3;
+            }
+            let kind = if paren(i) {
+                RefKind::Call
+            } else {
+                RefKind::Type
+            };
+            out.push(scanned(kind, segments, start));
+        }
+    }
+    out
+}
+
+fn scanned(kind: RefKind, path: Vec<String>, start: proc_macro2::LineColumn) -> RawRef {
+    RawRef {
+        kind,
+        path,
+        line: start.line,
+        column: start.column + 1,
+        literal: None,
+        scanned: true,
+        registration: None,
     }
 }
 
@@ -196,54 +322,80 @@ impl<'ast> Visit<'ast> for Collector<'_> {
     }
 
     fn visit_expr_call(&mut self, e: &'ast syn::ExprCall) {
-        if let Expr::Path(func) = &*e.func {
-            let name = func.path.segments.last().map(|s| s.ident.to_string());
-            let registration = name.is_some_and(|n| self.is_registration(&n));
-            // a registration's turbofish (`register::<Node>(..)`) names no instance
-            self.path_with(
-                func.qself.as_ref(),
-                &func.path,
-                RefKind::Call,
-                !registration,
-            );
-            if let Some(syn::Expr::Lit(syn::ExprLit {
-                lit: syn::Lit::Str(s),
-                ..
-            })) = e.args.first()
-                && let Some(last) = self.refs.last_mut()
-                && last.kind == RefKind::Call
-            {
-                last.literal = Some(s.value());
-            }
-            if registration {
-                for arg in &e.args {
-                    if !matches!(arg, Expr::Closure(_)) {
-                        self.visit_expr(arg);
-                    }
-                }
-                return;
-            }
-        } else {
+        let Expr::Path(func) = &*e.func else {
             self.visit_expr(&e.func);
+            for arg in &e.args {
+                self.visit_expr(arg);
+            }
+            return;
+        };
+        let name = func.path.segments.last().map(|s| s.ident.to_string());
+        let registration = name.is_some_and(|n| self.is_registration(&n));
+        self.path_with(
+            func.qself.as_ref(),
+            &func.path,
+            RefKind::Call,
+            !registration,
+        );
+        let literal = string_literal(e.args.first());
+        if let Some(last) = self.refs.last_mut()
+            && last.kind == RefKind::Call
+        {
+            last.literal = literal.clone();
         }
-        for arg in &e.args {
-            self.visit_expr(arg);
+        if !registration {
+            for arg in &e.args {
+                self.visit_expr(arg);
+            }
+            return;
+        }
+        // a registration's turbofish (`register::<Node>(..)`) and closures name no instance
+        // until the registered id is used; its id is no literal the item uses
+        self.in_registration(e.args.first(), |c| {
+            for segment in &func.path.segments {
+                c.visit_path_arguments(&segment.arguments);
+            }
+        });
+        let skip = usize::from(literal.is_some());
+        for arg in e.args.iter().skip(skip) {
+            if matches!(arg, Expr::Closure(_)) {
+                self.in_registration(e.args.first(), |c| c.visit_expr(arg));
+            } else {
+                self.visit_expr(arg);
+            }
         }
     }
 
     fn visit_expr_method_call(&mut self, e: &'ast syn::ExprMethodCall) {
         let name = e.method.to_string();
         self.push(RefKind::Method, vec![name.clone()], e.method.span());
+        let literal = string_literal(e.args.first());
+        if let Some(last) = self.refs.last_mut() {
+            last.literal = literal.clone();
+        }
         self.visit_expr(&e.receiver);
         let registration = self.is_registration(&name);
-        if !registration && let Some(turbofish) = &e.turbofish {
-            self.visit_angle_bracketed_generic_arguments(turbofish);
+        if let Some(turbofish) = &e.turbofish {
+            if registration {
+                self.in_registration(e.args.first(), |c| {
+                    c.visit_angle_bracketed_generic_arguments(turbofish)
+                });
+            } else {
+                self.visit_angle_bracketed_generic_arguments(turbofish);
+            }
         }
-        for arg in &e.args {
-            if !(registration && matches!(arg, Expr::Closure(_))) {
+        let skip = usize::from(registration && literal.is_some());
+        for arg in e.args.iter().skip(skip) {
+            if registration && matches!(arg, Expr::Closure(_)) {
+                self.in_registration(e.args.first(), |c| c.visit_expr(arg));
+            } else {
                 self.visit_expr(arg);
             }
         }
+    }
+
+    fn visit_lit_str(&mut self, s: &'ast syn::LitStr) {
+        self.literals.push(s.value());
     }
 
     fn visit_expr_struct(&mut self, e: &'ast syn::ExprStruct) {
@@ -311,7 +463,15 @@ mod tests {
     fn show(c: &Collector<'_>) -> Vec<String> {
         c.refs
             .iter()
-            .map(|r| format!("{:?} {}", r.kind, r.path.join("::")))
+            .map(|r| {
+                let mark = match (&r.registration, r.scanned) {
+                    (Some(Registration::Id(id)), _) => format!(" in {id}"),
+                    (Some(Registration::Unnamed), _) => " in ?".to_string(),
+                    (None, true) => " scanned".to_string(),
+                    (None, false) => String::new(),
+                };
+                format!("{:?} {}{mark}", r.kind, r.path.join("::"))
+            })
             .collect()
     }
 
@@ -337,6 +497,7 @@ mod tests {
                 "Construct S",
                 "Method len",
                 "Value a",
+                "Macro vec",
                 "Call m::make",
                 "Value Unit",
                 "Value s",
@@ -346,10 +507,16 @@ mod tests {
                 "Method go",
                 "Value s",
                 "Method register",
+                "Type Hidden in x",
+                "Call Hidden2::new in x",
+                "Value b in x",
                 "Call register",
+                "Type Hidden3 in ?",
+                "Value Hidden4 in ?",
                 "Call Bar::new",
             ]
         );
+        assert!(c.literals.is_empty(), "{:?}", c.literals);
         assert_eq!(c.refs[3].line, 2);
     }
 
@@ -363,10 +530,36 @@ mod tests {
         assert_eq!(c.local_uses[0].name, "c");
         assert_eq!(c.local_uses[0].path, ["a", "b"]);
         let s = show(&c);
+        assert!(s.contains(&"Macro vec".to_string()), "{s:?}");
+        assert!(s.contains(&"Macro opaque".to_string()), "{s:?}");
         assert!(s.contains(&"Call Z::new".to_string()), "{s:?}");
         assert!(s.contains(&"Pattern K::B".to_string()), "{s:?}");
         assert!(s.contains(&"Call ok".to_string()), "{s:?}");
         assert_eq!(c.opaque.len(), 1);
         assert_eq!(c.opaque[0].name, "opaque");
+    }
+
+    #[test]
+    fn token_scan_finds_paths_calls_and_methods_outside_metavariables() {
+        let tokens: proc_macro2::TokenStream = "($t:ty => $name:literal) => { impl $crate::msg::Message for $t { fn f() { ::helper::go(x.send(1)); Self::new } } }"
+            .parse()
+            .unwrap();
+        let found: Vec<String> = scan_paths(tokens)
+            .iter()
+            .map(|r| format!("{:?} {}", r.kind, r.path.join("::")))
+            .collect();
+        assert_eq!(
+            found,
+            [
+                "Type crate::msg::Message",
+                "Call f",
+                "Call helper::go",
+                "Type Self::new",
+                "Type x",
+                "Method send",
+                "Type ty",
+                "Type literal",
+            ]
+        );
     }
 }

@@ -1,5 +1,6 @@
 //! Readable text tables of a [`Report`]: line counts, ratios and Frakes-Terry measures per
-//! implementation, component reuse frequencies, then the diagnostics.
+//! implementation, component reuse frequencies, the ordering of approaches under every rule
+//! and where the rules disagree, then the diagnostics.
 
 use std::fmt::Write;
 
@@ -75,6 +76,46 @@ pub fn text(report: &Report) -> String {
                 i.approach,
                 parts.join(", ")
             );
+        }
+    }
+    let _ = writeln!(out);
+    let _ = writeln!(
+        out,
+        "Component rule (the paper's Table 1): C of its components, and of all named components"
+    );
+    let _ = writeln!(
+        out,
+        "{:<6} {:<14} {:>6} {:>6} {:>9} {:>9} {:>6} {:>9}",
+        "task", "approach", "C", "C all", "C/CGDT", "Call/..", "F xml", "F-xml/.."
+    );
+    for task in &report.tasks {
+        for i in &task.implementations {
+            let _ = writeln!(
+                out,
+                "{:<6} {:<14} {:>6} {:>6} {:>9} {:>9} {:>6} {:>9}",
+                task.id,
+                i.approach,
+                i.component_lines.table1,
+                i.component_lines.all,
+                percent(i.ratios.component),
+                percent(i.ratios.component_all),
+                i.xml_reader_lines,
+                percent(i.ratios.headline_without_xml_reader),
+            );
+        }
+    }
+    let _ = writeln!(out);
+    let _ = writeln!(
+        out,
+        "Ordering of approaches under every rule (highest first)"
+    );
+    for task in &report.tasks {
+        let _ = writeln!(out, "  {}", task.id);
+        for ordering in &task.orderings {
+            let _ = writeln!(out, "    {:<28} {}", ordering.rule, ordering.text());
+        }
+        for disagreement in &task.disagreements {
+            let _ = writeln!(out, "    disagrees: {disagreement}");
         }
     }
     let _ = writeln!(out);

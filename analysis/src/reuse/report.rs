@@ -1,5 +1,6 @@
-//! The analyzer's output: per task and implementation the line counts F, G, D, T, L, the
-//! component reuse frequencies, every ratio, and the diagnostics. Serialized as JSON with a
+//! The analyzer's output: per task and implementation the line counts F, G, D, T, L and C,
+//! the component reuse frequencies, every ratio, per task the ordering of approaches under
+//! every rule and where the rules disagree, and the diagnostics. Serialized as JSON with a
 //! [`SCHEMA_VERSION`] (documented in `docs/reuse-config.md`), which CI regression compares.
 
 use std::path::PathBuf;
@@ -7,6 +8,7 @@ use std::path::PathBuf;
 use serde::Serialize;
 
 use super::diagnostics::Diagnostic;
+use super::ordering::RuleOrdering;
 
 /// Version of the JSON schema; bumped on any incompatible change.
 pub const SCHEMA_VERSION: u32 = 1;
@@ -35,6 +37,10 @@ pub struct TaskReport {
     pub domain: PathBuf,
     /// Per implementation.
     pub implementations: Vec<ImplementationReport>,
+    /// The ordering of the task's approaches under every rule, the Table 1 rule first.
+    pub orderings: Vec<RuleOrdering>,
+    /// Where a rule orders the approaches otherwise than the Table 1 rule, and why.
+    pub disagreements: Vec<String>,
 }
 
 /// One implementation of a task.
@@ -50,6 +56,10 @@ pub struct ImplementationReport {
     pub lines: Lines,
     /// Code lines of F, T, L under the coarse type closure.
     pub type_closure: ClosureLines,
+    /// C: the reached lines of the named components' own items.
+    pub component_lines: ComponentLines,
+    /// The part of F that is the tree XML reader.
+    pub xml_reader_lines: usize,
     /// The LOC reuse ratios.
     pub ratios: Ratios,
     /// The lines a developer had to write.
@@ -96,9 +106,22 @@ pub struct ClosureLines {
     pub solvers: usize,
 }
 
-/// The LOC reuse ratios (`null` when the denominator is zero).
+/// C, the reached lines of named components' own items (a part of F).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct ComponentLines {
+    /// Of the components the paper's Table 1 counts.
+    pub table1: usize,
+    /// Of all the approach's named components.
+    pub all: usize,
+}
+
+/// The reuse ratios (`null` when the denominator is zero).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct Ratios {
+    /// The paper's Table 1 rule: C / (C + G + D + T), C of the Table 1 components.
+    pub component: Option<f64>,
+    /// The component rule with C over all named components.
+    pub component_all: Option<f64>,
     /// F / (F + G + D + T).
     pub headline: Option<f64>,
     /// F / (F + G).
@@ -109,11 +132,18 @@ pub struct Ratios {
     pub solvers_as_reused: Option<f64>,
     /// The headline with F and T from the type closure.
     pub headline_type_closure: Option<f64>,
+    /// The headline without the XML reader's lines in F.
+    pub headline_without_xml_reader: Option<f64>,
 }
 
 impl Ratios {
-    /// All ratios from the line counts.
-    pub fn new(lines: Lines, closure: ClosureLines) -> Self {
+    /// All ratios from the line counts (`xml_reader` is the XML reader's part of F).
+    pub fn new(
+        lines: Lines,
+        closure: ClosureLines,
+        components: ComponentLines,
+        xml_reader: usize,
+    ) -> Self {
         let Lines {
             framework: f,
             glue: g,
@@ -121,7 +151,11 @@ impl Ratios {
             skills: t,
             solvers: l,
         } = lines;
+        let own = g + d + t;
+        let without_reader = f.saturating_sub(xml_reader);
         Ratios {
+            component: ratio(components.table1, components.table1 + own),
+            component_all: ratio(components.all, components.all + own),
             headline: ratio(f, f + g + d + t),
             glue_only: ratio(f, f + g),
             solvers_as_task_code: ratio(f, f + g + d + t + l),
@@ -130,6 +164,7 @@ impl Ratios {
                 closure.framework,
                 closure.framework + g + d + closure.skills,
             ),
+            headline_without_xml_reader: ratio(without_reader, without_reader + own),
         }
     }
 }
@@ -222,14 +257,24 @@ mod tests {
             skills: 5,
             solvers: 50,
         };
-        let r = Ratios::new(lines, closure);
+        let components = ComponentLines { table1: 4, all: 20 };
+        let r = Ratios::new(lines, closure, components, 10);
+        assert_eq!(r.component, Some(4.0 / 24.0));
+        assert_eq!(r.component_all, Some(20.0 / 40.0));
+        assert_eq!(r.headline_without_xml_reader, Some(20.0 / 40.0));
         assert_eq!(r.headline, Some(30.0 / 50.0));
         assert_eq!(r.glue_only, Some(30.0 / 40.0));
         assert_eq!(r.solvers_as_task_code, Some(30.0 / 100.0));
         assert_eq!(r.solvers_as_reused, Some(80.0 / 100.0));
         assert_eq!(r.headline_type_closure, Some(50.0 / 70.0));
         assert_eq!(
-            Ratios::new(Lines::default(), ClosureLines::default()).headline,
+            Ratios::new(
+                Lines::default(),
+                ClosureLines::default(),
+                ComponentLines::default(),
+                0
+            )
+            .headline,
             None
         );
     }

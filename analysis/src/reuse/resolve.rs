@@ -423,6 +423,10 @@ impl<'p> Resolver<'p> {
                 Def::Item(i) => Some(&self.program.items[*i].kind),
                 _ => None,
             };
+            let is_macro = item_kind.is_some_and(|k| *k == ItemKind::Macro);
+            if is_macro != (want == RefKind::Macro) {
+                return 4;
+            }
             let is_type = item_kind.is_some_and(|k| k.is_type() || *k == ItemKind::Trait);
             let is_value = match item_kind {
                 Some(ItemKind::Fn | ItemKind::Const | ItemKind::Static) => true,
@@ -441,6 +445,10 @@ impl<'p> Resolver<'p> {
                     _ if is_type => 1,
                     Def::External => 1,
                     _ => 2,
+                },
+                RefKind::Macro => match def {
+                    _ if is_macro => 0,
+                    _ => 1,
                 },
                 RefKind::Pattern | RefKind::Method => match def {
                     Def::Module(_) => 0,

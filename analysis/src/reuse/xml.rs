@@ -17,6 +17,8 @@ pub struct Element {
     pub line: usize,
     /// 1-based column.
     pub column: usize,
+    /// Its attribute names (`_skipIf`, `num_attempts`, ...).
+    pub attributes: Vec<String>,
 }
 
 /// A parsed tree file.
@@ -67,6 +69,7 @@ pub fn parse(text: &str) -> Result<TreeFile, (usize, usize, String)> {
                 name: name.to_string(),
                 line: pos.row as usize,
                 column: pos.col as usize,
+                attributes: node.attributes().map(|a| a.name().to_string()).collect(),
             }
         })
         .collect();
@@ -99,6 +102,7 @@ mod tests {
             ]
         );
         assert_eq!((tree.elements[3].line, tree.elements[3].column), (4, 7));
+        assert_eq!(tree.elements[3].attributes, ["ID"]);
         assert_eq!(tree.code_lines, 8);
     }
 
