@@ -10,7 +10,7 @@ use std::path::{Component as PathComponent, Path, PathBuf};
 
 use super::config::{Approach, Config, Implementation, Task};
 use super::diagnostics::{self, Diagnostic, Kind};
-use super::model::{Def, FileId, ImplId, ItemId, ItemKind, ModId, Program, RefKind};
+use super::model::{Def, FileId, ImplId, ItemId, ItemKind, ModId, Program, RefKind, Table};
 use super::ordering;
 use super::parse::Loader;
 use super::reach::{Builders, Category, Granularity, Reached, Ref, Resolution, Run, Target};
@@ -222,7 +222,7 @@ struct Subject<'s> {
     task: &'s Task,
     implementation: &'s Implementation,
     approach: &'s Approach,
-    categories: Vec<Category>,
+    categories: Table<ModId, Category>,
     glue_items: Vec<ItemId>,
     domain_items: Vec<ItemId>,
     glue_impls: Vec<ImplId>,
@@ -438,7 +438,9 @@ impl Analysis<'_> {
             match self.item("script engine item", path, diagnostics) {
                 Some(Def::Item(i) | Def::Variant(i)) => out.push(i),
                 Some(Def::Module(m)) => out.extend(
-                    (0..self.program.items.len())
+                    self.program
+                        .items
+                        .ids()
                         .filter(|&i| self.module_under(self.program.items[i].module, m)),
                 ),
                 _ => {}
@@ -465,7 +467,7 @@ impl Analysis<'_> {
         task: &Task,
         implementation: &Implementation,
         approach: &Approach,
-    ) -> Vec<Category> {
+    ) -> Table<ModId, Category> {
         let glue: HashSet<PathBuf> = implementation.files.iter().map(|f| normalize(f)).collect();
         let domain = normalize(&task.domain);
         let frameworks: HashSet<&str> = approach
@@ -519,7 +521,7 @@ impl Analysis<'_> {
         file.lines.range(it.first_line, it.last_line)
     }
 
-    fn shell_lines(&self, imp: usize) -> usize {
+    fn shell_lines(&self, imp: ImplId) -> usize {
         let i = &self.program.impls[imp];
         let file = &self.program.files[self.program.modules[i.module].file];
         let methods: usize = i.methods.iter().map(|&m| self.item_lines(m)).sum();
@@ -528,7 +530,12 @@ impl Analysis<'_> {
             .saturating_sub(methods)
     }
 
-    fn category_lines(&self, reached: &Reached, categories: &[Category], which: Category) -> usize {
+    fn category_lines(
+        &self,
+        reached: &Reached,
+        categories: &Table<ModId, Category>,
+        which: Category,
+    ) -> usize {
         let items: usize = reached
             .items
             .iter()
@@ -634,13 +641,17 @@ impl Analysis<'_> {
         let program = self.program;
         let categories = self.module_categories(task, implementation, approach);
         let in_category = |which: Category| -> Vec<ItemId> {
-            (0..program.items.len())
+            program
+                .items
+                .ids()
                 .filter(|&i| categories[program.items[i].module] == which)
                 .collect()
         };
         let glue_items = in_category(Category::Glue);
         let domain_items = in_category(Category::Domain);
-        let glue_impls = (0..program.impls.len())
+        let glue_impls = program
+            .impls
+            .ids()
             .filter(|&i| categories[program.impls[i].module] == Category::Glue)
             .collect();
         Subject {
@@ -1267,7 +1278,7 @@ impl Analysis<'_> {
             return;
         }
         let display = &self.program.files[domain].display;
-        for (id, item) in self.program.items.iter().enumerate() {
+        for (id, item) in self.program.items.enumerate() {
             if self.program.item_file(id) != domain || item.kind == ItemKind::TraitMember {
                 continue;
             }

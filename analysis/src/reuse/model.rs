@@ -3,19 +3,134 @@
 //! (not yet resolved) references found in each item.
 
 use std::collections::HashMap;
+use std::marker::PhantomData;
 use std::path::PathBuf;
 
 use super::lines::LineCounter;
 use super::refs::OpaqueMacro;
 
-/// Index of a [`SourceFile`].
-pub type FileId = usize;
-/// Index of a [`Module`].
-pub type ModId = usize;
-/// Index of an [`Item`].
-pub type ItemId = usize;
-/// Index of an [`Impl`].
-pub type ImplId = usize;
+/// A typed index into one [`Table`] of the program.
+pub trait Id: Copy {
+    /// The id of the row at this position.
+    fn from_index(index: usize) -> Self;
+    /// The row's position.
+    fn index(self) -> usize;
+}
+
+macro_rules! ids {
+    ($($(#[$doc:meta])* $name:ident;)*) => {$(
+        $(#[$doc])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub struct $name(usize);
+
+        impl Id for $name {
+            fn from_index(index: usize) -> Self {
+                $name(index)
+            }
+
+            fn index(self) -> usize {
+                self.0
+            }
+        }
+    )*};
+}
+
+ids! {
+    /// Id of a [`SourceFile`].
+    FileId;
+    /// Id of a [`Module`].
+    ModId;
+    /// Id of an [`Item`].
+    ItemId;
+    /// Id of an [`Impl`].
+    ImplId;
+}
+
+/// Rows addressed by a typed id: the program's files, modules, items and impl blocks, and
+/// what the analysis keeps per module, item or impl block.
+#[derive(Debug, Clone)]
+pub struct Table<I, T> {
+    rows: Vec<T>,
+    id: PhantomData<fn(I)>,
+}
+
+impl<I: Id, T> Table<I, T> {
+    /// Appends a row; returns its id.
+    pub fn push(&mut self, row: T) -> I {
+        self.rows.push(row);
+        I::from_index(self.rows.len() - 1)
+    }
+
+    /// Number of rows.
+    pub fn len(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// Whether there are no rows.
+    pub fn is_empty(&self) -> bool {
+        self.rows.is_empty()
+    }
+
+    /// The id the next pushed row gets.
+    pub fn next_id(&self) -> I {
+        I::from_index(self.rows.len())
+    }
+
+    /// Every id, in order.
+    pub fn ids(&self) -> impl Iterator<Item = I> + use<I, T> {
+        (0..self.rows.len()).map(I::from_index)
+    }
+
+    /// The rows, in order.
+    pub fn iter(&self) -> std::slice::Iter<'_, T> {
+        self.rows.iter()
+    }
+
+    /// The rows with their ids, in order.
+    pub fn enumerate(&self) -> impl Iterator<Item = (I, &T)> {
+        self.rows
+            .iter()
+            .enumerate()
+            .map(|(i, row)| (I::from_index(i), row))
+    }
+
+    /// The id of the first row that satisfies `pred`.
+    pub fn position(&self, pred: impl FnMut(&T) -> bool) -> Option<I> {
+        self.rows.iter().position(pred).map(I::from_index)
+    }
+}
+
+impl<I, T> Default for Table<I, T> {
+    fn default() -> Self {
+        Table {
+            rows: Vec::new(),
+            id: PhantomData,
+        }
+    }
+}
+
+impl<I, T> FromIterator<T> for Table<I, T> {
+    fn from_iter<It: IntoIterator<Item = T>>(rows: It) -> Self {
+        Table {
+            rows: rows.into_iter().collect(),
+            id: PhantomData,
+        }
+    }
+}
+
+impl<I: Id, T> std::ops::Index<I> for Table<I, T> {
+    type Output = T;
+
+    fn index(&self, id: I) -> &T {
+        &self.rows[id.index()]
+    }
+}
+
+impl<I: Id, T> std::ops::IndexMut<I> for Table<I, T> {
+    fn index_mut(&mut self, id: I) -> &mut T {
+        &mut self.rows[id.index()]
+    }
+}
 
 /// A parsed (or unparsable) source file.
 #[derive(Debug)]
@@ -263,13 +378,13 @@ pub struct Impl {
 #[derive(Debug, Default)]
 pub struct Program {
     /// The files.
-    pub files: Vec<SourceFile>,
+    pub files: Table<FileId, SourceFile>,
     /// The modules.
-    pub modules: Vec<Module>,
+    pub modules: Table<ModId, Module>,
     /// The items.
-    pub items: Vec<Item>,
+    pub items: Table<ItemId, Item>,
     /// The impl blocks.
-    pub impls: Vec<Impl>,
+    pub impls: Table<ImplId, Impl>,
     /// Crate name to root module.
     pub crates: HashMap<String, ModId>,
 }
@@ -303,6 +418,6 @@ impl Program {
 
     /// The file that holds a module, by path relative to the configuration folder.
     pub fn file_by_display(&self, display: &std::path::Path) -> Option<FileId> {
-        self.files.iter().position(|f| f.display == display)
+        self.files.position(|f| f.display == display)
     }
 }

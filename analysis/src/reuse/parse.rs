@@ -108,7 +108,7 @@ impl<'a> Loader<'a> {
     }
 
     fn new_module(&mut self, path: Vec<String>, parent: Option<ModId>, file: FileId) -> ModId {
-        let id = self.program.modules.len();
+        let id = self.program.modules.next_id();
         let crate_root = parent.map_or(id, |p| self.program.modules[p].crate_root);
         self.program.modules.push(Module {
             path,
@@ -160,7 +160,7 @@ impl<'a> Loader<'a> {
             }
         };
         let parsed = parse_source(&text);
-        let id = self.program.files.len();
+        let id = self.program.files.next_id();
         let mut file = SourceFile {
             path,
             display: display.to_path_buf(),
@@ -200,9 +200,7 @@ impl<'a> Loader<'a> {
     }
 
     fn add_item(&mut self, item: Item) -> ItemId {
-        let id = self.program.items.len();
-        self.program.items.push(item);
-        id
+        self.program.items.push(item)
     }
 
     fn collect(&mut self, node: impl FnOnce(&mut Collector<'_>)) -> Collected {
@@ -401,7 +399,7 @@ impl<'a> Loader<'a> {
             .as_ref()
             .map(|(_, path, _)| path.segments.iter().map(|s| s.ident.to_string()).collect());
         let generics = generics_of(&imp.generics);
-        let impl_id = self.program.impls.len();
+        let impl_id = self.program.impls.next_id();
         let (mut shell_refs, mut local_uses, mut shell_opaque, _) = self.collect(|c| {
             c.visit_generics(&imp.generics);
             if let Some((_, path, _)) = &imp.trait_ {

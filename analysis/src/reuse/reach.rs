@@ -12,6 +12,7 @@ use std::collections::{BTreeSet, HashMap, HashSet};
 
 use super::model::{
     Def, ImplId, ItemId, ItemKind, ModId, Program, RawRef, RefKind, Registration, StructStyle,
+    Table,
 };
 use super::resolve::{Context, Resolved, Resolver};
 
@@ -82,16 +83,18 @@ pub enum Target {
 #[derive(Debug)]
 pub struct Resolution {
     /// Per item.
-    pub items: Vec<Vec<Ref>>,
+    pub items: Table<ItemId, Vec<Ref>>,
     /// Per impl block (header and non-function members).
-    pub shells: Vec<Vec<Ref>>,
+    pub shells: Table<ImplId, Vec<Ref>>,
 }
 
 impl Resolution {
     /// Resolves all references of the program.
     pub fn new(resolver: &Resolver<'_>) -> Self {
         let program = resolver.program();
-        let items = (0..program.items.len())
+        let items = program
+            .items
+            .ids()
             .map(|i| {
                 let ctx = resolver.item_context(i);
                 program.items[i]
@@ -101,7 +104,9 @@ impl Resolution {
                     .collect()
             })
             .collect();
-        let shells = (0..program.impls.len())
+        let shells = program
+            .impls
+            .ids()
             .map(|i| {
                 let ctx = resolver.impl_context(i);
                 program.impls[i]
@@ -205,7 +210,7 @@ pub struct Run<'a> {
     /// Resolved references.
     pub resolution: &'a Resolution,
     /// Category of each module.
-    pub module_category: &'a [Category],
+    pub module_category: &'a Table<ModId, Category>,
     /// Whether code of the first category may enter code of the second.
     pub allow: &'a dyn Fn(Category, Category) -> bool,
     /// What a reached type brings.
@@ -409,7 +414,7 @@ impl Run<'_> {
     fn dispatch(&self, state: &mut State) -> bool {
         let program = self.program();
         let mut changed = false;
-        for (imp_id, imp) in program.impls.iter().enumerate() {
+        for (imp_id, imp) in program.impls.enumerate() {
             let category = self.module_category(imp.module);
             if category == Category::Other {
                 continue;

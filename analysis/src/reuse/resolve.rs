@@ -6,7 +6,7 @@
 
 use std::collections::{HashMap, HashSet};
 
-use super::model::{Def, ImplId, ItemId, ItemKind, ModId, Program, RefKind, Scope};
+use super::model::{Def, ImplId, ItemId, ItemKind, ModId, Program, RefKind, Scope, Table};
 
 /// The result of resolving a path.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -105,9 +105,9 @@ pub struct Resolver<'p> {
     /// For each type item, its impl blocks.
     pub impls_by_type: HashMap<ItemId, Vec<ImplId>>,
     /// For each impl, its resolved self type.
-    pub impl_self: Vec<Option<ItemId>>,
+    pub impl_self: Table<ImplId, Option<ItemId>>,
     /// For each impl, its resolved trait (`Some(None)`: an external trait).
-    pub impl_trait: Vec<Option<Option<ItemId>>>,
+    pub impl_trait: Table<ImplId, Option<Option<ItemId>>>,
 }
 
 /// The context a path is resolved in.
@@ -127,10 +127,10 @@ impl<'p> Resolver<'p> {
         let mut resolver = Resolver {
             program,
             impls_by_type: HashMap::new(),
-            impl_self: vec![None; program.impls.len()],
-            impl_trait: vec![None; program.impls.len()],
+            impl_self: program.impls.iter().map(|_| None).collect(),
+            impl_trait: program.impls.iter().map(|_| None).collect(),
         };
-        for (id, imp) in program.impls.iter().enumerate() {
+        for (id, imp) in program.impls.enumerate() {
             let ctx = Context {
                 module: imp.module,
                 scope: &imp.scope,
@@ -344,7 +344,6 @@ impl<'p> Resolver<'p> {
             return self
                 .program
                 .items
-                .iter()
                 .position(|m| m.trait_of == Some(owner) && m.name == name)
                 .map(Def::Item);
         }
