@@ -481,7 +481,8 @@ fn the_component_rule_counts_the_named_components_own_lines() {
     assert_eq!(figures("structural"), ((30, 16, 3), (1, 4), 3));
     // topics, msg/src/lib.rs: the `message!` macro 14 (reached by its invocation) with the
     // Message trait 3 and encode 3 that its body names, Node 1, advertise 5 + shell 2,
-    // Publisher 3 = 31. G: 5. C: Publisher 3.
+    // Publisher 3 = 31. G: 5 (`Pose`, defined by the macro's `struct $name`, resolves to
+    // the invocation's line). C: Publisher 3.
     assert_eq!(figures("topics"), ((31, 5, 3), (3, 3), 0));
     let structural = report.implementation("t", "structural").unwrap();
     assert_eq!(structural.ratios.component, Some(1.0 / 20.0));
@@ -549,9 +550,10 @@ fn every_rule_orders_the_approaches_and_disagreements_are_explained() {
         order("headline_type_closure"),
         "classic > topics > structural"
     );
-    // reuse level 10/11, 11/13, 6/8; reference share 9/12, 4/7, 3/5
+    // reuse level 10/11, 11/13, 6/9 (the type `Pose` that `message!` defines is topics'
+    // own); reference share 9/12, 4/7, 3/6
     assert_eq!(order("reuse_level"), "classic > structural > topics");
-    assert_eq!(order("reference_share"), "classic > topics > structural");
+    assert_eq!(order("reference_share"), "classic > structural > topics");
     let rules: Vec<&str> = task
         .disagreements
         .iter()

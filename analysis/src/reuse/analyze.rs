@@ -86,7 +86,8 @@ fn analyze_here(config: &Config) -> Report {
         }
     }
     diagnostics.append(&mut loader.diagnostics);
-    let program = loader.program;
+    let mut program = loader.program;
+    super::macros::define_generated_types(&mut program);
     let resolver = Resolver::new(&program);
     let resolution = Resolution::new(&resolver);
     let config_text = std::fs::read_to_string(&config.file).unwrap_or_default();

@@ -16,6 +16,7 @@ pub mod config;
 pub mod diagnostics;
 pub mod error;
 pub mod lines;
+pub mod macros;
 pub mod model;
 pub mod ordering;
 pub mod parse;

@@ -318,7 +318,8 @@ pub enum RefKind {
 pub struct Scope {
     /// Block-level `use` declarations inside the item.
     pub local_uses: Vec<UseEntry>,
-    /// Generic parameter names in scope.
+    /// Names local to the item, which resolve outside the analysis: its generic parameters
+    /// and the items declared in its blocks (a `const` inside a function).
     pub generics: Vec<String>,
 }
 
@@ -347,6 +348,12 @@ pub struct Item {
     pub opaque: Vec<OpaqueMacro>,
     /// String literals in it (other than registration ids): the node ids it may use.
     pub literals: Vec<String>,
+    /// For a [`ItemKind::Macro`], the punctuation after each type name its rules declare
+    /// ([`super::macros::anchors`]).
+    pub macro_anchors: Vec<String>,
+    /// For a [`ItemKind::MacroCall`], the names at the top level of its body with the
+    /// punctuation after each ([`super::macros::top_level_names`]).
+    pub invocation_names: Vec<(String, String)>,
 }
 
 /// An impl block.

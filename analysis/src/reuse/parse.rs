@@ -18,8 +18,15 @@ use super::model::{
 };
 use super::refs::{Collector, OpaqueMacro};
 
-/// What a collector found: references, block-level uses, unreadable macros, literals.
-type Collected = (Vec<RawRef>, Vec<UseEntry>, Vec<OpaqueMacro>, Vec<String>);
+/// What a collector found: references, block-level uses, unreadable macros, literals, and
+/// the names of items declared in blocks.
+type Collected = (
+    Vec<RawRef>,
+    Vec<UseEntry>,
+    Vec<OpaqueMacro>,
+    Vec<String>,
+    Vec<String>,
+);
 
 /// Builds the [`Program`] from source files.
 #[derive(Debug)]
@@ -211,6 +218,7 @@ impl<'a> Loader<'a> {
             collector.local_uses,
             collector.opaque,
             collector.literals,
+            collector.local_items,
         )
     }
 
@@ -263,14 +271,10 @@ impl<'a> Loader<'a> {
             if let Some(((name, kind), generics)) = named {
                 let collected = self.collect(|c| c.visit_item(item));
                 let is_trait = kind == ItemKind::Trait;
-                let item_def = module_item(name.clone(), kind, module, (first, last), collected);
-                let id = self.add_item(Item {
-                    scope: Scope {
-                        generics,
-                        ..item_def.scope
-                    },
-                    ..item_def
-                });
+                let mut item_def =
+                    module_item(name.clone(), kind, module, (first, last), collected);
+                item_def.scope.generics.extend(generics);
+                let id = self.add_item(item_def);
                 self.define(module, &name, Def::Item(id));
                 if is_trait && let syn::Item::Trait(t) = item {
                     for member in &t.items {
@@ -293,6 +297,8 @@ impl<'a> Loader<'a> {
                             scope: Scope::default(),
                             opaque: Vec::new(),
                             literals: Vec::new(),
+                            macro_anchors: Vec::new(),
+                            invocation_names: Vec::new(),
                         });
                     }
                 }
@@ -345,6 +351,7 @@ impl<'a> Loader<'a> {
                     Vec::new(),
                     Vec::new(),
                     Vec::new(),
+                    Vec::new(),
                 ),
             ),
             _ => {
@@ -358,13 +365,13 @@ impl<'a> Loader<'a> {
                 (name, ItemKind::MacroCall, collected)
             }
         };
-        let id = self.add_item(module_item(
-            name.clone(),
-            kind.clone(),
-            module,
-            (first, last),
-            collected,
-        ));
+        let mut item = module_item(name.clone(), kind.clone(), module, (first, last), collected);
+        if kind == ItemKind::Macro {
+            item.macro_anchors = super::macros::anchors(m.mac.tokens.clone());
+        } else {
+            item.invocation_names = super::macros::top_level_names(m.mac.tokens.clone());
+        }
+        let id = self.add_item(item);
         if kind == ItemKind::Macro {
             self.define(module, &name, Def::Item(id));
             let exported = m.attrs.iter().any(|a| a.path().is_ident("macro_export"));
@@ -400,7 +407,7 @@ impl<'a> Loader<'a> {
             .map(|(_, path, _)| path.segments.iter().map(|s| s.ident.to_string()).collect());
         let generics = generics_of(&imp.generics);
         let impl_id = self.program.impls.next_id();
-        let (mut shell_refs, mut local_uses, mut shell_opaque, _) = self.collect(|c| {
+        let (mut shell_refs, mut local_uses, mut shell_opaque, _, _) = self.collect(|c| {
             c.visit_generics(&imp.generics);
             if let Some((_, path, _)) = &imp.trait_ {
                 c.path(None, path, RefKind::Type);
@@ -417,9 +424,11 @@ impl<'a> Loader<'a> {
             match member {
                 syn::ImplItem::Fn(f) => {
                     let (mfirst, mlast) = lines_of(member.span());
-                    let (refs, uses, opaque, literals) = self.collect(|c| c.visit_impl_item_fn(f));
+                    let (refs, uses, opaque, literals, locals) =
+                        self.collect(|c| c.visit_impl_item_fn(f));
                     let mut method_generics = generics.clone();
                     method_generics.extend(generics_of(&f.sig.generics));
+                    method_generics.extend(locals);
                     let id = self.add_item(Item {
                         name: f.sig.ident.to_string(),
                         kind: ItemKind::Method,
@@ -435,11 +444,13 @@ impl<'a> Loader<'a> {
                         },
                         opaque,
                         literals,
+                        macro_anchors: Vec::new(),
+                        invocation_names: Vec::new(),
                     });
                     methods.push(id);
                 }
                 other => {
-                    let (refs, uses, opaque, _) = self.collect(|c| c.visit_impl_item(other));
+                    let (refs, uses, opaque, _, _) = self.collect(|c| c.visit_impl_item(other));
                     shell_refs.extend(refs);
                     local_uses.extend(uses);
                     shell_opaque.extend(opaque);
@@ -596,7 +607,7 @@ fn module_item(
     kind: ItemKind,
     module: ModId,
     (first_line, last_line): (usize, usize),
-    (refs, local_uses, opaque, literals): Collected,
+    (refs, local_uses, opaque, literals, locals): Collected,
 ) -> Item {
     Item {
         name,
@@ -609,10 +620,12 @@ fn module_item(
         refs,
         scope: Scope {
             local_uses,
-            generics: Vec::new(),
+            generics: locals,
         },
         opaque,
         literals,
+        macro_anchors: Vec::new(),
+        invocation_names: Vec::new(),
     }
 }
 

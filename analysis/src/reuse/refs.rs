@@ -39,6 +39,8 @@ pub struct Collector<'a> {
     pub opaque: Vec<OpaqueMacro>,
     /// String literals (registration ids excepted).
     pub literals: Vec<String>,
+    /// Names of items declared in blocks (`fn f() { const N: usize = 3; .. }`).
+    pub local_items: Vec<String>,
     registration: &'a HashSet<String>,
     /// The registration call being visited, if any.
     inside: Option<Registration>,
@@ -52,6 +54,7 @@ impl<'a> Collector<'a> {
             local_uses: Vec::new(),
             opaque: Vec::new(),
             literals: Vec::new(),
+            local_items: Vec::new(),
             registration,
             inside: None,
         }
@@ -394,6 +397,24 @@ impl<'ast> Visit<'ast> for Collector<'_> {
         }
     }
 
+    fn visit_stmt(&mut self, stmt: &'ast syn::Stmt) {
+        if let syn::Stmt::Item(item) = stmt {
+            let name = match item {
+                syn::Item::Const(i) => Some(&i.ident),
+                syn::Item::Enum(i) => Some(&i.ident),
+                syn::Item::Fn(i) => Some(&i.sig.ident),
+                syn::Item::Static(i) => Some(&i.ident),
+                syn::Item::Struct(i) => Some(&i.ident),
+                syn::Item::Trait(i) => Some(&i.ident),
+                syn::Item::Type(i) => Some(&i.ident),
+                syn::Item::Union(i) => Some(&i.ident),
+                _ => None,
+            };
+            self.local_items.extend(name.map(ToString::to_string));
+        }
+        visit::visit_stmt(self, stmt);
+    }
+
     fn visit_lit_str(&mut self, s: &'ast syn::LitStr) {
         self.literals.push(s.value());
     }
@@ -523,10 +544,11 @@ mod tests {
     #[test]
     fn repeat_and_matches_macros_and_local_uses() {
         let c = collect(
-            "fn f() { use a::{b as c, d::*}; let x = vec![Z::new(); 3]; \
+            "fn f() { use a::{b as c, d::*}; const N: u8 = 1; let x = vec![Z::new(); N]; \
              let y = matches!(x, K::A | K::B if ok()); opaque!(=> ??); }",
         );
         assert_eq!(c.local_uses.len(), 1);
+        assert_eq!(c.local_items, ["N"]);
         assert_eq!(c.local_uses[0].name, "c");
         assert_eq!(c.local_uses[0].path, ["a", "b"]);
         let s = show(&c);
