@@ -403,7 +403,8 @@ fn bad_input_becomes_located_diagnostics_and_the_rest_is_measured() {
                   [[approach]]\nid = \"a\"\nframeworks = [\"fw\"]\n[[approach]]\nid = \"b\"\nframeworks = [\"fw\"]\n\
                   [[task]]\nid = \"t\"\ndomain = \"app/domain.rs\"\n\
                   [[task.implementation]]\napproach = \"a\"\nfiles = [\"app/good.rs\"]\n\
-                  [[task.implementation]]\napproach = \"b\"\nfiles = [\"app/latin1.rs\"]\n",
+                  [[task.implementation]]\napproach = \"b\"\nfiles = [\"app/latin1.rs\"]\n\
+                  trees = [\"app/latin1.xml\"]\n",
             ),
             (
                 "fw/lib.rs",
@@ -420,6 +421,7 @@ fn bad_input_becomes_located_diagnostics_and_the_rest_is_measured() {
                 b"pub fn run() -> fw::A {\n    super::domain::helper();\n    fw::A\n}\n",
             ),
             ("app/latin1.rs", b"pub fn g() {}\n// caf\xe9\n"),
+            ("app/latin1.xml", b"<root>\n  <Caf\xe9/>\n</root>\n"),
         ],
     );
     let report = scratch.analyze();
@@ -432,6 +434,8 @@ fn bad_input_becomes_located_diagnostics_and_the_rest_is_measured() {
              here); its items are not counted",
             "warning app/latin1.rs:2:7: source file is not valid UTF-8 (first invalid byte \
              here); its items are not counted",
+            "warning app/latin1.xml:2:7: tree file is not valid UTF-8 (first invalid byte \
+             here); its elements are not counted",
             "warning fw/lib.rs:3:9: module `fw::again` is file fw/lib.rs, which already \
              contains this declaration (a module cycle); not loaded again",
             "warning app/domain.rs:1:1: domain item `app::domain::helper` of task `t` is not \

@@ -25,7 +25,7 @@ pub enum Kind {
     /// A Rust or XML file does not parse (or nests too deeply to parse); its items are not
     /// counted.
     ParseError,
-    /// A source file that is not valid UTF-8; its items are not counted.
+    /// A source or tree XML file that is not valid UTF-8; its items are not counted.
     NotUtf8,
     /// A `mod` declaration (through `#[path]`) naming a file that contains it; the module
     /// is not loaded again.

@@ -33,12 +33,22 @@ pub struct TreeFile {
 /// Reads a tree file (display path relative to `root`); an unreadable or malformed file
 /// gives its diagnostic instead.
 pub fn read(root: &Path, display: &Path) -> Result<TreeFile, Diagnostic> {
-    let text = std::fs::read_to_string(root.join(display)).map_err(|err| {
+    let bytes = std::fs::read(root.join(display)).map_err(|err| {
         Diagnostic::warning(
             Kind::MissingFile,
             format!("cannot read tree file {}: {err}", display.display()),
         )
         .at(display, 0, 0)
+    })?;
+    let text = String::from_utf8(bytes).map_err(|err| {
+        let valid = &err.as_bytes()[..err.utf8_error().valid_up_to()];
+        let valid = std::str::from_utf8(valid).unwrap_or_default();
+        let (line, column) = super::config::line_column(valid, valid.len());
+        Diagnostic::warning(
+            Kind::NotUtf8,
+            "tree file is not valid UTF-8 (first invalid byte here); its elements are not counted",
+        )
+        .at(display, line, column)
     })?;
     parse(&text).map_err(|(line, column, message)| {
         Diagnostic::warning(
