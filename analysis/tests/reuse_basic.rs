@@ -476,7 +476,8 @@ fn the_component_rule_counts_the_named_components_own_lines() {
     // `Spec::new("Sequence")`) and the Node trait its field names 3, SimpleAction 3 (behind
     // register_action, its id "Check" used by `Spec::new("Check")`), helper_used 3 (the
     // used registration's closure) = 34; helper_unused (the closure of "Unused") does not
-    // count. G: 8 lines, D: 3. C: Sequence 3; all components add SimpleAction 3.
+    // count, nor does the script engine that build names (no tree of classic runs a
+    // script). G: 8 lines, D: 3. C: Sequence 3; all components add SimpleAction 3.
     assert_eq!(figures("classic"), ((34, 8, 3), (3, 6), 0));
     // structural: Factory 1 + shell 2, sensor 4, structure 3, load_xml 3, register 3, the
     // XML reader's parse 3, SensingNode 1 and Structure 1 (registered as "Look" and "Exec",

@@ -566,8 +566,11 @@ impl Analysis<'_> {
         measured: &mut BTreeSet<FileId>,
     ) -> (ImplementationReport, BTreeSet<ItemId>) {
         let (components, builders) = resolved;
-        let subject = self.subject(task, implementation, approach);
+        let mut subject = self.subject(task, implementation, approach);
         let trees = self.read_trees(&subject, builders, diagnostics);
+        if !trees.uses_script {
+            self.gate_script_engine(&mut subject);
+        }
         let registered = self.registrations(&subject, builders, &trees, diagnostics);
         let mut roots = Roots {
             items: subject
@@ -734,7 +737,27 @@ impl Analysis<'_> {
                 }
             }
         }
+        // the code route: a script attribute or element named by a literal of the code
+        let options = &self.config.analysis;
+        trees.uses_script |= options
+            .script_attributes
+            .iter()
+            .chain(&options.script_elements)
+            .any(|name| trees.used_ids.contains(name));
         trees
+    }
+
+    /// Step 2b, for an implementation that runs no script: the modules of the script engine
+    /// are not entered at all, so framework code that would run a script does not bring the
+    /// engine into F.
+    fn gate_script_engine(&self, subject: &mut Subject<'_>) {
+        let engine = &self.config.analysis.script_engine;
+        for (m, module) in self.program.modules.enumerate() {
+            let path = module.path_string();
+            if engine.iter().any(|e| under(&path, e)) {
+                subject.categories[m] = Category::Other;
+            }
+        }
     }
 
     /// The references of the implementation and its domain file that call a registration
