@@ -7,6 +7,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
+use toml::Spanned;
 
 use super::error::ReuseError;
 
@@ -68,6 +69,29 @@ pub struct AnalysisOptions {
     /// Run `rustfmt --check` on the measured files and flag those that are not formatted.
     #[serde(default = "default_true")]
     pub rustfmt_check: bool,
+    /// Modules of the tree XML reader: F is also reported without their reached lines, so
+    /// an implementation that loads XML and one that builds its tree in code compare alike.
+    #[serde(default)]
+    pub xml_reader: Vec<String>,
+    /// Items (or whole modules) of the script engine, reached when a tree uses a script:
+    /// an attribute of `script_attributes` or an element of `script_elements`.
+    #[serde(default)]
+    pub script_engine: Vec<String>,
+    /// Tree XML attributes whose value is a script.
+    #[serde(default = "default_script_attributes")]
+    pub script_attributes: Vec<String>,
+    /// Tree XML elements that run a script.
+    #[serde(default = "default_script_elements")]
+    pub script_elements: Vec<String>,
+    /// The crate that holds the tasks: an implementation or domain file that references
+    /// this crate's code outside its own files, its domain file and `task_interface` is
+    /// flagged.
+    #[serde(default)]
+    pub task_crate: Option<String>,
+    /// Files of the task crate every implementation may use (the runner's interface:
+    /// types and traits only).
+    #[serde(default)]
+    pub task_interface: Vec<PathBuf>,
 }
 
 impl Default for AnalysisOptions {
@@ -76,8 +100,37 @@ impl Default for AnalysisOptions {
             implicit_methods: default_implicit_methods(),
             registration_methods: Vec::new(),
             rustfmt_check: true,
+            xml_reader: Vec::new(),
+            script_engine: Vec::new(),
+            script_attributes: default_script_attributes(),
+            script_elements: default_script_elements(),
+            task_crate: None,
+            task_interface: Vec::new(),
         }
     }
+}
+
+fn strings(names: &[&str]) -> Vec<String> {
+    names.iter().map(|s| s.to_string()).collect()
+}
+
+/// The default script attributes: BehaviorTree.CPP v4's pre- and post-conditions.
+pub fn default_script_attributes() -> Vec<String> {
+    strings(&[
+        "_skipIf",
+        "_successIf",
+        "_failureIf",
+        "_while",
+        "_onSuccess",
+        "_onFailure",
+        "_onHalted",
+        "_post",
+    ])
+}
+
+/// The default script elements: BehaviorTree.CPP v4's script nodes.
+pub fn default_script_elements() -> Vec<String> {
+    strings(&["Script", "ScriptCondition", "Precondition"])
 }
 
 fn default_true() -> bool {
@@ -86,7 +139,7 @@ fn default_true() -> bool {
 
 /// The default list of implicitly called method names.
 pub fn default_implicit_methods() -> Vec<String> {
-    [
+    strings(&[
         "drop",
         "fmt",
         "deref",
@@ -111,10 +164,7 @@ pub fn default_implicit_methods() -> Vec<String> {
         "sub_assign",
         "mul_assign",
         "div_assign",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect()
+    ])
 }
 
 /// One development approach and the framework crates it may reuse.
@@ -123,8 +173,9 @@ pub fn default_implicit_methods() -> Vec<String> {
 pub struct Approach {
     /// Identifier used by the tasks (for example `structural-bt`).
     pub id: String,
-    /// Crate names (keys of `[crates]`) whose reached items count as framework reuse (F).
-    pub frameworks: Vec<String>,
+    /// Crate names (keys of `[crates]`) whose reached items count as framework reuse (F),
+    /// each with its place in the file (for messages).
+    pub frameworks: Vec<Spanned<String>>,
     /// Tree XML element names that name no node type (`root`, `BehaviorTree`, ...).
     #[serde(default)]
     pub xml_ignore: Vec<String>,
@@ -141,6 +192,13 @@ pub struct Approach {
     /// function instantiates and reaches these types.
     #[serde(default)]
     pub instantiates: BTreeMap<String, Vec<String>>,
+    /// Registration functions (full path) and the framework node types behind them
+    /// (`classical_bt::Factory::register_simple_action` wraps the closure in a simple
+    /// action node): a registration in the implementation instantiates these types, and its
+    /// closures are followed, where the implementation uses the registered id (in tree XML
+    /// or as a string literal in its code), or at once when the id is no literal.
+    #[serde(default)]
+    pub registrations: BTreeMap<String, Vec<String>>,
     /// The named components whose reuse frequency is reported.
     #[serde(default, rename = "component")]
     pub components: Vec<Component>,
@@ -152,6 +210,10 @@ pub struct Approach {
 pub struct Component {
     /// The component's name in the tables.
     pub name: String,
+    /// Whether it is one of the components the paper's Table 1 counts (C of the component
+    /// ratio); the others count in its all-components variant only.
+    #[serde(default)]
+    pub table1: bool,
     /// The framework items that make up the component (paths such as
     /// `classical_bt::Sequence`); their reached lines are the component's lines.
     #[serde(default)]
@@ -174,6 +236,11 @@ pub struct Component {
     /// Tree XML element names each of which is one instance.
     #[serde(default)]
     pub xml_elements: Vec<String>,
+    /// Registration functions (full path): each tree XML element named by an id that the
+    /// implementation registers through one of them is one instance (a P-A/S structure
+    /// registered under a name the task chooses).
+    #[serde(default)]
+    pub registered_elements: Vec<String>,
 }
 
 /// One task: its shared domain file and its implementations.
@@ -196,8 +263,8 @@ pub struct Task {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Implementation {
-    /// The approach id.
-    pub approach: String,
+    /// The approach id, with its place in the file (for messages).
+    pub approach: Spanned<String>,
     /// The implementation's own Rust files (G).
     pub files: Vec<PathBuf>,
     /// The tree XML files it loads (G; their elements instantiate node types).
@@ -217,7 +284,7 @@ impl Config {
 
     /// Parses configuration text; `path` names the file in messages and gives the root.
     pub fn parse(text: &str, path: &Path) -> Result<Config, ReuseError> {
-        let mut config: Config = toml::from_str(text).map_err(|err| {
+        let config: Config = toml::from_str(text).map_err(|err| {
             let (line, column) = err
                 .span()
                 .map(|span| line_column(text, span.start))
@@ -229,13 +296,14 @@ impl Config {
                 message: err.message().to_string(),
             }
         })?;
+        let mut config = config;
         config.root = path
             .parent()
             .map(Path::to_path_buf)
             .filter(|p| !p.as_os_str().is_empty())
             .unwrap_or_else(|| PathBuf::from("."));
         config.file = path.to_path_buf();
-        config.validate()?;
+        config.validate(text)?;
         Ok(config)
     }
 
@@ -249,28 +317,41 @@ impl Config {
         self.approaches.iter().find(|a| a.id == id)
     }
 
-    fn validate(&self) -> Result<(), ReuseError> {
-        let bad = |message: String| ReuseError::Invalid {
-            path: self.file.clone(),
-            message,
+    fn validate(&self, text: &str) -> Result<(), ReuseError> {
+        let bad = |at: &Spanned<String>, message: String| {
+            let (line, column) = line_column(text, at.span().start);
+            ReuseError::Config {
+                path: self.file.clone(),
+                line,
+                column,
+                message,
+            }
         };
         for approach in &self.approaches {
             for crate_name in &approach.frameworks {
-                if !self.crates.contains_key(crate_name) {
-                    return Err(bad(format!(
-                        "approach `{}` names framework crate `{crate_name}`, which is not in [crates]",
-                        approach.id
-                    )));
+                if !self.crates.contains_key(crate_name.get_ref()) {
+                    return Err(bad(
+                        crate_name,
+                        format!(
+                            "approach `{}` names framework crate `{}`, which is not in [crates]",
+                            approach.id,
+                            crate_name.get_ref()
+                        ),
+                    ));
                 }
             }
         }
         for task in &self.tasks {
             for implementation in &task.implementations {
-                if self.approach(&implementation.approach).is_none() {
-                    return Err(bad(format!(
-                        "task `{}` has an implementation for unknown approach `{}`",
-                        task.id, implementation.approach
-                    )));
+                if self.approach(implementation.approach.get_ref()).is_none() {
+                    return Err(bad(
+                        &implementation.approach,
+                        format!(
+                            "task `{}` has an implementation for unknown approach `{}`",
+                            task.id,
+                            implementation.approach.get_ref()
+                        ),
+                    ));
                 }
             }
         }
@@ -309,6 +390,14 @@ mod tests {
         let text = "[crates]\n[[task]]\nid = \"t\"\ndomain = \"d.rs\"\n[[task.implementation]]\napproach = \"x\"\nfiles = []\n";
         let err = Config::parse(text, Path::new("a/reuse.toml")).unwrap_err();
         assert!(err.to_string().contains("unknown approach `x`"), "{err}");
+        assert!(err.to_string().starts_with("a/reuse.toml:6:12: "), "{err}");
+        let text = "[crates]\nfw = \"fw/lib.rs\"\n[[approach]]\nid = \"a\"\nframeworks = [\"fw\", \"nope\"]\n";
+        let err = Config::parse(text, Path::new("reuse.toml")).unwrap_err();
+        assert!(
+            err.to_string()
+                .starts_with("reuse.toml:5:21: approach `a` names framework crate `nope`"),
+            "{err}"
+        );
         let ok =
             Config::parse("[crates]\nc = \"c/lib.rs\"\n", Path::new("a/b/reuse.toml")).unwrap();
         assert_eq!(ok.resolve(&ok.crates["c"]), Path::new("a/b/c/lib.rs"));

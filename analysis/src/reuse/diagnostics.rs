@@ -22,8 +22,14 @@ pub enum Severity {
 pub enum Kind {
     /// A configured file does not exist or cannot be read.
     MissingFile,
-    /// A Rust or XML file does not parse; its items are not counted.
+    /// A Rust or XML file does not parse (or nests too deeply to parse); its items are not
+    /// counted.
     ParseError,
+    /// A source or tree XML file that is not valid UTF-8; its items are not counted.
+    NotUtf8,
+    /// A `mod` declaration (through `#[path]`) naming a file that contains it; the module
+    /// is not loaded again.
+    ModuleCycle,
     /// A `mod name;` declaration whose file does not exist.
     MissingModule,
     /// A configured framework item (component item, constructor, XML node type) does not
@@ -44,6 +50,12 @@ pub enum Kind {
     FrameworkInDomain,
     /// Fairness: an implementation references another approach's framework.
     ForeignFramework,
+    /// Fairness: an implementation or domain file references task code outside its own
+    /// files, its domain file and the runner's interface.
+    OutsideTaskCode,
+    /// A registration under an id that is no string literal: its node type counts at the
+    /// registration.
+    UnnamedRegistration,
     /// Fairness: measured code that is not rustfmt-clean.
     NotRustfmtClean,
     /// Fairness: measured code that uses `#[rustfmt::skip]`.

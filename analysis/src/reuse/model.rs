@@ -3,19 +3,134 @@
 //! (not yet resolved) references found in each item.
 
 use std::collections::HashMap;
+use std::marker::PhantomData;
 use std::path::PathBuf;
 
 use super::lines::LineCounter;
 use super::refs::OpaqueMacro;
 
-/// Index of a [`SourceFile`].
-pub type FileId = usize;
-/// Index of a [`Module`].
-pub type ModId = usize;
-/// Index of an [`Item`].
-pub type ItemId = usize;
-/// Index of an [`Impl`].
-pub type ImplId = usize;
+/// A typed index into one [`Table`] of the program.
+pub trait Id: Copy {
+    /// The id of the row at this position.
+    fn from_index(index: usize) -> Self;
+    /// The row's position.
+    fn index(self) -> usize;
+}
+
+macro_rules! ids {
+    ($($(#[$doc:meta])* $name:ident;)*) => {$(
+        $(#[$doc])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub struct $name(usize);
+
+        impl Id for $name {
+            fn from_index(index: usize) -> Self {
+                $name(index)
+            }
+
+            fn index(self) -> usize {
+                self.0
+            }
+        }
+    )*};
+}
+
+ids! {
+    /// Id of a [`SourceFile`].
+    FileId;
+    /// Id of a [`Module`].
+    ModId;
+    /// Id of an [`Item`].
+    ItemId;
+    /// Id of an [`Impl`].
+    ImplId;
+}
+
+/// Rows addressed by a typed id: the program's files, modules, items and impl blocks, and
+/// what the analysis keeps per module, item or impl block.
+#[derive(Debug, Clone)]
+pub struct Table<I, T> {
+    rows: Vec<T>,
+    id: PhantomData<fn(I)>,
+}
+
+impl<I: Id, T> Table<I, T> {
+    /// Appends a row; returns its id.
+    pub fn push(&mut self, row: T) -> I {
+        self.rows.push(row);
+        I::from_index(self.rows.len() - 1)
+    }
+
+    /// Number of rows.
+    pub fn len(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// Whether there are no rows.
+    pub fn is_empty(&self) -> bool {
+        self.rows.is_empty()
+    }
+
+    /// The id the next pushed row gets.
+    pub fn next_id(&self) -> I {
+        I::from_index(self.rows.len())
+    }
+
+    /// Every id, in order.
+    pub fn ids(&self) -> impl Iterator<Item = I> + use<I, T> {
+        (0..self.rows.len()).map(I::from_index)
+    }
+
+    /// The rows, in order.
+    pub fn iter(&self) -> std::slice::Iter<'_, T> {
+        self.rows.iter()
+    }
+
+    /// The rows with their ids, in order.
+    pub fn enumerate(&self) -> impl Iterator<Item = (I, &T)> {
+        self.rows
+            .iter()
+            .enumerate()
+            .map(|(i, row)| (I::from_index(i), row))
+    }
+
+    /// The id of the first row that satisfies `pred`.
+    pub fn position(&self, pred: impl FnMut(&T) -> bool) -> Option<I> {
+        self.rows.iter().position(pred).map(I::from_index)
+    }
+}
+
+impl<I, T> Default for Table<I, T> {
+    fn default() -> Self {
+        Table {
+            rows: Vec::new(),
+            id: PhantomData,
+        }
+    }
+}
+
+impl<I, T> FromIterator<T> for Table<I, T> {
+    fn from_iter<It: IntoIterator<Item = T>>(rows: It) -> Self {
+        Table {
+            rows: rows.into_iter().collect(),
+            id: PhantomData,
+        }
+    }
+}
+
+impl<I: Id, T> std::ops::Index<I> for Table<I, T> {
+    type Output = T;
+
+    fn index(&self, id: I) -> &T {
+        &self.rows[id.index()]
+    }
+}
+
+impl<I: Id, T> std::ops::IndexMut<I> for Table<I, T> {
+    fn index_mut(&mut self, id: I) -> &mut T {
+        &mut self.rows[id.index()]
+    }
+}
 
 /// A parsed (or unparsable) source file.
 #[derive(Debug)]
@@ -129,6 +244,11 @@ pub enum ItemKind {
     Const,
     /// A static.
     Static,
+    /// A `macro_rules!` definition; its references are the paths its rules' bodies name.
+    Macro,
+    /// A macro invocation in item position (`name! { .. }` outside any function); its
+    /// references are the macro and what its body names.
+    MacroCall,
 }
 
 impl ItemKind {
@@ -152,9 +272,25 @@ pub struct RawRef {
     pub line: usize,
     /// 1-based column.
     pub column: usize,
-    /// For a call, its first argument when that is a string literal (a node type name
-    /// given to a tree-spec constructor such as `NodeSpec::new("Sequence")`).
+    /// For a call or a method call, its first argument when that is a string literal (a
+    /// node type name given to a tree-spec constructor such as `NodeSpec::new("Sequence")`,
+    /// or the id a node type is registered under).
     pub literal: Option<String>,
+    /// Found by scanning the tokens of a macro that does not parse as Rust (its unresolved
+    /// names are not reported: they may be the macro's own syntax).
+    pub scanned: bool,
+    /// The registration call whose closure or turbofish holds the reference, if any.
+    pub registration: Option<Registration>,
+}
+
+/// The registration call that holds a reference: such references are followed only from
+/// the implementation and the domain file, and only when the registered id is used.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Registration {
+    /// Registered under this string literal id.
+    Id(String),
+    /// Registered under an id that is no literal (a variable, a constant): always followed.
+    Unnamed,
 }
 
 /// The syntactic position of a reference.
@@ -173,6 +309,8 @@ pub enum RefKind {
     /// A method called by name (`x.name(..)`), or a trait method called by a qualified
     /// path whose receiver type is unknown.
     Method,
+    /// The macro of an invocation (`name!(..)`, `path::name! { .. }`).
+    Macro,
 }
 
 /// The resolution context of an item: where its names are looked up.
@@ -180,7 +318,8 @@ pub enum RefKind {
 pub struct Scope {
     /// Block-level `use` declarations inside the item.
     pub local_uses: Vec<UseEntry>,
-    /// Generic parameter names in scope.
+    /// Names local to the item, which resolve outside the analysis: its generic parameters
+    /// and the items declared in its blocks (a `const` inside a function).
     pub generics: Vec<String>,
 }
 
@@ -207,6 +346,14 @@ pub struct Item {
     pub scope: Scope,
     /// Macros in it whose bodies could not be read.
     pub opaque: Vec<OpaqueMacro>,
+    /// String literals in it (other than registration ids): the node ids it may use.
+    pub literals: Vec<String>,
+    /// For a [`ItemKind::Macro`], the punctuation after each type name its rules declare
+    /// ([`super::macros::anchors`]).
+    pub macro_anchors: Vec<String>,
+    /// For a [`ItemKind::MacroCall`], the names at the top level of its body with the
+    /// punctuation after each ([`super::macros::top_level_names`]).
+    pub invocation_names: Vec<(String, String)>,
 }
 
 /// An impl block.
@@ -238,13 +385,13 @@ pub struct Impl {
 #[derive(Debug, Default)]
 pub struct Program {
     /// The files.
-    pub files: Vec<SourceFile>,
+    pub files: Table<FileId, SourceFile>,
     /// The modules.
-    pub modules: Vec<Module>,
+    pub modules: Table<ModId, Module>,
     /// The items.
-    pub items: Vec<Item>,
+    pub items: Table<ItemId, Item>,
     /// The impl blocks.
-    pub impls: Vec<Impl>,
+    pub impls: Table<ImplId, Impl>,
     /// Crate name to root module.
     pub crates: HashMap<String, ModId>,
 }
@@ -278,6 +425,6 @@ impl Program {
 
     /// The file that holds a module, by path relative to the configuration folder.
     pub fn file_by_display(&self, display: &std::path::Path) -> Option<FileId> {
-        self.files.iter().position(|f| f.display == display)
+        self.files.position(|f| f.display == display)
     }
 }

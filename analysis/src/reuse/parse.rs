@@ -6,6 +6,7 @@
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
+use syn::parse::Parser;
 use syn::spanned::Spanned;
 use syn::visit::Visit;
 
@@ -17,8 +18,15 @@ use super::model::{
 };
 use super::refs::{Collector, OpaqueMacro};
 
-/// What a collector found: references, block-level uses, unreadable macros.
-type Collected = (Vec<RawRef>, Vec<UseEntry>, Vec<OpaqueMacro>);
+/// What a collector found: references, block-level uses, unreadable macros, literals, and
+/// the names of items declared in blocks.
+type Collected = (
+    Vec<RawRef>,
+    Vec<UseEntry>,
+    Vec<OpaqueMacro>,
+    Vec<String>,
+    Vec<String>,
+);
 
 /// Builds the [`Program`] from source files.
 #[derive(Debug)]
@@ -29,7 +37,15 @@ pub struct Loader<'a> {
     pub diagnostics: Vec<Diagnostic>,
     root: PathBuf,
     registration: &'a HashSet<String>,
+    /// Files being indexed, outermost first: a `mod` that names one of them is a cycle.
+    ancestry: Vec<PathBuf>,
+    /// Files that exist but could not be read as Rust source (diagnosed once).
+    unreadable: HashSet<PathBuf>,
 }
+
+/// Deepest nesting of brackets, braces and parentheses that a file may have: the parser
+/// and the visitors recurse once per level, so deeper files are diagnosed, not parsed.
+pub const MAX_NESTING: usize = 256;
 
 impl<'a> Loader<'a> {
     /// A loader resolving display paths against `root` (the configuration's folder).
@@ -39,6 +55,8 @@ impl<'a> Loader<'a> {
             diagnostics: Vec::new(),
             root: root.to_path_buf(),
             registration,
+            ancestry: Vec::new(),
+            unreadable: HashSet::new(),
         }
     }
 
@@ -52,9 +70,22 @@ impl<'a> Loader<'a> {
         self.program.crates.insert(name.to_string(), module);
         if let Some(ast) = ast {
             let dir = root_file.parent().unwrap_or(Path::new("")).to_path_buf();
-            self.index(&ast.items, module, file, &dir);
+            self.index_file(&ast.items, module, file, &dir);
         }
         true
+    }
+
+    /// Whether a file exists but was diagnosed as unreadable (not UTF-8, too deep).
+    pub fn is_unreadable(&self, display: &Path) -> bool {
+        self.unreadable.contains(display)
+    }
+
+    /// Indexes the items of a whole file, which is on the ancestry while its modules load.
+    fn index_file(&mut self, items: &[syn::Item], module: ModId, file: FileId, dir: &Path) {
+        let display = self.program.files[file].display.clone();
+        self.ancestry.push(display);
+        self.index(items, module, file, dir);
+        self.ancestry.pop();
     }
 
     /// Loads a file that no crate's module tree contains, as a module named by its file
@@ -78,13 +109,13 @@ impl<'a> Loader<'a> {
         let module = self.new_module(vec![root_name, stem.clone()], Some(root), file);
         self.define(root, &stem, Def::Module(module));
         if let Some(ast) = ast {
-            self.index(&ast.items, module, file, &folder.join(&stem));
+            self.index_file(&ast.items, module, file, &folder.join(&stem));
         }
         Some(file)
     }
 
     fn new_module(&mut self, path: Vec<String>, parent: Option<ModId>, file: FileId) -> ModId {
-        let id = self.program.modules.len();
+        let id = self.program.modules.next_id();
         let crate_root = parent.map_or(id, |p| self.program.modules[p].crate_root);
         self.program.modules.push(Module {
             path,
@@ -98,12 +129,13 @@ impl<'a> Loader<'a> {
         id
     }
 
-    /// Opens and parses a file. `None` when it cannot be read (diagnosed when `required`);
-    /// `Some((id, None))` when it does not parse (diagnosed).
+    /// Opens and parses a file. `None` when it cannot be read (diagnosed when `required`)
+    /// or is not UTF-8 (diagnosed); `Some((id, None))` when it does not parse or nests too
+    /// deeply (diagnosed).
     fn open(&mut self, display: &Path, required: bool) -> Option<(FileId, Option<syn::File>)> {
         let path = self.root.join(display);
-        let text = match std::fs::read_to_string(&path) {
-            Ok(text) => text,
+        let bytes = match std::fs::read(&path) {
+            Ok(bytes) => bytes,
             Err(err) => {
                 if required {
                     self.diagnostics.push(
@@ -117,8 +149,25 @@ impl<'a> Loader<'a> {
                 return None;
             }
         };
-        let parsed = syn::parse_file(&text);
-        let id = self.program.files.len();
+        let text = match String::from_utf8(bytes) {
+            Ok(text) => text,
+            Err(err) => {
+                let valid = &err.as_bytes()[..err.utf8_error().valid_up_to()];
+                let valid = std::str::from_utf8(valid).unwrap_or_default();
+                let (line, column) = super::config::line_column(valid, valid.len());
+                self.diagnostics.push(
+                    Diagnostic::warning(
+                        Kind::NotUtf8,
+                        "source file is not valid UTF-8 (first invalid byte here); its items are not counted",
+                    )
+                    .at(display, line, column),
+                );
+                self.unreadable.insert(display.to_path_buf());
+                return None;
+            }
+        };
+        let parsed = parse_source(&text);
+        let id = self.program.files.next_id();
         let mut file = SourceFile {
             path,
             display: display.to_path_buf(),
@@ -134,14 +183,13 @@ impl<'a> Loader<'a> {
                 file.rustfmt_skips = finder.lines;
                 Some(ast)
             }
-            Err(err) => {
-                let start = err.span().start();
+            Err((line, column, message)) => {
                 self.diagnostics.push(
                     Diagnostic::warning(
                         Kind::ParseError,
-                        format!("does not parse ({err}); its items are not counted"),
+                        format!("does not parse ({message}); its items are not counted"),
                     )
-                    .at(display, start.line, start.column + 1),
+                    .at(display, line, column),
                 );
                 None
             }
@@ -159,15 +207,19 @@ impl<'a> Loader<'a> {
     }
 
     fn add_item(&mut self, item: Item) -> ItemId {
-        let id = self.program.items.len();
-        self.program.items.push(item);
-        id
+        self.program.items.push(item)
     }
 
     fn collect(&mut self, node: impl FnOnce(&mut Collector<'_>)) -> Collected {
         let mut collector = Collector::new(self.registration);
         node(&mut collector);
-        (collector.refs, collector.local_uses, collector.opaque)
+        (
+            collector.refs,
+            collector.local_uses,
+            collector.opaque,
+            collector.literals,
+            collector.local_items,
+        )
     }
 
     #[allow(clippy::too_many_lines)]
@@ -217,23 +269,12 @@ impl<'a> Loader<'a> {
                 _ => None,
             };
             if let Some(((name, kind), generics)) = named {
-                let (refs, local_uses, opaque) = self.collect(|c| c.visit_item(item));
+                let collected = self.collect(|c| c.visit_item(item));
                 let is_trait = kind == ItemKind::Trait;
-                let id = self.add_item(Item {
-                    name: name.clone(),
-                    kind,
-                    module,
-                    impl_of: None,
-                    trait_of: None,
-                    first_line: first,
-                    last_line: last,
-                    refs,
-                    scope: Scope {
-                        local_uses,
-                        generics: generics.clone(),
-                    },
-                    opaque,
-                });
+                let mut item_def =
+                    module_item(name.clone(), kind, module, (first, last), collected);
+                item_def.scope.generics.extend(generics);
+                let id = self.add_item(item_def);
                 self.define(module, &name, Def::Item(id));
                 if is_trait && let syn::Item::Trait(t) = item {
                     for member in &t.items {
@@ -255,12 +296,16 @@ impl<'a> Loader<'a> {
                             refs: Vec::new(),
                             scope: Scope::default(),
                             opaque: Vec::new(),
+                            literals: Vec::new(),
+                            macro_anchors: Vec::new(),
+                            invocation_names: Vec::new(),
                         });
                     }
                 }
                 continue;
             }
             match item {
+                syn::Item::Macro(m) => self.index_macro(m, module, file, dir, (first, last)),
                 syn::Item::Impl(imp) => self.index_impl(imp, module, file, first, last),
                 syn::Item::Mod(m) => self.index_mod(m, module, file, dir),
                 syn::Item::Use(u) => {
@@ -280,6 +325,62 @@ impl<'a> Loader<'a> {
                 }
                 _ => {}
             }
+        }
+    }
+
+    /// A `macro_rules!` definition becomes a [`ItemKind::Macro`] item (also defined at the
+    /// crate root when `#[macro_export]`ed) whose references are the paths its bodies name
+    /// (`$crate` as `crate`); any other invocation becomes a [`ItemKind::MacroCall`] item
+    /// that names the macro and what its body names, and a body that parses as items
+    /// defines them here.
+    fn index_macro(
+        &mut self,
+        m: &syn::ItemMacro,
+        module: ModId,
+        file: FileId,
+        dir: &Path,
+        (first, last): (usize, usize),
+    ) {
+        let is_definition = m.mac.path.is_ident("macro_rules");
+        let (name, kind, collected) = match (&m.ident, is_definition) {
+            (Some(name), true) => (
+                name.to_string(),
+                ItemKind::Macro,
+                (
+                    super::refs::scan_paths(m.mac.tokens.clone()),
+                    Vec::new(),
+                    Vec::new(),
+                    Vec::new(),
+                    Vec::new(),
+                ),
+            ),
+            _ => {
+                let collected = self.collect(|c| c.visit_macro(&m.mac));
+                let name = m
+                    .mac
+                    .path
+                    .segments
+                    .last()
+                    .map_or_else(String::new, |s| format!("{}!", s.ident));
+                (name, ItemKind::MacroCall, collected)
+            }
+        };
+        let mut item = module_item(name.clone(), kind.clone(), module, (first, last), collected);
+        if kind == ItemKind::Macro {
+            item.macro_anchors = super::macros::anchors(m.mac.tokens.clone());
+        } else {
+            item.invocation_names = super::macros::top_level_names(m.mac.tokens.clone());
+        }
+        let id = self.add_item(item);
+        if kind == ItemKind::Macro {
+            self.define(module, &name, Def::Item(id));
+            let exported = m.attrs.iter().any(|a| a.path().is_ident("macro_export"));
+            let root = self.program.modules[module].crate_root;
+            if exported && root != module {
+                self.define(root, &name, Def::Item(id));
+            }
+        } else if let Ok(items) = parse_items.parse2(m.mac.tokens.clone()) {
+            self.index(&items, module, file, dir);
         }
     }
 
@@ -305,8 +406,8 @@ impl<'a> Loader<'a> {
             .as_ref()
             .map(|(_, path, _)| path.segments.iter().map(|s| s.ident.to_string()).collect());
         let generics = generics_of(&imp.generics);
-        let impl_id = self.program.impls.len();
-        let (mut shell_refs, mut local_uses, mut shell_opaque) = self.collect(|c| {
+        let impl_id = self.program.impls.next_id();
+        let (mut shell_refs, mut local_uses, mut shell_opaque, _, _) = self.collect(|c| {
             c.visit_generics(&imp.generics);
             if let Some((_, path, _)) = &imp.trait_ {
                 c.path(None, path, RefKind::Type);
@@ -323,9 +424,11 @@ impl<'a> Loader<'a> {
             match member {
                 syn::ImplItem::Fn(f) => {
                     let (mfirst, mlast) = lines_of(member.span());
-                    let (refs, uses, opaque) = self.collect(|c| c.visit_impl_item_fn(f));
+                    let (refs, uses, opaque, literals, locals) =
+                        self.collect(|c| c.visit_impl_item_fn(f));
                     let mut method_generics = generics.clone();
                     method_generics.extend(generics_of(&f.sig.generics));
+                    method_generics.extend(locals);
                     let id = self.add_item(Item {
                         name: f.sig.ident.to_string(),
                         kind: ItemKind::Method,
@@ -340,11 +443,14 @@ impl<'a> Loader<'a> {
                             generics: method_generics,
                         },
                         opaque,
+                        literals,
+                        macro_anchors: Vec::new(),
+                        invocation_names: Vec::new(),
                     });
                     methods.push(id);
                 }
                 other => {
-                    let (refs, uses, opaque) = self.collect(|c| c.visit_impl_item(other));
+                    let (refs, uses, opaque, _, _) = self.collect(|c| c.visit_impl_item(other));
                     shell_refs.extend(refs);
                     local_uses.extend(uses);
                     shell_opaque.extend(opaque);
@@ -412,7 +518,23 @@ impl<'a> Loader<'a> {
                     );
                     return;
                 };
-                let found = found.clone();
+                let found = super::analyze::normalize(found);
+                if self.ancestry.contains(&found) {
+                    let here = self.program.files[file].display.clone();
+                    let start = m.ident.span().start();
+                    self.diagnostics.push(
+                        Diagnostic::warning(
+                            Kind::ModuleCycle,
+                            format!(
+                                "module `{}` is file {}, which already contains this declaration (a module cycle); not loaded again",
+                                path.join("::"),
+                                found.display()
+                            ),
+                        )
+                        .at(here, start.line, start.column + 1),
+                    );
+                    return;
+                }
                 let Some((child_file, ast)) = self.open(&found, true) else {
                     return;
                 };
@@ -426,11 +548,94 @@ impl<'a> Loader<'a> {
                     } else {
                         dir.join(&name)
                     };
-                    self.index(&ast.items, child, child_file, &child_dir);
+                    self.index_file(&ast.items, child, child_file, &child_dir);
                 }
             }
         }
     }
+}
+
+/// Parses Rust source text; on failure the 1-based line and column and a message. The
+/// text is lexed first (iteratively) to refuse nesting deeper than [`MAX_NESTING`], which
+/// would overflow the stack of the recursive parser.
+fn parse_source(text: &str) -> Result<syn::File, (usize, usize, String)> {
+    let located = |err: syn::Error| {
+        let start = err.span().start();
+        (start.line, start.column + 1, err.to_string())
+    };
+    let body = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let tokens: proc_macro2::TokenStream = match body.parse() {
+        Ok(tokens) => tokens,
+        // the lexer's error says what is wrong; syn places it (it lexes the same way)
+        Err(_) => return syn::parse_file(text).map_err(located),
+    };
+    if let Some(span) = too_deep(tokens, MAX_NESTING) {
+        let start = span.start();
+        return Err((
+            start.line,
+            start.column + 1,
+            format!("brackets nest deeper than {MAX_NESTING} levels here"),
+        ));
+    }
+    syn::parse_file(text).map_err(located)
+}
+
+/// The opening delimiter of the first group nested deeper than `limit`, walked with an
+/// explicit stack.
+fn too_deep(tokens: proc_macro2::TokenStream, limit: usize) -> Option<proc_macro2::Span> {
+    let mut stack = vec![tokens.into_iter()];
+    while let Some(top) = stack.last_mut() {
+        match top.next() {
+            Some(proc_macro2::TokenTree::Group(group)) => {
+                if stack.len() > limit {
+                    return Some(group.span_open());
+                }
+                stack.push(group.stream().into_iter());
+            }
+            Some(_) => {}
+            None => {
+                stack.pop();
+            }
+        }
+    }
+    None
+}
+
+/// An item defined directly in a module (not in an impl block or a trait).
+fn module_item(
+    name: String,
+    kind: ItemKind,
+    module: ModId,
+    (first_line, last_line): (usize, usize),
+    (refs, local_uses, opaque, literals, locals): Collected,
+) -> Item {
+    Item {
+        name,
+        kind,
+        module,
+        impl_of: None,
+        trait_of: None,
+        first_line,
+        last_line,
+        refs,
+        scope: Scope {
+            local_uses,
+            generics: locals,
+        },
+        opaque,
+        literals,
+        macro_anchors: Vec::new(),
+        invocation_names: Vec::new(),
+    }
+}
+
+/// Items, as the body of an item-position macro may hold.
+fn parse_items(input: syn::parse::ParseStream<'_>) -> syn::Result<Vec<syn::Item>> {
+    let mut items = Vec::new();
+    while !input.is_empty() {
+        items.push(input.parse()?);
+    }
+    Ok(items)
 }
 
 /// Flattens a use tree into named entries and glob paths.

@@ -17,6 +17,8 @@ pub struct Element {
     pub line: usize,
     /// 1-based column.
     pub column: usize,
+    /// Its attribute names (`_skipIf`, `num_attempts`, ...).
+    pub attributes: Vec<String>,
 }
 
 /// A parsed tree file.
@@ -31,12 +33,22 @@ pub struct TreeFile {
 /// Reads a tree file (display path relative to `root`); an unreadable or malformed file
 /// gives its diagnostic instead.
 pub fn read(root: &Path, display: &Path) -> Result<TreeFile, Diagnostic> {
-    let text = std::fs::read_to_string(root.join(display)).map_err(|err| {
+    let bytes = std::fs::read(root.join(display)).map_err(|err| {
         Diagnostic::warning(
             Kind::MissingFile,
             format!("cannot read tree file {}: {err}", display.display()),
         )
         .at(display, 0, 0)
+    })?;
+    let text = String::from_utf8(bytes).map_err(|err| {
+        let valid = &err.as_bytes()[..err.utf8_error().valid_up_to()];
+        let valid = std::str::from_utf8(valid).unwrap_or_default();
+        let (line, column) = super::config::line_column(valid, valid.len());
+        Diagnostic::warning(
+            Kind::NotUtf8,
+            "tree file is not valid UTF-8 (first invalid byte here); its elements are not counted",
+        )
+        .at(display, line, column)
     })?;
     parse(&text).map_err(|(line, column, message)| {
         Diagnostic::warning(
@@ -67,6 +79,7 @@ pub fn parse(text: &str) -> Result<TreeFile, (usize, usize, String)> {
                 name: name.to_string(),
                 line: pos.row as usize,
                 column: pos.col as usize,
+                attributes: node.attributes().map(|a| a.name().to_string()).collect(),
             }
         })
         .collect();
@@ -99,6 +112,7 @@ mod tests {
             ]
         );
         assert_eq!((tree.elements[3].line, tree.elements[3].column), (4, 7));
+        assert_eq!(tree.elements[3].attributes, ["ID"]);
         assert_eq!(tree.code_lines, 8);
     }
 
