@@ -9,4 +9,5 @@ pub mod free_direction;
 pub mod obstacle;
 pub mod path_following;
 pub mod scan;
+pub mod tracking;
 pub mod wander;

@@ -7,5 +7,6 @@ pub mod geometry;
 pub mod grid;
 pub mod path_planner;
 pub mod pomdp;
+pub mod raycast;
 pub mod smoothing;
 pub mod tour;
