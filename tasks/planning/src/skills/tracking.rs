@@ -61,11 +61,12 @@ pub struct TrackerParams {
 
 impl TrackerParams {
     /// Tolerances from the sensors' noise: 5 range sigmas plus 3 position sigmas for the
-    /// range and wall tolerances, 3 heading sigmas for the heading. The cluster rules do not
-    /// depend on the noise: returns join while their ranges differ by at most 0.25 m (less
-    /// than the depth of the 0.2 m-radius target's visible face plus the gap between two
-    /// objects side by side), a gap of up to 2 dropped beams is bridged, and an object needs
-    /// 2 beams (a 0.2 m target subtends 2.9 one-degree beams at 8 m).
+    /// range and wall tolerances, 3 heading sigmas for the heading. The cluster rules depend
+    /// on the objects, not the noise, and suit a disc of 0.2 m radius seen by one-degree
+    /// beams: neighbouring returns join while their ranges differ by at most 0.25 m (the
+    /// disc's visible face is 0.2 m deep, so one disc stays one object while a disc in front
+    /// of another stands apart), a gap of up to 2 dropped beams is bridged, and an object
+    /// needs 2 beams (such a disc subtends 2.9 beams at 8 m).
     pub fn from_noise(noise: &SensorNoise) -> Self {
         let distance = 5.0 * noise.range_sigma + 3.0 * noise.position_sigma;
         Self {
