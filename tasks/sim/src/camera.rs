@@ -1,6 +1,7 @@
 //! The camera and its detector: a field-of-view cone with a range, occlusion by walls (a
-//! line-of-sight ray cast), seeded distance-dependent detection and recognition, bearing
-//! and distance noise, and rare spurious detections.
+//! line-of-sight ray cast), seeded distance-dependent detection and recognition, the
+//! look-alike confusion of the target and its decoy, bearing and distance noise, and rare
+//! spurious detections.
 
 use nalgebra::{Point2, Vector2};
 use rand::RngExt;
@@ -39,7 +40,9 @@ pub(crate) fn visible(
 }
 
 /// Runs the detector on one frame. `objects` are `(kind, position)` pairs in a fixed order;
-/// the generator draws the same numbers per object whatever is visible.
+/// the generator draws the same numbers per object whatever is visible. The label of a
+/// look-alike kind is confused with the other kind only when both kinds are among `objects`,
+/// from the same label draw, so worlds without the pair label as they always did.
 pub(crate) fn detect(
     physics: &Physics,
     pose: &Pose2,
@@ -49,6 +52,10 @@ pub(crate) fn detect(
     dropout_fault: bool,
     stamp: f64,
 ) -> Detections {
+    let pair_present = p
+        .look_alike
+        .iter()
+        .all(|k| objects.iter().any(|(kind, _)| kind == k));
     let mut items = Vec::new();
     for (kind, position) in objects {
         let u_detect: f64 = rng.random();
@@ -61,10 +68,20 @@ pub(crate) fn detect(
         if u_detect >= p.detection_probability(distance) {
             continue;
         }
-        let label = if u_label < p.recognition_probability(distance) {
-            (*kind).to_owned()
-        } else {
-            p.unknown_label.clone()
+        let look_alike = p.look_alike_of(kind).filter(|_| pair_present);
+        let label = match look_alike {
+            Some(other) => {
+                let l = p.look_alike_labels(distance);
+                if u_label < l.other {
+                    other.to_owned()
+                } else if u_label < l.other + l.own {
+                    (*kind).to_owned()
+                } else {
+                    p.unknown_label.clone()
+                }
+            }
+            None if u_label < p.recognition_probability(distance) => (*kind).to_owned(),
+            None => p.unknown_label.clone(),
         };
         items.push(Detection {
             label,

@@ -66,8 +66,8 @@ pub use error::SimError;
 pub use faults::{ActiveFaults, Fault, FaultKind, FaultPlan, FaultProfile};
 pub use interface::RobotInterface;
 pub use params::{
-    CameraParams, LaserParams, LocalizationParams, ModelParams, OdometryParams, RobotParams,
-    SensorRates, TargetParams,
+    CameraParams, LaserParams, LocalizationParams, LookAlikeLabels, ModelParams, OdometryParams,
+    RobotParams, SensorRates, TargetParams,
 };
 pub use record::Recorder;
 pub use replay::{RecordedMessage, Recording};

@@ -79,6 +79,12 @@ pub struct LaserParams {
 /// inside the field of view and not occluded by a wall; a visible object is detected with
 /// [`CameraParams::detection_probability`] and then recognized correctly with
 /// [`CameraParams::recognition_probability`] (otherwise it is labelled `unknown_label`).
+///
+/// The two `look_alike` kinds (the target and its decoy) are confused when both are in the
+/// world: a detection of either carries the other's label with
+/// [`CameraParams::confusion_probability`], and otherwise is recognized as above; see
+/// [`CameraParams::look_alike_labels`]. In worlds holding at most one of the two kinds the
+/// labels are the object's own or `unknown_label` only.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CameraParams {
     /// Horizontal field of view, radians, centred on the heading.
@@ -97,6 +103,13 @@ pub struct CameraParams {
     pub recognition_far: f64,
     /// Label of a detection that was not recognized.
     pub unknown_label: String,
+    /// The two object kinds that look alike (the target and its decoy).
+    pub look_alike: [String; 2],
+    /// Probability that a detection of one look-alike kind carries the other's label, at or
+    /// below `near_distance`.
+    pub confusion_near: f64,
+    /// Probability of the look-alike confusion at `range` (linear in between).
+    pub confusion_far: f64,
     /// Probability per frame of one spurious detection labelled `false_positive_label`.
     pub false_positive_rate: f64,
     /// Label of spurious detections.
@@ -146,10 +159,57 @@ impl CameraParams {
         )
     }
 
+    /// Probability that a detection at distance `d` of one look-alike kind carries the
+    /// other's label (when both are in the world).
+    pub fn confusion_probability(&self, d: f64) -> f64 {
+        interpolate(
+            self.confusion_near,
+            self.confusion_far,
+            self.near_distance,
+            self.range,
+            d,
+        )
+    }
+
+    /// The other kind of the look-alike pair, if `kind` is one of the two.
+    pub fn look_alike_of(&self, kind: &str) -> Option<&str> {
+        match &self.look_alike {
+            [a, b] if a == kind => Some(b),
+            [a, b] if b == kind => Some(a),
+            _ => None,
+        }
+    }
+
+    /// The label distribution of one detection at distance `d` of a look-alike kind in a
+    /// world holding both kinds: the other kind's label with the confusion probability `c`,
+    /// its own with `(1 - c) r` (`r` the recognition probability), `unknown_label` with the
+    /// rest. The detector draws the label with one uniform number `u`: other below `c`, own
+    /// below `c + (1 - c) r`, unknown above.
+    pub fn look_alike_labels(&self, d: f64) -> LookAlikeLabels {
+        let c = self.confusion_probability(d);
+        let r = self.recognition_probability(d);
+        LookAlikeLabels {
+            other: c,
+            own: (1.0 - c) * r,
+            unknown: (1.0 - c) * (1.0 - r),
+        }
+    }
+
     /// Bearing noise standard deviation at distance `d`, radians.
     pub fn bearing_sigma_at(&self, d: f64) -> f64 {
         self.bearing_sigma + self.bearing_sigma_per_metre * d
     }
+}
+
+/// The label probabilities of one detection of a look-alike kind (they sum to one).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LookAlikeLabels {
+    /// The detection carries the object's own kind.
+    pub own: f64,
+    /// The detection carries the other look-alike kind.
+    pub other: f64,
+    /// The detection is labelled unknown.
+    pub unknown: f64,
 }
 
 /// Wheel odometry noise: the measured motion of each step is the true motion scaled by
@@ -232,6 +292,9 @@ impl Default for ModelParams {
                 recognition_near: 0.95,
                 recognition_far: 0.6,
                 unknown_label: "unknown".to_owned(),
+                look_alike: ["target".to_owned(), "decoy".to_owned()],
+                confusion_near: 0.05,
+                confusion_far: 0.3,
                 false_positive_rate: 0.01,
                 false_positive_label: "target".to_owned(),
                 bearing_sigma: 0.01,
@@ -312,6 +375,8 @@ impl ModelParams {
             ("camera.detection_far", self.camera.detection_far),
             ("camera.recognition_near", self.camera.recognition_near),
             ("camera.recognition_far", self.camera.recognition_far),
+            ("camera.confusion_near", self.camera.confusion_near),
+            ("camera.confusion_far", self.camera.confusion_far),
             (
                 "camera.false_positive_rate",
                 self.camera.false_positive_rate,
@@ -340,6 +405,9 @@ impl ModelParams {
         }
         if self.laser.beams == 0 || self.target.headings == 0 {
             return bad("laser.beams and target.headings must be at least 1");
+        }
+        if self.camera.look_alike[0] == self.camera.look_alike[1] {
+            return bad("camera.look_alike must name two different kinds");
         }
         if self.laser.range_min >= self.laser.range_max {
             return bad("laser.range_min must be below laser.range_max");
@@ -375,6 +443,29 @@ mod tests {
         assert_eq!(c.detection_probability(c.range + 0.1), 0.0);
         let mid = c.detection_probability((c.near_distance + c.range) / 2.0);
         assert!((mid - (c.detection_near + c.detection_far) / 2.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_look_alike_confusion_grows_with_distance() {
+        let c = ModelParams::default().camera;
+        assert_eq!(c.look_alike_of("decoy"), Some("target"));
+        assert_eq!(c.look_alike_of("target"), Some("decoy"));
+        assert_eq!(c.look_alike_of("box"), None);
+        let near = c.look_alike_labels(1.0);
+        let far = c.look_alike_labels(c.range);
+        assert!(near.other < far.other);
+        assert_eq!(near.other, c.confusion_near);
+        assert!((far.own - (1.0 - c.confusion_far) * c.recognition_far).abs() < 1e-12);
+        for l in [near, far, c.look_alike_labels(3.7)] {
+            assert!((l.own + l.other + l.unknown - 1.0).abs() < 1e-12);
+            assert!(l.own > l.other, "the labels stay informative: {l:?}");
+        }
+        let mut p = ModelParams::default();
+        p.camera.look_alike[1] = "target".to_owned();
+        assert!(p.validate().is_err());
+        let mut p = ModelParams::default();
+        p.camera.confusion_far = 1.5;
+        assert!(p.validate().is_err());
     }
 
     #[test]
