@@ -1,0 +1,545 @@
+//! Task 3's model, shared by its three implementations: the exploration POMDP built from the
+//! exported camera parameters, its vantage points, and the solver and extraction settings
+//! that turn it into the contingent plan (a policy graph).
+//!
+//! - Hidden state: which area holds the target ([`AREAS`]); the other holds the decoy.
+//! - Robot location: `start` (the corridor) or one vantage point per area ([`Vantage`],
+//!   just inside the area's door, looking at the area's centre); then one absorbing
+//!   `declared` state once the run's outcome is fixed.
+//! - Operators ([`Operator`]): move to a vantage point (cost [`MOVE_COST`]); `look`, which
+//!   summarizes [`LOOK_FRAMES`] camera frames into one observation (cost [`LOOK_COST`]);
+//!   declare an area and approach its object ([`CORRECT_REWARD`] when it holds the target,
+//!   [`WRONG_PENALTY`] when not).
+//! - Observations of a look: `target` when more frames labelled the viewed object `target`
+//!   than `decoy`, `decoy` for the converse, `inconclusive` on a tie (nothing seen
+//!   included); every other operator observes `none`. The per-frame label probabilities
+//!   are the camera's ([`sim::CameraParams::detection_probability`],
+//!   [`sim::CameraParams::look_alike_labels`], its false-positive rate adding a spurious
+//!   `target`) at the vantage point's distance to the area's centre; from the start no area
+//!   is in view.
+//!
+//! ```
+//! use sim::{ModelParams, World};
+//! use tasks::t3_exploration::domain::ExplorationModel;
+//!
+//! let map = World::builtin("t3").unwrap().known_map(|_| false);
+//! let model = ExplorationModel::build(&map, &ModelParams::default().camera).unwrap();
+//! let text = model.to_pomdp();
+//! assert!(text.contains("look"));
+//! ```
+
+use nalgebra::Point2;
+use planning::solvers::pomdp::parse::{ParseError, parse_pomdp};
+use planning::solvers::pomdp::point_based::SolverConfig;
+use planning::solvers::pomdp::policy_graph::GraphConfig;
+use planning::solvers::pomdp::table::{Labels, ModelError, TableModel, TableParts};
+use planning::solvers::pomdp::write::write_pomdp;
+use sim::{CameraParams, KnownMap};
+
+/// The two areas to explore, in the model's order.
+pub const AREAS: [&str; 2] = ["explore_a", "explore_b"];
+/// Camera frames one look summarizes (one second at the camera's 10 Hz).
+pub const LOOK_FRAMES: usize = 10;
+/// How far inside its door a vantage point lies, metres.
+pub const VANTAGE_DEPTH: f64 = 1.0;
+/// Reward of a move to a vantage point.
+pub const MOVE_COST: f64 = -2.0;
+/// Reward of a look.
+pub const LOOK_COST: f64 = -1.0;
+/// Reward of declaring the area that holds the target.
+pub const CORRECT_REWARD: f64 = 100.0;
+/// Reward of declaring the area that holds the decoy.
+pub const WRONG_PENALTY: f64 = -300.0;
+/// The model's discount factor.
+pub const DISCOUNT: f64 = 0.95;
+/// The observations, in the model's order.
+pub const OBSERVATIONS: [&str; 4] = ["none", "target", "decoy", "inconclusive"];
+
+/// A place the robot looks into an area from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Vantage {
+    /// The area looked into.
+    pub area: String,
+    /// Where the robot stands.
+    pub position: Point2<f64>,
+    /// Which way it faces (towards the area's centre), radians.
+    pub heading: f64,
+    /// Distance to the area's centre, at which the model takes the camera's probabilities.
+    pub view_distance: f64,
+}
+
+/// One operator of the plan.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Operator {
+    /// Drive to the vantage point of this area.
+    GoTo(String),
+    /// Look from where the robot stands.
+    Look,
+    /// Declare this area to hold the target and approach its object.
+    Declare(String),
+}
+
+impl Operator {
+    /// The operator's action name in the model.
+    pub fn name(&self) -> String {
+        match self {
+            Operator::GoTo(area) => format!("go_{area}"),
+            Operator::Look => "look".to_owned(),
+            Operator::Declare(area) => format!("declare_{area}"),
+        }
+    }
+
+    /// The operator of an action name, if it is one.
+    pub fn parse(name: &str) -> Option<Operator> {
+        if name == "look" {
+            return Some(Operator::Look);
+        }
+        let area = |prefix| {
+            name.strip_prefix(prefix)
+                .filter(|a| AREAS.contains(a))
+                .map(str::to_owned)
+        };
+        area("go_")
+            .map(Operator::GoTo)
+            .or_else(|| area("declare_").map(Operator::Declare))
+    }
+
+    /// All operators, in the model's action order.
+    pub fn all() -> Vec<Operator> {
+        let areas = || AREAS.iter().map(|a| (*a).to_owned());
+        areas()
+            .map(Operator::GoTo)
+            .chain([Operator::Look])
+            .chain(areas().map(Operator::Declare))
+            .collect()
+    }
+}
+
+/// The model could not be built or read.
+#[derive(Debug, thiserror::Error)]
+pub enum DomainError {
+    /// The map lacks an area to explore or its door.
+    #[error("the map has no {0}")]
+    Map(String),
+    /// The tables are inconsistent.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// A `.pomdp` text could not be read.
+    #[error(transparent)]
+    Parse(#[from] ParseError),
+    /// A `.pomdp` text is not an exploration model.
+    #[error("not an exploration model: {0}")]
+    NotExploration(String),
+}
+
+/// The exploration POMDP and the vantage points its locations stand for.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExplorationModel {
+    /// The model's tables.
+    pub table: TableModel,
+    /// One vantage point per area, in [`AREAS`] order.
+    pub vantages: Vec<Vantage>,
+}
+
+/// Robot locations before the declaration, in the model's order: start, one vantage per
+/// area. States are `(location, area holding the target)` pairs, then the one absorbing
+/// `declared` state.
+const LOCATIONS: usize = AREAS.len() + 1;
+const DECLARED: usize = LOCATIONS * AREAS.len();
+
+fn state(location: usize, target_area: usize) -> usize {
+    location * AREAS.len() + target_area
+}
+
+fn state_name(s: usize) -> String {
+    let location = match s / AREAS.len() {
+        _ if s == DECLARED => return "declared".to_owned(),
+        0 => "start",
+        l => AREAS[l - 1],
+    };
+    format!("{location}_{}", AREAS[s % AREAS.len()])
+}
+
+/// The vantage point of `area`: [`VANTAGE_DEPTH`] inside the midpoint of the passage on the
+/// area's border, facing the area's centre.
+pub fn vantage(map: &KnownMap, area: &str) -> Result<Vantage, DomainError> {
+    let a = map
+        .areas
+        .iter()
+        .find(|a| a.name == area)
+        .ok_or_else(|| DomainError::Map(format!("area {area}")))?;
+    let centre = Point2::from((a.min.coords + a.max.coords) / 2.0);
+    let on_border = |p: &Point2<f64>| {
+        let inside = (a.min.x - 1e-9..=a.max.x + 1e-9).contains(&p.x)
+            && (a.min.y - 1e-9..=a.max.y + 1e-9).contains(&p.y);
+        let edge = [a.min.x, a.max.x].iter().any(|x| (p.x - x).abs() < 1e-9)
+            || [a.min.y, a.max.y].iter().any(|y| (p.y - y).abs() < 1e-9);
+        inside && edge
+    };
+    let door = map
+        .passages
+        .iter()
+        .map(|p| Point2::from((p.a.coords + p.b.coords) / 2.0))
+        .find(on_border)
+        .ok_or_else(|| DomainError::Map(format!("door into {area}")))?;
+    let towards = (centre - door).normalize();
+    let position = door + towards * VANTAGE_DEPTH;
+    let d = centre - position;
+    Ok(Vantage {
+        area: area.to_owned(),
+        position,
+        heading: d.y.atan2(d.x),
+        view_distance: d.norm(),
+    })
+}
+
+/// Probabilities of a look's observations `[target, decoy, inconclusive]` when the viewed
+/// object is the target (`target` true) or the decoy, at `distance` (`None`: nothing in
+/// view), over `frames` frames.
+pub fn look_probabilities(
+    camera: &CameraParams,
+    frames: usize,
+    target: bool,
+    distance: Option<f64>,
+) -> [f64; 3] {
+    let (p_target, p_decoy) = match distance {
+        None => (0.0, 0.0),
+        Some(d) => {
+            let seen = camera.detection_probability(d);
+            let l = camera.look_alike_labels(d);
+            if target {
+                (seen * l.own, seen * l.other)
+            } else {
+                (seen * l.other, seen * l.own)
+            }
+        }
+    };
+    let f = camera.false_positive_rate;
+    // Per frame, the change of (target labels - decoy labels): the object's label and an
+    // independent spurious `target`.
+    let object = [(-1, p_decoy), (0, 1.0 - p_target - p_decoy), (1, p_target)];
+    let step: Vec<(i64, f64)> = object
+        .iter()
+        .flat_map(|&(k, p)| [(k, p * (1.0 - f)), (k + 1, p * f)])
+        .collect();
+    let offset = frames as i64;
+    let mut margin = vec![0.0; 3 * frames + 1];
+    margin[frames] = 1.0;
+    for _ in 0..frames {
+        let mut next = vec![0.0; margin.len()];
+        for (i, &p) in margin.iter().enumerate().filter(|(_, p)| **p > 0.0) {
+            for &(k, q) in &step {
+                next[(i as i64 + k) as usize] += p * q;
+            }
+        }
+        margin = next;
+    }
+    let sum = |r: std::ops::Range<usize>| margin[r].iter().sum::<f64>();
+    let zero = offset as usize;
+    [sum(zero + 1..margin.len()), sum(0..zero), margin[zero]]
+}
+
+impl ExplorationModel {
+    /// Builds the model on the known map from the camera's parameters.
+    pub fn build(map: &KnownMap, camera: &CameraParams) -> Result<ExplorationModel, DomainError> {
+        let vantages = AREAS
+            .iter()
+            .map(|a| vantage(map, a))
+            .collect::<Result<Vec<_>, _>>()?;
+        let operators = Operator::all();
+        let ns = DECLARED + 1;
+        let mut transitions = Vec::new();
+        let mut observations = Vec::new();
+        let mut rewards = Vec::new();
+        for op in &operators {
+            for s in 0..ns {
+                let target_area = s % AREAS.len();
+                let (to, reward) = match op {
+                    _ if s == DECLARED => (DECLARED, 0.0),
+                    Operator::GoTo(area) => (state(area_index(area) + 1, target_area), MOVE_COST),
+                    Operator::Look => (s, LOOK_COST),
+                    Operator::Declare(area) if area_index(area) == target_area => {
+                        (DECLARED, CORRECT_REWARD)
+                    }
+                    Operator::Declare(_) => (DECLARED, WRONG_PENALTY),
+                };
+                transitions.push(vec![(to, 1.0)]);
+                rewards.push(reward);
+            }
+            for s2 in 0..ns {
+                let (location, target_area) = (s2 / AREAS.len(), s2 % AREAS.len());
+                let row = if *op == Operator::Look && s2 != DECLARED {
+                    let viewed = location.checked_sub(1);
+                    let distance = viewed.map(|v| vantages[v].view_distance);
+                    let holds_target = viewed == Some(target_area);
+                    let p = look_probabilities(camera, LOOK_FRAMES, holds_target, distance);
+                    (1..).zip(p).collect()
+                } else {
+                    vec![(0, 1.0)]
+                };
+                observations.push(row);
+            }
+        }
+        let mut initial = vec![0.0; ns];
+        for a in 0..AREAS.len() {
+            initial[state(0, a)] = 1.0 / AREAS.len() as f64;
+        }
+        let states = (0..ns).map(state_name).collect();
+        let table = TableModel::new(TableParts {
+            states: Labels::Names(states),
+            actions: Labels::Names(operators.iter().map(Operator::name).collect()),
+            observations: Labels::Names(OBSERVATIONS.iter().map(|o| (*o).to_owned()).collect()),
+            discount: DISCOUNT,
+            transitions,
+            observations_table: observations,
+            rewards,
+            initial,
+        })?;
+        Ok(ExplorationModel { table, vantages })
+    }
+
+    /// The model in the Cassandra `.pomdp` format.
+    pub fn to_pomdp(&self) -> String {
+        write_pomdp(&self.table)
+    }
+
+    /// Reads the model back from `.pomdp` text, with the vantage points of `map`; the text
+    /// must name this task's operators and observations.
+    pub fn from_pomdp(text: &str, map: &KnownMap) -> Result<ExplorationModel, DomainError> {
+        let table = parse_pomdp(text)?;
+        let names = |l: &Labels| (0..l.len()).map(|i| l.name(i)).collect::<Vec<_>>();
+        let actions: Vec<String> = Operator::all().iter().map(Operator::name).collect();
+        let found = names(table.action_labels());
+        if found != actions {
+            return Err(DomainError::NotExploration(format!(
+                "actions {found:?}, expected {actions:?}"
+            )));
+        }
+        let found = names(table.observation_labels());
+        if found != OBSERVATIONS {
+            return Err(DomainError::NotExploration(format!(
+                "observations {found:?}, expected {OBSERVATIONS:?}"
+            )));
+        }
+        let vantages = AREAS
+            .iter()
+            .map(|a| vantage(map, a))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(ExplorationModel { table, vantages })
+    }
+}
+
+fn area_index(area: &str) -> usize {
+    AREAS
+        .iter()
+        .position(|a| *a == area)
+        .expect("operators name the model's areas")
+}
+
+/// The offline solver's settings: a fine precision that this small model reaches in a few
+/// trials, and a generous time limit that only a broken model would hit (a solution that
+/// did not converge is an error, never a plan).
+pub fn solver_config() -> SolverConfig {
+    SolverConfig {
+        precision: 1e-3,
+        timeout: std::time::Duration::from_secs(30),
+        ..SolverConfig::default()
+    }
+}
+
+/// The policy graph's extraction settings: beliefs whose best alpha vector is the same are
+/// one node, so a look that stays inconclusive loops back to the look.
+pub fn graph_config() -> GraphConfig {
+    GraphConfig {
+        merge_same_alpha: true,
+        ..GraphConfig::default()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use planning::solvers::pomdp::model::DiscreteModel;
+    use planning::solvers::pomdp::point_based::solve;
+    use planning::solvers::pomdp::policy_graph::PolicyGraph;
+    use sim::{ModelParams, World};
+
+    use super::*;
+
+    fn map() -> KnownMap {
+        World::builtin("t3").unwrap().known_map(|_| false)
+    }
+
+    fn model() -> ExplorationModel {
+        ExplorationModel::build(&map(), &ModelParams::default().camera).unwrap()
+    }
+
+    #[test]
+    fn the_vantage_points_look_into_their_areas() {
+        let v = model().vantages;
+        assert_eq!(v[0].position, Point2::new(3.5, 9.5));
+        assert!((v[0].heading - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+        assert!((v[0].view_distance - 2.25).abs() < 1e-12);
+        assert_eq!(v[1].position, Point2::new(15.0, 5.5));
+        assert!((v[1].heading + std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    }
+
+    #[test]
+    fn one_frame_at_three_metres_matches_the_hand_computation() {
+        // At 3 m: detection 0.95 - 0.65 / 3, recognition 0.95 - 0.35 / 3, confusion
+        // 0.05 + 0.25 / 3. A `target` summary: the target labelled `target`, or labelled
+        // nothing (missed or unknown) with a spurious `target` in the frame.
+        let camera = ModelParams::default().camera;
+        let (seen, r, c, f) = (
+            0.95 - 0.65 / 3.0,
+            0.95 - 0.35 / 3.0,
+            0.05 + 0.25 / 3.0,
+            0.01,
+        );
+        let own = seen * (1.0 - c) * r;
+        let other = seen * c;
+        let expected = own + (1.0 - own - other) * f;
+        let p = look_probabilities(&camera, 1, true, Some(3.0));
+        assert!((p[0] - expected).abs() < 1e-12, "{p:?} vs {expected}");
+        assert!((p[0] - 0.533_356).abs() < 1e-6);
+        assert!((p.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_summary_matches_an_enumeration_of_every_frame_outcome() {
+        let camera = ModelParams::default().camera;
+        let d = 4.0;
+        let l = camera.look_alike_labels(d);
+        let seen = camera.detection_probability(d);
+        let f = camera.false_positive_rate;
+        // Outcomes per frame: (target labels, decoy labels, probability), the viewed object
+        // being the decoy.
+        let object = [
+            (1, 0, seen * l.other),
+            (0, 1, seen * l.own),
+            (0, 0, 1.0 - seen * (l.other + l.own)),
+        ];
+        let mut frame = Vec::new();
+        for (t, dc, p) in object {
+            frame.push((t, dc, p * (1.0 - f)));
+            frame.push((t + 1, dc, p * f));
+        }
+        let frames = 4;
+        let mut expected = [0.0; 3];
+        for code in 0..frame.len().pow(frames as u32) {
+            let (mut t, mut dc, mut p, mut rest) = (0, 0, 1.0, code);
+            for _ in 0..frames {
+                let (ft, fd, fp) = frame[rest % frame.len()];
+                rest /= frame.len();
+                t += ft;
+                dc += fd;
+                p *= fp;
+            }
+            expected[match t.cmp(&dc) {
+                std::cmp::Ordering::Greater => 0,
+                std::cmp::Ordering::Less => 1,
+                std::cmp::Ordering::Equal => 2,
+            }] += p;
+        }
+        let p = look_probabilities(&camera, frames, false, Some(d));
+        for (a, b) in p.iter().zip(expected) {
+            assert!((a - b).abs() < 1e-12, "{p:?} vs {expected:?}");
+        }
+        assert!(p[1] > p[0], "a decoy mostly looks like a decoy");
+    }
+
+    #[test]
+    fn the_model_round_trips_through_the_pomdp_format() {
+        let m = model();
+        let text = m.to_pomdp();
+        let back = ExplorationModel::from_pomdp(&text, &map()).unwrap();
+        assert_eq!(back, m);
+        let tiger = planning::solvers::pomdp::write::write_pomdp(
+            &planning::solvers::pomdp::models::tiger::tiger(),
+        );
+        let err = ExplorationModel::from_pomdp(&tiger, &map()).unwrap_err();
+        assert!(
+            err.to_string().contains("not an exploration model"),
+            "{err}"
+        );
+    }
+
+    /// The best expected discounted reward from a belief `b` (probability per state) over
+    /// `depth` more operators, by enumerating every operator and observation.
+    fn brute_force(m: &TableModel, b: &[f64], depth: usize) -> f64 {
+        if depth == 0 {
+            return 0.0;
+        }
+        let n = m.num_states();
+        (0..m.num_actions())
+            .map(|a| {
+                let reward: f64 = (0..n).map(|s| b[s] * m.reward(s, a)).sum();
+                let mut future = 0.0;
+                for o in 0..m.num_observations() {
+                    let mut next = vec![0.0; n];
+                    for s in (0..n).filter(|&s| b[s] > 0.0) {
+                        for &(s2, p) in m.transitions(s, a) {
+                            next[s2] += b[s] * p * m.observation(a, s2, o);
+                        }
+                    }
+                    let po: f64 = next.iter().sum();
+                    if po > 1e-15 {
+                        next.iter_mut().for_each(|x| *x /= po);
+                        future += po * brute_force(m, &next, depth - 1);
+                    }
+                }
+                reward + m.discount() * future
+            })
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    #[test]
+    fn the_solved_value_matches_a_brute_force_policy_tree() {
+        let m = model();
+        let solution = solve(&m.table, &solver_config());
+        assert!(solution.converged, "{solution:?}");
+        let tree = brute_force(&m.table, m.table.initial_belief(), 6);
+        assert!(tree <= solution.upper + 1e-9);
+        assert!((tree - solution.lower).abs() < 1e-4);
+    }
+
+    #[test]
+    fn the_plan_looks_before_it_declares() {
+        let m = model();
+        let solution = solve(&m.table, &solver_config());
+        let graph = PolicyGraph::extract(&m.table, &solution.alphas, &graph_config());
+        let operator = |node| {
+            graph
+                .action(node)
+                .and_then(|a| Operator::parse(graph.action_name(a)))
+        };
+        let mut seen = std::collections::HashSet::new();
+        let mut stack = vec![(graph.start(), false)];
+        let mut declared = 0;
+        while let Some((node, looked)) = stack.pop() {
+            if !seen.insert((node, looked)) {
+                continue;
+            }
+            let op = operator(node).expect("every node of the plan has an operator");
+            if let Operator::Declare(_) = op {
+                assert!(
+                    looked,
+                    "node {node} declares without a look:\n{}",
+                    graph.to_dot()
+                );
+                declared += 1;
+            }
+            let looked = looked || op == Operator::Look;
+            stack.extend(graph.nodes()[node].edges.iter().map(|&(_, t)| (t, looked)));
+        }
+        assert!(
+            declared >= 2,
+            "the plan declares either area:\n{}",
+            graph.to_dot()
+        );
+        assert!(matches!(operator(graph.start()), Some(Operator::GoTo(_))));
+        // Go, look until conclusive, declare: an inconclusive look loops back to the look.
+        assert_eq!(graph.nodes().len(), 4, "{}", graph.to_dot());
+        let inconclusive = OBSERVATIONS.iter().position(|o| *o == "inconclusive");
+        assert_eq!(graph.next(1, inconclusive.unwrap()), Some(1));
+    }
+}
