@@ -15,8 +15,7 @@
 //!   included); every other operator observes `none`. The per-frame label probabilities
 //!   are the camera's ([`sim::CameraParams::detection_probability`],
 //!   [`sim::CameraParams::look_alike_labels`], its false-positive rate adding a spurious
-//!   `target`) at the vantage point's distance to the area's centre; from the start no area
-//!   is in view.
+//!   `target`) at the vantage point's view distance; from the start no area is in view.
 //!
 //! ```
 //! use sim::{ModelParams, World};
@@ -42,6 +41,8 @@ pub const AREAS: [&str; 2] = ["explore_a", "explore_b"];
 pub const LOOK_FRAMES: usize = 10;
 /// How far inside its door a vantage point lies, metres.
 pub const VANTAGE_DEPTH: f64 = 1.0;
+/// Cell size of the grid over which a vantage point's view distance is averaged, metres.
+pub const VIEW_GRID: f64 = 0.1;
 /// Reward of a move to a vantage point.
 pub const MOVE_COST: f64 = -2.0;
 /// Reward of a look.
@@ -64,7 +65,8 @@ pub struct Vantage {
     pub position: Point2<f64>,
     /// Which way it faces (towards the area's centre), radians.
     pub heading: f64,
-    /// Distance to the area's centre, at which the model takes the camera's probabilities.
+    /// The mean distance to the area's points in the camera's view (see [`vantage`]), at
+    /// which the model takes the camera's probabilities.
     pub view_distance: f64,
 }
 
@@ -161,8 +163,10 @@ fn state_name(s: usize) -> String {
 }
 
 /// The vantage point of `area`: [`VANTAGE_DEPTH`] inside the midpoint of the passage on the
-/// area's border, facing the area's centre.
-pub fn vantage(map: &KnownMap, area: &str) -> Result<Vantage, DomainError> {
+/// area's border, facing the area's centre. Its view distance is the mean distance to the
+/// area's points (a grid of [`VIEW_GRID`]) inside the camera's field of view and range,
+/// where an object unknown to the robot would be seen from it (walls not considered).
+pub fn vantage(map: &KnownMap, area: &str, camera: &CameraParams) -> Result<Vantage, DomainError> {
     let a = map
         .areas
         .iter()
@@ -185,11 +189,26 @@ pub fn vantage(map: &KnownMap, area: &str) -> Result<Vantage, DomainError> {
     let towards = (centre - door).normalize();
     let position = door + towards * VANTAGE_DEPTH;
     let d = centre - position;
+    let heading = d.y.atan2(d.x);
+    let cells = |lo: f64, hi: f64| {
+        (0..((hi - lo) / VIEW_GRID) as usize).map(move |i| lo + (i as f64 + 0.5) * VIEW_GRID)
+    };
+    let distances: Vec<f64> = cells(a.min.x, a.max.x)
+        .flat_map(|x| cells(a.min.y, a.max.y).map(move |y| Point2::new(x, y) - position))
+        .filter(|v| {
+            let bearing = sim::normalize_angle(v.y.atan2(v.x) - heading);
+            v.norm() <= camera.range && bearing.abs() <= camera.field_of_view / 2.0
+        })
+        .map(|v| v.norm())
+        .collect();
+    if distances.is_empty() {
+        return Err(DomainError::Map(format!("view into {area}")));
+    }
     Ok(Vantage {
         area: area.to_owned(),
         position,
-        heading: d.y.atan2(d.x),
-        view_distance: d.norm(),
+        heading,
+        view_distance: distances.iter().sum::<f64>() / distances.len() as f64,
     })
 }
 
@@ -244,7 +263,7 @@ impl ExplorationModel {
     pub fn build(map: &KnownMap, camera: &CameraParams) -> Result<ExplorationModel, DomainError> {
         let vantages = AREAS
             .iter()
-            .map(|a| vantage(map, a))
+            .map(|a| vantage(map, a, camera))
             .collect::<Result<Vec<_>, _>>()?;
         let operators = Operator::all();
         let ns = DECLARED + 1;
@@ -303,9 +322,14 @@ impl ExplorationModel {
         write_pomdp(&self.table)
     }
 
-    /// Reads the model back from `.pomdp` text, with the vantage points of `map`; the text
+    /// Reads the model back from `.pomdp` text, with the vantage points of `map` and
+    /// `camera`; the text
     /// must name this task's operators and observations.
-    pub fn from_pomdp(text: &str, map: &KnownMap) -> Result<ExplorationModel, DomainError> {
+    pub fn from_pomdp(
+        text: &str,
+        map: &KnownMap,
+        camera: &CameraParams,
+    ) -> Result<ExplorationModel, DomainError> {
         let table = parse_pomdp(text)?;
         let names = |l: &Labels| (0..l.len()).map(|i| l.name(i)).collect::<Vec<_>>();
         let actions: Vec<String> = Operator::all().iter().map(Operator::name).collect();
@@ -323,7 +347,7 @@ impl ExplorationModel {
         }
         let vantages = AREAS
             .iter()
-            .map(|a| vantage(map, a))
+            .map(|a| vantage(map, a, camera))
             .collect::<Result<Vec<_>, _>>()?;
         Ok(ExplorationModel { table, vantages })
     }
@@ -378,7 +402,17 @@ mod tests {
         let v = model().vantages;
         assert_eq!(v[0].position, Point2::new(3.5, 9.5));
         assert!((v[0].heading - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
-        assert!((v[0].view_distance - 2.25).abs() < 1e-12);
+        // The objects of world t3 stand 3.35 m and 3.61 m from their vantage points.
+        assert!(
+            (v[0].view_distance - 3.809).abs() < 1e-3,
+            "{}",
+            v[0].view_distance
+        );
+        assert!(
+            (v[1].view_distance - 3.888).abs() < 1e-3,
+            "{}",
+            v[1].view_distance
+        );
         assert_eq!(v[1].position, Point2::new(15.0, 5.5));
         assert!((v[1].heading + std::f64::consts::FRAC_PI_2).abs() < 1e-12);
     }
@@ -451,12 +485,14 @@ mod tests {
     fn the_model_round_trips_through_the_pomdp_format() {
         let m = model();
         let text = m.to_pomdp();
-        let back = ExplorationModel::from_pomdp(&text, &map()).unwrap();
+        let back =
+            ExplorationModel::from_pomdp(&text, &map(), &ModelParams::default().camera).unwrap();
         assert_eq!(back, m);
         let tiger = planning::solvers::pomdp::write::write_pomdp(
             &planning::solvers::pomdp::models::tiger::tiger(),
         );
-        let err = ExplorationModel::from_pomdp(&tiger, &map()).unwrap_err();
+        let err = ExplorationModel::from_pomdp(&tiger, &map(), &ModelParams::default().camera)
+            .unwrap_err();
         assert!(
             err.to_string().contains("not an exploration model"),
             "{err}"
@@ -464,10 +500,11 @@ mod tests {
     }
 
     /// The best expected discounted reward from a belief `b` (probability per state) over
-    /// `depth` more operators, by enumerating every operator and observation.
-    fn brute_force(m: &TableModel, b: &[f64], depth: usize) -> f64 {
+    /// `depth` more operators, by enumerating every operator and observation, valuing the
+    /// beliefs left at the horizon with `leaf`.
+    fn brute_force(m: &TableModel, b: &[f64], depth: usize, leaf: &dyn Fn(&[f64]) -> f64) -> f64 {
         if depth == 0 {
-            return 0.0;
+            return leaf(b);
         }
         let n = m.num_states();
         (0..m.num_actions())
@@ -484,7 +521,7 @@ mod tests {
                     let po: f64 = next.iter().sum();
                     if po > 1e-15 {
                         next.iter_mut().for_each(|x| *x /= po);
-                        future += po * brute_force(m, &next, depth - 1);
+                        future += po * brute_force(m, &next, depth - 1, leaf);
                     }
                 }
                 reward + m.discount() * future
@@ -493,13 +530,31 @@ mod tests {
     }
 
     #[test]
-    fn the_solved_value_matches_a_brute_force_policy_tree() {
+    fn the_solved_value_lies_in_a_brute_force_policy_trees_bracket() {
         let m = model();
         let solution = solve(&m.table, &solver_config());
         assert!(solution.converged, "{solution:?}");
-        let tree = brute_force(&m.table, m.table.initial_belief(), 6);
-        assert!(tree <= solution.upper + 1e-9);
-        assert!((tree - solution.lower).abs() < 1e-4);
+        let t = &m.table;
+        // Below: at the horizon, declare the likelier area (a policy the solver can take).
+        let declare: Vec<usize> = (0..t.num_actions())
+            .filter(|&a| t.action_name(a).starts_with("declare_"))
+            .collect();
+        let blind = |b: &[f64]| {
+            declare
+                .iter()
+                .map(|&a| (0..b.len()).map(|s| b[s] * t.reward(s, a)).sum::<f64>())
+                .fold(f64::NEG_INFINITY, f64::max)
+        };
+        // Above: no future is worth more than a correct declaration.
+        let best = |b: &[f64]| (1.0 - b[DECLARED]) * CORRECT_REWARD;
+        let low = brute_force(t, t.initial_belief(), 8, &blind);
+        let high = brute_force(t, t.initial_belief(), 8, &best);
+        assert!(high - low < 0.2, "the bracket is tight: {low} .. {high}");
+        assert!(
+            low <= solution.upper + 1e-9 && solution.lower <= high + 1e-9,
+            "{low} .. {high} vs {solution:?}"
+        );
+        assert!((solution.lower - 78.139).abs() < 1e-3, "{}", solution.lower);
     }
 
     #[test]
@@ -537,9 +592,9 @@ mod tests {
             graph.to_dot()
         );
         assert!(matches!(operator(graph.start()), Some(Operator::GoTo(_))));
-        // Go, look until conclusive, declare: an inconclusive look loops back to the look.
-        assert_eq!(graph.nodes().len(), 4, "{}", graph.to_dot());
-        let inconclusive = OBSERVATIONS.iter().position(|o| *o == "inconclusive");
-        assert_eq!(graph.next(1, inconclusive.unwrap()), Some(1));
+        // One look at the view distance is not enough to risk a declaration on.
+        let target = OBSERVATIONS.iter().position(|o| *o == "target").unwrap();
+        let after = graph.next(1, target).and_then(operator);
+        assert_eq!(after, Some(Operator::Look), "{}", graph.to_dot());
     }
 }
