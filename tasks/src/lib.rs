@@ -22,6 +22,7 @@ pub mod interface;
 pub mod runner;
 pub mod scenario;
 pub mod t1_navigation;
+pub mod t3_exploration;
 
 use std::fmt;
 use std::str::FromStr;
