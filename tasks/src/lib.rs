@@ -22,6 +22,7 @@ pub mod interface;
 pub mod runner;
 pub mod scenario;
 pub mod t1_navigation;
+pub mod t2_searching;
 
 use std::fmt;
 use std::str::FromStr;
@@ -140,6 +141,7 @@ impl FromStr for Approach {
 pub fn scenario(task: Task, seed: u64) -> Result<Box<dyn Scenario>, RunError> {
     match task {
         Task::T1 => Ok(Box::new(t1_navigation::Navigation::new(seed)?)),
+        Task::T2 => Ok(Box::new(t2_searching::Searching::new(seed)?)),
         other => Err(RunError::TaskNotImplemented(other)),
     }
 }
