@@ -142,7 +142,6 @@ impl FromStr for Approach {
 pub fn scenario(task: Task, seed: u64) -> Result<Box<dyn Scenario>, RunError> {
     match task {
         Task::T1 => Ok(Box::new(t1_navigation::Navigation::new(seed)?)),
-        Task::T2 => Ok(Box::new(t2_searching::Searching::new(seed)?)),
         other => Err(RunError::TaskNotImplemented(other)),
     }
 }
