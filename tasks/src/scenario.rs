@@ -2,7 +2,7 @@
 //! knowledge an implementation receives, the time limit, a ground-truth observer called
 //! after every physics step, and the judgement of the claimed outcome.
 
-use sim::{Sim, SimConfig, SimError, World};
+use sim::{Sim, SimConfig, SimError, World, WorldObject};
 
 use crate::interface::{Claim, Knowledge};
 
@@ -37,10 +37,27 @@ pub struct Judgement {
 pub trait Scenario {
     /// The world, with the seed's placements.
     fn world(&self) -> &World;
+    /// The episode's seed.
+    fn seed(&self) -> u64;
+    /// Whether an implementation may know where `object` is (walls and areas are always
+    /// known; by default no object is).
+    fn reveals(&self, object: &WorldObject) -> bool {
+        let _ = object;
+        false
+    }
     /// The simulator's configuration (seed, parameters; no faults).
-    fn config(&self) -> SimConfig;
-    /// What an implementation may know.
-    fn knowledge(&self) -> Knowledge;
+    fn config(&self) -> SimConfig {
+        SimConfig::with_seed(self.seed())
+    }
+    /// What an implementation may know: the map with the objects the scenario reveals,
+    /// the model parameters and the seed.
+    fn knowledge(&self) -> Knowledge {
+        Knowledge {
+            map: self.world().known_map(|o| self.reveals(o)),
+            params: self.config().params,
+            seed: self.seed(),
+        }
+    }
     /// The time limit, simulated seconds.
     fn time_limit(&self) -> f64;
     /// Looks at the ground truth after every physics step.

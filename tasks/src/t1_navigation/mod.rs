@@ -31,9 +31,9 @@ use planning::solvers::tour::held_karp::plan_tour;
 use planning::solvers::tour::problem::Waypoint;
 use rand::RngExt;
 use serde_json::json;
-use sim::{Sim, SimConfig, World, streams};
+use sim::{Sim, SimConfig, World, WorldObject, streams};
 
-use crate::interface::{Claim, Knowledge};
+use crate::interface::Claim;
 use crate::scenario::{Judgement, Scenario, SetupError};
 
 /// The targets' names, in the order they are drawn.
@@ -171,16 +171,12 @@ impl Scenario for Navigation {
         &self.world
     }
 
-    fn config(&self) -> SimConfig {
-        SimConfig::with_seed(self.seed)
+    fn seed(&self) -> u64 {
+        self.seed
     }
 
-    fn knowledge(&self) -> Knowledge {
-        Knowledge {
-            map: self.world.known_map(|o| o.kind == "target"),
-            params: self.config().params,
-            seed: self.seed,
-        }
+    fn reveals(&self, object: &WorldObject) -> bool {
+        object.kind == "target"
     }
 
     fn time_limit(&self) -> f64 {

@@ -35,7 +35,7 @@ use rand::RngExt;
 use serde_json::json;
 use sim::{ObstacleMotion, Sim, SimConfig, World, normalize_angle, streams};
 
-use crate::interface::{Claim, Knowledge};
+use crate::interface::Claim;
 use crate::scenario::{Judgement, Scenario, SetupError};
 
 /// The target's name and kind (the label the camera's detector reports).
@@ -159,16 +159,8 @@ impl Scenario for Searching {
         &self.world
     }
 
-    fn config(&self) -> SimConfig {
-        SimConfig::with_seed(self.seed)
-    }
-
-    fn knowledge(&self) -> Knowledge {
-        Knowledge {
-            map: self.world.known_map(|_| false),
-            params: self.config().params,
-            seed: self.seed,
-        }
+    fn seed(&self) -> u64 {
+        self.seed
     }
 
     fn time_limit(&self) -> f64 {

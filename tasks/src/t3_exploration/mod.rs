@@ -19,9 +19,9 @@ pub mod domain;
 use nalgebra::Point2;
 use rand::RngExt;
 use serde_json::json;
-use sim::{Sim, SimConfig, World, streams};
+use sim::{Sim, World, streams};
 
-use crate::interface::{Claim, Knowledge};
+use crate::interface::Claim;
 use crate::scenario::{Judgement, Scenario, SetupError};
 use domain::AREAS;
 
@@ -89,16 +89,8 @@ impl Scenario for Exploration {
         &self.world
     }
 
-    fn config(&self) -> SimConfig {
-        SimConfig::with_seed(self.seed)
-    }
-
-    fn knowledge(&self) -> Knowledge {
-        Knowledge {
-            map: self.world.known_map(|_| false),
-            params: self.config().params,
-            seed: self.seed,
-        }
+    fn seed(&self) -> u64 {
+        self.seed
     }
 
     fn time_limit(&self) -> f64 {
