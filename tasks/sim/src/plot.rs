@@ -6,6 +6,7 @@ use std::path::Path;
 use std::sync::Once;
 
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 
@@ -27,7 +28,19 @@ pub fn register_font() {
     });
 }
 
-const PIXELS_PER_METRE: f64 = 50.0;
+/// Plot scale: pixels per metre of the world.
+pub const PIXELS_PER_METRE: f64 = 50.0;
+
+/// A chart in the world's coordinates (metres), as [`draw_world`] returns it.
+pub type WorldChart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// The pixel size of a plot of `world` ([`PIXELS_PER_METRE`] plus room for title and axes).
+pub fn plot_size(world: &World) -> (u32, u32) {
+    (
+        (world.width * PIXELS_PER_METRE) as u32 + 90,
+        (world.height * PIXELS_PER_METRE) as u32 + 110,
+    )
+}
 
 /// Draws `world` and, if given, an episode's `trace` into `path` (`.png` or `.svg`).
 pub fn plot(
@@ -36,11 +49,7 @@ pub fn plot(
     title: &str,
     path: &Path,
 ) -> Result<(), SimError> {
-    register_font();
-    let size = (
-        (world.width * PIXELS_PER_METRE) as u32 + 90,
-        (world.height * PIXELS_PER_METRE) as u32 + 110,
-    );
+    let size = plot_size(world);
     let err = |e: String| SimError::Plot {
         path: path.to_owned(),
         message: e,
@@ -60,18 +69,23 @@ pub fn plot(
     }
 }
 
-type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+/// The result of drawing on a backend `DB`.
+pub type DrawResult<T, DB> = Result<T, DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
 
-fn draw<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
+/// Draws the still parts of `world` on `root` under `title`: a white background, axes in
+/// metres, the named areas, walls, passages, objects and the robot's start pose. Returns
+/// the chart, in metres, on which a caller draws an episode's paths (registers the font).
+pub fn draw_world<'a, DB: DrawingBackend>(
+    root: &'a DrawingArea<DB, Shift>,
     world: &World,
-    trace: Option<&Trace>,
     title: &str,
-) -> DrawResult<DB> {
+) -> DrawResult<WorldChart<'a, DB>, DB> {
+    register_font();
     root.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(root)
         .caption(title, (FONT, 22))
         .margin(10)
+        .margin_right(20)
         .x_label_area_size(35)
         .y_label_area_size(45)
         .build_cartesian_2d(0.0..world.width, 0.0..world.height)?;
@@ -120,9 +134,38 @@ fn draw<DB: DrawingBackend>(
             (FONT, 12).into_font(),
         )))?;
     }
+    let s = world.robot_start;
+    chart.draw_series(std::iter::once(Circle::new(
+        (s.position.x, s.position.y),
+        (0.2 * PIXELS_PER_METRE) as i32,
+        ROBOT_COLOUR.stroke_width(2),
+    )))?;
+    chart.draw_series(std::iter::once(PathElement::new(
+        vec![
+            (s.position.x, s.position.y),
+            (
+                s.position.x + 0.4 * s.heading.cos(),
+                s.position.y + 0.4 * s.heading.sin(),
+            ),
+        ],
+        ROBOT_COLOUR.stroke_width(2),
+    )))?;
+    Ok(chart)
+}
+
+/// The colour of the robot's start pose and path.
+const ROBOT_COLOUR: RGBColor = RGBColor(30, 60, 200);
+
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    world: &World,
+    trace: Option<&Trace>,
+    title: &str,
+) -> DrawResult<(), DB> {
+    let mut chart = draw_world(root, world, title)?;
     let obstacle_colour = RGBColor(200, 30, 30);
     let target_colour = RGBColor(30, 160, 60);
-    let robot_colour = RGBColor(30, 60, 200);
+    let robot_colour = ROBOT_COLOUR;
     match trace {
         Some(t) => {
             for path in &t.obstacles {
@@ -194,21 +237,5 @@ fn draw<DB: DrawingBackend>(
             }
         }
     }
-    let s = world.robot_start;
-    chart.draw_series(std::iter::once(Circle::new(
-        (s.position.x, s.position.y),
-        (0.2 * PIXELS_PER_METRE) as i32,
-        robot_colour.stroke_width(2),
-    )))?;
-    chart.draw_series(std::iter::once(PathElement::new(
-        vec![
-            (s.position.x, s.position.y),
-            (
-                s.position.x + 0.4 * s.heading.cos(),
-                s.position.y + 0.4 * s.heading.sin(),
-            ),
-        ],
-        robot_colour.stroke_width(2),
-    )))?;
     Ok(())
 }
