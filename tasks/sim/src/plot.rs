@@ -153,8 +153,8 @@ pub fn draw_world<'a, DB: DrawingBackend>(
     Ok(chart)
 }
 
-/// The colour of the robot's start pose and path.
-const ROBOT_COLOUR: RGBColor = RGBColor(30, 60, 200);
+/// The colour of the robot's start pose (drawn by [`draw_world`]) and path.
+pub const ROBOT_COLOUR: RGBColor = RGBColor(30, 60, 200);
 
 fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,

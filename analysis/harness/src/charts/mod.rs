@@ -241,9 +241,10 @@ impl Groups {
             .collect()
     }
 
-    /// The chart's width in pixels for `per_bar` pixels of each bar.
+    /// The chart's width in pixels for `per_bar` pixels of each bar (at least 900, which
+    /// leaves the legend room).
     fn width(&self, per_bar: u32) -> u32 {
-        (70 + per_bar * self.approaches.len() as u32) * self.tasks.len() as u32 + 220
+        ((70 + per_bar * self.approaches.len() as u32) * self.tasks.len() as u32 + 220).max(900)
     }
 
     /// Draws the frame of the chart on `root`: `title`, the `legend` rows, the axes with `y`
@@ -319,6 +320,8 @@ enum Swatch {
     Whisker,
     /// A cross (an event at a place).
     Cross(RGBColor),
+    /// A ring (a place).
+    Ring(RGBColor),
     /// Nothing (an entry that explains a name).
     Blank,
 }
@@ -415,6 +418,9 @@ fn draw_swatch<DB: DrawingBackend>(
         }
         Swatch::Cross(colour) => {
             area.draw(&Cross::new((x + size / 2, y), 6, colour.stroke_width(2)))
+        }
+        Swatch::Ring(colour) => {
+            area.draw(&Circle::new((x + size / 2, y), 8, colour.stroke_width(2)))
         }
         Swatch::Blank => Ok(()),
     }

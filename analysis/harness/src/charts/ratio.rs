@@ -59,7 +59,8 @@ pub struct RatioChart {
 }
 
 /// Draws `chart` to `<stem>.svg` and `<stem>.png`: groups of bars per task, one bar per
-/// approach with its value written above, the paper's value a black bar across it.
+/// approach with its value written above ("n/a" on the axis where it is not measured), the
+/// paper's value a black bar across it.
 pub fn reuse_ratio(chart: &RatioChart, stem: &Path) -> anyhow::Result<Figure> {
     const WHAT: &str = "reuse ratio";
     if chart.points.is_empty() {
@@ -128,13 +129,20 @@ impl Chart for Ratios<'_> {
                         BLACK.filled(),
                     ))?;
                 }
-                let top = p.ours.unwrap_or(0.0).max(p.paper.unwrap_or(0.0));
-                let text = match p.ours {
-                    Some(v) => format!("{v:.3}"),
-                    None => "n/a".to_owned(),
+                let centre = (left + right) / 2.0;
+                let (text, at) = match p.ours {
+                    Some(v) => (format!("{v:.3}"), pixel(plot, chart, (centre, v))),
+                    None => ("n/a".to_owned(), pixel(plot, chart, (centre, 0.0))),
                 };
-                let (x, y) = pixel(plot, chart, ((left + right) / 2.0, top));
-                plot.draw(&Text::new(text, (x, y - 5), value_style.clone()))?;
+                // Above the bar, or above the paper's mark where the mark would cross it.
+                let mut bottom = at.1 - 4;
+                if let Some(v) = p.paper {
+                    let (_, mark) = pixel(plot, chart, (centre, v));
+                    if mark <= at.1 + 3 && mark >= bottom - SMALL as i32 - 3 {
+                        bottom = mark - 5;
+                    }
+                }
+                plot.draw(&Text::new(text, (at.0, bottom), value_style.clone()))?;
             }
             Ok(())
         })

@@ -8,7 +8,7 @@ use anyhow::bail;
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
-use sim::plot::{DrawResult, draw_world, plot_size};
+use sim::plot::{DrawResult, ROBOT_COLOUR, draw_world, plot_size};
 use sim::{Trace, World};
 use tasks::{Approach, Task};
 
@@ -104,6 +104,7 @@ impl Paths<'_> {
                 )
             })
             .collect();
+        entries.push(("robot's start".to_owned(), Swatch::Ring(ROBOT_COLOUR)));
         if self.episodes.iter().any(|e| !e.trace.target.is_empty()) {
             entries.push((
                 "target's path".to_owned(),
@@ -235,6 +236,7 @@ mod tests {
             "topic-service: success, 61 s",
             "structural-bt: failure, 61 s, 1 collision",
             "collision",
+            "robot's start",
             &world.areas[0].name,
         ];
         renders("trajectory", (w, h + LEGEND_HEIGHT), &labels, |stem| {
