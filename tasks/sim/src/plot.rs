@@ -14,8 +14,10 @@ use crate::error::SimError;
 use crate::trace::Trace;
 use crate::world::World;
 
-/// The font family name plots use (DejaVu Sans, registered from the `dejavu` crate).
-pub const FONT: &str = "sans-serif";
+/// The font family name plots use: DejaVu Sans, registered under this name from the `dejavu`
+/// crate for raster output. The name is a CSS font list, so an SVG viewer draws DejaVu Sans,
+/// whose metrics laid the text out, where it has it, and another sans-serif font otherwise.
+pub const FONT: &str = "DejaVu Sans, sans-serif";
 
 static REGISTER: Once = Once::new();
 

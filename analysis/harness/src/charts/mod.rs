@@ -499,6 +499,13 @@ pub(crate) mod testing {
         );
         let svg = std::fs::read_to_string(&figure.svg).unwrap();
         let doc = roxmltree::Document::parse(&svg).unwrap();
+        assert!(
+            doc.descendants()
+                .filter(|n| n.has_tag_name("text"))
+                .all(|n| n.attribute("font-family") == Some(sim::plot::FONT)),
+            "{} names another font",
+            figure.svg.display()
+        );
         let text: String = doc
             .descendants()
             .filter_map(|n| n.text())

@@ -209,11 +209,10 @@ mod tests {
     fn episodes_render_on_the_world_and_byte_stable() {
         let world = World::builtin("t1").unwrap();
         let corridor = [(1.5, 7.5), (10.0, 7.5), (10.0, 12.0)];
-        let traces = [
-            trace(&corridor, 0),
-            trace(&corridor, 0),
-            trace(&[(1.5, 7.5), (17.0, 7.5), (17.0, 3.0)], 1),
-        ];
+        let mut chased = trace(&[(1.5, 7.5), (17.0, 7.5), (17.0, 3.0)], 1);
+        chased.target = trace(&[(16.0, 3.0), (18.0, 1.0)], 0).robot;
+        chased.obstacles = vec![trace(&[(5.0, 2.0), (5.0, 5.0), (8.0, 5.0)], 0).robot];
+        let traces = [trace(&corridor, 0), trace(&corridor, 0), chased];
         let plot = TrajectoryPlot {
             task: Task::T1,
             seed: 3,
@@ -237,6 +236,8 @@ mod tests {
             "structural-bt: failure, 61 s, 1 collision",
             "collision",
             "robot's start",
+            "target's path",
+            "moving obstacles",
             &world.areas[0].name,
         ];
         renders("trajectory", (w, h + LEGEND_HEIGHT), &labels, |stem| {
