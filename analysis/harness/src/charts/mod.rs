@@ -6,8 +6,10 @@
 //!
 //! Each chart takes a plain input struct the report fills from its data and a path stem:
 //! `charts::ratio::reuse_ratio(&chart, Path::new("reports/figures/reuse_ratio"))` writes
-//! `reuse_ratio.svg` and `reuse_ratio.png` and returns both paths. Empty or inconsistent
-//! input is an error naming the chart, never a panic. Output depends only on the input (tasks
+//! `reuse_ratio.svg` and `reuse_ratio.png` (the folder must exist) and returns both paths.
+//! Empty or inconsistent input is an error naming the chart, never a panic. The PNG's text is
+//! rasterized from the embedded font; the SVG's text is laid out with its metrics and names
+//! it first ([`sim::plot::FONT`]). Output depends only on the input (tasks
 //! and approaches are drawn in their fixed order whatever the input's order), so the same
 //! input gives the same bytes. This file holds what the charts share: writing both formats,
 //! colours, fonts, the grouped-bar axis and the legend row.

@@ -218,5 +218,11 @@ mod tests {
             err.contains("t1 topic-service ours is 1.5, not a fraction"),
             "{err}"
         );
+        chart.points[0].ours = Some(0.5);
+        let err = rejected("ratio-folder", |stem| {
+            reuse_ratio(&chart, &stem.with_file_name("missing").join("ratio"))
+        });
+        assert!(err.starts_with("reuse ratio chart: cannot write "), "{err}");
+        assert!(err.ends_with("missing/ratio.svg"), "{err}");
     }
 }
