@@ -6,19 +6,19 @@ use std::time::Duration;
 use crate::blackboard::{Blackboard, BlackboardScope, EntryId};
 use crate::error::{BtError, BtErrorKind};
 use crate::status::Status;
-use crate::tree::{Binding, Shared, Slot, halt_slot, tick_slot};
+use crate::tree::{Binding, Head, Shared, Slot, halt_slot, tick_slot};
 
 /// The view of the tree given to a node during [`crate::TreeNode::tick`] and
 /// [`crate::TreeNode::halt`]. It borrows only the node's own descendants, so ticking a child
 /// is a direct call without lookups or allocation.
 pub struct TickCtx<'a> {
     pub(crate) uid: usize,
-    pub(crate) status: Status,
-    pub(crate) first_child: usize,
-    pub(crate) child_count: usize,
-    pub(crate) first_port: usize,
-    pub(crate) port_count: usize,
-    pub(crate) scope: usize,
+    /// The node's status and where its children and ports are.
+    pub(crate) head: &'a Head,
+    /// Copies of `head.first_child` and `head.child_count`, which the compiler then knows
+    /// do not change while children are ticked.
+    pub(crate) first_child: u32,
+    pub(crate) child_count: u32,
     pub(crate) rest: &'a mut [Slot],
     pub(crate) shared: &'a mut Shared,
     /// Set by a node that halted itself in its tick (a `_while` that became false): the
@@ -31,7 +31,7 @@ impl std::fmt::Debug for TickCtx<'_> {
         f.debug_struct("TickCtx")
             .field("uid", &self.uid)
             .field("path", &self.path())
-            .field("status", &self.status)
+            .field("status", &self.head.status)
             .finish()
     }
 }
@@ -39,18 +39,15 @@ impl std::fmt::Debug for TickCtx<'_> {
 impl<'a> TickCtx<'a> {
     pub(crate) fn new(
         uid: usize,
-        slot: &Slot,
+        head: &'a Head,
         rest: &'a mut [Slot],
         shared: &'a mut Shared,
     ) -> Self {
         Self {
             uid,
-            status: slot.status,
-            first_child: slot.first_child as usize,
-            child_count: slot.child_count as usize,
-            first_port: slot.first_port as usize,
-            port_count: slot.port_count as usize,
-            scope: slot.scope as usize,
+            head,
+            first_child: head.first_child,
+            child_count: head.child_count,
             rest,
             shared,
             halted_self: false,
@@ -59,7 +56,7 @@ impl<'a> TickCtx<'a> {
 
     /// The node's status before this tick (Idle on a first tick or after a reset).
     pub fn status(&self) -> Status {
-        self.status
+        self.head.status
     }
 
     /// The node's uid: its index in depth-first order.
@@ -97,23 +94,26 @@ impl<'a> TickCtx<'a> {
 
     /// Number of children.
     pub fn child_count(&self) -> usize {
-        self.child_count
+        self.child_count as usize
     }
 
     #[inline]
     fn child_uid(&self, index: usize) -> usize {
-        assert!(index < self.child_count, "child index {index} out of range");
-        self.shared.children[self.first_child + index] as usize
+        assert!(
+            index < self.child_count(),
+            "child index {index} out of range"
+        );
+        self.shared.children[self.first_child as usize + index] as usize
     }
 
     /// The current status of child `index`.
     pub fn child_status(&self, index: usize) -> Status {
         let c = self.child_uid(index);
-        self.rest[c - self.uid - 1].status
+        self.rest[c - self.uid - 1].head.status
     }
 
     /// Ticks child `index` and returns its status.
-    #[inline]
+    #[inline(always)]
     pub fn tick_child(&mut self, index: usize) -> Result<Status, BtError> {
         let c = self.child_uid(index);
         let (slot, rest) = self.rest[c - self.uid - 1..]
@@ -134,18 +134,33 @@ impl<'a> TickCtx<'a> {
     }
 
     /// Halts every running child and resets all children to Idle (`resetChildren`).
+    #[inline(always)]
     pub fn reset_children(&mut self) {
-        for i in 0..self.child_count {
-            self.halt_child(i);
+        // Without an observer, resetting a child that is not Running is one store.
+        let observed = self.shared.observer.is_some();
+        let first = self.first_child as usize;
+        for k in first..first + self.child_count() {
+            let c = self.shared.children[k] as usize;
+            let offset = c - self.uid - 1;
+            let status = &mut self.rest[offset].head.status;
+            if observed || *status == Status::Running {
+                let (slot, rest) = self.rest[offset..]
+                    .split_first_mut()
+                    .expect("child slot exists");
+                halt_slot(c, slot, rest, self.shared);
+            } else {
+                *status = Status::Idle;
+            }
         }
     }
 
     pub(crate) fn binding(&self, port: &str) -> Result<usize, BtError> {
-        let ports = &self.shared.ports[self.first_port..self.first_port + self.port_count];
+        let first = self.head.first_port as usize;
+        let ports = &self.shared.ports[first..first + self.head.port_count as usize];
         ports
             .iter()
             .position(|p| p.name == port)
-            .map(|i| self.first_port + i)
+            .map(|i| first + i)
             .ok_or_else(|| self.error(BtErrorKind::UnknownPort(port.to_owned())))
     }
 
@@ -255,7 +270,7 @@ impl<'a> TickCtx<'a> {
     pub fn blackboard(&mut self) -> BlackboardScope<'_> {
         BlackboardScope {
             bb: &mut self.shared.bb,
-            scope: self.scope,
+            scope: self.head.scope as usize,
         }
     }
 }

@@ -17,7 +17,7 @@ use crate::ports::{FromPortStr, PortDecl, PortDirection, PortKind, blackboard_ke
 use crate::script::{Enums, Script};
 use crate::status::Status;
 use crate::subtree::SubTreeNode;
-use crate::tree::{Binding, NodeInfo, PortBinding, Shared, Slot, Tree};
+use crate::tree::{Binding, Head, NodeInfo, PortBinding, Shared, Slot, Tree};
 
 /// What a builder sees of the node it builds.
 #[derive(Debug)]
@@ -346,12 +346,14 @@ impl Builder<'_> {
         let node = self.conditioned(spec, node, scope)?;
         self.slots.push(Slot {
             node,
-            status: Status::Idle,
-            first_child: 0,
-            child_count: 0,
-            first_port: first_port as u32,
-            port_count: (self.ports.len() - first_port) as u32,
-            scope: scope as u32,
+            head: Head {
+                status: Status::Idle,
+                first_child: 0,
+                child_count: 0,
+                first_port: first_port as u32,
+                port_count: (self.ports.len() - first_port) as u32,
+                scope: scope as u32,
+            },
         });
         self.meta.push(NodeInfo {
             uid,
@@ -374,9 +376,9 @@ impl Builder<'_> {
                 child_uids.push(self.node(child, scope, Some(uid), &path)? as u32);
             }
         }
-        let slot = &mut self.slots[uid];
-        slot.first_child = self.children.len() as u32;
-        slot.child_count = child_uids.len() as u32;
+        let head = &mut self.slots[uid].head;
+        head.first_child = self.children.len() as u32;
+        head.child_count = child_uids.len() as u32;
         self.children.extend(child_uids);
         Ok(uid)
     }

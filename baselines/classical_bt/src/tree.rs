@@ -15,9 +15,17 @@ use crate::observer::{Observer, StatusChange};
 use crate::ports::ParseFn;
 use crate::status::Status;
 
-/// One node instance: its behaviour, its status and where its children and ports are.
+/// One node instance: its behaviour and its [`Head`].
 pub(crate) struct Slot {
     pub(crate) node: Box<dyn TreeNode>,
+    pub(crate) head: Head,
+}
+
+/// A node's status and where its children and ports are. Kept apart from the node's
+/// behaviour so that a tick lends it to the node's [`TickCtx`] by reference instead of
+/// copying it.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Head {
     pub(crate) status: Status,
     pub(crate) first_child: u32,
     pub(crate) child_count: u32,
@@ -74,10 +82,10 @@ pub(crate) struct Shared {
 }
 
 #[inline]
-fn set_status(slot: &mut Slot, uid: usize, new: Status, shared: &mut Shared) {
-    if slot.status != new {
-        let previous = slot.status;
-        slot.status = new;
+fn set_status(head: &mut Head, uid: usize, new: Status, shared: &mut Shared) {
+    if head.status != new {
+        let previous = head.status;
+        head.status = new;
         if shared.observer.is_some() {
             notify(uid, previous, new, shared);
         }
@@ -106,14 +114,16 @@ fn returned_idle(ctx: &TickCtx<'_>) -> BtError {
     ctx.error(BtErrorKind::ReturnedIdle)
 }
 
+#[inline(always)]
 pub(crate) fn tick_slot(
     uid: usize,
     slot: &mut Slot,
     rest: &mut [Slot],
     shared: &mut Shared,
 ) -> Result<Status, BtError> {
-    let mut ctx = TickCtx::new(uid, slot, rest, shared);
-    let status = slot.node.tick(&mut ctx)?;
+    let Slot { node, head } = slot;
+    let mut ctx = TickCtx::new(uid, head, rest, shared);
+    let status = node.tick(&mut ctx)?;
     // One test on the common path: Idle and Skipped are the two results that set no status.
     if status.sets_no_status() {
         if status == Status::Idle {
@@ -121,12 +131,12 @@ pub(crate) fn tick_slot(
         }
         // A node that halted itself is Idle, as after any halt.
         if ctx.halted_self {
-            set_status(slot, uid, Status::Idle, shared);
+            set_status(head, uid, Status::Idle, shared);
         }
         // A skipped node keeps its status; only its parent learns that it was skipped.
         return Ok(status);
     }
-    set_status(slot, uid, status, shared);
+    set_status(head, uid, status, shared);
     Ok(status)
 }
 
@@ -135,23 +145,24 @@ pub(crate) fn tick_slot(
 /// finished (the common case) costs no call.
 #[inline]
 pub(crate) fn halt_slot(uid: usize, slot: &mut Slot, rest: &mut [Slot], shared: &mut Shared) {
-    if slot.status == Status::Running {
+    if slot.head.status == Status::Running {
         halt_running(uid, slot, rest, shared);
     }
-    set_status(slot, uid, Status::Idle, shared);
+    set_status(&mut slot.head, uid, Status::Idle, shared);
 }
 
 fn halt_running(uid: usize, slot: &mut Slot, rest: &mut [Slot], shared: &mut Shared) {
-    let first = slot.first_child as usize;
-    for k in 0..slot.child_count as usize {
+    let first = slot.head.first_child as usize;
+    for k in 0..slot.head.child_count as usize {
         let c = shared.children[first + k] as usize;
         let (child, child_rest) = rest[c - uid - 1..]
             .split_first_mut()
             .expect("child slot exists");
         halt_slot(c, child, child_rest, shared);
     }
-    let mut ctx = TickCtx::new(uid, slot, rest, shared);
-    slot.node.halt(&mut ctx);
+    let Slot { node, head } = slot;
+    let mut ctx = TickCtx::new(uid, head, rest, shared);
+    node.halt(&mut ctx);
 }
 
 /// A behavior tree ready to tick. Build one with [`crate::Factory`].
@@ -183,7 +194,7 @@ impl Tree {
             status = tick_slot(0, root, rest, &mut self.shared)?;
         }
         if status.is_completed() {
-            set_status(root, 0, Status::Idle, &mut self.shared);
+            set_status(&mut root.head, 0, Status::Idle, &mut self.shared);
         }
         Ok(status)
     }
@@ -207,7 +218,7 @@ impl Tree {
         for uid in 1..self.slots.len() {
             let (head, tail) = self.slots.split_at_mut(uid + 1);
             let slot = &mut head[uid];
-            if slot.status != Status::Idle {
+            if slot.head.status != Status::Idle {
                 halt_slot(uid, slot, tail, &mut self.shared);
             }
         }
@@ -215,12 +226,12 @@ impl Tree {
 
     /// The root's status (Idle between runs, since a finished root is reset).
     pub fn status(&self) -> Status {
-        self.slots[0].status
+        self.slots[0].head.status
     }
 
     /// The status of node `uid`.
     pub fn node_status(&self, uid: usize) -> Status {
-        self.slots[uid].status
+        self.slots[uid].head.status
     }
 
     /// Installs the status-change callback (replacing any earlier one).
@@ -255,9 +266,9 @@ impl Tree {
 
     /// The uids of the children of node `uid`.
     pub fn children(&self, uid: usize) -> &[u32] {
-        let slot = &self.slots[uid];
-        let first = slot.first_child as usize;
-        &self.shared.children[first..first + slot.child_count as usize]
+        let head = &self.slots[uid].head;
+        let first = head.first_child as usize;
+        &self.shared.children[first..first + head.child_count as usize]
     }
 
     /// The root tree's blackboard scope.
@@ -270,7 +281,7 @@ impl Tree {
 
     /// The blackboard scope node `uid` uses (its SubTree's scope).
     pub fn blackboard_of(&mut self, uid: usize) -> BlackboardScope<'_> {
-        let scope = self.slots[uid].scope as usize;
+        let scope = self.slots[uid].head.scope as usize;
         BlackboardScope {
             bb: &mut self.shared.bb,
             scope,

@@ -2,6 +2,7 @@
 
 mod fallback;
 mod if_then_else;
+mod in_order;
 mod parallel;
 mod parallel_all;
 mod reactive_fallback;

@@ -1,6 +1,7 @@
 //! Sequence: ticks its children in order, resuming at the running child.
 
 use crate::context::TickCtx;
+use crate::controls::in_order::InOrder;
 use crate::error::BtError;
 use crate::node::TreeNode;
 use crate::status::Status;
@@ -21,8 +22,7 @@ use crate::status::Status;
 /// `Sequence<true>` is [`AsyncSequence`].
 #[derive(Debug, Default, Clone)]
 pub struct Sequence<const ASYNC: bool = false> {
-    current: usize,
-    skipped: usize,
+    run: InOrder,
 }
 
 /// BehaviorTree.CPP's AsyncSequence: a [`Sequence`] that, when a child that was Idle
@@ -33,48 +33,10 @@ pub type AsyncSequence = Sequence<true>;
 
 impl<const ASYNC: bool> TreeNode for Sequence<ASYNC> {
     fn tick(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
-        if ctx.status() == Status::Idle {
-            self.skipped = 0;
-        }
-        while self.current < ctx.child_count() {
-            let was_idle = ASYNC && ctx.child_status(self.current) == Status::Idle;
-            let status = ctx.tick_child(self.current)?;
-            // The common case first, with one comparison.
-            if status == Status::Success {
-                self.current += 1;
-                if was_idle && self.current < ctx.child_count() {
-                    ctx.emit_wake_up();
-                    return Ok(Status::Running);
-                }
-                continue;
-            }
-            match status {
-                Status::Running => return Ok(Status::Running),
-                Status::Failure => {
-                    ctx.reset_children();
-                    self.current = 0;
-                    return Ok(Status::Failure);
-                }
-                _ => {
-                    // Skipped (Idle is refused by the engine).
-                    self.current += 1;
-                    self.skipped += 1;
-                }
-            }
-        }
-        let all_skipped = self.skipped == ctx.child_count();
-        ctx.reset_children();
-        self.current = 0;
-        self.skipped = 0;
-        Ok(if all_skipped {
-            Status::Skipped
-        } else {
-            Status::Success
-        })
+        self.run.tick::<ASYNC>(ctx, Status::Success)
     }
 
     fn halt(&mut self, _: &mut TickCtx<'_>) {
-        self.current = 0;
-        self.skipped = 0;
+        self.run.halt();
     }
 }
