@@ -60,6 +60,42 @@ fn trace_uses_a_virtual_clock_of_dt_seconds_per_tick() {
 }
 
 #[test]
+fn trace_prints_the_entries_named_on_root_as_behaviortree_cpp_does() {
+    // A conformance case whose committed trace BehaviorTree.CPP 4.8.2 itself printed,
+    // entries included: the harness must print the same lines.
+    let case = "../../baselines/classical_bt/tests/conformance/script_concat";
+    let out = harness(&["bt", "trace", &format!("{case}.xml"), "--ticks", "10"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let expected = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("{case}.trace")),
+    )
+    .unwrap();
+    assert!(expected.contains(" | log="), "the case prints entries");
+    assert_eq!(stdout(&out), expected);
+}
+
+#[test]
+fn a_traced_entry_without_a_value_prints_a_dash() {
+    let path = scratch_path("bt_cli", "entries.xml");
+    std::fs::write(
+        &path,
+        "<root BTCPP_format=\"4\" trace_entries=\"n missing\">\n<BehaviorTree ID=\"Main\">\n\
+         <Sequence><Script code=\"n := 2.5\"/><TestAction name=\"A\" outcomes=\"R,S\"/></Sequence>\n\
+         </BehaviorTree>\n</root>\n",
+    )
+    .unwrap();
+    let out = harness(&["bt", "trace", path.to_str().unwrap(), "--ticks", "2"]);
+    assert_eq!(
+        stdout(&out),
+        "tick 1: A:R -> RUNNING | n=2.500000 missing=-\ntick 2: A:S -> SUCCESS | n=2.500000 missing=-\n"
+    );
+}
+
+#[test]
 fn a_tick_without_events_prints_an_empty_event_list() {
     let path = temp_tree("empty.xml", "<AlwaysSuccess/>");
     let out = harness(&["bt", "trace", path.to_str().unwrap(), "--ticks", "2"]);

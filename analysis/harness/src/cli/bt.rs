@@ -8,7 +8,8 @@ use std::time::{Duration, Instant};
 use anyhow::{Context, bail};
 use clap::{Args, Subcommand};
 use classical_bt::scripted::{
-    ScriptLog, duplicate_scripted_name, register_scripted_leaves, trace_line,
+    ScriptLog, duplicate_scripted_name, entries_suffix, register_scripted_leaves, trace_line,
+    traced_entries,
 };
 use classical_bt::{Factory, ManualClock, Tree, xml};
 
@@ -16,7 +17,8 @@ use classical_bt::{Factory, ManualClock, Tree, xml};
 #[derive(Debug, Subcommand)]
 pub enum BtCommand {
     /// Ticks a tree of scripted leaves and prints one line per tick, in the format of
-    /// BehaviorTree.CPP's reference trace.
+    /// BehaviorTree.CPP's reference trace (with the root blackboard entries that the
+    /// `trace_entries` attribute of `<root>` names, after each tick).
     Trace(TraceArgs),
     /// Ticks a tree of built-in nodes N times and prints the time per tick.
     Bench(BenchArgs),
@@ -27,7 +29,8 @@ pub enum BtCommand {
 /// Arguments of `bt trace`.
 #[derive(Debug, Args)]
 pub struct TraceArgs {
-    /// The tree (XML); `TestAction` and `TestCondition` leaves take `name` and `outcomes`.
+    /// The tree (XML); `TestAction` and `TestCondition` leaves take `name` and `outcomes`;
+    /// `trace_entries="KEY ..."` on `<root>` adds ` | KEY=VALUE ...` to every line.
     pub tree: PathBuf,
     /// Number of root ticks.
     #[arg(long)]
@@ -84,7 +87,10 @@ fn trace(args: &TraceArgs) -> anyhow::Result<ExitCode> {
     let mut factory = Factory::new();
     factory.set_clock(Rc::new(clock.clone()));
     register_scripted_leaves(&mut factory, &log);
-    let mut tree = load(&factory, &args.tree)?;
+    let xml = std::fs::read_to_string(&args.tree)
+        .with_context(|| format!("cannot read {}", args.tree.display()))?;
+    let mut tree = factory.build_from_xml(&xml, &args.tree.display().to_string())?;
+    let keys = traced_entries(&xml);
     if let Some(name) = duplicate_scripted_name(&tree) {
         bail!(
             "{}: two scripted leaves are named `{name}`; names must be unique",
@@ -96,7 +102,8 @@ fn trace(args: &TraceArgs) -> anyhow::Result<ExitCode> {
         let status = tree
             .tick_once()
             .with_context(|| format!("{}: tick {k}", args.tree.display()))?;
-        println!("{}", trace_line(k, &log.borrow(), status));
+        let entries = entries_suffix(&mut tree, &keys);
+        println!("{}{entries}", trace_line(k, &log.borrow(), status));
         clock.advance(Duration::from_secs_f64(args.dt));
     }
     Ok(ExitCode::SUCCESS)
