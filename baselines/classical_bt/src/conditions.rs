@@ -5,7 +5,10 @@
 //! and pay nothing.
 
 use crate::context::TickCtx;
+use crate::document::NodeSpec;
 use crate::error::BtError;
+use crate::error::LoadError;
+use crate::factory::Builder;
 use crate::node::TreeNode;
 use crate::script::Script;
 use crate::status::Status;
@@ -111,5 +114,36 @@ impl TreeNode for Conditioned {
         if let Err(e) = self.run(ctx, ON_HALTED) {
             self.halt_error = Some(e);
         }
+    }
+}
+
+impl Builder<'_> {
+    /// Wraps `node` with the scripts of its pre- and post-condition attributes, if any.
+    pub(crate) fn conditioned(
+        &mut self,
+        spec: &NodeSpec,
+        node: Box<dyn TreeNode>,
+        scope: usize,
+    ) -> Result<Box<dyn TreeNode>, LoadError> {
+        if !spec.attributes.iter().any(|(k, _)| is_condition(k)) {
+            return Ok(node);
+        }
+        let mut parse = |names: [&str; 4]| -> Result<[Option<Script>; 4], LoadError> {
+            let mut scripts = [None, None, None, None];
+            for (slot, name) in scripts.iter_mut().zip(names) {
+                if let Some(text) = spec.attribute(name) {
+                    *slot = Some(self.script(spec, name, text, scope)?);
+                }
+            }
+            Ok(scripts)
+        };
+        let pre = parse(PRE_CONDITIONS)?;
+        let post = parse(POST_CONDITIONS)?;
+        Ok(Box::new(Conditioned {
+            inner: node,
+            pre,
+            post,
+            halt_error: None,
+        }))
     }
 }

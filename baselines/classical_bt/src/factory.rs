@@ -7,7 +7,7 @@ use std::rc::Rc;
 
 use crate::blackboard::{Blackboard, Declared};
 use crate::clock::{Clock, SystemClock};
-use crate::conditions::{Conditioned, POST_CONDITIONS, PRE_CONDITIONS, is_condition};
+use crate::conditions::is_condition;
 use crate::context::TickCtx;
 use crate::document::{NodeSpec, TreeDocument};
 use crate::error::{BtError, LoadError, LoadErrorKind, Position};
@@ -101,7 +101,7 @@ const UNSUPPORTED_NODES: &[&str] = &["ManualSelector", "SubTreePlus", "PopFromQu
 pub struct Factory {
     registry: HashMap<String, Registration>,
     clock: Rc<dyn Clock>,
-    enums: Enums,
+    pub(crate) enums: Enums,
 }
 
 impl std::fmt::Debug for Factory {
@@ -285,13 +285,16 @@ impl Factory {
     }
 }
 
-struct Builder<'f> {
-    factory: &'f Factory,
-    doc: &'f TreeDocument,
+/// The state of one [`Factory::build`]: the nodes made so far. Its methods are here, except
+/// that the script engine's modules add the parsing of scripts (`script::load`) and the
+/// wrapping of nodes in their conditions (`conditions`).
+pub(crate) struct Builder<'f> {
+    pub(crate) factory: &'f Factory,
+    pub(crate) doc: &'f TreeDocument,
     slots: Vec<Slot>,
     children: Vec<u32>,
     ports: Vec<PortBinding>,
-    bb: Blackboard,
+    pub(crate) bb: Blackboard,
     meta: Vec<NodeInfo>,
     stack: Vec<String>,
 }
@@ -588,66 +591,5 @@ impl Builder<'_> {
             }
         }
         Ok(scope)
-    }
-
-    /// Parses the script of attribute `attribute` in `scope`.
-    fn script(
-        &mut self,
-        spec: &NodeSpec,
-        attribute: &str,
-        text: &str,
-        scope: usize,
-    ) -> Result<Script, LoadError> {
-        if blackboard_key(text).is_some() {
-            let (line, column) = spec.attribute_position(attribute);
-            return Err(LoadError {
-                position: self.doc.position(line, column),
-                kind: LoadErrorKind::Unsupported(format!(
-                    "a script read from the blackboard (`{attribute}=\"{text}\"`): scripts \
-                     are parsed when the tree is built, so they must be written out"
-                )),
-            });
-        }
-        Script::parse(text, &mut self.bb, scope, &self.factory.enums).map_err(|e| {
-            let (line, column) = spec.attribute_position(attribute);
-            LoadError {
-                position: self.doc.position(line, column),
-                kind: LoadErrorKind::Script {
-                    attribute: attribute.to_owned(),
-                    script: text.to_owned(),
-                    column: e.column_in(text),
-                    message: e.message,
-                },
-            }
-        })
-    }
-
-    /// Wraps `node` with the scripts of its pre- and post-condition attributes, if any.
-    fn conditioned(
-        &mut self,
-        spec: &NodeSpec,
-        node: Box<dyn TreeNode>,
-        scope: usize,
-    ) -> Result<Box<dyn TreeNode>, LoadError> {
-        if !spec.attributes.iter().any(|(k, _)| is_condition(k)) {
-            return Ok(node);
-        }
-        let mut parse = |names: [&str; 4]| -> Result<[Option<Script>; 4], LoadError> {
-            let mut scripts = [None, None, None, None];
-            for (slot, name) in scripts.iter_mut().zip(names) {
-                if let Some(text) = spec.attribute(name) {
-                    *slot = Some(self.script(spec, name, text, scope)?);
-                }
-            }
-            Ok(scripts)
-        };
-        let pre = parse(PRE_CONDITIONS)?;
-        let post = parse(POST_CONDITIONS)?;
-        Ok(Box::new(Conditioned {
-            inner: node,
-            pre,
-            post,
-            halt_error: None,
-        }))
     }
 }

@@ -23,6 +23,7 @@ mod ast;
 mod error;
 mod eval;
 mod lexer;
+mod load;
 mod parser;
 mod ports;
 mod value;
