@@ -153,9 +153,14 @@
 //! shapes by -0.6 % (a) and +2.2 % (c); the counts, and why a debug-built `harness bt
 //! bench` used to report more than this benchmark, are in the workspace's
 //! `docs/results.md` (issue 13). Scripts add nothing to nodes without condition
-//! attributes. Against BehaviorTree.CPP 4.8.2 in the same run (`benches/btcpp_speed.py`),
-//! classical_bt takes about 22 times fewer nanoseconds per node-tick on shape (a) and 17
-//! times fewer on shape (c) (`docs/results.md`, issue 20).
+//! attributes. Since these figures, the tick path (issue 20) takes 41 % fewer instructions
+//! per node-tick on shape (a) and 29 % fewer on shape (c): a node's head is lent to its
+//! [`TickCtx`] rather than copied, ticking a child is inlined into the parent, and resetting
+//! finished children without an observer is one store each. Against BehaviorTree.CPP 4.8.2
+//! in the same run (`benches/btcpp_speed.py`), classical_bt then took 37-41 times fewer
+//! nanoseconds per node-tick on shape (a) and 27-28 times fewer on shape (c), on a loaded
+//! machine where the engine before the change measured 27-34 and 16-17
+//! (`docs/results.md`, issue 20).
 #![deny(missing_docs)]
 
 mod blackboard;

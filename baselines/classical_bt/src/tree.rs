@@ -289,7 +289,7 @@ impl Tree {
     }
 
     /// The description the tree was built from (write it out with
-    /// [`TreeDocument::to_xml`]).
+    /// [`crate::xml::to_xml`]).
     pub fn document(&self) -> &TreeDocument {
         &self.document
     }
