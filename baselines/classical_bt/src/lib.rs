@@ -157,9 +157,9 @@
 //! per node-tick on shape (a) and 29 % fewer on shape (c): a node's head is lent to its
 //! [`TickCtx`] rather than copied, ticking a child is inlined into the parent, and resetting
 //! finished children without an observer is one store each. Against BehaviorTree.CPP 4.8.2
-//! in the same run (`benches/btcpp_speed.py`), classical_bt then took 37-41 times fewer
-//! nanoseconds per node-tick on shape (a) and 27-28 times fewer on shape (c), on a loaded
-//! machine where the engine before the change measured 27-34 and 16-17
+//! in the same run (`benches/btcpp_speed.py`), classical_bt then took 34-41 times fewer
+//! nanoseconds per node-tick on shape (a) and 26-28 times fewer on shape (c), on a loaded
+//! machine where the engine before the change measured 26-34 and 16-17
 //! (`docs/results.md`, issue 20).
 #![deny(missing_docs)]
 
