@@ -269,7 +269,7 @@ impl Factory {
             meta,
             ..
         } = builder;
-        Ok(Tree {
+        let tree = Tree {
             slots,
             shared: Shared {
                 children,
@@ -281,7 +281,9 @@ impl Factory {
                 wake_up: false,
             },
             document,
-        })
+        };
+        crate::introspect::built(&tree);
+        Ok(tree)
     }
 }
 

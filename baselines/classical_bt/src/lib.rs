@@ -30,6 +30,9 @@
 //! [`Factory::register_simple_condition`]), a [`StatefulAction`] impl
 //! ([`Factory::register_stateful_action`]) or any [`TreeNode`] ([`Factory::register`]);
 //! custom control nodes are [`TreeNode`]s that tick their children through [`TickCtx`].
+//! A built tree lists its nodes ([`Tree::nodes`]) and the Rust type behind each
+//! ([`Tree::rust_types`]); a [`BuildWatch`] collects those of every tree built on the thread
+//! while it lives.
 //!
 //! # The supported subset of BehaviorTree.CPP v4
 //!
@@ -168,6 +171,7 @@ pub mod decorators;
 mod document;
 mod error;
 mod factory;
+mod introspect;
 pub mod leaves;
 mod node;
 mod observer;
@@ -186,6 +190,7 @@ pub use context::TickCtx;
 pub use document::{NodeSpec, TreeDef, TreeDocument};
 pub use error::{BtError, BtErrorDetail, BtErrorKind, LoadError, LoadErrorKind, Position};
 pub use factory::{BuildArgs, Factory, NodeModel};
+pub use introspect::{BuildWatch, RustType};
 pub use leaves::StatefulAction;
 pub use node::{NodeKind, TreeNode};
 pub use observer::{Observer, StatusChange};

@@ -7,8 +7,9 @@ use crate::status::Status;
 
 /// The behaviour of one node instance. The engine owns the node's status and children; a
 /// node only decides what to return when ticked, using [`TickCtx`] to tick or halt its
-/// children and to read and write its ports.
-pub trait TreeNode {
+/// children and to read and write its ports. Every node reports its Rust type
+/// ([`crate::RustType`], implemented for all nodes).
+pub trait TreeNode: crate::introspect::RustType {
     /// Runs one tick. Must not return [`Status::Idle`]. The node's previous status is
     /// [`TickCtx::status`].
     fn tick(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError>;

@@ -1,0 +1,164 @@
+//! Introspection of the Rust types behind a built tree's nodes: [`Tree::rust_types`] lists
+//! them for a tree at hand, and [`BuildWatch`] collects them for every tree built on the
+//! current thread while it lives, so a test or a tool can see the trees that code it does
+//! not control builds (the reuse analysis's cross-check compares them with the node types
+//! it counts from the source).
+//!
+//! ```
+//! use classical_bt::{BuildWatch, Factory};
+//!
+//! let xml = r#"<root BTCPP_format="4"><BehaviorTree ID="Main">
+//!   <Sequence><AlwaysSuccess/></Sequence></BehaviorTree></root>"#;
+//! let watch = BuildWatch::start();
+//! let tree = Factory::new().build_from_xml(xml, "<doc>").unwrap();
+//! assert_eq!(tree.rust_types()[1], "classical_bt::leaves::always::AlwaysSuccess");
+//! assert_eq!(watch.trees(), vec![tree.rust_types()]);
+//! ```
+
+use std::cell::{Cell, RefCell};
+
+use crate::node::TreeNode;
+use crate::tree::Tree;
+
+/// The Rust type of a node, as [`std::any::type_name`] gives it (the full path of its
+/// definition, with type arguments; const arguments are left out). Every [`TreeNode`] has it: it is implemented for all of them and
+/// cannot be overridden, so a node cannot misreport its type.
+pub trait RustType {
+    /// The node's type name, such as
+    /// `classical_bt::leaves::stateful::StatefulNode<my_crate::Navigate>`.
+    fn rust_type(&self) -> &'static str;
+}
+
+impl<T: TreeNode> RustType for T {
+    fn rust_type(&self) -> &'static str {
+        std::any::type_name::<T>()
+    }
+}
+
+impl Tree {
+    /// The Rust type of every node, in depth-first order (index = uid, as in
+    /// [`Tree::nodes`]).
+    pub fn rust_types(&self) -> Vec<&'static str> {
+        self.slots
+            .iter()
+            .map(|slot| slot.node.rust_type())
+            .collect()
+    }
+}
+
+/// The node types of the trees one watch saw.
+type Seen = Vec<Vec<&'static str>>;
+
+thread_local! {
+    /// The watches alive on this thread, each by id with the trees it saw.
+    static WATCHES: RefCell<Vec<(u64, Seen)>> = const { RefCell::new(Vec::new()) };
+    /// The id of the next watch.
+    static NEXT_ID: Cell<u64> = const { Cell::new(0) };
+}
+
+/// While it lives, records [`Tree::rust_types`] of every tree a [`crate::Factory`] builds on
+/// this thread (several watches may be alive: each sees the trees built during its own
+/// life). Without a watch, building a tree costs one thread-local check.
+#[derive(Debug)]
+pub struct BuildWatch {
+    id: u64,
+}
+
+impl BuildWatch {
+    /// Starts watching.
+    pub fn start() -> BuildWatch {
+        let id = NEXT_ID.with(|next| next.replace(next.get() + 1));
+        WATCHES.with(|w| w.borrow_mut().push((id, Vec::new())));
+        BuildWatch { id }
+    }
+
+    /// The node types of the trees built so far, in build order.
+    pub fn trees(&self) -> Vec<Vec<&'static str>> {
+        WATCHES.with(|w| {
+            let w = w.borrow();
+            let (_, trees) = w.iter().find(|(id, _)| *id == self.id).expect("alive");
+            trees.clone()
+        })
+    }
+}
+
+impl Drop for BuildWatch {
+    fn drop(&mut self) {
+        WATCHES.with(|w| w.borrow_mut().retain(|(id, _)| *id != self.id));
+    }
+}
+
+/// Called by the factory for every tree it built.
+pub(crate) fn built(tree: &Tree) {
+    WATCHES.with(|w| {
+        let mut w = w.borrow_mut();
+        if !w.is_empty() {
+            let types = tree.rust_types();
+            for (_, trees) in w.iter_mut() {
+                trees.push(types.clone());
+            }
+        }
+    });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{BtError, Factory, NodeSpec, StatefulAction, Status, TickCtx, TreeDocument};
+
+    struct Wait;
+
+    impl StatefulAction for Wait {
+        fn on_start(&mut self, _: &mut TickCtx<'_>) -> Result<Status, BtError> {
+            Ok(Status::Running)
+        }
+
+        fn on_running(&mut self, _: &mut TickCtx<'_>) -> Result<Status, BtError> {
+            Ok(Status::Success)
+        }
+    }
+
+    fn build(leaf: &str) -> Tree {
+        let mut factory = Factory::new();
+        factory.register_stateful_action("Wait", vec![], || Wait);
+        let root = NodeSpec::new("Fallback")
+            .child(NodeSpec::new("Wait"))
+            .child(NodeSpec::new("Inverter").child(NodeSpec::new(leaf)));
+        factory.build(TreeDocument::single("Main", root)).unwrap()
+    }
+
+    #[test]
+    fn lists_the_concrete_type_of_every_node_with_its_generic_arguments() {
+        let tree = build("AlwaysFailure");
+        assert_eq!(
+            tree.rust_types(),
+            [
+                "classical_bt::controls::fallback::Fallback",
+                "classical_bt::leaves::stateful::StatefulNode<classical_bt::introspect::tests::Wait>",
+                "classical_bt::decorators::inverter::Inverter",
+                "classical_bt::leaves::always::AlwaysFailure",
+            ]
+        );
+        assert_eq!(tree.rust_types().len(), tree.nodes().len());
+    }
+
+    #[test]
+    fn a_watch_sees_the_trees_built_during_its_life_only() {
+        let success = build("AlwaysSuccess").rust_types();
+        let failure = build("AlwaysFailure").rust_types();
+        let outer = BuildWatch::start();
+        build("AlwaysSuccess");
+        let inner = BuildWatch::start();
+        build("AlwaysFailure");
+        assert_eq!(inner.trees(), std::slice::from_ref(&failure));
+        // dropped out of order: the inner watch goes on alone
+        drop(outer);
+        build("AlwaysSuccess");
+        assert_eq!(inner.trees(), [failure.clone(), success.clone()]);
+        drop(inner);
+        let late = BuildWatch::start();
+        assert!(late.trees().is_empty());
+        build("AlwaysFailure");
+        assert_eq!(late.trees(), [failure]);
+    }
+}
