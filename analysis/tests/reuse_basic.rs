@@ -318,10 +318,13 @@ fn nodes_built_by_name_and_by_builder_functions() {
     let a = report.implementation("t", "a").unwrap();
     // Spec 3 + new 5 + shell 2, Node 3, Sequence 1 + tick 3 + shell 2 (instantiated by
     // `Spec::new("Sequence")`), Dynamic the same 6 (instantiated by reaching fw::dynamic),
-    // dynamic 3, run 3; Unused is never named.
-    assert_eq!(a.lines.framework, 31);
-    assert_eq!(a.type_closure.framework, 31);
-    assert_eq!((a.lines.glue, a.lines.domain), (11, 1));
+    // dynamic 3, run 3, group 3 and Group 1: the element type `fw::group` constructs is
+    // not instantiated by that framework code, so its tick (3 + shell 2) counts only under
+    // the type closure; Unused is never named.
+    assert_eq!(a.lines.framework, 35);
+    assert_eq!(a.type_closure.framework, 40);
+    assert_eq!((a.lines.glue, a.lines.domain), (14, 1));
+    assert_eq!(a.node_types, ["fw::Dynamic", "fw::Sequence"]);
     let freq: Vec<(&str, u32, usize)> = a
         .components
         .iter()

@@ -101,6 +101,7 @@ fn analyze_here(config: &Config) -> Report {
     };
     let components = analysis.resolve_components(&mut diagnostics);
     let script_engine = analysis.resolve_script_engine(&mut diagnostics);
+    let node_traits = analysis.resolve_node_traits(&mut diagnostics);
     let mut measured_files: BTreeSet<FileId> = BTreeSet::new();
     let mut tasks = Vec::new();
     for task in &config.tasks {
@@ -116,6 +117,7 @@ fn analyze_here(config: &Config) -> Report {
                 approach,
                 &components[&approach.id],
                 &script_engine,
+                &node_traits,
                 &mut diagnostics,
                 &mut measured_files,
             );
@@ -450,6 +452,21 @@ impl Analysis<'_> {
         out
     }
 
+    /// The configured node traits, resolved.
+    fn resolve_node_traits(&self, diagnostics: &mut Vec<Diagnostic>) -> HashSet<ItemId> {
+        let mut out = HashSet::new();
+        for path in &self.config.analysis.node_traits {
+            match self.item("node trait", path, diagnostics) {
+                Some(Def::Item(t)) if self.program.items[t].kind == ItemKind::Trait => {
+                    out.insert(t);
+                }
+                Some(_) => self.missing("node trait (a trait item)", path, diagnostics),
+                None => {}
+            }
+        }
+        out
+    }
+
     /// Whether `module` is `ancestor` or inside it.
     fn module_under(&self, mut module: ModId, ancestor: ModId) -> bool {
         loop {
@@ -562,6 +579,7 @@ impl Analysis<'_> {
         approach: &Approach,
         resolved: &ResolvedApproach,
         script_engine: &[ItemId],
+        node_traits: &HashSet<ItemId>,
         diagnostics: &mut Vec<Diagnostic>,
         measured: &mut BTreeSet<FileId>,
     ) -> (ImplementationReport, BTreeSet<ItemId>) {
@@ -630,6 +648,7 @@ impl Analysis<'_> {
             },
             frakes_terry,
             components: component_reports,
+            node_types: self.node_types(&subject, &fine, node_traits),
             reached: self.reached_paths(&subject, &fine),
         };
         (report, used_domain)
@@ -1253,6 +1272,32 @@ impl Analysis<'_> {
             .map(|&imp| self.shell_lines(imp))
             .sum();
         items + shells
+    }
+
+    /// Step 7d: the framework node types instantiated: the instantiated framework types
+    /// with an impl of a node trait.
+    fn node_types(
+        &self,
+        subject: &Subject<'_>,
+        fine: &Reached,
+        node_traits: &HashSet<ItemId>,
+    ) -> Vec<String> {
+        let program = self.program;
+        let mut out: BTreeSet<String> = BTreeSet::new();
+        for imp in program.impls.ids() {
+            let (Some(Some(t)), Some(ty)) =
+                (self.resolver.impl_trait[imp], self.resolver.impl_self[imp])
+            else {
+                continue;
+            };
+            if node_traits.contains(&t)
+                && fine.instantiated.contains(&ty)
+                && subject.category(program, ty) == Category::Framework
+            {
+                out.insert(program.item_path(ty));
+            }
+        }
+        out.into_iter().collect()
     }
 
     /// Step 8: the full paths of the reached items per category.

@@ -92,6 +92,10 @@ pub struct AnalysisOptions {
     /// types and traits only).
     #[serde(default)]
     pub task_interface: Vec<PathBuf>,
+    /// Traits of tree nodes (`classical_bt::TreeNode`): the framework types implementing
+    /// one that an implementation instantiates are reported as its node types.
+    #[serde(default)]
+    pub node_traits: Vec<String>,
 }
 
 impl Default for AnalysisOptions {
@@ -106,6 +110,7 @@ impl Default for AnalysisOptions {
             script_elements: default_script_elements(),
             task_crate: None,
             task_interface: Vec::new(),
+            node_traits: Vec::new(),
         }
     }
 }

@@ -260,6 +260,13 @@ impl Builders {
         self.spec_nodes.get(r.literal.as_deref()?).copied()
     }
 
+    /// Whether a type is the node type of a tree element (`spec_nodes`): it is
+    /// instantiated where an implementation uses the element, never by a construction in
+    /// framework code (the tree builder that makes the element's node).
+    pub fn is_element_type(&self, t: ItemId) -> bool {
+        self.spec_nodes.values().any(|&n| n == t)
+    }
+
     /// The registration function a reference calls, if any (by item for a path call, by
     /// name for a method call).
     pub fn registration(&self, r: &Ref) -> Option<ItemId> {
@@ -399,7 +406,11 @@ impl Run<'_> {
                 Target::Item(x) => self.reach(state, from, *x),
                 Target::Construct(x) => {
                     if (self.allow)(from, self.category(*x)) {
-                        state.reached.instantiated.insert(*x);
+                        // the framework's tree builder constructing an element's node type
+                        // does not instantiate it: only the element's use does
+                        if from != Category::Framework || !self.builders.is_element_type(*x) {
+                            state.reached.instantiated.insert(*x);
+                        }
                         self.enter(state, *x);
                     }
                 }

@@ -68,6 +68,9 @@ pub struct ImplementationReport {
     pub frakes_terry: FrakesTerry,
     /// Per named component of the approach.
     pub components: Vec<ComponentReport>,
+    /// Full paths of the framework node types it instantiates (types implementing one of
+    /// the configured node traits), sorted.
+    pub node_types: Vec<String>,
     /// Full paths of the reached items, per category.
     pub reached: ReachedItems,
 }
