@@ -353,14 +353,14 @@ fn the_workspace_configuration_reports_what_does_not_exist_yet() {
             .any(|d| d.kind == Kind::MissingFile && d.file.as_deref() == Some(file.as_path()));
         assert_eq!(missing, !root.join(&file).is_file(), "{}", file.display());
     }
-    // the demo measures the real frameworks
-    let demo = report.implementation("demo", "classical-bt").unwrap();
-    assert!(demo.lines.framework > 0 && demo.lines.glue > 0);
+    // task 1 measures the real frameworks
+    let t1 = report.implementation("t1", "classical-bt").unwrap();
+    assert!(t1.lines.framework > 0 && t1.lines.glue > 0);
     assert!(
-        demo.reached
+        t1.reached
             .framework
             .iter()
-            .any(|p| p == "classical_bt::controls::reactive_fallback::ReactiveFallback")
+            .any(|p| p == "classical_bt::decorators::repeat::Repeat::tick")
     );
 }
 
