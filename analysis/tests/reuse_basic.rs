@@ -330,7 +330,9 @@ fn nodes_built_by_name_and_by_builder_functions() {
         .iter()
         .map(|c| (c.name.as_str(), c.frequency, c.lines))
         .collect();
-    assert_eq!(freq, [("Sequence", 2, 6), ("Dynamic", 1, 6)]);
+    assert_eq!(freq, [("Sequence", 2, 6), ("Dynamic", 1, 6), ("Group", 0, 1)]);
+    // C counts the components the implementation uses: Group's reached line is not in it
+    assert_eq!((a.component_lines.table1, a.component_lines.all), (0, 12));
 }
 
 #[test]
@@ -480,7 +482,8 @@ fn the_component_rule_counts_the_named_components_own_lines() {
     // register_action, its id "Check" used by `Spec::new("Check")`), helper_used 3 (the
     // used registration's closure) = 34; helper_unused (the closure of "Unused") does not
     // count, nor does the script engine that build names (no tree of classic runs a
-    // script). G: 8 lines, D: 3. C: Sequence 3; all components add SimpleAction 3.
+    // script). G: 8 lines, D: 3. C: Sequence 3; all components add SimpleAction 3 (the
+    // Actions component, used: the code builds the "Check" node it registered).
     assert_eq!(figures("classic"), ((34, 8, 3), (3, 6), 0));
     // structural: Factory 1 + shell 2, sensor 4, structure 3, load_xml 3, register 3, the
     // XML reader's parse 3, SensingNode 1 and Structure 1 (registered as "Look" and "Exec",
@@ -528,7 +531,8 @@ fn the_component_rule_counts_the_named_components_own_lines() {
     let pairs = |v: &[(&str, u32)]| -> Vec<(String, u32)> {
         v.iter().map(|&(n, f)| (n.to_string(), f)).collect()
     };
-    assert_eq!(freq("classic"), pairs(&[("Sequence", 1), ("Actions", 0)]));
+    // and a registered action where the code builds a node by its id (`Spec::new("Check")`)
+    assert_eq!(freq("classic"), pairs(&[("Sequence", 1), ("Actions", 1)]));
     assert_eq!(
         freq("structural"),
         pairs(&[("Structure", 1), ("Sequence", 1)])

@@ -625,8 +625,15 @@ impl Analysis<'_> {
                 lines: self.component_lines(&subject, &fine, &[c]),
             })
             .collect();
-        let table1: Vec<&ResolvedComponent> = components.iter().filter(|c| c.table1).collect();
-        let all: Vec<&ResolvedComponent> = components.iter().collect();
+        // C: the components the implementation uses, that is creates an instance of
+        let used: Vec<&ResolvedComponent> = components
+            .iter()
+            .zip(&component_reports)
+            .filter(|(_, r)| r.frequency > 0)
+            .map(|(c, _)| c)
+            .collect();
+        let table1: Vec<&ResolvedComponent> = used.iter().copied().filter(|c| c.table1).collect();
+        let all = used;
         let component_lines = ComponentLines {
             table1: self.component_lines(&subject, &fine, &table1),
             all: self.component_lines(&subject, &fine, &all),
@@ -1163,6 +1170,11 @@ impl Analysis<'_> {
         registered: &Registered,
     ) -> u32 {
         let mut frequency = 0u32;
+        let registered_names: HashSet<&String> = c
+            .registered_elements
+            .iter()
+            .flat_map(|f| registered.ids.get(f).into_iter().flatten())
+            .collect();
         for r in self.glue_refs(subject) {
             if let Some(name) = &r.method {
                 if c.constructor_methods.contains(name) {
@@ -1188,6 +1200,15 @@ impl Analysis<'_> {
             {
                 frequency += 1;
             }
+            // a node built in code by the id a registration gave it, as in tree XML
+            if r.kind == RefKind::Call
+                && builders.spec_constructors.contains(&named)
+                && r.literal
+                    .as_ref()
+                    .is_some_and(|l| registered_names.contains(l))
+            {
+                frequency += 1;
+            }
         }
         for &imp in &subject.glue_impls {
             if let Some(Some(t)) = self.resolver.impl_trait[imp]
@@ -1196,11 +1217,6 @@ impl Analysis<'_> {
                 frequency += 1;
             }
         }
-        let registered_names: HashSet<&String> = c
-            .registered_elements
-            .iter()
-            .flat_map(|f| registered.ids.get(f).into_iter().flatten())
-            .collect();
         for (element, &count) in &trees.counts {
             if c.xml_elements.contains(element) || registered_names.contains(element) {
                 frequency += count;
