@@ -330,7 +330,10 @@ fn nodes_built_by_name_and_by_builder_functions() {
         .iter()
         .map(|c| (c.name.as_str(), c.frequency, c.lines))
         .collect();
-    assert_eq!(freq, [("Sequence", 2, 6), ("Dynamic", 1, 6), ("Group", 0, 1)]);
+    assert_eq!(
+        freq,
+        [("Sequence", 2, 6), ("Dynamic", 1, 6), ("Group", 0, 1)]
+    );
     // C counts the components the implementation uses: Group's reached line is not in it
     assert_eq!((a.component_lines.table1, a.component_lines.all), (0, 12));
 }
@@ -481,15 +484,16 @@ fn the_component_rule_counts_the_named_components_own_lines() {
     // `Spec::new("Sequence")`) and the Node trait its field names 3, SimpleAction 3 (behind
     // register_action, its id "Check" used by `Spec::new("Check")`), helper_used 3 (the
     // used registration's closure) = 34; helper_unused (the closure of "Unused") does not
-    // count, nor does the script engine that build names (no tree of classic runs a
-    // script). G: 8 lines, D: 3. C: Sequence 3; all components add SimpleAction 3 (the
+    // count, nor does the script engine that build names, the `script` module or the
+    // `conditioned` method listed as an item (no tree of classic runs a script). G: 8 lines, D: 3. C: Sequence 3; all components add SimpleAction 3 (the
     // Actions component, used: the code builds the "Check" node it registered).
     assert_eq!(figures("classic"), ((34, 8, 3), (3, 6), 0));
     // structural: Factory 1 + shell 2, sensor 4, structure 3, load_xml 3, register 3, the
     // XML reader's parse 3, SensingNode 1 and Structure 1 (registered as "Look" and "Exec",
-    // which the XML uses), the script engine's eval 3 (`_skipIf`), Sequence 3 + Node 3 (the
-    // <Sequence/> element) = 30. G: 8 + 8 XML lines. C: Structure 1; all add Sequence 3.
-    assert_eq!(figures("structural"), ((30, 16, 3), (1, 4), 3));
+    // which the XML uses), the script engine's eval 3 and conditioned 3 (`_skipIf`),
+    // Sequence 3 + Node 3 (the <Sequence/> element) = 33. G: 8 + 8 XML lines. C: Structure
+    // 1; all add Sequence 3.
+    assert_eq!(figures("structural"), ((33, 16, 3), (1, 4), 3));
     // topics, msg/src/lib.rs: the `message!` macro 14 (reached by its invocation) with the
     // Message trait 3 and encode 3 that its body names, Node 1, advertise 5 + shell 2,
     // Publisher 3 = 31. G: 5 (`Pose`, defined by the macro's `struct $name`, resolves to
@@ -498,10 +502,10 @@ fn the_component_rule_counts_the_named_components_own_lines() {
     let structural = report.implementation("t", "structural").unwrap();
     assert_eq!(structural.ratios.component, Some(1.0 / 20.0));
     assert_eq!(structural.ratios.component_all, Some(4.0 / 23.0));
-    assert_eq!(structural.ratios.headline, Some(30.0 / 49.0));
+    assert_eq!(structural.ratios.headline, Some(33.0 / 52.0));
     assert_eq!(
         structural.ratios.headline_without_xml_reader,
-        Some(27.0 / 46.0)
+        Some(30.0 / 49.0)
     );
     let classic = report.implementation("t", "classic").unwrap();
     assert!(
@@ -554,10 +558,10 @@ fn every_rule_orders_the_approaches_and_disagreements_are_explained() {
     // component 3/14, 1/20, 3/11; all components 6/17, 4/23, 3/11
     assert_eq!(order("component"), "topics > classic > structural");
     assert_eq!(order("component_all"), "classic > topics > structural");
-    // 34/45, 30/49, 31/39
+    // 34/45, 33/52, 31/39
     assert_eq!(order("headline"), "topics > classic > structural");
     // type closure: classic 57/68 (all of Factory's and Spec's impls, Sequence's and
-    // SimpleAction's), structural 61/80, topics 31/39
+    // SimpleAction's), structural 64/83, topics 31/39
     assert_eq!(
         order("headline_type_closure"),
         "classic > topics > structural"

@@ -229,6 +229,8 @@ struct Subject<'s> {
     glue_items: Vec<ItemId>,
     domain_items: Vec<ItemId>,
     glue_impls: Vec<ImplId>,
+    /// Items never entered (the script engine's listed items when no tree runs a script).
+    gated: HashSet<ItemId>,
 }
 
 impl Subject<'_> {
@@ -587,7 +589,7 @@ impl Analysis<'_> {
         let mut subject = self.subject(task, implementation, approach);
         let trees = self.read_trees(&subject, builders, diagnostics);
         if !trees.uses_script {
-            self.gate_script_engine(&mut subject);
+            self.gate_script_engine(&mut subject, script_engine);
         }
         let registered = self.registrations(&subject, builders, &trees, diagnostics);
         let mut roots = Roots {
@@ -692,6 +694,7 @@ impl Analysis<'_> {
             glue_items,
             domain_items,
             glue_impls,
+            gated: HashSet::new(),
         }
     }
 
@@ -773,10 +776,11 @@ impl Analysis<'_> {
         trees
     }
 
-    /// Step 2b, for an implementation that runs no script: the modules of the script engine
-    /// are not entered at all, so framework code that would run a script does not bring the
-    /// engine into F.
-    fn gate_script_engine(&self, subject: &mut Subject<'_>) {
+    /// Step 2b, for an implementation that runs no script: the modules and items of the
+    /// script engine are not entered at all, so framework code that would run a script does
+    /// not bring the engine into F.
+    fn gate_script_engine(&self, subject: &mut Subject<'_>, script_engine: &[ItemId]) {
+        subject.gated.extend(script_engine);
         let engine = &self.config.analysis.script_engine;
         for (m, module) in self.program.modules.enumerate() {
             let path = module.path_string();
@@ -862,6 +866,7 @@ impl Analysis<'_> {
             implicit: self.implicit,
             builders,
             used_ids,
+            gated: &subject.gated,
         }
     }
 

@@ -222,6 +222,8 @@ pub struct Run<'a> {
     pub implicit: &'a HashSet<String>,
     /// How the approach builds nodes by name and by builder functions.
     pub builders: &'a Builders,
+    /// Items never entered, whoever names them.
+    pub gated: &'a HashSet<ItemId>,
 }
 
 /// What a reached type brings.
@@ -331,10 +333,13 @@ impl Run<'_> {
         state.reached
     }
 
-    fn enter(&self, state: &mut State, item: ItemId) {
-        if state.reached.items.insert(item) {
+    /// Reaches `item` unless it is gated; true when it is new.
+    fn enter(&self, state: &mut State, item: ItemId) -> bool {
+        let new = !self.gated.contains(&item) && state.reached.items.insert(item);
+        if new {
             state.work.push(item);
         }
+        new
     }
 
     fn reach(&self, state: &mut State, from: Category, item: ItemId) {
@@ -475,8 +480,7 @@ impl Run<'_> {
                 changed = true;
             }
             for m in new {
-                self.enter(state, m);
-                changed = true;
+                changed |= self.enter(state, m);
             }
         }
         changed
