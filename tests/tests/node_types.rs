@@ -5,7 +5,10 @@
 //! implementation builds when it runs (`classical_bt::BuildWatch`, `Tree::rust_types`).
 //! A node type counted but never built inflates F; one built but not counted deflates it.
 //! The topic-service approach has no trees, and `topic_service` lists no node's entities,
-//! so its components are not cross-checked here.
+//! so its components are not cross-checked here. A node with pre/post-condition attributes
+//! is built inside `classical_bt`'s condition wrapper, which `Tree::rust_types` lists in
+//! its place: no implementation uses such attributes yet, and one that does will show its
+//! wrapped node's type as counted but not built here unless it is also built unwrapped.
 
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
