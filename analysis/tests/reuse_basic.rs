@@ -318,16 +318,24 @@ fn nodes_built_by_name_and_by_builder_functions() {
     let a = report.implementation("t", "a").unwrap();
     // Spec 3 + new 5 + shell 2, Node 3, Sequence 1 + tick 3 + shell 2 (instantiated by
     // `Spec::new("Sequence")`), Dynamic the same 6 (instantiated by reaching fw::dynamic),
-    // dynamic 3, run 3; Unused is never named.
-    assert_eq!(a.lines.framework, 31);
-    assert_eq!(a.type_closure.framework, 31);
-    assert_eq!((a.lines.glue, a.lines.domain), (11, 1));
+    // dynamic 3, run 3, group 3 and Group 1: the element type `fw::group` constructs is
+    // not instantiated by that framework code, so its tick (3 + shell 2) counts only under
+    // the type closure; Unused is never named.
+    assert_eq!(a.lines.framework, 35);
+    assert_eq!(a.type_closure.framework, 40);
+    assert_eq!((a.lines.glue, a.lines.domain), (14, 1));
+    assert_eq!(a.node_types, ["fw::Dynamic", "fw::Sequence"]);
     let freq: Vec<(&str, u32, usize)> = a
         .components
         .iter()
         .map(|c| (c.name.as_str(), c.frequency, c.lines))
         .collect();
-    assert_eq!(freq, [("Sequence", 2, 6), ("Dynamic", 1, 6)]);
+    assert_eq!(
+        freq,
+        [("Sequence", 2, 6), ("Dynamic", 1, 6), ("Group", 0, 1)]
+    );
+    // C counts the components the implementation uses: Group's reached line is not in it
+    assert_eq!((a.component_lines.table1, a.component_lines.all), (0, 12));
 }
 
 #[test]
@@ -350,14 +358,14 @@ fn the_workspace_configuration_reports_what_does_not_exist_yet() {
             .any(|d| d.kind == Kind::MissingFile && d.file.as_deref() == Some(file.as_path()));
         assert_eq!(missing, !root.join(&file).is_file(), "{}", file.display());
     }
-    // the demo measures the real frameworks
-    let demo = report.implementation("demo", "classical-bt").unwrap();
-    assert!(demo.lines.framework > 0 && demo.lines.glue > 0);
+    // task 1 measures the real frameworks
+    let t1 = report.implementation("t1", "classical-bt").unwrap();
+    assert!(t1.lines.framework > 0 && t1.lines.glue > 0);
     assert!(
-        demo.reached
+        t1.reached
             .framework
             .iter()
-            .any(|p| p == "classical_bt::controls::reactive_fallback::ReactiveFallback")
+            .any(|p| p == "classical_bt::decorators::repeat::Repeat::tick")
     );
 }
 
@@ -476,14 +484,16 @@ fn the_component_rule_counts_the_named_components_own_lines() {
     // `Spec::new("Sequence")`) and the Node trait its field names 3, SimpleAction 3 (behind
     // register_action, its id "Check" used by `Spec::new("Check")`), helper_used 3 (the
     // used registration's closure) = 34; helper_unused (the closure of "Unused") does not
-    // count, nor does the script engine that build names (no tree of classic runs a
-    // script). G: 8 lines, D: 3. C: Sequence 3; all components add SimpleAction 3.
+    // count, nor does the script engine that build names, the `script` module or the
+    // `conditioned` method listed as an item (no tree of classic runs a script). G: 8 lines, D: 3. C: Sequence 3; all components add SimpleAction 3 (the
+    // Actions component, used: the code builds the "Check" node it registered).
     assert_eq!(figures("classic"), ((34, 8, 3), (3, 6), 0));
     // structural: Factory 1 + shell 2, sensor 4, structure 3, load_xml 3, register 3, the
     // XML reader's parse 3, SensingNode 1 and Structure 1 (registered as "Look" and "Exec",
-    // which the XML uses), the script engine's eval 3 (`_skipIf`), Sequence 3 + Node 3 (the
-    // <Sequence/> element) = 30. G: 8 + 8 XML lines. C: Structure 1; all add Sequence 3.
-    assert_eq!(figures("structural"), ((30, 16, 3), (1, 4), 3));
+    // which the XML uses), the script engine's eval 3 and conditioned 3 (`_skipIf`),
+    // Sequence 3 + Node 3 (the <Sequence/> element) = 33. G: 8 + 8 XML lines. C: Structure
+    // 1; all add Sequence 3.
+    assert_eq!(figures("structural"), ((33, 16, 3), (1, 4), 3));
     // topics, msg/src/lib.rs: the `message!` macro 14 (reached by its invocation) with the
     // Message trait 3 and encode 3 that its body names, Node 1, advertise 5 + shell 2,
     // Publisher 3 = 31. G: 5 (`Pose`, defined by the macro's `struct $name`, resolves to
@@ -492,10 +502,10 @@ fn the_component_rule_counts_the_named_components_own_lines() {
     let structural = report.implementation("t", "structural").unwrap();
     assert_eq!(structural.ratios.component, Some(1.0 / 20.0));
     assert_eq!(structural.ratios.component_all, Some(4.0 / 23.0));
-    assert_eq!(structural.ratios.headline, Some(30.0 / 49.0));
+    assert_eq!(structural.ratios.headline, Some(33.0 / 52.0));
     assert_eq!(
         structural.ratios.headline_without_xml_reader,
-        Some(27.0 / 46.0)
+        Some(30.0 / 49.0)
     );
     let classic = report.implementation("t", "classic").unwrap();
     assert!(
@@ -525,7 +535,8 @@ fn the_component_rule_counts_the_named_components_own_lines() {
     let pairs = |v: &[(&str, u32)]| -> Vec<(String, u32)> {
         v.iter().map(|&(n, f)| (n.to_string(), f)).collect()
     };
-    assert_eq!(freq("classic"), pairs(&[("Sequence", 1), ("Actions", 0)]));
+    // and a registered action where the code builds a node by its id (`Spec::new("Check")`)
+    assert_eq!(freq("classic"), pairs(&[("Sequence", 1), ("Actions", 1)]));
     assert_eq!(
         freq("structural"),
         pairs(&[("Structure", 1), ("Sequence", 1)])
@@ -547,10 +558,10 @@ fn every_rule_orders_the_approaches_and_disagreements_are_explained() {
     // component 3/14, 1/20, 3/11; all components 6/17, 4/23, 3/11
     assert_eq!(order("component"), "topics > classic > structural");
     assert_eq!(order("component_all"), "classic > topics > structural");
-    // 34/45, 30/49, 31/39
+    // 34/45, 33/52, 31/39
     assert_eq!(order("headline"), "topics > classic > structural");
     // type closure: classic 57/68 (all of Factory's and Spec's impls, Sequence's and
-    // SimpleAction's), structural 61/80, topics 31/39
+    // SimpleAction's), structural 64/83, topics 31/39
     assert_eq!(
         order("headline_type_closure"),
         "classic > topics > structural"

@@ -101,6 +101,7 @@ fn analyze_here(config: &Config) -> Report {
     };
     let components = analysis.resolve_components(&mut diagnostics);
     let script_engine = analysis.resolve_script_engine(&mut diagnostics);
+    let node_traits = analysis.resolve_node_traits(&mut diagnostics);
     let mut measured_files: BTreeSet<FileId> = BTreeSet::new();
     let mut tasks = Vec::new();
     for task in &config.tasks {
@@ -116,6 +117,7 @@ fn analyze_here(config: &Config) -> Report {
                 approach,
                 &components[&approach.id],
                 &script_engine,
+                &node_traits,
                 &mut diagnostics,
                 &mut measured_files,
             );
@@ -227,6 +229,8 @@ struct Subject<'s> {
     glue_items: Vec<ItemId>,
     domain_items: Vec<ItemId>,
     glue_impls: Vec<ImplId>,
+    /// Items never entered (the script engine's listed items when no tree runs a script).
+    gated: HashSet<ItemId>,
 }
 
 impl Subject<'_> {
@@ -450,6 +454,21 @@ impl Analysis<'_> {
         out
     }
 
+    /// The configured node traits, resolved.
+    fn resolve_node_traits(&self, diagnostics: &mut Vec<Diagnostic>) -> HashSet<ItemId> {
+        let mut out = HashSet::new();
+        for path in &self.config.analysis.node_traits {
+            match self.item("node trait", path, diagnostics) {
+                Some(Def::Item(t)) if self.program.items[t].kind == ItemKind::Trait => {
+                    out.insert(t);
+                }
+                Some(_) => self.missing("node trait (a trait item)", path, diagnostics),
+                None => {}
+            }
+        }
+        out
+    }
+
     /// Whether `module` is `ancestor` or inside it.
     fn module_under(&self, mut module: ModId, ancestor: ModId) -> bool {
         loop {
@@ -562,6 +581,7 @@ impl Analysis<'_> {
         approach: &Approach,
         resolved: &ResolvedApproach,
         script_engine: &[ItemId],
+        node_traits: &HashSet<ItemId>,
         diagnostics: &mut Vec<Diagnostic>,
         measured: &mut BTreeSet<FileId>,
     ) -> (ImplementationReport, BTreeSet<ItemId>) {
@@ -569,7 +589,7 @@ impl Analysis<'_> {
         let mut subject = self.subject(task, implementation, approach);
         let trees = self.read_trees(&subject, builders, diagnostics);
         if !trees.uses_script {
-            self.gate_script_engine(&mut subject);
+            self.gate_script_engine(&mut subject, script_engine);
         }
         let registered = self.registrations(&subject, builders, &trees, diagnostics);
         let mut roots = Roots {
@@ -607,8 +627,15 @@ impl Analysis<'_> {
                 lines: self.component_lines(&subject, &fine, &[c]),
             })
             .collect();
-        let table1: Vec<&ResolvedComponent> = components.iter().filter(|c| c.table1).collect();
-        let all: Vec<&ResolvedComponent> = components.iter().collect();
+        // C: the components the implementation uses, that is creates an instance of
+        let used: Vec<&ResolvedComponent> = components
+            .iter()
+            .zip(&component_reports)
+            .filter(|(_, r)| r.frequency > 0)
+            .map(|(c, _)| c)
+            .collect();
+        let table1: Vec<&ResolvedComponent> = used.iter().copied().filter(|c| c.table1).collect();
+        let all = used;
         let component_lines = ComponentLines {
             table1: self.component_lines(&subject, &fine, &table1),
             all: self.component_lines(&subject, &fine, &all),
@@ -630,6 +657,7 @@ impl Analysis<'_> {
             },
             frakes_terry,
             components: component_reports,
+            node_types: self.node_types(&subject, &fine, node_traits),
             reached: self.reached_paths(&subject, &fine),
         };
         (report, used_domain)
@@ -666,6 +694,7 @@ impl Analysis<'_> {
             glue_items,
             domain_items,
             glue_impls,
+            gated: HashSet::new(),
         }
     }
 
@@ -747,10 +776,11 @@ impl Analysis<'_> {
         trees
     }
 
-    /// Step 2b, for an implementation that runs no script: the modules of the script engine
-    /// are not entered at all, so framework code that would run a script does not bring the
-    /// engine into F.
-    fn gate_script_engine(&self, subject: &mut Subject<'_>) {
+    /// Step 2b, for an implementation that runs no script: the modules and items of the
+    /// script engine are not entered at all, so framework code that would run a script does
+    /// not bring the engine into F.
+    fn gate_script_engine(&self, subject: &mut Subject<'_>, script_engine: &[ItemId]) {
+        subject.gated.extend(script_engine);
         let engine = &self.config.analysis.script_engine;
         for (m, module) in self.program.modules.enumerate() {
             let path = module.path_string();
@@ -836,6 +866,7 @@ impl Analysis<'_> {
             implicit: self.implicit,
             builders,
             used_ids,
+            gated: &subject.gated,
         }
     }
 
@@ -1144,6 +1175,11 @@ impl Analysis<'_> {
         registered: &Registered,
     ) -> u32 {
         let mut frequency = 0u32;
+        let registered_names: HashSet<&String> = c
+            .registered_elements
+            .iter()
+            .flat_map(|f| registered.ids.get(f).into_iter().flatten())
+            .collect();
         for r in self.glue_refs(subject) {
             if let Some(name) = &r.method {
                 if c.constructor_methods.contains(name) {
@@ -1169,6 +1205,15 @@ impl Analysis<'_> {
             {
                 frequency += 1;
             }
+            // a node built in code by the id a registration gave it, as in tree XML
+            if r.kind == RefKind::Call
+                && builders.spec_constructors.contains(&named)
+                && r.literal
+                    .as_ref()
+                    .is_some_and(|l| registered_names.contains(l))
+            {
+                frequency += 1;
+            }
         }
         for &imp in &subject.glue_impls {
             if let Some(Some(t)) = self.resolver.impl_trait[imp]
@@ -1177,11 +1222,6 @@ impl Analysis<'_> {
                 frequency += 1;
             }
         }
-        let registered_names: HashSet<&String> = c
-            .registered_elements
-            .iter()
-            .flat_map(|f| registered.ids.get(f).into_iter().flatten())
-            .collect();
         for (element, &count) in &trees.counts {
             if c.xml_elements.contains(element) || registered_names.contains(element) {
                 frequency += count;
@@ -1253,6 +1293,32 @@ impl Analysis<'_> {
             .map(|&imp| self.shell_lines(imp))
             .sum();
         items + shells
+    }
+
+    /// Step 7d: the framework node types instantiated: the instantiated framework types
+    /// with an impl of a node trait.
+    fn node_types(
+        &self,
+        subject: &Subject<'_>,
+        fine: &Reached,
+        node_traits: &HashSet<ItemId>,
+    ) -> Vec<String> {
+        let program = self.program;
+        let mut out: BTreeSet<String> = BTreeSet::new();
+        for imp in program.impls.ids() {
+            let (Some(Some(t)), Some(ty)) =
+                (self.resolver.impl_trait[imp], self.resolver.impl_self[imp])
+            else {
+                continue;
+            };
+            if node_traits.contains(&t)
+                && fine.instantiated.contains(&ty)
+                && subject.category(program, ty) == Category::Framework
+            {
+                out.insert(program.item_path(ty));
+            }
+        }
+        out.into_iter().collect()
     }
 
     /// Step 8: the full paths of the reached items per category.

@@ -222,6 +222,8 @@ pub struct Run<'a> {
     pub implicit: &'a HashSet<String>,
     /// How the approach builds nodes by name and by builder functions.
     pub builders: &'a Builders,
+    /// Items never entered, whoever names them.
+    pub gated: &'a HashSet<ItemId>,
 }
 
 /// What a reached type brings.
@@ -258,6 +260,13 @@ impl Builders {
             return None;
         }
         self.spec_nodes.get(r.literal.as_deref()?).copied()
+    }
+
+    /// Whether a type is the node type of a tree element (`spec_nodes`): it is
+    /// instantiated where an implementation uses the element, never by a construction in
+    /// framework code (the tree builder that makes the element's node).
+    pub fn is_element_type(&self, t: ItemId) -> bool {
+        self.spec_nodes.values().any(|&n| n == t)
     }
 
     /// The registration function a reference calls, if any (by item for a path call, by
@@ -324,10 +333,13 @@ impl Run<'_> {
         state.reached
     }
 
-    fn enter(&self, state: &mut State, item: ItemId) {
-        if state.reached.items.insert(item) {
+    /// Reaches `item` unless it is gated; true when it is new.
+    fn enter(&self, state: &mut State, item: ItemId) -> bool {
+        let new = !self.gated.contains(&item) && state.reached.items.insert(item);
+        if new {
             state.work.push(item);
         }
+        new
     }
 
     fn reach(&self, state: &mut State, from: Category, item: ItemId) {
@@ -399,7 +411,11 @@ impl Run<'_> {
                 Target::Item(x) => self.reach(state, from, *x),
                 Target::Construct(x) => {
                     if (self.allow)(from, self.category(*x)) {
-                        state.reached.instantiated.insert(*x);
+                        // the framework's tree builder constructing an element's node type
+                        // does not instantiate it: only the element's use does
+                        if from != Category::Framework || !self.builders.is_element_type(*x) {
+                            state.reached.instantiated.insert(*x);
+                        }
                         self.enter(state, *x);
                     }
                 }
@@ -464,8 +480,7 @@ impl Run<'_> {
                 changed = true;
             }
             for m in new {
-                self.enter(state, m);
-                changed = true;
+                changed |= self.enter(state, m);
             }
         }
         changed
