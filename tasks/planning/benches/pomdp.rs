@@ -2,7 +2,6 @@
 //! and one DESPOT step on Tag and LaserTag with a fixed number of trials.
 
 use std::hint::black_box;
-use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use planning::solvers::pomdp::despot::{Despot, DespotConfig, SearchBudget};
@@ -14,12 +13,9 @@ use rand_chacha::ChaCha8Rng;
 
 fn offline(c: &mut Criterion) {
     let model = tiger();
-    let config = SolverConfig {
-        timeout: Duration::from_secs(10),
-        ..SolverConfig::default()
-    };
+    let config = SolverConfig::default();
     c.bench_function("hsvi_tiger_1e-3", |b| {
-        b.iter(|| black_box(solve(&model, &config).lower))
+        b.iter(|| black_box(solve(&model, &config).map(|s| s.lower)))
     });
 }
 

@@ -1,8 +1,6 @@
 //! The offline solver and policy graphs: Tiger's value and plan, bounds against a
 //! brute-force finite-horizon value.
 
-use std::time::Duration;
-
 use planning::solvers::pomdp::belief::DiscreteBelief;
 use planning::solvers::pomdp::model::DiscreteModel;
 use planning::solvers::pomdp::models::tiger;
@@ -18,18 +16,13 @@ const HEAR_RIGHT: usize = 1;
 
 fn tiger_solution() -> (TableModel, planning::solvers::pomdp::point_based::Solution) {
     let model = tiger();
-    let config = SolverConfig {
-        timeout: Duration::from_secs(30),
-        ..SolverConfig::default()
-    };
-    let solution = solve(&model, &config);
+    let solution = solve(&model, &SolverConfig::default()).expect("Tiger converges");
     (model, solution)
 }
 
 #[test]
 fn tiger_value_is_within_precision_of_the_optimum() {
     let (_, solution) = tiger_solution();
-    assert!(solution.converged, "{solution:?}");
     assert!(solution.upper - solution.lower <= 1e-3);
     assert!(
         (solution.lower - 19.3713).abs() < 1e-3,
@@ -167,7 +160,7 @@ fn bounds_bracket_the_brute_force_finite_horizon_value() {
             precision,
             ..SolverConfig::default()
         };
-        let s = solve(&model, &config);
+        let s = solve(&model, &config).unwrap();
         assert!(
             s.lower <= vh + tail,
             "lower {} vs V_H {vh} + {tail}",
@@ -186,10 +179,36 @@ fn bounds_bracket_the_brute_force_finite_horizon_value() {
             precision: 1e-5,
             ..SolverConfig::default()
         },
-    );
+    )
+    .unwrap();
     assert!(
         (tight.lower - vh).abs() <= tail + 1e-5,
         "lower {} V_H {vh}",
         tight.lower
     );
+}
+
+#[test]
+fn a_run_that_reaches_its_trial_limit_is_an_error_with_its_bounds() {
+    let model = tiger();
+    let config = SolverConfig {
+        max_trials: 2,
+        ..SolverConfig::default()
+    };
+    let err = solve(&model, &config).unwrap_err();
+    assert_eq!(err.trials, 2);
+    assert!(err.upper - err.lower > config.precision, "{err:?}");
+    let text = err.to_string();
+    assert!(text.contains("did not converge in 2 trials"), "{text}");
+    let enough = solve(&model, &SolverConfig::default()).unwrap();
+    assert!(enough.trials > 2, "{}", enough.trials);
+}
+
+#[test]
+fn the_same_model_and_settings_give_the_same_solution() {
+    let model = tiger();
+    let a = solve(&model, &SolverConfig::default()).unwrap();
+    let b = solve(&model, &SolverConfig::default()).unwrap();
+    assert_eq!((a.trials, a.lower, a.upper), (b.trials, b.lower, b.upper));
+    assert_eq!(a.alphas.vectors(), b.alphas.vectors());
 }

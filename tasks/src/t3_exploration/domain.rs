@@ -17,6 +17,13 @@
 //!   [`sim::CameraParams::look_alike_labels`], its false-positive rate adding a spurious
 //!   `target`) at the vantage point's view distance; from the start no area is in view.
 //!
+//! Executing the plan, the same in all three implementations: a move drives to the vantage
+//! point with task 1's path planning and following, then turns to face the area
+//! ([`Drive`]); a look summarizes the camera frames of the next whole look period
+//! ([`Look`], which repeats the look when the camera drops out and fails after
+//! [`LOOK_PATIENCE`] dark frames); a declaration drives to the declared area's vantage
+//! point, looks to place the object ([`Look::object`]) and drives to it.
+//!
 //! ```
 //! use sim::{ModelParams, World};
 //! use tasks::t3_exploration::domain::ExplorationModel;
@@ -28,12 +35,21 @@
 //! ```
 
 use nalgebra::Point2;
+use planning::skills::angles::wrap_angle;
+use planning::skills::command::VelocityCommand;
+use planning::skills::path_following::{FollowStatus, PathFollower, PursuitParams};
+use planning::solvers::grid::OccupancyGrid;
+use planning::solvers::path_planner::plan_path;
 use planning::solvers::pomdp::parse::{ParseError, parse_pomdp};
-use planning::solvers::pomdp::point_based::SolverConfig;
-use planning::solvers::pomdp::policy_graph::GraphConfig;
+use planning::solvers::pomdp::point_based::{NotConverged, SolverConfig, solve};
+use planning::solvers::pomdp::policy_graph::{GraphConfig, PolicyGraph};
 use planning::solvers::pomdp::table::{Labels, ModelError, TableModel, TableParts};
 use planning::solvers::pomdp::write::write_pomdp;
-use sim::{CameraParams, KnownMap};
+use sim::{CameraParams, Detections, KnownMap, Pose2};
+
+/// The planning grid and pursuit parameters are task 1's: moves use the same path planning
+/// and following.
+pub use crate::t1_navigation::domain::{SNAP_RINGS, grid, pursuit};
 
 /// The two areas to explore, in the model's order.
 pub const AREAS: [&str; 2] = ["explore_a", "explore_b"];
@@ -55,6 +71,12 @@ pub const WRONG_PENALTY: f64 = -300.0;
 pub const DISCOUNT: f64 = 0.95;
 /// The observations, in the model's order.
 pub const OBSERVATIONS: [&str; 4] = ["none", "target", "decoy", "inconclusive"];
+/// A look fails after this many camera frames without a valid one in a row (3 s).
+pub const LOOK_PATIENCE: usize = 30;
+/// At a vantage point the robot turns until it faces the area within this angle, radians.
+pub const HEADING_TOLERANCE: f64 = 0.05;
+/// Turn rate per radian of heading error when turning at a vantage point, 1/s.
+pub const TURN_GAIN: f64 = 1.5;
 
 /// A place the robot looks into an area from.
 #[derive(Debug, Clone, PartialEq)]
@@ -132,6 +154,16 @@ pub enum DomainError {
     /// A `.pomdp` text is not an exploration model.
     #[error("not an exploration model: {0}")]
     NotExploration(String),
+    /// The offline solver stopped before it converged.
+    #[error(transparent)]
+    NotConverged(#[from] NotConverged),
+    /// The policy graph has a node without operator (cut by the extraction's caps) or an
+    /// action that is not an operator.
+    #[error("the policy graph's node {0} has no operator")]
+    NoOperator(usize),
+    /// The policy graph looks where no area is in view (a plan no camera can execute).
+    #[error("the policy graph's node {0} looks from the start, where no area is in view")]
+    NothingInView(usize),
 }
 
 /// The exploration POMDP and the vantage points its locations stand for.
@@ -361,12 +393,12 @@ fn area_index(area: &str) -> usize {
 }
 
 /// The offline solver's settings: a fine precision that this small model reaches in a few
-/// trials, and a generous time limit that only a broken model would hit (a solution that
-/// did not converge is an error, never a plan).
+/// trials, and a trial limit that only a broken model would hit (a solution that did not
+/// converge is an error, never a plan).
 pub fn solver_config() -> SolverConfig {
     SolverConfig {
         precision: 1e-3,
-        timeout: std::time::Duration::from_secs(30),
+        max_trials: 10_000,
         ..SolverConfig::default()
     }
 }
@@ -380,11 +412,324 @@ pub fn graph_config() -> GraphConfig {
     }
 }
 
+/// The contingent plan all three implementations execute: the model, its solution's bounds
+/// at the initial belief and the policy graph, with each node's operator.
+#[derive(Debug, Clone)]
+pub struct ContingentPlan {
+    /// The model solved.
+    pub model: ExplorationModel,
+    /// The policy graph (its start node is node 0).
+    pub graph: PolicyGraph,
+    /// The model's value at the initial belief (the solution's lower bound, the value of
+    /// the policy executed).
+    pub value: f64,
+    /// The solution's upper bound at the initial belief.
+    pub upper: f64,
+    /// Trials the solver ran.
+    pub trials: usize,
+    operators: Vec<Operator>,
+}
+
+impl ContingentPlan {
+    /// Builds the model on `map` from `camera`, solves it to convergence with
+    /// [`solver_config`] and extracts its policy graph with [`graph_config`].
+    pub fn solve(map: &KnownMap, camera: &CameraParams) -> Result<ContingentPlan, DomainError> {
+        ContingentPlan::of(ExplorationModel::build(map, camera)?)
+    }
+
+    /// Solves `model` to convergence with [`solver_config`] and extracts its policy graph
+    /// with [`graph_config`].
+    pub fn of(model: ExplorationModel) -> Result<ContingentPlan, DomainError> {
+        let solution = solve(&model.table, &solver_config())?;
+        let graph = PolicyGraph::extract(&model.table, &solution.alphas, &graph_config());
+        let operators = (0..graph.nodes().len())
+            .map(|n| {
+                graph
+                    .action(n)
+                    .and_then(|a| Operator::parse(graph.action_name(a)))
+                    .ok_or(DomainError::NoOperator(n))
+            })
+            .collect::<Result<_, _>>()?;
+        let plan = ContingentPlan {
+            model,
+            graph,
+            value: solution.lower,
+            upper: solution.upper,
+            trials: solution.trials,
+            operators,
+        };
+        match (0..plan.operators.len()).find(|&n| plan.stages(n).is_empty()) {
+            Some(n) => Err(DomainError::NothingInView(n)),
+            None => Ok(plan),
+        }
+    }
+
+    /// The operator of `node`.
+    pub fn operator(&self, node: usize) -> &Operator {
+        &self.operators[node]
+    }
+
+    /// The node after `node` given the observation its operator returned (`none` after a
+    /// move), or `None` when the plan has no such branch.
+    pub fn next(&self, node: usize, observation: &str) -> Option<usize> {
+        let o = OBSERVATIONS.iter().position(|z| *z == observation)?;
+        self.graph.next(node, o)
+    }
+
+    /// The vantage point of `area`.
+    pub fn vantage(&self, area: &str) -> &Vantage {
+        &self.model.vantages[area_index(area)]
+    }
+
+    /// The area whose vantage point the robot stands at when `node` starts (`None` at the
+    /// start location), from the node's belief (moves are deterministic, so every state it
+    /// holds has the same location).
+    pub fn location(&self, node: usize) -> Option<&'static str> {
+        let belief = &self.graph.nodes()[node].belief;
+        let s = (0..DECLARED).find(|&s| belief.probability(s) > 0.0)?;
+        (s / AREAS.len()).checked_sub(1).map(|l| AREAS[l])
+    }
+
+    /// The stages that execute the operator of `node`.
+    pub fn stages(&self, node: usize) -> Vec<Stage> {
+        match self.operator(node) {
+            Operator::GoTo(area) => vec![Stage::Drive(area.clone())],
+            Operator::Look => self
+                .location(node)
+                .map(|a| vec![Stage::Look(a.to_owned())])
+                .unwrap_or_default(),
+            Operator::Declare(area) => vec![
+                Stage::Drive(area.clone()),
+                Stage::Look(area.clone()),
+                Stage::Approach(area.clone()),
+            ],
+        }
+    }
+
+    /// The plan's figures for a run's metrics.
+    pub fn metrics(&self) -> serde_json::Value {
+        serde_json::json!({
+            "model_value": self.value,
+            "model_upper": self.upper,
+            "solver_trials": self.trials,
+            "policy_graph_nodes": self.graph.nodes().len(),
+        })
+    }
+
+    /// The event an implementation logs (stream `plan`) when it has the plan: the model's
+    /// value and the policy graph in DOT.
+    pub fn plan_event(&self) -> serde_json::Value {
+        serde_json::json!({ "model_value": self.value, "policy_graph": self.graph.to_dot() })
+    }
+}
+
+/// One stage of executing an operator (a plan whose look has no area in view is refused
+/// by [`ContingentPlan::solve`]).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Stage {
+    /// Drive to the area's vantage point and face the area.
+    Drive(String),
+    /// Look into the area ([`Look`]).
+    Look(String),
+    /// Drive to the object the last look into the area placed.
+    Approach(String),
+}
+
+/// The event an implementation logs (stream `operator`) when an operator of the plan ends:
+/// the node, the operator and, after a look, the observation.
+pub fn operator_event(
+    node: usize,
+    operator: &Operator,
+    observation: Option<&str>,
+) -> serde_json::Value {
+    serde_json::json!({ "node": node, "operator": operator.name(), "observation": observation })
+}
+
+/// What one step of a [`Drive`] asks for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DriveStatus {
+    /// Command this velocity.
+    Driving(VelocityCommand),
+    /// At the goal (and facing its heading): stop.
+    Arrived,
+}
+
+/// A drive to a goal: a grid path from the robot's pose, followed by pure pursuit, then,
+/// when the goal has a heading, a turn in place to face it.
+#[derive(Debug, Clone)]
+pub struct Drive {
+    follower: PathFollower,
+    heading: Option<f64>,
+    turn_limit: f64,
+    arrived: bool,
+}
+
+impl Drive {
+    /// Plans the path from `from` to `to` on `grid`.
+    pub fn new(
+        grid: &OccupancyGrid,
+        from: Point2<f64>,
+        to: Point2<f64>,
+        heading: Option<f64>,
+        pursuit: PursuitParams,
+    ) -> Result<Drive, String> {
+        let path = plan_path(grid, from, to, SNAP_RINGS).map_err(|e| e.to_string())?;
+        let follower = PathFollower::new(path, pursuit).map_err(|e| e.to_string())?;
+        Ok(Drive {
+            follower,
+            heading,
+            turn_limit: pursuit.limits.max_angular,
+            arrived: false,
+        })
+    }
+
+    /// One control step from the robot's pose estimate.
+    pub fn step(&mut self, pose: &Pose2) -> DriveStatus {
+        if !self.arrived {
+            match self.follower.step(&pose.isometry()) {
+                FollowStatus::Driving(cmd) => return DriveStatus::Driving(cmd),
+                FollowStatus::Arrived => self.arrived = true,
+            }
+        }
+        match self.heading {
+            Some(h) if wrap_angle(h - pose.heading).abs() > HEADING_TOLERANCE => {
+                let turn = (TURN_GAIN * wrap_angle(h - pose.heading))
+                    .clamp(-self.turn_limit, self.turn_limit);
+                DriveStatus::Driving(VelocityCommand::new(0.0, turn))
+            }
+            _ => DriveStatus::Arrived,
+        }
+    }
+}
+
+/// What one frame did to a [`Look`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum LookStatus {
+    /// More frames are needed.
+    Looking,
+    /// The look is complete with this observation (one of [`OBSERVATIONS`]).
+    Observed(&'static str),
+    /// The camera stayed dark for too long.
+    Failed(String),
+}
+
+/// One look from a vantage point: [`LOOK_FRAMES`] consecutive valid camera frames, starting
+/// at the first frame of a whole look period (a frame whose index since the start is a
+/// multiple of [`LOOK_FRAMES`]), summarized into an observation as the model has it (more
+/// `target` labels than `decoy` labels, fewer, or as many). The detections that fall inside
+/// the viewed area place its object ([`Look::object`]). A dark frame (a camera dropout)
+/// discards the frames taken and starts the look again; after [`LOOK_PATIENCE`] dark frames
+/// in a row the look fails.
+#[derive(Debug, Clone)]
+pub struct Look {
+    area: sim::Area,
+    camera_rate: f64,
+    look_alike: [String; 2],
+    unknown: String,
+    last_stamp: Option<f64>,
+    frames: usize,
+    balance: i64,
+    dark: usize,
+    sightings: Vec<Point2<f64>>,
+}
+
+impl Look {
+    /// A look into `area` of `map`, with the camera's labels and rate (frames per second).
+    pub fn new(
+        map: &KnownMap,
+        area: &str,
+        camera: &CameraParams,
+        camera_rate: f64,
+    ) -> Result<Look, DomainError> {
+        let area = map
+            .areas
+            .iter()
+            .find(|a| a.name == area)
+            .ok_or_else(|| DomainError::Map(format!("area {area}")))?
+            .clone();
+        Ok(Look {
+            area,
+            camera_rate,
+            look_alike: camera.look_alike.clone(),
+            unknown: camera.unknown_label.clone(),
+            last_stamp: None,
+            frames: 0,
+            balance: 0,
+            dark: 0,
+            sightings: Vec::new(),
+        })
+    }
+
+    /// Takes one camera frame, seen from the pose estimate `pose`; a frame seen before is
+    /// ignored.
+    pub fn add(&mut self, pose: &Pose2, frame: &Detections) -> LookStatus {
+        if self.last_stamp == Some(frame.stamp) {
+            return LookStatus::Looking;
+        }
+        self.last_stamp = Some(frame.stamp);
+        if !frame.valid {
+            self.dark += 1;
+            self.frames = 0;
+            self.balance = 0;
+            self.sightings.clear();
+            if self.dark >= LOOK_PATIENCE {
+                return LookStatus::Failed(format!(
+                    "the camera gave no valid frame in {} frames of a look into {}",
+                    self.dark, self.area.name
+                ));
+            }
+            return LookStatus::Looking;
+        }
+        self.dark = 0;
+        let index = (frame.stamp * self.camera_rate).round() as i64;
+        if self.frames == 0 && index % LOOK_FRAMES as i64 != 0 {
+            return LookStatus::Looking;
+        }
+        for d in &frame.items {
+            if d.label == self.look_alike[0] {
+                self.balance += 1;
+            } else if d.label == self.look_alike[1] {
+                self.balance -= 1;
+            }
+            let known = self.look_alike.contains(&d.label) || d.label == self.unknown;
+            let bearing = pose.heading + d.bearing;
+            let at =
+                pose.position + nalgebra::Vector2::new(bearing.cos(), bearing.sin()) * d.distance;
+            if known && self.area.contains(&at) {
+                self.sightings.push(at);
+            }
+        }
+        self.frames += 1;
+        self.observation()
+            .map_or(LookStatus::Looking, LookStatus::Observed)
+    }
+
+    /// The look's observation once it is complete.
+    pub fn observation(&self) -> Option<&'static str> {
+        (self.frames >= LOOK_FRAMES).then(|| match self.balance.cmp(&0) {
+            std::cmp::Ordering::Greater => OBSERVATIONS[1],
+            std::cmp::Ordering::Less => OBSERVATIONS[2],
+            std::cmp::Ordering::Equal => OBSERVATIONS[3],
+        })
+    }
+
+    /// Where the look saw an object in the viewed area: the coordinate-wise median of its
+    /// detections there, or `None` when it saw none.
+    pub fn object(&self) -> Option<Point2<f64>> {
+        let median = |mut v: Vec<f64>| {
+            v.sort_by(f64::total_cmp);
+            let n = v.len();
+            (n > 0).then(|| (v[(n - 1) / 2] + v[n / 2]) / 2.0)
+        };
+        let x = median(self.sightings.iter().map(|p| p.x).collect())?;
+        let y = median(self.sightings.iter().map(|p| p.y).collect())?;
+        Some(Point2::new(x, y))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use planning::solvers::pomdp::model::DiscreteModel;
-    use planning::solvers::pomdp::point_based::solve;
-    use planning::solvers::pomdp::policy_graph::PolicyGraph;
     use sim::{ModelParams, World};
 
     use super::*;
@@ -532,8 +877,7 @@ mod tests {
     #[test]
     fn the_solved_value_lies_in_a_brute_force_policy_trees_bracket() {
         let m = model();
-        let solution = solve(&m.table, &solver_config());
-        assert!(solution.converged, "{solution:?}");
+        let solution = solve(&m.table, &solver_config()).unwrap();
         let t = &m.table;
         // Below: at the horizon, declare the likelier area (a policy the solver can take).
         let declare: Vec<usize> = (0..t.num_actions())
@@ -560,7 +904,7 @@ mod tests {
     #[test]
     fn the_plan_looks_before_it_declares() {
         let m = model();
-        let solution = solve(&m.table, &solver_config());
+        let solution = solve(&m.table, &solver_config()).unwrap();
         let graph = PolicyGraph::extract(&m.table, &solution.alphas, &graph_config());
         let operator = |node| {
             graph

@@ -33,9 +33,9 @@ pub struct SolveArgs {
     /// Stop when upper minus lower bound at the initial belief is at most this.
     #[arg(long, default_value_t = 1e-3)]
     pub precision: f64,
-    /// Time limit in seconds.
-    #[arg(long, default_value_t = 60.0)]
-    pub timeout: f64,
+    /// Give up (an error) after this many sampling trials.
+    #[arg(long, default_value_t = SolverConfig::default().max_trials)]
+    pub max_trials: usize,
     /// Write the policy graph in DOT to this file.
     #[arg(long)]
     pub policy_graph: Option<PathBuf>,
@@ -112,11 +112,8 @@ fn run_solve(args: &SolveArgs) -> anyhow::Result<ExitCode> {
     if args.precision.is_nan() || args.precision <= 0.0 {
         bail!("--precision must be positive, got {}", args.precision);
     }
-    if args.timeout.is_nan() || args.timeout <= 0.0 || args.timeout.is_infinite() {
-        bail!(
-            "--timeout must be a positive number of seconds, got {}",
-            args.timeout
-        );
+    if args.max_trials == 0 {
+        bail!("--max-trials must be at least 1");
     }
     let path = &args.file;
     let text =
@@ -131,17 +128,16 @@ fn run_solve(args: &SolveArgs) -> anyhow::Result<ExitCode> {
     );
     let config = SolverConfig {
         precision: args.precision,
-        timeout: Duration::from_secs_f64(args.timeout),
+        max_trials: args.max_trials,
         ..SolverConfig::default()
     };
-    let solution = solve(&model, &config);
+    let solution = solve(&model, &config).with_context(|| format!("solving {}", path.display()))?;
     println!(
-        "trials={} alpha_vectors={} upper_points={} elapsed_s={:.3} converged={}",
+        "trials={} alpha_vectors={} upper_points={} elapsed_s={:.3}",
         solution.trials,
         solution.alphas.len(),
         solution.upper_points,
         solution.elapsed.as_secs_f64(),
-        solution.converged
     );
     if let Some(out) = &args.policy_graph {
         let graph = PolicyGraph::extract(&model, &solution.alphas, &GraphConfig::default());

@@ -3,7 +3,10 @@
 //! bound (sawtooth over belief points, starting from the fast informed bound), samples
 //! beliefs reachable under the upper bound's greedy actions, choosing the observation with
 //! the largest weighted excess gap, backs both bounds up along each sampled path, and
-//! stops at a target gap at the initial belief or at a time limit.
+//! stops at a target gap at the initial belief. Its limits are counts (trials, depth), never
+//! the wall clock, so the same model and settings always give the same solution; a run
+//! that reaches the trial limit first is an error ([`NotConverged`]) with its bounds, never
+//! a silent result.
 
 use std::time::{Duration, Instant};
 
@@ -17,8 +20,8 @@ use super::sawtooth::SawtoothBound;
 pub struct SolverConfig {
     /// Stop when upper minus lower at the initial belief is at most this.
     pub precision: f64,
-    /// Stop after this much time (wall clock).
-    pub timeout: Duration,
+    /// Give up after this many sampling trials (each at most `max_depth` backups deep).
+    pub max_trials: usize,
     /// Longest sampled path.
     pub max_depth: usize,
     /// Each trial aims at shrinking the initial gap to this fraction of its current value
@@ -30,7 +33,7 @@ impl Default for SolverConfig {
     fn default() -> Self {
         SolverConfig {
             precision: 1e-3,
-            timeout: Duration::from_secs(60),
+            max_trials: 100_000,
             max_depth: 200,
             trial_gap_fraction: 0.5,
         }
@@ -50,10 +53,27 @@ pub struct Solution {
     pub trials: usize,
     /// Number of belief points in the upper bound.
     pub upper_points: usize,
-    /// Time spent.
+    /// Time spent (reported only; it never decides when the solver stops).
     pub elapsed: Duration,
-    /// Whether the target precision was reached (otherwise the time limit stopped it).
-    pub converged: bool,
+}
+
+/// The solver reached its trial limit before the gap at the initial belief closed to the
+/// target precision.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error(
+    "the offline solver did not converge in {trials} trials: the gap at the initial belief is \
+     {gap} (lower {lower}, upper {upper}), above the precision {precision}",
+    gap = upper - lower
+)]
+pub struct NotConverged {
+    /// Trials run (the limit).
+    pub trials: usize,
+    /// Lower bound at the initial belief.
+    pub lower: f64,
+    /// Upper bound at the initial belief.
+    pub upper: f64,
+    /// The precision asked for.
+    pub precision: f64,
 }
 
 struct Solver<'m, M: DiscreteModel + ?Sized> {
@@ -61,29 +81,39 @@ struct Solver<'m, M: DiscreteModel + ?Sized> {
     gamma: f64,
     alphas: AlphaSet,
     upper: SawtoothBound,
-    deadline: Instant,
     max_depth: usize,
     pruned_at: usize,
 }
 
 type Successors = Vec<(usize, f64, DiscreteBelief)>;
 
-/// Solves `model` from its initial belief.
-pub fn solve<M: DiscreteModel + ?Sized>(model: &M, config: &SolverConfig) -> Solution {
+/// Solves `model` from its initial belief to `config.precision`, or fails after
+/// `config.max_trials` trials.
+pub fn solve<M: DiscreteModel + ?Sized>(
+    model: &M,
+    config: &SolverConfig,
+) -> Result<Solution, NotConverged> {
     let start = Instant::now();
     let mut solver = Solver {
         model,
         gamma: model.discount(),
         alphas: AlphaSet::blind(model),
         upper: SawtoothBound::new(model),
-        deadline: start + config.timeout,
         max_depth: config.max_depth,
         pruned_at: model.num_actions(),
     };
     let root = DiscreteBelief::initial(model);
     let mut trials = 0;
     let (mut lower, mut upper) = solver.bounds(&root);
-    while upper - lower > config.precision && Instant::now() < solver.deadline {
+    while upper - lower > config.precision {
+        if trials >= config.max_trials {
+            return Err(NotConverged {
+                trials,
+                lower,
+                upper,
+                precision: config.precision,
+            });
+        }
         let eps = (config.trial_gap_fraction * (upper - lower)).max(config.precision);
         solver.trial(&root, 0, eps);
         trials += 1;
@@ -95,15 +125,14 @@ pub fn solve<M: DiscreteModel + ?Sized>(model: &M, config: &SolverConfig) -> Sol
         }
         (lower, upper) = solver.bounds(&root);
     }
-    Solution {
+    Ok(Solution {
         lower,
         upper,
         trials,
         upper_points: solver.upper.num_points(),
         elapsed: start.elapsed(),
-        converged: upper - lower <= config.precision,
         alphas: solver.alphas,
-    }
+    })
 }
 
 impl<M: DiscreteModel + ?Sized> Solver<'_, M> {
@@ -116,7 +145,7 @@ impl<M: DiscreteModel + ?Sized> Solver<'_, M> {
     fn trial(&mut self, b: &DiscreteBelief, depth: usize, eps: f64) {
         let (lo, up) = self.bounds(b);
         let threshold = eps * self.gamma.powi(-(depth as i32));
-        if up - lo <= threshold || depth >= self.max_depth || Instant::now() >= self.deadline {
+        if up - lo <= threshold || depth >= self.max_depth {
             return;
         }
         let successors: Vec<Successors> = (0..self.model.num_actions())
