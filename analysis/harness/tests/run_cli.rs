@@ -66,7 +66,7 @@ fn run_prints_the_result_and_writes_the_recording_and_plot() {
 
 #[test]
 fn bad_input_is_an_error_naming_the_value() {
-    let cases: [(&[&str], &str); 6] = [
+    let cases: [(&[&str], &str); 7] = [
         (
             &[
                 "run",
@@ -111,8 +111,22 @@ fn bad_input_is_an_error_naming_the_value() {
         ),
         (&["eval", "--task", "t1", "--seeds", "7..3"], "7..3"),
         (
-            &["eval", "--task", "t3", "--seeds", "0..2"],
-            "t3 is not implemented",
+            &["eval", "--task", "t4", "--seeds", "0..2"],
+            "t4 is not implemented",
+        ),
+        (
+            &[
+                "run",
+                "--task",
+                "t1",
+                "--approach",
+                "classical-bt",
+                "--seed",
+                "1",
+                "--policy-graph",
+                "plan.dot",
+            ],
+            "--policy-graph is for task t3",
         ),
     ];
     for (args, needle) in cases {
@@ -120,6 +134,33 @@ fn bad_input_is_an_error_naming_the_value() {
         assert!(!out.status.success(), "{args:?}");
         assert!(stderr(&out).contains(needle), "{args:?}: {}", stderr(&out));
     }
+}
+
+#[test]
+fn run_t3_prints_the_models_value_and_writes_the_policy_graph() {
+    let dot = scratch_path("run_cli_t3", "policy.dot");
+    let out = harness(&[
+        "run",
+        "--task",
+        "t3",
+        "--approach",
+        "structural-bt",
+        "--seed",
+        "1",
+        "--policy-graph",
+        dot.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let json = last_json(&out);
+    assert_eq!(json["success"], true, "{json}");
+    assert_eq!(json["metrics"]["declared_area"], "explore_b");
+    let value = json["metrics"]["model_value"].as_f64().unwrap();
+    assert!((value - 78.139).abs() < 1e-3, "{json}");
+    let graph = std::fs::read_to_string(&dot).unwrap();
+    assert!(
+        graph.starts_with("digraph") && graph.contains("declare_explore_b"),
+        "{graph}"
+    );
 }
 
 #[test]

@@ -19,7 +19,7 @@
 //!
 //! Executing the plan, the same in all three implementations: a move drives to the vantage
 //! point with task 1's path planning and following, then turns to face the area
-//! ([`Drive`]); a look summarizes the camera frames of the next whole look period
+//! ([`Drive`]); a look summarizes the camera frames from the next look period's start
 //! ([`Look`], which repeats the look when the camera drops out and fails after
 //! [`LOOK_PATIENCE`] dark frames); a declaration drives to the declared area's vantage
 //! point, looks to place the object ([`Look::object`]) and drives to it.
@@ -55,6 +55,13 @@ pub use crate::t1_navigation::domain::{SNAP_RINGS, grid, pursuit};
 pub const AREAS: [&str; 2] = ["explore_a", "explore_b"];
 /// Camera frames one look summarizes (one second at the camera's 10 Hz).
 pub const LOOK_FRAMES: usize = 10;
+/// Looks start on frames whose index since the start is a multiple of this: a period of
+/// [`LOOK_FRAMES`] and as many frames of slack, so that looks started a few control periods
+/// apart (as the three implementations start them) take the same frames.
+pub const LOOK_PERIOD: usize = 2 * LOOK_FRAMES;
+/// Camera frames a declaration takes to place the declared area's object before it drives
+/// to it (more than a look's: the camera's distance noise is a tenth of the distance).
+pub const PLACE_FRAMES: usize = 30;
 /// How far inside its door a vantage point lies, metres.
 pub const VANTAGE_DEPTH: f64 = 1.0;
 /// Cell size of the grid over which a vantage point's view distance is averaged, metres.
@@ -500,7 +507,7 @@ impl ContingentPlan {
                 .unwrap_or_default(),
             Operator::Declare(area) => vec![
                 Stage::Drive(area.clone()),
-                Stage::Look(area.clone()),
+                Stage::Place(area.clone()),
                 Stage::Approach(area.clone()),
             ],
         }
@@ -529,10 +536,24 @@ impl ContingentPlan {
 pub enum Stage {
     /// Drive to the area's vantage point and face the area.
     Drive(String),
-    /// Look into the area ([`Look`]).
+    /// Look into the area ([`Look`] of [`LOOK_FRAMES`]); its observation picks the branch.
     Look(String),
+    /// Place the area's object: a [`Look`] of [`PLACE_FRAMES`], whose observation is not
+    /// used.
+    Place(String),
     /// Drive to the object the last look into the area placed.
     Approach(String),
+}
+
+impl Stage {
+    /// The frames of a look or place stage, `None` for a drive.
+    pub fn frames(&self) -> Option<usize> {
+        match self {
+            Stage::Look(_) => Some(LOOK_FRAMES),
+            Stage::Place(_) => Some(PLACE_FRAMES),
+            Stage::Drive(_) | Stage::Approach(_) => None,
+        }
+    }
 }
 
 /// The event an implementation logs (stream `operator`) when an operator of the plan ends:
@@ -613,9 +634,9 @@ pub enum LookStatus {
     Failed(String),
 }
 
-/// One look from a vantage point: [`LOOK_FRAMES`] consecutive valid camera frames, starting
-/// at the first frame of a whole look period (a frame whose index since the start is a
-/// multiple of [`LOOK_FRAMES`]), summarized into an observation as the model has it (more
+/// One look from a vantage point: a number of consecutive valid camera frames
+/// ([`LOOK_FRAMES`] for the plan's look), starting at the first frame of a look period
+/// ([`LOOK_PERIOD`]); summarized into an observation as the model has it (more
 /// `target` labels than `decoy` labels, fewer, or as many). The detections that fall inside
 /// the viewed area place its object ([`Look::object`]). A dark frame (a camera dropout)
 /// discards the frames taken and starts the look again; after [`LOOK_PATIENCE`] dark frames
@@ -624,6 +645,7 @@ pub enum LookStatus {
 pub struct Look {
     area: sim::Area,
     camera_rate: f64,
+    length: usize,
     look_alike: [String; 2],
     unknown: String,
     last_stamp: Option<f64>,
@@ -634,12 +656,14 @@ pub struct Look {
 }
 
 impl Look {
-    /// A look into `area` of `map`, with the camera's labels and rate (frames per second).
+    /// A look of `length` frames into `area` of `map`, with the camera's labels and rate
+    /// (frames per second).
     pub fn new(
         map: &KnownMap,
         area: &str,
         camera: &CameraParams,
         camera_rate: f64,
+        length: usize,
     ) -> Result<Look, DomainError> {
         let area = map
             .areas
@@ -650,6 +674,7 @@ impl Look {
         Ok(Look {
             area,
             camera_rate,
+            length,
             look_alike: camera.look_alike.clone(),
             unknown: camera.unknown_label.clone(),
             last_stamp: None,
@@ -660,11 +685,13 @@ impl Look {
         })
     }
 
-    /// Takes one camera frame, seen from the pose estimate `pose`; a frame seen before is
-    /// ignored.
+    /// Takes one camera frame, seen from the pose estimate `pose`; a frame seen before (the
+    /// same stamp) only repeats the status.
     pub fn add(&mut self, pose: &Pose2, frame: &Detections) -> LookStatus {
         if self.last_stamp == Some(frame.stamp) {
-            return LookStatus::Looking;
+            return self
+                .observation()
+                .map_or(LookStatus::Looking, LookStatus::Observed);
         }
         self.last_stamp = Some(frame.stamp);
         if !frame.valid {
@@ -682,7 +709,7 @@ impl Look {
         }
         self.dark = 0;
         let index = (frame.stamp * self.camera_rate).round() as i64;
-        if self.frames == 0 && index % LOOK_FRAMES as i64 != 0 {
+        if self.frames == 0 && index % LOOK_PERIOD as i64 != 0 {
             return LookStatus::Looking;
         }
         for d in &frame.items {
@@ -706,7 +733,7 @@ impl Look {
 
     /// The look's observation once it is complete.
     pub fn observation(&self) -> Option<&'static str> {
-        (self.frames >= LOOK_FRAMES).then(|| match self.balance.cmp(&0) {
+        (self.frames >= self.length).then(|| match self.balance.cmp(&0) {
             std::cmp::Ordering::Greater => OBSERVATIONS[1],
             std::cmp::Ordering::Less => OBSERVATIONS[2],
             std::cmp::Ordering::Equal => OBSERVATIONS[3],
@@ -781,6 +808,134 @@ mod tests {
         assert!((p[0] - expected).abs() < 1e-12, "{p:?} vs {expected}");
         assert!((p[0] - 0.533_356).abs() < 1e-6);
         assert!((p.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_models_look_at_explore_a_matches_the_hand_computation() {
+        // At explore_a's view distance d, by the camera's linear interpolation between 1.5 m
+        // and the 6 m range: detection, recognition and confusion per frame.
+        let m = model();
+        let d = m.vantages[0].view_distance;
+        let t = (d - 1.5) / 4.5;
+        let seen = 0.95 + (0.3 - 0.95) * t;
+        let (r, c, f) = (0.95 + (0.6 - 0.95) * t, 0.05 + (0.3 - 0.05) * t, 0.01);
+        // The viewed object is the target: labelled `target` (+1), `decoy` (-1) or nothing
+        // (0), and a spurious `target` (+1) with probability f; over ten frames, the count
+        // of each of the six outcomes is multinomial.
+        let object = [(1, seen * (1.0 - c) * r), (-1, seen * c)];
+        let object = [object[0], object[1], (0, 1.0 - object[0].1 - object[1].1)];
+        let outcomes: Vec<(i64, f64)> = object
+            .iter()
+            .flat_map(|&(k, p)| [(k, p * (1.0 - f)), (k + 1, p * f)])
+            .collect();
+        let factorial = |n: usize| (1..=n).map(|i| i as f64).product::<f64>();
+        let mut p_target = 0.0;
+        let mut counts = [0usize; 6];
+        loop {
+            if counts.iter().sum::<usize>() == LOOK_FRAMES {
+                let balance: i64 = counts
+                    .iter()
+                    .zip(&outcomes)
+                    .map(|(&n, o)| n as i64 * o.0)
+                    .sum();
+                if balance > 0 {
+                    let ways = counts
+                        .iter()
+                        .fold(factorial(LOOK_FRAMES), |w, &n| w / factorial(n));
+                    p_target += counts
+                        .iter()
+                        .zip(&outcomes)
+                        .fold(ways, |p, (&n, o)| p * o.1.powi(n as i32));
+                }
+            }
+            let Some(i) = (0..6).find(|&i| counts[i] < LOOK_FRAMES) else {
+                break;
+            };
+            counts[i] += 1;
+            counts[..i].iter_mut().for_each(|n| *n = 0);
+        }
+        let t = &m.table;
+        let look = (0..t.num_actions())
+            .find(|&a| t.action_name(a) == "look")
+            .unwrap();
+        // At explore_a's vantage point, the target in explore_a.
+        let at_a = state(1, 0);
+        let target = OBSERVATIONS.iter().position(|o| *o == "target").unwrap();
+        assert!(
+            (t.observation(look, at_a, target) - p_target).abs() < 1e-9,
+            "{} vs {p_target}",
+            t.observation(look, at_a, target)
+        );
+        assert!((p_target - 0.8763).abs() < 1e-4, "{p_target}");
+    }
+
+    fn frame(stamp: f64, labels: &[&str]) -> Detections {
+        Detections {
+            stamp,
+            valid: true,
+            items: labels
+                .iter()
+                .map(|l| sim::Detection {
+                    label: (*l).to_owned(),
+                    bearing: 0.0,
+                    distance: 3.0,
+                })
+                .collect(),
+        }
+    }
+
+    #[test]
+    fn a_look_starts_on_its_period_counts_labels_and_repeats_after_a_dropout() {
+        let camera = ModelParams::default().camera;
+        let mut look = Look::new(&map(), "explore_a", &camera, 10.0, LOOK_FRAMES).unwrap();
+        // At the vantage point facing north: objects 3 m ahead lie in explore_a.
+        let pose = Pose2::new(3.5, 9.5, std::f64::consts::FRAC_PI_2);
+        assert_eq!(
+            look.add(&pose, &frame(1.0, &["target"])),
+            LookStatus::Looking
+        );
+        assert_eq!(look.observation(), None, "frame 10 is not a period's start");
+        let mut status = LookStatus::Looking;
+        for i in 20..30 {
+            let labels: &[&str] = if i < 23 { &["decoy"] } else { &["target"] };
+            status = look.add(&pose, &frame(i as f64 / 10.0, labels));
+            // A frame seen twice counts once.
+            assert_eq!(look.add(&pose, &frame(i as f64 / 10.0, labels)), status);
+        }
+        assert_eq!(
+            status,
+            LookStatus::Observed("target"),
+            "7 targets, 3 decoys"
+        );
+        let object = look.object().unwrap();
+        assert!((object - Point2::new(3.5, 12.5)).norm() < 1e-9, "{object}");
+
+        let mut look = Look::new(&map(), "explore_a", &camera, 10.0, LOOK_FRAMES).unwrap();
+        for i in 0..5 {
+            look.add(&pose, &frame(i as f64 / 10.0, &["target"]));
+        }
+        let dark = |stamp| Detections {
+            stamp,
+            valid: false,
+            items: Vec::new(),
+        };
+        assert_eq!(look.add(&pose, &dark(0.5)), LookStatus::Looking);
+        for i in 6..30 {
+            let status = look.add(&pose, &frame(i as f64 / 10.0, &["decoy"]));
+            assert_eq!(
+                status == LookStatus::Observed("decoy"),
+                i == 29,
+                "frame {i}"
+            );
+        }
+        let mut look = Look::new(&map(), "explore_a", &camera, 10.0, LOOK_FRAMES).unwrap();
+        for i in 0..LOOK_PATIENCE {
+            let status = look.add(&pose, &dark(i as f64 / 10.0));
+            assert_eq!(
+                matches!(status, LookStatus::Failed(_)),
+                i + 1 == LOOK_PATIENCE
+            );
+        }
     }
 
     #[test]

@@ -12,9 +12,15 @@
 //! - Success: the implementation declares the area holding the target and ends its run
 //!   with its true centre within [`REACH`] of the target, no collision, within
 //!   [`TIME_LIMIT`]. Ending at the decoy or declaring the other area is a failure.
-//! - Metrics: the declared and the true area, and the final distance to the target.
+//! - Metrics: the declared and the true area, the final distance to the target, and the
+//!   model's value at the initial belief with its solution's figures
+//!   ([`domain::ContingentPlan::metrics`], solved from the knowledge as the implementations
+//!   solve it).
 
+pub mod classical_bt;
 pub mod domain;
+pub mod structural_bt;
+pub mod topic_service;
 
 use nalgebra::Point2;
 use rand::RngExt;
@@ -23,12 +29,13 @@ use sim::{Sim, World, streams};
 
 use crate::interface::Claim;
 use crate::scenario::{Judgement, Scenario, SetupError};
-use domain::AREAS;
+use domain::{AREAS, ContingentPlan};
 
 /// The robot has reached an object when its true centre comes this close, metres.
 pub const REACH: f64 = 0.6;
-/// The episode's time limit, simulated seconds.
-pub const TIME_LIMIT: f64 = 300.0;
+/// The episode's time limit, simulated seconds: twice the longest episode of a pilot (61.3
+/// s, structural-bt and topic-service over seeds 0..250).
+pub const TIME_LIMIT: f64 = 120.0;
 
 /// The task-3 episode of one seed.
 #[derive(Debug)]
@@ -123,14 +130,21 @@ impl Scenario for Exploration {
             Some(Claim::Area(_)) => None,
             Some(other) => Some(format!("claimed {other:?} instead of an area")),
         };
-        Judgement {
-            reason,
-            metrics: json!({
-                "declared_area": declared,
-                "target_area": self.target_area,
-                "final_distance_to_target": to_target,
-            }),
+        let mut metrics = json!({
+            "declared_area": declared,
+            "target_area": self.target_area,
+            "final_distance_to_target": to_target,
+        });
+        let knowledge = self.knowledge();
+        match ContingentPlan::solve(&knowledge.map, &knowledge.params.camera) {
+            Ok(plan) => {
+                if let (Some(m), Some(p)) = (metrics.as_object_mut(), plan.metrics().as_object()) {
+                    m.extend(p.clone());
+                }
+            }
+            Err(e) => metrics["model_error"] = json!(e.to_string()),
         }
+        Judgement { reason, metrics }
     }
 }
 

@@ -1,7 +1,8 @@
 //! `harness run`: one episode of a task with one approach; prints a summary line, then the
 //! result as one JSON object on the last line (a failed episode is a result, not an error:
 //! the exit code is non-zero only when the episode could not be run). `--record` writes the MCAP recording and
-//! `--plot` the episode's plot; each file appears complete or not at all.
+//! `--plot` the episode's plot, and for task 3 `--policy-graph` its contingent plan in DOT;
+//! each file appears complete or not at all.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -38,6 +39,9 @@ pub struct RunArgs {
     /// Draw the episode (map, path, targets) here, PNG or SVG by the extension.
     #[arg(long, value_name = "FILE.png")]
     pub plot: Option<PathBuf>,
+    /// Task 3 only: write the policy graph its implementations execute here, in DOT.
+    #[arg(long, value_name = "FILE.dot")]
+    pub policy_graph: Option<PathBuf>,
 }
 
 /// A file written under a temporary name next to its destination and renamed into place
@@ -88,6 +92,13 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     {
         bail!("the plot {} must end in .png or .svg", plot.display());
     }
+    if args.policy_graph.is_some() && args.task != Task::T3 {
+        bail!(
+            "--policy-graph is for task t3 (the offline plan), not {}",
+            args.task
+        );
+    }
+    let policy_graph = args.policy_graph.as_deref().map(Output::new).transpose()?;
     let record = args.record.as_deref().map(Output::new).transpose()?;
     let plot = args.plot.as_deref().map(Output::new).transpose()?;
     let options = RunOptions {
@@ -116,6 +127,16 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
             if result.success { "success" } else { "failure" }
         );
         sim::plot::plot(&result.world, Some(trace), &title, &output.partial)?;
+        output.commit()?;
+    }
+    if let Some(output) = &policy_graph {
+        let knowledge = tasks::scenario(args.task, args.seed)?.knowledge();
+        let plan = tasks::t3_exploration::domain::ContingentPlan::solve(
+            &knowledge.map,
+            &knowledge.params.camera,
+        )?;
+        std::fs::write(&output.partial, plan.graph.to_dot())
+            .with_context(|| format!("cannot write {}", output.path.display()))?;
         output.commit()?;
     }
     println!(

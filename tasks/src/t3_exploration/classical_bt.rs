@@ -1,0 +1,333 @@
+//! Task 3 in the classical behavior-tree framework: one tree of stock nodes
+//! (`classical_bt.xml`) that solves the policy graph once, then, in a loop, dispatches the
+//! current node's operator with a Switch on its name in the blackboard entry `operator`
+//! (drive to a vantage point; look; declare: drive, place the object, approach it) and moves
+//! to the next node on the observation; the loop ends when the operator is `done`.
+//! Task-written leaves exchange the node, its operator, the robot's location and the last
+//! observation on the blackboard; a failing leaf leaves its reason in the entry `error`.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+use std::time::Duration;
+
+use classical_bt::{
+    BtError, Clock, Factory, ManualClock, StatefulAction, Status, TickCtx, Tree, input_port,
+    input_port_of, output_port,
+};
+use planning::skills::path_following::PursuitParams;
+use planning::solvers::grid::OccupancyGrid;
+use serde_json::json;
+use sim::{KnownMap, ModelParams, Twist};
+
+use super::domain::{self, ContingentPlan, Drive, DriveStatus, Look, LookStatus, Operator};
+use crate::interface::{Claim, EventLog, Implementation, Knowledge, Progress, Robot};
+
+/// The tree, in BehaviorTree.CPP v4 XML.
+const TREE: &str = include_str!("classical_bt.xml");
+
+/// The operator entry's value once the plan is complete.
+const DONE: &str = "done";
+
+/// Fails the leaf with `reason`, left in the blackboard entry `error`.
+fn fail(ctx: &mut TickCtx<'_>, reason: String) -> Result<Status, BtError> {
+    let written = ctx.blackboard().set("error", reason);
+    written.map_err(|kind| ctx.error(kind))?;
+    Ok(Status::Failure)
+}
+
+/// What the leaves share: the policy once solved, and the last look taken.
+#[derive(Default)]
+struct Shared {
+    plan: Option<ContingentPlan>,
+    look: Option<Look>,
+}
+
+/// Writes `node`'s operator and location to the blackboard.
+fn enter(ctx: &mut TickCtx<'_>, plan: &ContingentPlan, node: usize) -> Result<(), BtError> {
+    ctx.set_output("node", node)?;
+    ctx.set_output("operator", plan.operator(node).name())?;
+    ctx.set_output("location", plan.location(node).unwrap_or("").to_owned())
+}
+
+/// `DriveTo` (a vantage point) and `Approach` (the object the last look placed; writes the
+/// area to `{declared}` on arrival).
+struct DriveLeaf {
+    robot: Robot,
+    grid: Rc<OccupancyGrid>,
+    pursuit: PursuitParams,
+    shared: Rc<RefCell<Shared>>,
+    approach: bool,
+    drive: Option<Drive>,
+}
+
+impl DriveLeaf {
+    fn drive(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
+        let Some(drive) = &mut self.drive else {
+            return fail(ctx, "no drive in progress".to_owned());
+        };
+        let mut robot = self.robot.borrow_mut();
+        match drive.step(&robot.pose().pose) {
+            DriveStatus::Driving(cmd) => {
+                robot.command(Twist::new(cmd.linear, cmd.angular));
+                Ok(Status::Running)
+            }
+            DriveStatus::Arrived => {
+                robot.command(Twist::default());
+                drop(robot);
+                if self.approach {
+                    let area: String = ctx.input("area")?;
+                    ctx.set_output("declared", area)?;
+                }
+                Ok(Status::Success)
+            }
+        }
+    }
+}
+
+impl StatefulAction for DriveLeaf {
+    fn on_start(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
+        let area: String = ctx.input("area")?;
+        let here = self.robot.borrow().pose().pose.position;
+        let shared = self.shared.borrow();
+        let goal = match (&shared.plan, self.approach) {
+            (Some(plan), false) => {
+                let v = plan.vantage(&area);
+                Ok((v.position, Some(v.heading)))
+            }
+            (_, true) => shared
+                .look
+                .as_ref()
+                .and_then(Look::object)
+                .map(|p| (p, None))
+                .ok_or_else(|| format!("the look into {area} saw no object to approach")),
+            (None, false) => Err("no plan yet".to_owned()),
+        };
+        let drive = goal.and_then(|(to, h)| Drive::new(&self.grid, here, to, h, self.pursuit));
+        drop(shared);
+        match drive {
+            Ok(drive) => self.drive = Some(drive),
+            Err(reason) => return fail(ctx, reason),
+        }
+        self.drive(ctx)
+    }
+
+    fn on_running(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
+        self.drive(ctx)
+    }
+
+    fn on_halted(&mut self, _: &mut TickCtx<'_>) {
+        self.robot.borrow_mut().command(Twist::default());
+    }
+}
+
+/// `LookInto` (the plan's look, writing its observation) and `PlaceObject` (a
+/// declaration's longer look that places the object): hold still while a look into
+/// `{area}` takes its frames.
+struct LookLeaf {
+    frames: usize,
+    robot: Robot,
+    map: KnownMap,
+    params: ModelParams,
+    shared: Rc<RefCell<Shared>>,
+}
+
+impl LookLeaf {
+    fn look(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
+        let mut robot = self.robot.borrow_mut();
+        robot.command(Twist::default());
+        let (pose, frame) = (robot.pose().pose, robot.detections().clone());
+        drop(robot);
+        let status = match &mut self.shared.borrow_mut().look {
+            Some(look) => look.add(&pose, &frame),
+            None => LookStatus::Failed("no look in progress".to_owned()),
+        };
+        match status {
+            LookStatus::Looking => Ok(Status::Running),
+            LookStatus::Observed(z) => {
+                if self.frames == domain::LOOK_FRAMES {
+                    ctx.set_output("observation", z.to_owned())?;
+                }
+                Ok(Status::Success)
+            }
+            LookStatus::Failed(reason) => fail(ctx, reason),
+        }
+    }
+}
+
+impl StatefulAction for LookLeaf {
+    fn on_start(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
+        let area: String = ctx.input("area")?;
+        match Look::new(
+            &self.map,
+            &area,
+            &self.params.camera,
+            self.params.rates.camera,
+            self.frames,
+        ) {
+            Ok(look) => self.shared.borrow_mut().look = Some(look),
+            Err(e) => return fail(ctx, e.to_string()),
+        }
+        self.look(ctx)
+    }
+
+    fn on_running(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
+        self.look(ctx)
+    }
+
+    fn on_halted(&mut self, _: &mut TickCtx<'_>) {}
+}
+
+/// The implementation: the tree, ticked once per control period on simulated time.
+pub struct ClassicalBt {
+    tree: Tree,
+    clock: ManualClock,
+    robot: Robot,
+}
+
+impl std::fmt::Debug for ClassicalBt {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ClassicalBt")
+            .field("status", &self.tree.status())
+            .finish_non_exhaustive()
+    }
+}
+
+impl ClassicalBt {
+    /// Registers the leaves and builds the tree; its status changes go to `log`.
+    pub fn new(knowledge: &Knowledge, robot: Robot, log: EventLog) -> Result<Self, String> {
+        let grid = Rc::new(
+            domain::grid(&knowledge.map, knowledge.params.robot.radius)
+                .map_err(|e| e.to_string())?,
+        );
+        let pursuit = domain::pursuit(&knowledge.params);
+        let shared = Rc::new(RefCell::new(Shared::default()));
+        let clock = ManualClock::new();
+        let mut factory = Factory::new();
+        factory.set_clock(Rc::new(clock.clone()));
+        let entering = || {
+            vec![
+                output_port::<usize>("node"),
+                output_port::<String>("operator"),
+                output_port::<String>("location"),
+            ]
+        };
+
+        let (s, l) = (shared.clone(), log.clone());
+        let (map, params) = (knowledge.map.clone(), knowledge.params.clone());
+        factory.register_simple_action("SolvePolicy", entering(), move |ctx| {
+            match ContingentPlan::solve(&map, &params.camera) {
+                Ok(plan) => {
+                    l.push("plan", plan.plan_event());
+                    enter(ctx, &plan, plan.graph.start())?;
+                    s.borrow_mut().plan = Some(plan);
+                    Ok(Status::Success)
+                }
+                Err(e) => fail(ctx, e.to_string()),
+            }
+        });
+        let (s, l) = (shared.clone(), log.clone());
+        let mut ports = entering();
+        ports.push(input_port_of::<usize>("node"));
+        ports.push(input_port_of::<String>("observation"));
+        factory.register_simple_action("NextOperator", ports, move |ctx| {
+            let node: usize = ctx.input("node")?;
+            let shared = s.borrow();
+            let Some(plan) = &shared.plan else {
+                return fail(ctx, "no plan yet".to_owned());
+            };
+            let operator = plan.operator(node);
+            let observation = match operator {
+                Operator::Look => Some(ctx.input::<String>("observation")?),
+                _ => None,
+            };
+            l.push(
+                "operator",
+                domain::operator_event(node, operator, observation.as_deref()),
+            );
+            if let Operator::Declare(_) = operator {
+                ctx.set_output("operator", DONE.to_owned())?;
+                return Ok(Status::Success);
+            }
+            let z = observation.as_deref().unwrap_or(domain::OBSERVATIONS[0]);
+            match plan.next(node, z) {
+                Some(next) => {
+                    enter(ctx, plan, next)?;
+                    Ok(Status::Success)
+                }
+                None => fail(
+                    ctx,
+                    format!("the plan has no branch after {} on {z}", operator.name()),
+                ),
+            }
+        });
+        for (id, approach) in [("DriveTo", false), ("Approach", true)] {
+            let mut ports = vec![input_port::<String>("area")];
+            if approach {
+                ports.push(output_port::<String>("declared"));
+            }
+            let (r, g, s) = (robot.clone(), grid.clone(), shared.clone());
+            factory.register_stateful_action(id, ports, move || DriveLeaf {
+                robot: r.clone(),
+                grid: g.clone(),
+                pursuit,
+                shared: s.clone(),
+                approach,
+                drive: None,
+            });
+        }
+        for (id, frames) in [
+            ("LookInto", domain::LOOK_FRAMES),
+            ("PlaceObject", domain::PLACE_FRAMES),
+        ] {
+            let mut ports = vec![input_port::<String>("area")];
+            if frames == domain::LOOK_FRAMES {
+                ports.push(output_port::<String>("observation"));
+            }
+            let (r, s) = (robot.clone(), shared.clone());
+            let (map, params) = (knowledge.map.clone(), knowledge.params.clone());
+            factory.register_stateful_action(id, ports, move || LookLeaf {
+                frames,
+                robot: r.clone(),
+                map: map.clone(),
+                params: params.clone(),
+                shared: s.clone(),
+            });
+        }
+
+        let mut tree = factory
+            .build_from_xml(TREE, "t3_exploration/classical_bt.xml")
+            .map_err(|e| e.to_string())?;
+        tree.set_observer(move |change| {
+            log.push(
+                "bt",
+                json!({
+                    "path": change.path,
+                    "from": change.previous.to_string(),
+                    "to": change.current.to_string(),
+                }),
+            )
+        });
+        Ok(ClassicalBt { tree, clock, robot })
+    }
+}
+
+impl Implementation for ClassicalBt {
+    fn step(&mut self) -> Progress {
+        let now = Duration::from_secs_f64(self.robot.borrow().time());
+        self.clock.advance(now.saturating_sub(self.clock.now()));
+        match self.tree.tick_once() {
+            Ok(Status::Success) => match self.tree.blackboard().get::<String>("declared") {
+                Ok(area) => Progress::Finished(Claim::Area(area)),
+                Err(e) => Progress::Failed(format!("the plan ended without a declaration: {e}")),
+            },
+            Ok(Status::Failure) => Progress::Failed(
+                self.tree
+                    .blackboard()
+                    .get::<String>("error")
+                    .unwrap_or_else(|_| "the tree failed".to_owned()),
+            ),
+            Ok(_) => Progress::Running,
+            Err(e) => Progress::Failed(e.to_string()),
+        }
+    }
+}

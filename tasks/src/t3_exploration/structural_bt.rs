@@ -1,0 +1,420 @@
+//! Task 3 in Structural-BT: the offline probabilistic paradigm, an S-P structure (the
+//! model generator senses the exploration POMDP from the map and the camera's parameters,
+//! the offline planner solves it to the policy graph) feeding a P-A/S structure that
+//! executes the contingent plan with acting children (driving; holding still for a look's
+//! frames, or a declaration's placing of the object) and a sensing child (summarizing the frames into the observation that picks the
+//! branch). The policy graph is executed as a [`Plan`] directly, each of its operators as
+//! its [`Stage`]s. The task writes only the sensors, the planner and the actors.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+use std::time::Duration;
+
+use classical_bt::{Clock, Factory, ManualClock, NodeSpec, Status, Tree, TreeDocument};
+use planning::skills::path_following::PursuitParams;
+use planning::solvers::grid::OccupancyGrid;
+use serde_json::json;
+use sim::{KnownMap, ModelParams, Twist};
+use structural_bt::compose::{handling, plan_act_sense, sense_plan};
+use structural_bt::paradigms::offline_probabilistic;
+use structural_bt::{Act, Actor, Framework, Next, Plan, Planner, Sensor};
+
+use super::domain::{
+    self, ContingentPlan, Drive, DriveStatus, ExplorationModel, Look, LookStatus, Operator, Stage,
+};
+use crate::interface::{Claim, EventLog, Implementation, Knowledge, Progress, Robot};
+
+/// One operator of the executed plan: a stage of the policy graph's node `node`, or the
+/// summary of its look (`summary`); `ends` is the graph's operator this one completes.
+#[derive(Clone, Debug)]
+struct Op {
+    node: usize,
+    stage: Stage,
+    summary: bool,
+    ends: Option<Operator>,
+}
+
+impl structural_bt::Operator for Op {
+    fn name(&self) -> &str {
+        match (&self.stage, self.summary) {
+            (_, true) => "look",
+            (Stage::Drive(_), _) => "drive",
+            (Stage::Look(_) | Stage::Place(_), _) => "capture",
+            (Stage::Approach(_), _) => "approach",
+        }
+    }
+}
+
+/// The policy graph as the P-A/S structure executes it: a step is a node of the graph and
+/// the index of its operator's stage being executed (a look's capture, then its summary).
+struct Policy {
+    plan: ContingentPlan,
+    ops: Vec<Vec<Op>>,
+}
+
+impl Policy {
+    fn new(plan: ContingentPlan) -> Policy {
+        let ops = (0..plan.graph.nodes().len())
+            .map(|node| {
+                let mut ops = Vec::new();
+                for stage in plan.stages(node) {
+                    let look = matches!(stage, Stage::Look(_));
+                    let op = |summary| Op {
+                        node,
+                        stage: stage.clone(),
+                        summary,
+                        ends: None,
+                    };
+                    ops.push(op(false));
+                    if look {
+                        ops.push(op(true));
+                    }
+                }
+                if let Some(last) = ops.last_mut() {
+                    last.ends = Some(plan.operator(node).clone());
+                }
+                ops
+            })
+            .collect();
+        Policy { plan, ops }
+    }
+}
+
+impl Plan for Policy {
+    type Operator = Op;
+    type Observation = String;
+    type Step = (usize, usize);
+
+    fn start(&self) -> Option<(usize, usize)> {
+        Some((self.plan.graph.start(), 0))
+    }
+
+    fn operator(&self, &(node, at): &(usize, usize)) -> Option<&Op> {
+        self.ops.get(node)?.get(at)
+    }
+
+    fn operator_name<'a>(&'a self, operator: &'a Op) -> &'a str {
+        structural_bt::Operator::name(operator)
+    }
+
+    fn next(
+        &self,
+        &(node, at): &(usize, usize),
+        observation: Option<&String>,
+    ) -> Next<(usize, usize)> {
+        if at + 1 < self.ops[node].len() {
+            return Next::Step((node, at + 1));
+        }
+        let next = match self.plan.operator(node) {
+            Operator::Declare(_) => return Next::Done,
+            Operator::Look => observation.and_then(|z| self.plan.next(node, z)),
+            Operator::GoTo(_) => self.plan.next(node, domain::OBSERVATIONS[0]),
+        };
+        next.map_or(Next::NoBranch, |n| Next::Step((n, 0)))
+    }
+}
+
+/// Generates the planning problem: the exploration POMDP from the known map and the
+/// camera's parameters.
+struct ModelGenerator {
+    map: KnownMap,
+    params: ModelParams,
+}
+
+impl Sensor for ModelGenerator {
+    type Input = ();
+    type Output = ExplorationModel;
+
+    fn sense(&mut self, _: &()) -> Result<ExplorationModel, String> {
+        ExplorationModel::build(&self.map, &self.params.camera).map_err(|e| e.to_string())
+    }
+}
+
+/// Solves the model offline to its policy graph.
+struct OfflinePlanner {
+    log: EventLog,
+}
+
+impl Planner for OfflinePlanner {
+    type Problem = ExplorationModel;
+    type Plan = Policy;
+
+    fn plan(&mut self, model: &ExplorationModel) -> Result<Policy, String> {
+        let plan = ContingentPlan::of(model.clone()).map_err(|e| e.to_string())?;
+        self.log.push("plan", plan.plan_event());
+        Ok(Policy::new(plan))
+    }
+}
+
+/// What the actors and the sensor share: the look in progress or last taken, and the
+/// claimed area once the object is reached.
+#[derive(Default)]
+struct Shared {
+    look: Option<Look>,
+    claim: Option<String>,
+}
+
+/// Drives: to a vantage point (`drive`), or to the object the last look placed
+/// (`approach`, which ends the run's declaration).
+struct Navigator {
+    robot: Robot,
+    grid: Rc<OccupancyGrid>,
+    pursuit: PursuitParams,
+    vantages: Vec<domain::Vantage>,
+    shared: Rc<RefCell<Shared>>,
+    log: EventLog,
+    drive: Option<Drive>,
+}
+
+impl Actor for Navigator {
+    type Operator = Op;
+
+    fn start(&mut self, op: &Op) -> Act {
+        let here = self.robot.borrow().pose().pose.position;
+        let goal = match &op.stage {
+            Stage::Drive(area) => self
+                .vantages
+                .iter()
+                .find(|v| &v.area == area)
+                .map(|v| (v.position, Some(v.heading)))
+                .ok_or_else(|| format!("no vantage point of {area}")),
+            Stage::Approach(area) => self
+                .shared
+                .borrow()
+                .look
+                .as_ref()
+                .and_then(Look::object)
+                .map(|p| (p, None))
+                .ok_or_else(|| format!("the look into {area} saw no object to approach")),
+            Stage::Look(_) | Stage::Place(_) => Err("a look is not a drive".to_owned()),
+        };
+        let drive =
+            goal.and_then(|(to, heading)| Drive::new(&self.grid, here, to, heading, self.pursuit));
+        match drive {
+            Ok(drive) => self.drive = Some(drive),
+            Err(reason) => return Act::Failure(reason),
+        }
+        self.resume(op)
+    }
+
+    fn resume(&mut self, op: &Op) -> Act {
+        let Some(drive) = &mut self.drive else {
+            return Act::Failure("no drive in progress".to_owned());
+        };
+        let mut robot = self.robot.borrow_mut();
+        match drive.step(&robot.pose().pose) {
+            DriveStatus::Driving(cmd) => {
+                robot.command(Twist::new(cmd.linear, cmd.angular));
+                Act::Running
+            }
+            DriveStatus::Arrived => {
+                robot.command(Twist::default());
+                if let Some(ended) = &op.ends {
+                    self.log
+                        .push("operator", domain::operator_event(op.node, ended, None));
+                }
+                if let (Stage::Approach(area), Some(_)) = (&op.stage, &op.ends) {
+                    self.shared.borrow_mut().claim = Some(area.clone());
+                }
+                Act::Success
+            }
+        }
+    }
+
+    fn halt(&mut self) {
+        self.robot.borrow_mut().command(Twist::default());
+    }
+}
+
+/// Holds the robot still while a look takes its camera frames (`capture`).
+struct FrameCapture {
+    robot: Robot,
+    map: KnownMap,
+    params: ModelParams,
+    shared: Rc<RefCell<Shared>>,
+}
+
+impl Actor for FrameCapture {
+    type Operator = Op;
+
+    fn start(&mut self, op: &Op) -> Act {
+        let (Stage::Look(area) | Stage::Place(area), Some(frames)) = (&op.stage, op.stage.frames())
+        else {
+            return Act::Failure("a capture needs an area to look into".to_owned());
+        };
+        let camera = &self.params.camera;
+        match Look::new(&self.map, area, camera, self.params.rates.camera, frames) {
+            Ok(look) => self.shared.borrow_mut().look = Some(look),
+            Err(e) => return Act::Failure(e.to_string()),
+        }
+        self.resume(op)
+    }
+
+    fn resume(&mut self, _: &Op) -> Act {
+        let mut robot = self.robot.borrow_mut();
+        robot.command(Twist::default());
+        let (pose, frame) = (robot.pose().pose, robot.detections().clone());
+        let mut shared = self.shared.borrow_mut();
+        let Some(look) = &mut shared.look else {
+            return Act::Failure("no look in progress".to_owned());
+        };
+        match look.add(&pose, &frame) {
+            LookStatus::Looking => Act::Running,
+            LookStatus::Observed(_) => Act::Success,
+            LookStatus::Failed(reason) => Act::Failure(reason),
+        }
+    }
+}
+
+/// Formulates the look's observation from the frames it took (`look`).
+struct LookSummary {
+    shared: Rc<RefCell<Shared>>,
+    log: EventLog,
+}
+
+impl Sensor for LookSummary {
+    type Input = Op;
+    type Output = String;
+
+    fn sense(&mut self, op: &Op) -> Result<String, String> {
+        let shared = self.shared.borrow();
+        let z = shared
+            .look
+            .as_ref()
+            .and_then(Look::observation)
+            .ok_or("no complete look to summarize")?;
+        if let Some(ended) = &op.ends {
+            self.log
+                .push("operator", domain::operator_event(op.node, ended, Some(z)));
+        }
+        Ok(z.to_owned())
+    }
+}
+
+/// The implementation: the composed tree, ticked once per control period on simulated
+/// time.
+pub struct StructuralBt {
+    tree: Tree,
+    clock: ManualClock,
+    robot: Robot,
+    shared: Rc<RefCell<Shared>>,
+    failure: Rc<RefCell<Option<String>>>,
+}
+
+impl std::fmt::Debug for StructuralBt {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("StructuralBt")
+            .field("claim", &self.shared.borrow().claim)
+            .finish_non_exhaustive()
+    }
+}
+
+impl StructuralBt {
+    /// Registers the task's sensors, planner and actors, composes the offline probabilistic
+    /// paradigm and builds the tree; its status changes go to `log`.
+    pub fn new(knowledge: &Knowledge, robot: Robot, log: EventLog) -> Result<Self, String> {
+        let grid = Rc::new(
+            domain::grid(&knowledge.map, knowledge.params.robot.radius)
+                .map_err(|e| e.to_string())?,
+        );
+        let vantages = ExplorationModel::build(&knowledge.map, &knowledge.params.camera)
+            .map_err(|e| e.to_string())?
+            .vantages;
+        let pursuit = domain::pursuit(&knowledge.params);
+        let shared = Rc::new(RefCell::new(Shared::default()));
+        let failure = Rc::new(RefCell::new(None));
+        let clock = ManualClock::new();
+        let mut factory = Factory::new();
+        factory.set_clock(Rc::new(clock.clone()));
+        let mut framework = Framework::with_factory(factory);
+        let (map, params) = (knowledge.map.clone(), knowledge.params.clone());
+        let (m, p, l) = (map.clone(), params.clone(), log.clone());
+        let (r, s, l2) = (robot.clone(), shared.clone(), log.clone());
+        let (r2, s2) = (robot.clone(), shared.clone());
+        let (s3, l3, f) = (shared.clone(), log.clone(), failure.clone());
+        framework
+            .sensor("GenerateExplorationModel", move || ModelGenerator {
+                map: m.clone(),
+                params: p.clone(),
+            })
+            .planner("SolvePolicy", move || OfflinePlanner { log: l.clone() })
+            .actor("Navigate", move || Navigator {
+                robot: r.clone(),
+                grid: grid.clone(),
+                pursuit,
+                vantages: vantages.clone(),
+                shared: s.clone(),
+                log: l2.clone(),
+                drive: None,
+            })
+            .actor("CaptureFrames", move || FrameCapture {
+                robot: r2.clone(),
+                map: map.clone(),
+                params: params.clone(),
+                shared: s2.clone(),
+            })
+            .sensor("SummarizeLook", move || LookSummary {
+                shared: s3.clone(),
+                log: l3.clone(),
+            })
+            .plan_act_sense::<Policy>("ExecutePolicy")
+            .on_failure(move |failure| *f.borrow_mut() = Some(failure.to_string()));
+        let root = offline_probabilistic(
+            sense_plan(
+                NodeSpec::new("GenerateExplorationModel"),
+                NodeSpec::new("SolvePolicy"),
+                "policy",
+            ),
+            plan_act_sense(
+                "ExecutePolicy",
+                "policy",
+                [
+                    handling(NodeSpec::new("Navigate"), &["drive", "approach"]),
+                    handling(NodeSpec::new("CaptureFrames"), &["capture"]),
+                    handling(NodeSpec::new("SummarizeLook"), &["look"]),
+                ],
+            ),
+        );
+        let mut tree = framework
+            .build(TreeDocument::single("Exploration", root))
+            .map_err(|e| e.to_string())?;
+        tree.set_observer(move |change| {
+            log.push(
+                "bt",
+                json!({
+                    "path": change.path,
+                    "from": change.previous.to_string(),
+                    "to": change.current.to_string(),
+                }),
+            )
+        });
+        Ok(StructuralBt {
+            tree,
+            clock,
+            robot,
+            shared,
+            failure,
+        })
+    }
+}
+
+impl Implementation for StructuralBt {
+    fn step(&mut self) -> Progress {
+        let now = Duration::from_secs_f64(self.robot.borrow().time());
+        self.clock.advance(now.saturating_sub(self.clock.now()));
+        match self.tree.tick_once() {
+            Ok(Status::Success) => match self.shared.borrow().claim.clone() {
+                Some(area) => Progress::Finished(Claim::Area(area)),
+                None => Progress::Failed("the plan ended without a declaration".to_owned()),
+            },
+            Ok(Status::Failure) => Progress::Failed(
+                self.failure
+                    .borrow()
+                    .clone()
+                    .unwrap_or_else(|| "the tree failed".to_owned()),
+            ),
+            Ok(_) => Progress::Running,
+            Err(e) => Progress::Failed(e.to_string()),
+        }
+    }
+}

@@ -1,0 +1,643 @@
+//! Task 3 in the topic-service framework: three ROS nodes on the simulator's bridge
+//! (`/pose`, `/camera/detections`, `/cmd_vel`) and the latched `/map`.
+//!
+//! - `plan_executor` builds the exploration POMDP from the map and the camera's launch
+//!   parameters once `/map` arrives, solves it to the policy graph (published as DOT on the
+//!   latched `/policy_graph`) and walks it: each operator's stages become goals, `look`
+//!   goals (the plan's looks, and a declaration's longer look placing the object) to the
+//!   perception node and `navigate_to` goals (a vantage point, or the object
+//!   a look placed) to the navigation node; a look's observation picks the branch.
+//! - `perception` is the `look` action server: it summarizes the camera frames of a look
+//!   into an area and answers the observation and where it saw the area's object; it
+//!   aborts when the camera stays dark.
+//! - `navigation` is the `navigate_to` action server: it plans a grid path from the latest
+//!   pose, follows it on a 10 Hz timer publishing `/cmd_vel` (then turns to the goal's
+//!   heading when it has one) and succeeds on arrival, aborting when there is no path.
+//!
+//! Every node reads the model parameters it needs from the launch parameters and runs on
+//! simulated time (`/clock`).
+
+use std::cell::RefCell;
+use std::rc::Rc;
+use std::time::Duration;
+
+use nalgebra::Point2;
+use serde::{Deserialize, Serialize};
+use serde_json::{Value, json};
+use sim::bridge::convert;
+use sim::bridge::map_server::{KnownMapMsg, MAP_TOPIC};
+use sim::{KnownMap, ModelParams, Twist};
+use topic_service::action::{CancelResponse, GoalResponse, SendGoalOptions, ServerGoalHandle};
+use topic_service::msg::geometry_msgs::{Point, PoseStamped, Twist as TwistMsg};
+use topic_service::msg::robot_msgs::DetectionArray;
+use topic_service::msg::std_msgs::String as StringMsg;
+use topic_service::{
+    ActionClient, ActionServer, Executor, GoalStatusCode, Node, NodeOptions, Publisher, Qos,
+    Subscription, Timer, define_action,
+};
+
+use super::domain::{self, ContingentPlan, Drive, DriveStatus, Look, LookStatus, Operator, Stage};
+use crate::interface::{Claim, EventLog, Implementation, Launch, Progress};
+
+/// `t3_msgs/action/Look` goal: `string area`, `uint32 frames`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct LookGoal {
+    /// The area to look into.
+    pub area: String,
+    /// How many camera frames to take.
+    pub frames: u32,
+}
+
+/// `t3_msgs/action/Look` result: `bool success`, `string message`, `string observation`,
+/// `bool object_seen`, `geometry_msgs/Point object`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct LookResult {
+    /// Whether the look took its frames.
+    pub success: bool,
+    /// Why not, on failure.
+    pub message: String,
+    /// The observation (`target`, `decoy` or `inconclusive`).
+    pub observation: String,
+    /// Whether an object was seen in the area.
+    pub object_seen: bool,
+    /// Where, in the map frame.
+    pub object: Point,
+}
+
+/// `t3_msgs/action/Look` feedback: `uint32 frames`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct LookFeedback {
+    /// Camera frames taken so far.
+    pub frames: u32,
+}
+
+/// `t3_msgs/action/NavigateTo` goal: `geometry_msgs/Point position`, `bool face`,
+/// `float64 heading`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct NavigateToGoal {
+    /// Where to go, in the map frame.
+    pub position: Point,
+    /// Whether to turn to `heading` on arrival.
+    pub face: bool,
+    /// The heading to face, radians.
+    pub heading: f64,
+}
+
+/// `t3_msgs/action/NavigateTo` result: `bool success`, `string message`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct NavigateToResult {
+    /// Whether the goal was reached.
+    pub success: bool,
+    /// Why not, on failure.
+    pub message: String,
+}
+
+/// `t3_msgs/action/NavigateTo` feedback: `float64 distance_left`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct NavigateToFeedback {
+    /// Straight-line distance to the goal, metres.
+    pub distance_left: f64,
+}
+
+define_action! {
+    /// `t3_msgs/action/Look`: look into an area and answer the observation.
+    pub LookAction: "t3_msgs/action/Look" {
+        goal: LookGoal, result: LookResult, feedback: LookFeedback
+    }
+}
+
+define_action! {
+    /// `t3_msgs/action/NavigateTo`: drive to a point, optionally facing a heading.
+    pub NavigateTo: "t3_msgs/action/NavigateTo" {
+        goal: NavigateToGoal, result: NavigateToResult, feedback: NavigateToFeedback
+    }
+}
+
+/// The control period of the navigation node, node (simulated) time.
+const CONTROL_PERIOD: Duration = Duration::from_millis(100);
+
+/// The model parameters from the launch parameters: every parameter of the defaults is
+/// declared under its dotted name and overridden by the launch.
+fn model_params(node: &Node) -> Result<ModelParams, String> {
+    fn declare(node: &Node, name: &str, value: &mut Value) -> Result<(), topic_service::Error> {
+        let prefix = |key: &str| match name {
+            "" => key.to_owned(),
+            _ => format!("{name}.{key}"),
+        };
+        match value {
+            Value::Object(fields) => {
+                for (key, v) in fields.iter_mut() {
+                    declare(node, &prefix(key), v)?;
+                }
+            }
+            Value::Number(n) => {
+                *value = match (n.as_i64(), n.is_f64()) {
+                    (Some(i), false) => json!(node.declare_parameter(name, i)?),
+                    _ => json!(node.declare_parameter(name, n.as_f64().unwrap_or(f64::NAN))?),
+                }
+            }
+            Value::String(s) => *value = json!(node.declare_parameter(name, s.clone())?),
+            Value::Bool(b) => *value = json!(node.declare_parameter(name, *b)?),
+            Value::Array(_) | Value::Null => {}
+        }
+        Ok(())
+    }
+    let mut value = serde_json::to_value(ModelParams::default()).map_err(|e| e.to_string())?;
+    declare(node, "", &mut value).map_err(|e| e.to_string())?;
+    serde_json::from_value(value).map_err(|e| e.to_string())
+}
+
+fn point(p: Point2<f64>) -> Point {
+    Point {
+        x: p.x,
+        y: p.y,
+        z: 0.0,
+    }
+}
+
+/// Where the executor stands.
+#[derive(Debug, Clone, PartialEq)]
+enum Execution {
+    /// Waiting for the map.
+    Idle,
+    /// Executing stage `stage` of node `node`'s operator.
+    Executing { node: usize, stage: usize },
+    /// The declared area's object is reached.
+    Done(String),
+    /// Failed, with the reason.
+    Failed(String),
+}
+
+/// The executor's state, shared with the implementation, which reports it.
+struct ExecutorState {
+    execution: Execution,
+    plan: Option<ContingentPlan>,
+    /// The object the last look placed.
+    object: Option<Point2<f64>>,
+}
+
+/// `plan_executor`: solves the policy graph and walks it, one goal per stage.
+struct ExecutorNode {
+    _map: Subscription<KnownMapMsg>,
+    _graph: Rc<Publisher<StringMsg>>,
+}
+
+/// The clients the executor sends its goals with.
+#[derive(Clone)]
+struct Clients {
+    state: Rc<RefCell<ExecutorState>>,
+    look: Rc<ActionClient<LookAction>>,
+    navigation: Rc<ActionClient<NavigateTo>>,
+    log: EventLog,
+}
+
+impl Clients {
+    fn fail(&self, reason: String) {
+        self.state.borrow_mut().execution = Execution::Failed(reason);
+    }
+
+    /// Sends the goal of stage `stage` of `node`.
+    fn dispatch(&self, node: usize, stage: usize) {
+        let mut state = self.state.borrow_mut();
+        state.execution = Execution::Executing { node, stage };
+        let Some(plan) = &state.plan else { return };
+        let goal = match &plan.stages(node)[stage] {
+            Stage::Drive(area) => {
+                let v = plan.vantage(area);
+                Ok(NavigateToGoal {
+                    position: point(v.position),
+                    face: true,
+                    heading: v.heading,
+                })
+            }
+            Stage::Approach(area) => state
+                .object
+                .map(|p| NavigateToGoal {
+                    position: point(p),
+                    ..NavigateToGoal::default()
+                })
+                .ok_or_else(|| format!("the look into {area} saw no object to approach")),
+            Stage::Look(area) | Stage::Place(area) => {
+                let (area, stage_frames) = (area.clone(), plan.stages(node)[stage].frames());
+                drop(state);
+                let goal = LookGoal {
+                    area: area.clone(),
+                    frames: stage_frames.unwrap_or(domain::LOOK_FRAMES) as u32,
+                };
+                let done = self.clone();
+                let options =
+                    SendGoalOptions::<LookAction>::new().result(move |outcome| match outcome {
+                        Ok(w) if w.code == GoalStatusCode::Succeeded => {
+                            let r = &w.result;
+                            done.state.borrow_mut().object =
+                                r.object_seen.then(|| Point2::new(r.object.x, r.object.y));
+                            done.completed(node, stage, Some(r.observation.clone()));
+                        }
+                        Ok(w) => done.fail(format!(
+                            "the look into {area} ended {}: {}",
+                            w.code.name(),
+                            w.result.message
+                        )),
+                        Err(e) => done.fail(format!("the look into {area}: {e}")),
+                    });
+                if let Err(e) = self.look.async_send_goal(&goal, options) {
+                    self.fail(format!("sending a look goal: {e}"));
+                }
+                return;
+            }
+        };
+        drop(state);
+        let goal = match goal {
+            Ok(goal) => goal,
+            Err(reason) => return self.fail(reason),
+        };
+        let done = self.clone();
+        let options = SendGoalOptions::<NavigateTo>::new().result(move |outcome| match outcome {
+            Ok(w) if w.code == GoalStatusCode::Succeeded => done.completed(node, stage, None),
+            Ok(w) => done.fail(format!(
+                "navigation ended {}: {}",
+                w.code.name(),
+                w.result.message
+            )),
+            Err(e) => done.fail(format!("navigation: {e}")),
+        });
+        if let Err(e) = self.navigation.async_send_goal(&goal, options) {
+            self.fail(format!("sending a navigation goal: {e}"));
+        }
+    }
+
+    /// Stage `stage` of `node` completed (a look with its observation): the next stage,
+    /// or the next node of the plan.
+    fn completed(&self, node: usize, stage: usize, observation: Option<String>) {
+        let state = self.state.borrow();
+        let Some(plan) = &state.plan else { return };
+        if stage + 1 < plan.stages(node).len() {
+            drop(state);
+            return self.dispatch(node, stage + 1);
+        }
+        let operator = plan.operator(node).clone();
+        let z = match operator {
+            Operator::Look => observation,
+            _ => None,
+        };
+        self.log.push(
+            "operator",
+            domain::operator_event(node, &operator, z.as_deref()),
+        );
+        let next = match &operator {
+            Operator::Declare(area) => {
+                drop(state);
+                self.state.borrow_mut().execution = Execution::Done(area.clone());
+                return;
+            }
+            _ => plan.next(node, z.as_deref().unwrap_or(domain::OBSERVATIONS[0])),
+        };
+        drop(state);
+        match next {
+            Some(next) => self.dispatch(next, 0),
+            None => self.fail(format!(
+                "the plan has no branch after {} on {z:?}",
+                operator.name()
+            )),
+        }
+    }
+}
+
+impl ExecutorNode {
+    fn new(node: &Node, clients: Clients) -> Result<Self, String> {
+        let params = model_params(node)?;
+        let graph = Rc::new(
+            node.create_publisher("/policy_graph", Qos::latched())
+                .map_err(|e| e.to_string())?,
+        );
+        let publish = graph.clone();
+        let map = node
+            .create_subscription(MAP_TOPIC, Qos::latched(), move |m: &KnownMapMsg| {
+                if clients.state.borrow().execution != Execution::Idle {
+                    return;
+                }
+                match ContingentPlan::solve(&m.to_map(), &params.camera) {
+                    Ok(plan) => {
+                        clients.log.push("plan", plan.plan_event());
+                        let _ = publish.publish(&StringMsg {
+                            data: plan.graph.to_dot(),
+                        });
+                        let start = plan.graph.start();
+                        clients.state.borrow_mut().plan = Some(plan);
+                        clients.dispatch(start, 0);
+                    }
+                    Err(e) => clients.fail(format!("planning failed: {e}")),
+                }
+            })
+            .map_err(|e| e.to_string())?;
+        Ok(ExecutorNode {
+            _map: map,
+            _graph: graph,
+        })
+    }
+}
+
+/// The perception node's state: the map, the latest pose, the look in progress.
+#[derive(Default)]
+struct PerceptionState {
+    map: Option<KnownMap>,
+    pose: Option<sim::Pose2>,
+    look: Option<(ServerGoalHandle<LookAction>, Look)>,
+}
+
+/// `perception`: the `look` action server on the camera's detections.
+struct PerceptionNode {
+    _map: Subscription<KnownMapMsg>,
+    _pose: Subscription<PoseStamped>,
+    _detections: Subscription<DetectionArray>,
+    _server: ActionServer<LookAction>,
+}
+
+impl PerceptionNode {
+    fn new(node: &Node) -> Result<Self, String> {
+        let params = model_params(node)?;
+        let state = Rc::new(RefCell::new(PerceptionState::default()));
+        let e = |e: topic_service::Error| e.to_string();
+        let keep = state.clone();
+        let map = node
+            .create_subscription(MAP_TOPIC, Qos::latched(), move |m: &KnownMapMsg| {
+                keep.borrow_mut().map = Some(m.to_map());
+            })
+            .map_err(e)?;
+        let keep = state.clone();
+        let pose = node
+            .create_subscription("/pose", Qos::keep_last(10), move |m: &PoseStamped| {
+                keep.borrow_mut().pose = Some(convert::planar(&m.pose));
+            })
+            .map_err(e)?;
+        let keep = state.clone();
+        let detections = node
+            .create_subscription(
+                "/camera/detections",
+                Qos::keep_last(10),
+                move |m: &DetectionArray| {
+                    let mut state = keep.borrow_mut();
+                    let Some(pose) = state.pose else { return };
+                    let Some((handle, look)) = &mut state.look else {
+                        return;
+                    };
+                    let result = match look.add(&pose, &convert::detections_from(m)) {
+                        LookStatus::Looking => return,
+                        LookStatus::Observed(z) => {
+                            let object = look.object();
+                            handle.succeed(LookResult {
+                                success: true,
+                                message: String::new(),
+                                observation: z.to_owned(),
+                                object_seen: object.is_some(),
+                                object: object.map(point).unwrap_or_default(),
+                            })
+                        }
+                        LookStatus::Failed(message) => handle.abort(LookResult {
+                            message,
+                            ..LookResult::default()
+                        }),
+                    };
+                    let _ = result;
+                    state.look = None;
+                },
+            )
+            .map_err(e)?;
+        let accepted = state.clone();
+        let server = node
+            .create_action_server::<LookAction>(
+                "look",
+                |_, _| GoalResponse::AcceptAndExecute,
+                |_| CancelResponse::Accept,
+                move |handle| {
+                    let mut state = accepted.borrow_mut();
+                    let look = match &state.map {
+                        Some(map) => Look::new(
+                            map,
+                            &handle.goal().area,
+                            &params.camera,
+                            params.rates.camera,
+                            handle.goal().frames as usize,
+                        )
+                        .map_err(|e| e.to_string()),
+                        None => Err("no map yet".to_owned()),
+                    };
+                    match look {
+                        Ok(look) => state.look = Some((handle, look)),
+                        Err(message) => {
+                            let _ = handle.abort(LookResult {
+                                message,
+                                ..LookResult::default()
+                            });
+                        }
+                    }
+                },
+            )
+            .map_err(e)?;
+        Ok(PerceptionNode {
+            _map: map,
+            _pose: pose,
+            _detections: detections,
+            _server: server,
+        })
+    }
+}
+
+/// The navigation node's state: the grid, the latest pose, the goal being driven to.
+#[derive(Default)]
+struct NavigationState {
+    grid: Option<planning::solvers::grid::OccupancyGrid>,
+    pose: Option<sim::Pose2>,
+    goal: Option<(ServerGoalHandle<NavigateTo>, Drive)>,
+}
+
+/// `navigation`: the `navigate_to` action server following grid paths.
+struct NavigationNode {
+    _map: Subscription<KnownMapMsg>,
+    _pose: Subscription<PoseStamped>,
+    _server: ActionServer<NavigateTo>,
+    _timer: Timer,
+}
+
+impl NavigationNode {
+    fn new(node: &Node) -> Result<Self, String> {
+        let params = model_params(node)?;
+        let pursuit = domain::pursuit(&params);
+        let state = Rc::new(RefCell::new(NavigationState::default()));
+        let e = |e: topic_service::Error| e.to_string();
+        let keep = state.clone();
+        let map = node
+            .create_subscription(MAP_TOPIC, Qos::latched(), move |m: &KnownMapMsg| {
+                keep.borrow_mut().grid = domain::grid(&m.to_map(), params.robot.radius).ok();
+            })
+            .map_err(e)?;
+        let keep = state.clone();
+        let pose = node
+            .create_subscription("/pose", Qos::keep_last(10), move |m: &PoseStamped| {
+                keep.borrow_mut().pose = Some(convert::planar(&m.pose));
+            })
+            .map_err(e)?;
+        let accepted = state.clone();
+        let server = node
+            .create_action_server::<NavigateTo>(
+                "navigate_to",
+                |_, _| GoalResponse::AcceptAndExecute,
+                |_| CancelResponse::Accept,
+                move |handle| {
+                    let mut state = accepted.borrow_mut();
+                    let g = handle.goal();
+                    let to = Point2::new(g.position.x, g.position.y);
+                    let heading = g.face.then_some(g.heading);
+                    let drive = match (&state.grid, &state.pose) {
+                        (Some(grid), Some(pose)) => {
+                            Drive::new(grid, pose.position, to, heading, pursuit)
+                        }
+                        _ => Err("no map or pose yet".to_owned()),
+                    };
+                    match drive {
+                        Ok(drive) => state.goal = Some((handle, drive)),
+                        Err(message) => {
+                            let _ = handle.abort(NavigateToResult {
+                                success: false,
+                                message,
+                            });
+                        }
+                    }
+                },
+            )
+            .map_err(e)?;
+        let cmd_vel: Publisher<TwistMsg> = node
+            .create_publisher("/cmd_vel", Qos::keep_last(10))
+            .map_err(e)?;
+        let timer = node
+            .create_timer(CONTROL_PERIOD, move || {
+                let mut state = state.borrow_mut();
+                let Some(pose) = state.pose else { return };
+                let Some((handle, drive)) = &mut state.goal else {
+                    return;
+                };
+                let status = drive.step(&pose);
+                let command = match status {
+                    DriveStatus::Driving(cmd) => Twist::new(cmd.linear, cmd.angular),
+                    DriveStatus::Arrived => Twist::default(),
+                };
+                let mut twist = TwistMsg::default();
+                twist.linear.x = command.v;
+                twist.angular.z = command.omega;
+                let _ = cmd_vel.publish(&twist);
+                let goal = &handle.goal().position;
+                let left = nalgebra::distance(&pose.position, &Point2::new(goal.x, goal.y));
+                match status {
+                    DriveStatus::Driving(_) => {
+                        let _ = handle.publish_feedback(&NavigateToFeedback {
+                            distance_left: left,
+                        });
+                    }
+                    DriveStatus::Arrived => {
+                        let _ = handle.succeed(NavigateToResult {
+                            success: true,
+                            message: String::new(),
+                        });
+                        state.goal = None;
+                    }
+                }
+            })
+            .map_err(e)?;
+        Ok(NavigationNode {
+            _map: map,
+            _pose: pose,
+            _server: server,
+            _timer: timer,
+        })
+    }
+}
+
+/// The implementation: the three nodes in the launched executor, spun once per control
+/// period.
+pub struct TopicService {
+    executor: Executor,
+    _nodes: Vec<Node>,
+    state: Rc<RefCell<ExecutorState>>,
+    _executor_node: ExecutorNode,
+    _perception: PerceptionNode,
+    _navigation: NavigationNode,
+}
+
+impl std::fmt::Debug for TopicService {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("TopicService")
+            .field("execution", &self.state.borrow().execution)
+            .finish_non_exhaustive()
+    }
+}
+
+impl TopicService {
+    /// Launches the nodes with the launch parameters; their topic traffic goes to `log`.
+    pub fn new(launch: Launch, log: EventLog) -> Result<Self, String> {
+        let Launch {
+            executor,
+            parameters,
+        } = launch;
+        let node = |name: &str| {
+            let options = parameters.iter().fold(NodeOptions::new(), |o, (k, v)| {
+                o.parameter_override(k, v.clone())
+            });
+            executor
+                .create_node_with_options(name, options)
+                .map_err(|e| e.to_string())
+        };
+        let state = Rc::new(RefCell::new(ExecutorState {
+            execution: Execution::Idle,
+            plan: None,
+            object: None,
+        }));
+        let nodes = vec![
+            node("plan_executor")?,
+            node("perception")?,
+            node("navigation")?,
+        ];
+        let e = |e: topic_service::Error| e.to_string();
+        let clients = Clients {
+            state: state.clone(),
+            look: Rc::new(nodes[0].create_action_client("look").map_err(e)?),
+            navigation: Rc::new(nodes[0].create_action_client("navigate_to").map_err(e)?),
+            log: log.clone(),
+        };
+        let executor_node = ExecutorNode::new(&nodes[0], clients)?;
+        let perception = PerceptionNode::new(&nodes[1])?;
+        let navigation = NavigationNode::new(&nodes[2])?;
+        if log.is_recording() {
+            executor.set_tap(move |record| {
+                log.push(
+                    "topics",
+                    json!({
+                        "topic": record.topic,
+                        "type": record.type_name,
+                        "node": record.node,
+                    }),
+                )
+            });
+        }
+        Ok(TopicService {
+            executor,
+            _nodes: nodes,
+            state,
+            _executor_node: executor_node,
+            _perception: perception,
+            _navigation: navigation,
+        })
+    }
+}
+
+impl Implementation for TopicService {
+    fn step(&mut self) -> Progress {
+        if let Err(e) = self.executor.spin_some(usize::MAX) {
+            return Progress::Failed(e.to_string());
+        }
+        match &self.state.borrow().execution {
+            Execution::Done(area) => Progress::Finished(Claim::Area(area.clone())),
+            Execution::Failed(reason) => Progress::Failed(reason.clone()),
+            _ => Progress::Running,
+        }
+    }
+}

@@ -1,0 +1,115 @@
+//! Task 3 end to end: the three implementations use the same model and policy graph and
+//! execute the same operators seed by seed, an episode repeats bit for bit with its
+//! recording, and a camera dropout during a look repeats the look or, when the camera
+//! stays dark, ends the episode with a clear reason, never a panic.
+
+use serde_json::Value;
+use sim::{Fault, FaultKind, FaultPlan, Recording};
+use tasks::runner::{RunOptions, RunResult, run};
+use tasks::t3_exploration::domain::ContingentPlan;
+use tasks::{Approach, Task};
+
+/// The seeds checked here, one per area holding the target (the full acceptance sweep is
+/// `harness eval --task t3`).
+const SEEDS: [u64; 2] = [0, 1];
+
+fn recorded(faults: FaultPlan) -> RunOptions {
+    RunOptions {
+        record: true,
+        faults,
+        ..RunOptions::default()
+    }
+}
+
+fn episode(approach: Approach, seed: u64, options: &RunOptions) -> RunResult {
+    run(Task::T3, approach, seed, options).expect("the episode runs")
+}
+
+/// The plan event and the operator events an episode recorded, with their times.
+fn plan_and_operators(result: &RunResult) -> (Value, Vec<(f64, Value)>) {
+    let recording = Recording::from_bytes(result.recording.as_ref().expect("a recording"))
+        .expect("the recording reads back");
+    let plans = recording.events("plan").expect("plan events");
+    assert_eq!(plans.len(), 1, "{}: one plan", result.approach);
+    let operators = recording.events("operator").expect("operator events");
+    (plans[0].1.clone(), operators)
+}
+
+#[test]
+fn the_implementations_share_the_plan_and_execute_the_same_operators() {
+    for seed in SEEDS {
+        let scenario = tasks::scenario(Task::T3, seed).unwrap();
+        let knowledge = scenario.knowledge();
+        let plan = ContingentPlan::solve(&knowledge.map, &knowledge.params.camera).unwrap();
+        let mut sequences = Vec::new();
+        for approach in Approach::ALL {
+            let result = episode(approach, seed, &recorded(FaultPlan::none()));
+            assert!(
+                result.success,
+                "{approach} seed {seed}: {:?}",
+                result.reason
+            );
+            assert_eq!(result.metrics["model_value"], plan.value);
+            let (event, operators) = plan_and_operators(&result);
+            assert_eq!(event, plan.plan_event(), "{approach} seed {seed}");
+            let sequence: Vec<Value> = operators.into_iter().map(|(_, e)| e).collect();
+            let last = sequence.last().expect("operators were executed");
+            assert_eq!(
+                last["operator"],
+                format!(
+                    "declare_{}",
+                    result.metrics["declared_area"].as_str().unwrap()
+                )
+            );
+            sequences.push(sequence);
+        }
+        assert_eq!(sequences[0], sequences[1], "seed {seed}");
+        assert_eq!(sequences[0], sequences[2], "seed {seed}");
+    }
+}
+
+#[test]
+fn an_episode_repeats_bit_for_bit_with_its_recording() {
+    for approach in Approach::ALL {
+        let a = episode(approach, SEEDS[1], &recorded(FaultPlan::none()));
+        let b = episode(approach, SEEDS[1], &recorded(FaultPlan::none()));
+        assert_eq!(a.to_json(), b.to_json(), "{approach}");
+        assert!(a.recording == b.recording, "{approach}");
+    }
+}
+
+#[test]
+fn a_camera_dropout_during_a_look_repeats_it_and_a_dark_camera_fails_the_run() {
+    let dropout = |start, duration| {
+        recorded(FaultPlan {
+            faults: vec![Fault {
+                kind: FaultKind::CameraDropout,
+                start,
+                duration,
+            }],
+        })
+    };
+    for approach in Approach::ALL {
+        let clean = episode(approach, SEEDS[0], &recorded(FaultPlan::none()));
+        let (_, operators) = plan_and_operators(&clean);
+        assert_eq!(operators[0].1["operator"], "go_explore_a", "{approach}");
+        // The first look takes the second before it ends: drop the camera out in its middle.
+        let (looked, first_look) = &operators[1];
+        assert_eq!(first_look["operator"], "look", "{approach}");
+        let faulted = episode(approach, SEEDS[0], &dropout(looked - 0.5, 0.3));
+        assert!(faulted.success, "{approach}: {:?}", faulted.reason);
+        let (_, again) = plan_and_operators(&faulted);
+        assert!(
+            again[1].0 > *looked + 0.5,
+            "{approach}: the look was repeated, ending at {} instead of {looked}",
+            again[1].0
+        );
+        let dark = episode(approach, SEEDS[0], &dropout(looked - 0.5, f64::INFINITY));
+        assert!(!dark.success, "{approach}");
+        let reason = dark.reason.expect("a reason");
+        assert!(
+            reason.contains("no valid frame") && reason.contains("explore_a"),
+            "{approach}: {reason}"
+        );
+    }
+}
