@@ -51,7 +51,7 @@ impl Task {
 
     /// Whether the task has its implementations (the others come in later issues).
     pub fn is_implemented(self) -> bool {
-        self == Task::T1
+        matches!(self, Task::T1 | Task::T2)
     }
 }
 
@@ -142,6 +142,7 @@ impl FromStr for Approach {
 pub fn scenario(task: Task, seed: u64) -> Result<Box<dyn Scenario>, RunError> {
     match task {
         Task::T1 => Ok(Box::new(t1_navigation::Navigation::new(seed)?)),
+        Task::T2 => Ok(Box::new(t2_searching::Searching::new(seed)?)),
         other => Err(RunError::TaskNotImplemented(other)),
     }
 }
@@ -161,6 +162,12 @@ fn build_bt(
         (Task::T1, Approach::StructuralBt) => Ok(Box::new(
             t1_navigation::structural_bt::StructuralBt::new(knowledge, robot, log)?,
         )),
+        (Task::T2, Approach::ClassicalBt) => Ok(Box::new(
+            t2_searching::classical_bt::ClassicalBt::new(knowledge, robot, log)?,
+        )),
+        (Task::T2, Approach::StructuralBt) => Ok(Box::new(
+            t2_searching::structural_bt::StructuralBt::new(knowledge, robot, log)?,
+        )),
         _ => Err(format!("{approach} has no implementation of {task}")),
     }
 }
@@ -169,6 +176,9 @@ fn build_bt(
 fn build_ros(task: Task, launch: Launch, log: EventLog) -> Result<Box<dyn Implementation>, String> {
     match task {
         Task::T1 => Ok(Box::new(t1_navigation::topic_service::TopicService::new(
+            launch, log,
+        )?)),
+        Task::T2 => Ok(Box::new(t2_searching::topic_service::TopicService::new(
             launch, log,
         )?)),
         _ => Err(format!("topic-service has no implementation of {task}")),

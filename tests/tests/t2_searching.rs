@@ -1,6 +1,8 @@
 //! Task 2 end to end: the seeded scenario (obstacle phases, a target out of sight from the
-//! start, in different rooms across seeds), and world t2's promise that a robot that
-//! reacts in time can avoid every moving obstacle. A pilot controller built from
+//! start, in different rooms across seeds); the three implementations find and reach the
+//! target without a collision, an episode repeats bit for bit with its recording, and a
+//! laser dropout burst stops the robot instead of letting it drive blind; and world t2's
+//! promise that a robot that reacts in time can avoid every moving obstacle. A pilot controller built from
 //! `planning::skills` (flee along the free corridor away from any laser return nearer
 //! than 0.8 m, wherever it is; approach the target when the camera recognizes it;
 //! otherwise a seeded wander) plays the scenario; the collisions it meets are the ones the
@@ -17,9 +19,100 @@ use planning::skills::free_direction::Corridor;
 use planning::skills::obstacle::ObstacleDetector;
 use planning::skills::scan::LaserScan;
 use planning::skills::wander::{Wander, WanderParams};
-use sim::{RobotInterface, Sim, Twist};
+use sim::{Fault, FaultKind, FaultPlan, RobotInterface, Sim, Twist};
+use tasks::runner::{RunOptions, RunResult, run};
 use tasks::scenario::Scenario;
 use tasks::t2_searching::{REACH_DISTANCE, Searching};
+use tasks::{Approach, Task};
+
+/// The seeds the implementations are checked on here (the acceptance sweep is
+/// `harness eval --task t2`): targets in three different rooms.
+const SEEDS: [u64; 3] = [5, 11, 1];
+
+fn episode(approach: Approach, seed: u64, options: &RunOptions) -> RunResult {
+    run(Task::T2, approach, seed, options).expect("the episode runs")
+}
+
+#[test]
+fn the_three_implementations_find_and_reach_the_target() {
+    let mut rooms = BTreeSet::new();
+    for seed in SEEDS {
+        for approach in Approach::ALL {
+            let r = episode(approach, seed, &RunOptions::default());
+            assert!(r.success, "seed {seed} {approach}: {:?}", r.reason);
+            assert_eq!(r.collisions, 0, "seed {seed} {approach}");
+            let m = &r.metrics;
+            let sighted = m["time_to_first_sighting"].as_f64().expect("a sighting");
+            let reached = m["time_to_reach"].as_f64().expect("reached");
+            assert!(
+                sighted < reached && reached <= r.sim_time,
+                "seed {seed} {approach}: {m}"
+            );
+            assert!(
+                m["closest_approach"].as_f64().unwrap() > 0.0,
+                "seed {seed} {approach}: {m}"
+            );
+            rooms.insert(m["target_room"].to_string());
+        }
+    }
+    assert_eq!(rooms.len(), SEEDS.len(), "{rooms:?}");
+}
+
+#[test]
+fn an_episode_repeats_bit_for_bit_with_its_recording() {
+    let options = RunOptions {
+        record: true,
+        ..RunOptions::default()
+    };
+    for (approach, stream) in [
+        (Approach::ClassicalBt, "/events/bt"),
+        (Approach::TopicService, "/events/topics"),
+    ] {
+        let a = episode(approach, SEEDS[0], &options);
+        let b = episode(approach, SEEDS[0], &options);
+        assert!(a.success, "{approach}: {:?}", a.reason);
+        assert_eq!(a.to_json(), b.to_json());
+        let recording = a.recording.expect("a recording");
+        assert!(
+            String::from_utf8_lossy(&recording).contains(stream),
+            "{approach}"
+        );
+        assert!(recording == b.recording.expect("a recording"), "{approach}");
+    }
+}
+
+#[test]
+fn a_laser_dropout_burst_stops_the_robot_until_the_laser_is_back() {
+    // The laser reports nothing from 10 s to 16 s.
+    let (start, duration) = (10.0, 6.0);
+    let options = RunOptions {
+        trace: true,
+        faults: FaultPlan {
+            faults: vec![Fault {
+                kind: FaultKind::LaserDropout,
+                start,
+                duration,
+            }],
+        },
+        ..RunOptions::default()
+    };
+    for approach in [Approach::TopicService, Approach::StructuralBt] {
+        let r = episode(approach, SEEDS[0], &options);
+        assert_eq!(r.collisions, 0, "{approach}");
+        assert!(r.success, "{approach}: {:?}", r.reason);
+        // The trace has one position per physics step (20 Hz). Half a second after the
+        // burst began the robot has braked; it stays put until the burst ends.
+        let robot = r.trace.expect("a trace").robot;
+        let at = |t: f64| robot[(t * 20.0).round() as usize];
+        let blind = nalgebra::distance(&at(start + 0.5), &at(start + duration));
+        assert!(blind < 0.01, "{approach} drove {blind:.3} m blind");
+        let before = nalgebra::distance(&at(start - 5.0), &at(start));
+        assert!(
+            before > 0.5,
+            "{approach} was not driving before the burst: {before:.3} m"
+        );
+    }
+}
 
 /// Control period, seconds.
 const DT: f64 = 0.1;

@@ -87,13 +87,13 @@ fn bad_input_is_an_error_naming_the_value() {
             &[
                 "run",
                 "--task",
-                "t2",
+                "t4",
                 "--approach",
                 "classical-bt",
                 "--seed",
                 "1",
             ],
-            "task t2 is not implemented yet",
+            "task t4 is not implemented yet",
         ),
         (
             &[

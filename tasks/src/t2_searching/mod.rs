@@ -28,6 +28,11 @@
 //! 30 seeds and reaches the target on 2. [`TIME_LIMIT`] is therefore not yet set from a
 //! pilot of a robot that searches successfully (figures in `docs/results.md`, issue 15).
 
+pub mod classical_bt;
+pub mod domain;
+pub mod structural_bt;
+pub mod topic_service;
+
 use nalgebra::Point2;
 use planning::solvers::geometry::Segment;
 use planning::solvers::grid::OccupancyGrid;

@@ -1,0 +1,463 @@
+//! Task 2 in the topic-service framework: three ROS nodes on the simulator's bridge
+//! (`/scan`, `/pose`, `/camera/detections`, `/cmd_vel`) and the latched `/map`.
+//!
+//! - `obstacle_monitor` compares every scan on `/scan` with the map's walls and publishes
+//!   on `/obstacle` whether an object the map does not explain is near (its bearing and
+//!   range), or the laser is blind.
+//! - `target_detector` recognizes the target in the frames on `/camera/detections` and
+//!   publishes its estimated position on `/target` once confirmed.
+//! - `behaviour_arbiter` owns `/cmd_vel` and holds the priorities as its own logic: on a
+//!   10 Hz timer it avoids the obstacle if one is near, else approaches the target if it
+//!   is confirmed (the task is done when it arrives there), else searches the floor with
+//!   the seeded search wander; a behaviour that loses the arbitration forgets its path.
+//!
+//! Every node reads its parameters (robot, laser, camera and pose noise, the seed) from the
+//! launch parameters, and runs on simulated time (`/clock`).
+
+use std::cell::RefCell;
+use std::rc::Rc;
+use std::time::Duration;
+
+use nalgebra::Point2;
+use planning::skills::command::VelocityCommand;
+use planning::skills::coverage::Coverage;
+use planning::skills::goal_seeking::{GoalSeeker, SeekStatus};
+use planning::skills::hazard::{Hazard, HazardDetector};
+use planning::skills::scan::LaserScan;
+use planning::skills::sighting::TargetSighting;
+use planning::solvers::grid::OccupancyGrid;
+use serde::{Deserialize, Serialize};
+use serde_json::json;
+use sim::bridge::convert;
+use sim::bridge::map_server::{KnownMapMsg, MAP_TOPIC, SEED_PARAMETER};
+use sim::{ModelParams, Pose2};
+use topic_service::msg::geometry_msgs::{Point, PoseStamped, Twist as TwistMsg};
+use topic_service::msg::robot_msgs::DetectionArray;
+use topic_service::msg::sensor_msgs::LaserScan as LaserScanMsg;
+use topic_service::msg::std_msgs::Header;
+use topic_service::{
+    Executor, Node, NodeOptions, Publisher, Qos, Subscription, Timer, impl_message,
+};
+
+use super::domain;
+use crate::interface::{Claim, EventLog, Implementation, Launch, Progress};
+
+/// `t2_msgs/msg/Obstacle`: `std_msgs/Header header`, `bool blind`, `bool near`,
+/// `float64 bearing`, `float64 range`, `geometry_msgs/Point position`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct ObstacleMsg {
+    /// The scan's time.
+    pub header: Header,
+    /// The scan was unusable.
+    pub blind: bool,
+    /// An unexplained object is near.
+    pub near: bool,
+    /// Its bearing in the robot frame, rad.
+    pub bearing: f64,
+    /// The range of its nearest return, m.
+    pub range: f64,
+    /// Where it is, in the map frame.
+    pub position: Point,
+}
+
+/// `t2_msgs/msg/TargetEstimate`: `std_msgs/Header header`, `bool confirmed`,
+/// `geometry_msgs/Point position`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct TargetEstimateMsg {
+    /// The frame's time.
+    pub header: Header,
+    /// The target is recognized.
+    pub confirmed: bool,
+    /// Its estimated position, in the map frame.
+    pub position: Point,
+}
+
+impl_message!(
+    ObstacleMsg => "t2_msgs/msg/Obstacle",
+    TargetEstimateMsg => "t2_msgs/msg/TargetEstimate",
+);
+
+/// The control period of the arbiter, node (simulated) time.
+const CONTROL_PERIOD: Duration = Duration::from_millis(100);
+
+/// The model parameters the nodes need, read from the launch parameters.
+fn model_params(node: &Node) -> Result<ModelParams, topic_service::Error> {
+    let mut p = ModelParams::default();
+    p.robot.radius = node.declare_parameter("robot.radius", p.robot.radius)?;
+    p.robot.max_speed = node.declare_parameter("robot.max_speed", p.robot.max_speed)?;
+    p.robot.max_turn_rate = node.declare_parameter("robot.max_turn_rate", p.robot.max_turn_rate)?;
+    p.laser.noise_sigma = node.declare_parameter("laser.noise_sigma", p.laser.noise_sigma)?;
+    p.localization.position_sigma =
+        node.declare_parameter("localization.position_sigma", p.localization.position_sigma)?;
+    p.localization.heading_sigma =
+        node.declare_parameter("localization.heading_sigma", p.localization.heading_sigma)?;
+    p.camera.field_of_view =
+        node.declare_parameter("camera.field_of_view", p.camera.field_of_view)?;
+    p.camera.distance_sigma_fraction = node.declare_parameter(
+        "camera.distance_sigma_fraction",
+        p.camera.distance_sigma_fraction,
+    )?;
+    Ok(p)
+}
+
+fn point(p: &Point2<f64>) -> Point {
+    Point {
+        x: p.x,
+        y: p.y,
+        z: 0.0,
+    }
+}
+
+/// `obstacle_monitor`: hazard detection on `/scan` against the map.
+struct ObstacleMonitorNode {
+    _map: Subscription<KnownMapMsg>,
+    _pose: Subscription<PoseStamped>,
+    _scan: Subscription<LaserScanMsg>,
+}
+
+impl ObstacleMonitorNode {
+    fn new(node: &Node) -> Result<Self, topic_service::Error> {
+        let params = model_params(node)?;
+        let detector: Rc<RefCell<Option<HazardDetector>>> = Rc::default();
+        let pose: Rc<RefCell<Option<Pose2>>> = Rc::default();
+        let keep = detector.clone();
+        let map = node.create_subscription(MAP_TOPIC, Qos::latched(), move |m: &KnownMapMsg| {
+            *keep.borrow_mut() = Some(domain::hazard_detector(&m.to_map(), &params));
+        })?;
+        let keep = pose.clone();
+        let pose_sub =
+            node.create_subscription("/pose", Qos::keep_last(10), move |m: &PoseStamped| {
+                *keep.borrow_mut() = Some(convert::planar(&m.pose));
+            })?;
+        let obstacle: Publisher<ObstacleMsg> =
+            node.create_publisher("/obstacle", Qos::keep_last(10))?;
+        let scan =
+            node.create_subscription("/scan", Qos::keep_last(10), move |m: &LaserScanMsg| {
+                let (mut detector, pose) = (detector.borrow_mut(), pose.borrow());
+                let (Some(detector), Some(pose)) = (detector.as_mut(), pose.as_ref()) else {
+                    return;
+                };
+                let scan = domain::scan(&convert::scan(m));
+                let mut msg = ObstacleMsg {
+                    header: m.header.clone(),
+                    ..ObstacleMsg::default()
+                };
+                match detector.detect(&scan, &pose.isometry()) {
+                    Some(Hazard::Blind) => msg.blind = true,
+                    Some(Hazard::Obstacle {
+                        bearing,
+                        range,
+                        position,
+                    }) => {
+                        msg.near = true;
+                        msg.bearing = bearing;
+                        msg.range = range;
+                        msg.position = point(&position);
+                    }
+                    None => {}
+                }
+                let _ = obstacle.publish(&msg);
+            })?;
+        Ok(ObstacleMonitorNode {
+            _map: map,
+            _pose: pose_sub,
+            _scan: scan,
+        })
+    }
+}
+
+/// `target_detector`: target recognition on `/camera/detections`.
+struct TargetDetectorNode {
+    _pose: Subscription<PoseStamped>,
+    _detections: Subscription<DetectionArray>,
+}
+
+impl TargetDetectorNode {
+    fn new(node: &Node) -> Result<Self, topic_service::Error> {
+        let params = model_params(node)?;
+        let mut sighting: TargetSighting = domain::sighting(&params);
+        let pose: Rc<RefCell<Option<Pose2>>> = Rc::default();
+        let keep = pose.clone();
+        let pose_sub =
+            node.create_subscription("/pose", Qos::keep_last(10), move |m: &PoseStamped| {
+                *keep.borrow_mut() = Some(convert::planar(&m.pose));
+            })?;
+        let target: Publisher<TargetEstimateMsg> =
+            node.create_publisher("/target", Qos::keep_last(10))?;
+        let detections = node.create_subscription(
+            "/camera/detections",
+            Qos::keep_last(10),
+            move |m: &DetectionArray| {
+                let Some(pose) = *pose.borrow() else { return };
+                let frame = convert::detections_from(m);
+                let seen = domain::target_detections(&frame);
+                sighting.update(frame.stamp, &pose.isometry(), &seen);
+                let confirmed = sighting.confirmed();
+                let _ = target.publish(&TargetEstimateMsg {
+                    header: m.header.clone(),
+                    confirmed: confirmed.is_some(),
+                    position: confirmed.map(|p| point(&p)).unwrap_or_default(),
+                });
+            },
+        )?;
+        Ok(TargetDetectorNode {
+            _pose: pose_sub,
+            _detections: detections,
+        })
+    }
+}
+
+/// The behaviour that drove in the last control period.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Behaviour {
+    Idle,
+    Avoid,
+    Approach,
+    Search,
+}
+
+/// Where the arbiter stands, shared with the implementation, which reports it.
+#[derive(Debug, Clone, PartialEq)]
+enum Outcome {
+    Searching,
+    Reached,
+    Failed(String),
+}
+
+/// The arbiter's inputs and behaviours.
+struct ArbiterState {
+    params: ModelParams,
+    seed: u64,
+    map: Option<(Rc<OccupancyGrid>, Coverage)>,
+    pose: Option<(f64, Pose2)>,
+    scan: Option<LaserScan>,
+    obstacle: Option<Hazard>,
+    target: Option<Point2<f64>>,
+    approach: GoalSeeker,
+    search: GoalSeeker,
+    active: Behaviour,
+    outcome: Outcome,
+}
+
+impl ArbiterState {
+    /// One control period: the first behaviour whose condition holds drives.
+    fn arbitrate(&mut self) -> Option<VelocityCommand> {
+        let (now, pose) = self.pose?;
+        let pose = pose.isometry();
+        let (grid, coverage) = self.map.as_mut()?;
+        let (command, behaviour) = 'chosen: {
+            if let (Some(hazard), Some(scan)) = (&self.obstacle, &self.scan) {
+                break 'chosen (domain::avoid(hazard, scan), Behaviour::Avoid);
+            }
+            if let Some(target) = self.target {
+                match self.approach.step(grid, &pose, target) {
+                    SeekStatus::Driving(cmd) => break 'chosen (cmd, Behaviour::Approach),
+                    SeekStatus::Arrived => {
+                        self.outcome = Outcome::Reached;
+                        break 'chosen (VelocityCommand::STOP, Behaviour::Approach);
+                    }
+                    SeekStatus::Unreachable(_) => {}
+                }
+            }
+            coverage.observe(&pose);
+            let Some(goal) = coverage.goal(grid, &pose, now) else {
+                self.outcome = Outcome::Failed("no place left to search".to_owned());
+                break 'chosen (VelocityCommand::STOP, Behaviour::Idle);
+            };
+            match self.search.step(grid, &pose, goal) {
+                SeekStatus::Driving(cmd) => (cmd, Behaviour::Search),
+                SeekStatus::Arrived => (VelocityCommand::STOP, Behaviour::Search),
+                SeekStatus::Unreachable(_) => {
+                    coverage.abandon_goal();
+                    (VelocityCommand::STOP, Behaviour::Search)
+                }
+            }
+        };
+        if behaviour != self.active {
+            match self.active {
+                Behaviour::Approach => self.approach.reset(),
+                Behaviour::Search => self.search.reset(),
+                Behaviour::Avoid | Behaviour::Idle => {}
+            }
+            self.active = behaviour;
+        }
+        Some(command)
+    }
+}
+
+/// `behaviour_arbiter`: the prioritized behaviours behind `/cmd_vel`.
+struct ArbiterNode {
+    _map: Subscription<KnownMapMsg>,
+    _pose: Subscription<PoseStamped>,
+    _scan: Subscription<LaserScanMsg>,
+    _obstacle: Subscription<ObstacleMsg>,
+    _target: Subscription<TargetEstimateMsg>,
+    _timer: Timer,
+}
+
+impl ArbiterNode {
+    fn new(node: &Node, state: Rc<RefCell<ArbiterState>>) -> Result<Self, topic_service::Error> {
+        let keep = state.clone();
+        let map = node.create_subscription(MAP_TOPIC, Qos::latched(), move |m: &KnownMapMsg| {
+            let mut state = keep.borrow_mut();
+            let map = m.to_map();
+            let built = domain::grid(&map, state.params.robot.radius).and_then(|grid| {
+                domain::coverage(&map, &grid, &state.params, state.seed)
+                    .map(|coverage| (Rc::new(grid), coverage))
+            });
+            match built {
+                Ok(built) => state.map = Some(built),
+                Err(e) => state.outcome = Outcome::Failed(format!("the map: {e}")),
+            }
+        })?;
+        let keep = state.clone();
+        let pose =
+            node.create_subscription("/pose", Qos::keep_last(10), move |m: &PoseStamped| {
+                keep.borrow_mut().pose =
+                    Some((convert::seconds(&m.header.stamp), convert::planar(&m.pose)));
+            })?;
+        let keep = state.clone();
+        let scan =
+            node.create_subscription("/scan", Qos::keep_last(10), move |m: &LaserScanMsg| {
+                keep.borrow_mut().scan = Some(domain::scan(&convert::scan(m)));
+            })?;
+        let keep = state.clone();
+        let obstacle =
+            node.create_subscription("/obstacle", Qos::keep_last(10), move |m: &ObstacleMsg| {
+                keep.borrow_mut().obstacle = if m.blind {
+                    Some(Hazard::Blind)
+                } else if m.near {
+                    Some(Hazard::Obstacle {
+                        bearing: m.bearing,
+                        range: m.range,
+                        position: Point2::new(m.position.x, m.position.y),
+                    })
+                } else {
+                    None
+                };
+            })?;
+        let keep = state.clone();
+        let target = node.create_subscription(
+            "/target",
+            Qos::keep_last(10),
+            move |m: &TargetEstimateMsg| {
+                keep.borrow_mut().target =
+                    m.confirmed.then(|| Point2::new(m.position.x, m.position.y));
+            },
+        )?;
+        let cmd_vel: Publisher<TwistMsg> = node.create_publisher("/cmd_vel", Qos::keep_last(10))?;
+        let timer = node.create_timer(CONTROL_PERIOD, move || {
+            let mut state = state.borrow_mut();
+            if state.outcome != Outcome::Searching {
+                return;
+            }
+            if let Some(cmd) = state.arbitrate() {
+                let _ = cmd_vel.publish(&TwistMsg::planar(cmd.linear, cmd.angular));
+            }
+        })?;
+        Ok(ArbiterNode {
+            _map: map,
+            _pose: pose,
+            _scan: scan,
+            _obstacle: obstacle,
+            _target: target,
+            _timer: timer,
+        })
+    }
+}
+
+/// The implementation: the three nodes in the launched executor, spun once per control
+/// period.
+pub struct TopicService {
+    executor: Executor,
+    _nodes: Vec<Node>,
+    state: Rc<RefCell<ArbiterState>>,
+    _monitor: ObstacleMonitorNode,
+    _detector: TargetDetectorNode,
+    _arbiter: ArbiterNode,
+}
+
+impl std::fmt::Debug for TopicService {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("TopicService")
+            .field("outcome", &self.state.borrow().outcome)
+            .finish_non_exhaustive()
+    }
+}
+
+impl TopicService {
+    /// Launches the nodes with the launch parameters; their topic traffic goes to `log`.
+    pub fn new(launch: Launch, log: EventLog) -> Result<Self, String> {
+        let Launch {
+            executor,
+            parameters,
+        } = launch;
+        let node = |name: &str| {
+            let options = parameters.iter().fold(NodeOptions::new(), |o, (k, v)| {
+                o.parameter_override(k, v.clone())
+            });
+            executor
+                .create_node_with_options(name, options)
+                .map_err(|e| e.to_string())
+        };
+        let nodes = vec![
+            node("obstacle_monitor")?,
+            node("target_detector")?,
+            node("behaviour_arbiter")?,
+        ];
+        let monitor = ObstacleMonitorNode::new(&nodes[0]).map_err(|e| e.to_string())?;
+        let detector = TargetDetectorNode::new(&nodes[1]).map_err(|e| e.to_string())?;
+        let arbiter_node = &nodes[2];
+        let params = model_params(arbiter_node).map_err(|e| e.to_string())?;
+        let seed: i64 = arbiter_node
+            .declare_parameter(SEED_PARAMETER, 0)
+            .map_err(|e| e.to_string())?;
+        let state = Rc::new(RefCell::new(ArbiterState {
+            approach: domain::approach_seeker(&params),
+            search: domain::search_seeker(&params),
+            params,
+            seed: seed as u64,
+            map: None,
+            pose: None,
+            scan: None,
+            obstacle: None,
+            target: None,
+            active: Behaviour::Idle,
+            outcome: Outcome::Searching,
+        }));
+        let arbiter = ArbiterNode::new(arbiter_node, state.clone()).map_err(|e| e.to_string())?;
+        if log.is_recording() {
+            executor.set_tap(move |record| {
+                log.push(
+                    "topics",
+                    json!({
+                        "topic": record.topic,
+                        "type": record.type_name,
+                        "node": record.node,
+                    }),
+                )
+            });
+        }
+        Ok(TopicService {
+            executor,
+            _nodes: nodes,
+            state,
+            _monitor: monitor,
+            _detector: detector,
+            _arbiter: arbiter,
+        })
+    }
+}
+
+impl Implementation for TopicService {
+    fn step(&mut self) -> Progress {
+        if let Err(e) = self.executor.spin_some(usize::MAX) {
+            return Progress::Failed(e.to_string());
+        }
+        match &self.state.borrow().outcome {
+            Outcome::Reached => Progress::Finished(Claim::Done),
+            Outcome::Failed(reason) => Progress::Failed(reason.clone()),
+            Outcome::Searching => Progress::Running,
+        }
+    }
+}
