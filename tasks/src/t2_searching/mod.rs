@@ -23,10 +23,23 @@
 //! laser return nearer than 0.8 m, wherever it is; approach the target when the camera
 //! recognizes it; otherwise a seeded wander, all from `planning::skills`) drove this
 //! scenario on seeds 0..50 for 600 s each with no collision: the world forces none. The
-//! same pilot reached the target on none of those seeds, though: reacting at 0.8 m it
-//! does not pass the 1.2 m doors, and reacting at 0.5 m it meets 53 collision events on
-//! 30 seeds and reaches the target on 2. [`TIME_LIMIT`] is therefore not yet set from a
-//! pilot of a robot that searches successfully (figures in `docs/results.md`, issue 15).
+//! same pilot reached the target on none of those seeds, though: reacting at 0.8 m to
+//! every return it does not pass the 1.2 m doors, and reacting at 0.5 m it meets 53
+//! collision events on 30 seeds. The implementations react only to returns the known map
+//! does not explain (so door jambs never alarm them), evade moving obstacles without
+//! stopping, and search by driving through the doors to the places the camera has not yet
+//! seen; the doors stay 1.2 m wide.
+//!
+//! [`TIME_LIMIT`] comes from a pilot of the classical-bt implementation on seeds 0..150
+//! (`harness run --task t2 --approach classical-bt --seed N` for each seed): all 150
+//! episodes reached the target with no collision, the longest after 333 s simulated, the
+//! median after 78 s, nine in ten within 188 s. The limit of 600 s is 1.8 times the longest,
+//! so it does not decide an episode's outcome (the figures of all three implementations are
+//! in `docs/results.md`, issue 15).
+//!
+//! The three implementations share `domain.rs`: avoid (an unexplained object within 0.8 m
+//! from any side, or a blind laser), approach (the target confirmed by the camera), search
+//! (the seeded covering wander), in that order of priority.
 
 pub mod classical_bt;
 pub mod domain;
@@ -52,7 +65,7 @@ pub const CLEARANCE: f64 = 0.6;
 /// Least distance of the target from any obstacle's path, metres: an obstacle passing
 /// the target leaves the robot room to stand at the reach distance.
 pub const PATH_CLEARANCE: f64 = 1.2;
-/// The episode's time limit, simulated seconds (provisional, see the module's docs).
+/// The episode's time limit, simulated seconds (from a pilot, see the module's docs).
 pub const TIME_LIMIT: f64 = 600.0;
 /// Cell size of the grid that checks the target's clearance, metres.
 const CLEARANCE_RESOLUTION: f64 = 0.1;
