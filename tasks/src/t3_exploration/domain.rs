@@ -36,20 +36,50 @@
 
 use nalgebra::Point2;
 use planning::skills::angles::wrap_angle;
+use planning::skills::command::SpeedLimits;
 use planning::skills::command::VelocityCommand;
 use planning::skills::path_following::{FollowStatus, PathFollower, PursuitParams};
-use planning::solvers::grid::OccupancyGrid;
+use planning::solvers::geometry::Segment;
+use planning::solvers::grid::{GridError, OccupancyGrid};
 use planning::solvers::path_planner::plan_path;
 use planning::solvers::pomdp::parse::{ParseError, parse_pomdp};
 use planning::solvers::pomdp::point_based::{NotConverged, SolverConfig, solve};
 use planning::solvers::pomdp::policy_graph::{GraphConfig, PolicyGraph};
 use planning::solvers::pomdp::table::{Labels, ModelError, TableModel, TableParts};
 use planning::solvers::pomdp::write::write_pomdp;
-use sim::{CameraParams, Detections, KnownMap, Pose2};
+use sim::{CameraParams, Detections, KnownMap, ModelParams, Pose2};
 
-/// The planning grid and pursuit parameters are task 1's: moves use the same path planning
-/// and following.
-pub use crate::t1_navigation::domain::{SNAP_RINGS, grid, pursuit};
+/// Cell size of the planning grid the moves are planned on, metres.
+pub const RESOLUTION: f64 = 0.05;
+/// Clearance kept from walls beyond the robot's radius and half the wall thickness, metres.
+pub const MARGIN: f64 = 0.1;
+/// How many rings of cells a point in an inflated cell is snapped over to a free one.
+pub const SNAP_RINGS: usize = 6;
+
+/// The known map's walls rasterized and inflated for a robot of `robot_radius`: the grid
+/// the moves between the start and the vantage points are planned on.
+pub fn grid(map: &KnownMap, robot_radius: f64) -> Result<OccupancyGrid, GridError> {
+    let walls: Vec<Segment> = map.walls.iter().map(|w| Segment::new(w.a, w.b)).collect();
+    OccupancyGrid::from_geometry(
+        Point2::origin(),
+        Point2::new(map.width, map.height),
+        RESOLUTION,
+        &walls,
+        &[],
+        robot_radius + map.wall_thickness / 2.0 + MARGIN,
+    )
+}
+
+/// Pure-pursuit parameters within the robot's exported speed limits.
+pub fn pursuit(params: &ModelParams) -> PursuitParams {
+    PursuitParams {
+        limits: SpeedLimits {
+            max_linear: params.robot.max_speed,
+            max_angular: params.robot.max_turn_rate,
+        },
+        ..PursuitParams::default()
+    }
+}
 
 /// The two areas to explore, in the model's order.
 pub const AREAS: [&str; 2] = ["explore_a", "explore_b"];
