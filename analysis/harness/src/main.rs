@@ -2,6 +2,7 @@
 //! planners, ROS demo, reuse analysis and, with no arguments, the report).
 
 mod cli;
+mod report;
 
 use std::process::ExitCode;
 
@@ -9,7 +10,7 @@ use clap::Parser;
 
 fn main() -> ExitCode {
     let cli = cli::Cli::parse();
-    match cli.command.run() {
+    match cli.command().run() {
         Ok(code) => code,
         Err(err) => {
             eprintln!("error: {err:#}");

@@ -4,18 +4,23 @@
 //! success rate with its Wilson 95% interval, the mean simulated time over all episodes,
 //! collision events, episodes with a collision and the failing seeds. With `--json` the
 //! last line is the same as a JSON array.
+//!
+//! A large sweep can be spread over machines: `eval --shard K/N --records FILE` runs every
+//! N-th episode of the sweep from offset K and writes its per-episode records as JSON
+//! lines; `eval merge FILE...` combines the shards' records into the same table and JSON
+//! as one run of the whole sweep.
 
 use std::ops::Range;
+use std::path::PathBuf;
 use std::process::ExitCode;
 use std::str::FromStr;
 
-use anyhow::{Context, bail};
-use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
-use rayon::prelude::*;
-use serde_json::{Value, json};
-use tasks::runner::{RunOptions, RunResult, run as run_episode};
+use anyhow::bail;
+use clap::{Args, Subcommand};
 use tasks::{Approach, Task};
+
+use crate::report::episodes::{self, Episode, Plan, Shard};
+use crate::report::success;
 
 /// A half-open range of seeds, `A..B`.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -45,7 +50,11 @@ impl FromStr for Seeds {
 
 /// Arguments of `harness eval`.
 #[derive(Debug, Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
 pub struct EvalArgs {
+    /// Merge the records of shards instead of running a sweep.
+    #[command(subcommand)]
+    pub merge: Option<EvalCommand>,
     /// Only this task (default: every implemented task).
     #[arg(long)]
     pub task: Option<Task>,
@@ -53,54 +62,57 @@ pub struct EvalArgs {
     #[arg(long)]
     pub approach: Option<Approach>,
     /// The seeds, a half-open range: `0..50` is 50 seeds.
-    #[arg(long)]
-    pub seeds: Seeds,
+    #[arg(long, required = true)]
+    pub seeds: Option<Seeds>,
     /// Episodes run at once (default: the number of CPUs).
     #[arg(long)]
     pub jobs: Option<usize>,
+    /// Run only every N-th episode of the sweep from offset K (K in 0..N).
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<Shard>,
+    /// Write the per-episode records here as JSON lines (for `eval merge`).
+    #[arg(long, value_name = "FILE.jsonl")]
+    pub records: Option<PathBuf>,
     /// Print the rows as a JSON array on the last line.
     #[arg(long)]
     pub json: bool,
 }
 
-/// The Wilson score interval of `successes` in `n` trials at 95% confidence.
-fn wilson(successes: usize, n: usize) -> (f64, f64) {
-    const Z: f64 = 1.959_963_984_540_054;
-    let n = n as f64;
-    let p = successes as f64 / n;
-    let z2 = Z * Z;
-    let centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
-    let half = Z * (p * (1.0 - p) / n + z2 / (4.0 * n * n)).sqrt() / (1.0 + z2 / n);
-    ((centre - half).max(0.0), (centre + half).min(1.0))
+/// The subcommand of `harness eval`.
+#[derive(Debug, Subcommand)]
+pub enum EvalCommand {
+    /// Combines the records files of a sweep's shards into the table of the whole sweep.
+    Merge(MergeArgs),
 }
 
-/// One row of the table: a task and approach over the seeds.
-fn row(task: Task, approach: Approach, results: &[&RunResult]) -> Value {
-    let n = results.len();
-    let successes = results.iter().filter(|r| r.success).count();
-    let (ci_low, ci_high) = wilson(successes, n);
-    let failed: Vec<u64> = results
-        .iter()
-        .filter(|r| !r.success)
-        .map(|r| r.seed)
-        .collect();
-    json!({
-        "task": task.to_string(),
-        "approach": approach.to_string(),
-        "episodes": n,
-        "successes": successes,
-        "success_rate": successes as f64 / n as f64,
-        "ci_low": ci_low,
-        "ci_high": ci_high,
-        "mean_sim_time": results.iter().map(|r| r.sim_time).sum::<f64>() / n as f64,
-        "collisions": results.iter().map(|r| u64::from(r.collisions)).sum::<u64>(),
-        "episodes_with_collision": results.iter().filter(|r| r.collisions > 0).count(),
-        "failed_seeds": failed,
-    })
+/// Arguments of `harness eval merge`.
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// The shards' records files (`eval --shard K/N --records FILE`).
+    #[arg(required = true)]
+    pub files: Vec<PathBuf>,
+    /// Print the rows as a JSON array on the last line.
+    #[arg(long)]
+    pub json: bool,
 }
 
-/// Runs the sweep.
+/// Runs the sweep, or merges shards.
 pub fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
+    if let Some(EvalCommand::Merge(merge)) = args.merge {
+        let (plan, records) = episodes::merge_records(&merge.files)?;
+        println!(
+            "{} episodes (seeds {}..{}) from {} file(s)",
+            records.len(),
+            plan.seeds.start,
+            plan.seeds.end,
+            merge.files.len()
+        );
+        print_rows(&plan, &records, merge.json);
+        return Ok(ExitCode::SUCCESS);
+    }
+    let Some(seeds) = args.seeds else {
+        bail!("--seeds is required");
+    };
     let tasks: Vec<Task> = match args.task {
         Some(task) if !task.is_implemented() => bail!("task {task} is not implemented yet"),
         Some(task) => vec![task],
@@ -110,115 +122,49 @@ pub fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
             .collect(),
     };
     let approaches: Vec<Approach> = args.approach.map_or(Approach::ALL.to_vec(), |a| vec![a]);
-    if args.jobs == Some(0) {
-        bail!("--jobs must be at least 1");
-    }
-    let episodes: Vec<(Task, Approach, u64)> = tasks
-        .iter()
-        .flat_map(|&t| approaches.iter().map(move |&a| (t, a)))
-        .flat_map(|(t, a)| args.seeds.0.clone().map(move |s| (t, a, s)))
-        .collect();
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.jobs.unwrap_or(0))
-        .build()
-        .context("starting the worker threads")?;
-    let bar = ProgressBar::new(episodes.len() as u64).with_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} episodes, {elapsed} ({eta} left)")
-            .context("progress bar template")?,
-    );
+    let plan = Plan::new(&tasks, &approaches, seeds.0);
+    let shard = args.shard.unwrap_or(Shard::ALL);
+    let selected = shard.select(&plan.episodes()?);
     let started = std::time::Instant::now();
-    let results: Vec<RunResult> = pool.install(|| {
-        episodes
-            .par_iter()
-            .map(|&(task, approach, seed)| {
-                let result = run_episode(task, approach, seed, &RunOptions::default())
-                    .with_context(|| {
-                        format!("run --task {task} --approach {approach} --seed {seed}")
-                    });
-                bar.inc(1);
-                result
-            })
-            .collect::<anyhow::Result<_>>()
-    })?;
-    bar.finish_and_clear();
-    let rows: Vec<Value> = tasks
-        .iter()
-        .flat_map(|&t| approaches.iter().map(move |&a| (t, a)))
-        .map(|(t, a)| {
-            let mine: Vec<&RunResult> = results
-                .iter()
-                .filter(|r| r.task == t && r.approach == a)
-                .collect();
-            row(t, a, &mine)
-        })
-        .collect();
+    let records = episodes::run_all(&selected, args.jobs)?;
+    if let Some(path) = &args.records {
+        episodes::write_records(path, &plan, shard, &records)?;
+    }
+    let shard_note = if shard == Shard::ALL {
+        String::new()
+    } else {
+        format!(", shard {}/{}", shard.index, shard.count)
+    };
     println!(
-        "{} episodes (seeds {}..{}) in {:.1} s wall time",
-        results.len(),
-        args.seeds.0.start,
-        args.seeds.0.end,
+        "{} episodes (seeds {}..{}{shard_note}) in {:.1} s wall time",
+        records.len(),
+        plan.seeds.start,
+        plan.seeds.end,
         started.elapsed().as_secs_f64()
     );
-    println!(
-        "{:<5} {:<14} {:>8} {:>9} {:>7} {:>15} {:>10} {:>10} {:>10}  failed seeds",
-        "task",
-        "approach",
-        "episodes",
-        "successes",
-        "rate",
-        "95% CI",
-        "mean time",
-        "collisions",
-        "with coll."
-    );
-    for r in &rows {
-        let number = |key: &str| r[key].as_f64().unwrap_or_default();
-        let seeds: Vec<String> = r["failed_seeds"]
-            .as_array()
-            .map(|s| s.iter().map(Value::to_string).collect())
-            .unwrap_or_default();
+    print_rows(&plan, &records, args.json);
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Prints the table and, with `json`, the rows as a JSON array on the last line; rows with
+/// no episode (possible in a shard) are left out.
+fn print_rows(plan: &Plan, records: &[Episode], json: bool) {
+    let rows: Vec<success::SuccessRow> = success::rows(plan, records)
+        .into_iter()
+        .filter(|r| r.episodes > 0)
+        .collect();
+    print!("{}", success::table(&rows));
+    if json {
         println!(
-            "{:<5} {:<14} {:>8} {:>9} {:>6.1}% {:>15} {:>9.1}s {:>10} {:>10}  {}",
-            r["task"].as_str().unwrap_or_default(),
-            r["approach"].as_str().unwrap_or_default(),
-            number("episodes"),
-            number("successes"),
-            number("success_rate") * 100.0,
-            format!(
-                "[{:.1}, {:.1}]%",
-                number("ci_low") * 100.0,
-                number("ci_high") * 100.0
-            ),
-            number("mean_sim_time"),
-            number("collisions"),
-            number("episodes_with_collision"),
-            seeds.join(" ")
+            "{}",
+            serde_json::to_string(&rows).expect("the rows serialize")
         );
     }
-    if args.json {
-        println!("{}", Value::Array(rows));
-    }
-    Ok(ExitCode::SUCCESS)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn wilson_matches_the_textbook_values() {
-        // 50 of 50: [92.9%, 100%]; 48 of 50: [86.5%, 98.9%] (Wilson 1927, z = 1.96).
-        let (lo, hi) = wilson(50, 50);
-        assert!(
-            (lo - 0.9286).abs() < 5e-4 && (hi - 1.0).abs() < 1e-9,
-            "{lo} {hi}"
-        );
-        let (lo, hi) = wilson(48, 50);
-        assert!(
-            (lo - 0.8654).abs() < 5e-4 && (hi - 0.9890).abs() < 5e-4,
-            "{lo} {hi}"
-        );
-    }
 
     #[test]
     fn seed_ranges_are_half_open_and_never_empty() {

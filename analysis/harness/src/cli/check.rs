@@ -1,0 +1,53 @@
+//! `harness check`: recomputes the reuse figures and compares them with the baseline
+//! (`reports/baseline.json`); fails, naming each figure, when a ratio moves by more than
+//! 0.005, a reuse frequency changes, the ordering of approaches changes on a task, or a
+//! task, approach, rule or component is on one side only. It never writes the baseline.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::Args;
+
+use crate::report::baseline::{self, Baseline};
+
+/// Arguments of `harness check`.
+#[derive(Debug, Args)]
+pub struct CheckArgs {
+    /// The reuse analyzer's configuration.
+    #[arg(long, default_value = "reuse.toml")]
+    pub config: PathBuf,
+    /// The baseline (default: `reports/baseline.json` in the configuration's folder).
+    #[arg(long)]
+    pub baseline: Option<PathBuf>,
+}
+
+/// Runs the check.
+pub fn run(args: CheckArgs) -> anyhow::Result<ExitCode> {
+    let path = args.baseline.unwrap_or_else(|| {
+        args.config
+            .parent()
+            .map(PathBuf::from)
+            .unwrap_or_default()
+            .join("reports/baseline.json")
+    });
+    let expected = Baseline::load(&path)?;
+    let current = Baseline::of(&crate::report::reuse_figures(&args.config)?);
+    let changes = baseline::compare(&expected, &current);
+    if changes.is_empty() {
+        println!(
+            "reuse figures match {} ({} task(s))",
+            path.display(),
+            current.tasks.len()
+        );
+        return Ok(ExitCode::SUCCESS);
+    }
+    eprintln!(
+        "{} change(s) from {} (rerun `harness report --update-baseline` if they are intended):",
+        changes.len(),
+        path.display()
+    );
+    for change in &changes {
+        eprintln!("  {change}");
+    }
+    Ok(ExitCode::FAILURE)
+}

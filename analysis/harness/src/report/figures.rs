@@ -1,0 +1,235 @@
+//! The reuse figures the report shows, taken from the analyzer's [`Report`] for the tasks
+//! that are implemented: per implementation the line counts, new code, every rule's value
+//! with its fraction (the analyzer's [`Rule::fraction`]), the component frequencies; per
+//! task the analyzer's orderings and disagreements. Nothing here recounts: it selects and
+//! names what the analyzer computed.
+
+use std::collections::BTreeMap;
+
+use analysis::reuse::diagnostics::Diagnostic;
+use analysis::reuse::ordering::Rule;
+use analysis::reuse::report::{ImplementationReport, TaskReport};
+use analysis::reuse::{Config, Report};
+use serde::Serialize;
+
+/// The figures of every implemented task.
+#[derive(Debug, Clone, Serialize)]
+pub struct ReuseFigures {
+    /// Per implemented task, in the configuration's order.
+    pub tasks: Vec<TaskFigures>,
+    /// The analyzer's diagnostics that concern the implemented tasks or the frameworks
+    /// (those about the files of tasks not implemented yet are left out).
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+/// One task.
+#[derive(Debug, Clone, Serialize)]
+pub struct TaskFigures {
+    /// Task id.
+    pub id: String,
+    /// Task name.
+    pub name: String,
+    /// Per implementation, in the configuration's order.
+    pub implementations: Vec<ImplementationFigures>,
+    /// The ordering of the approaches under every rule, the Table 1 rule first.
+    pub orderings: Vec<Ordering>,
+    /// Where a rule orders the approaches otherwise than the Table 1 rule.
+    pub disagreements: Vec<String>,
+}
+
+/// One rule's ordering.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct Ordering {
+    /// The rule's name.
+    pub rule: String,
+    /// Approach ids from the highest value down, ties grouped.
+    pub order: Vec<Vec<String>>,
+    /// `a > b = c`.
+    pub text: String,
+}
+
+/// One implementation.
+#[derive(Debug, Clone, Serialize)]
+pub struct ImplementationFigures {
+    /// Approach id.
+    pub approach: String,
+    /// F, G, D, T, L.
+    pub lines: analysis::reuse::report::Lines,
+    /// C of the Table 1 components and of all named components.
+    pub component_lines: analysis::reuse::report::ComponentLines,
+    /// The XML reader's part of F.
+    pub xml_reader_lines: usize,
+    /// G and G + D.
+    pub new_code: analysis::reuse::report::NewCode,
+    /// Every rule, in the analyzer's order.
+    pub rules: Vec<RuleValue>,
+    /// Per named component: instances created and reached lines.
+    pub components: Vec<Component>,
+}
+
+/// A rule's value for one implementation.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RuleValue {
+    /// The rule's name.
+    pub rule: String,
+    /// Numerator.
+    pub numerator: usize,
+    /// Denominator.
+    pub denominator: usize,
+    /// `numerator / denominator`, `None` when the denominator is zero.
+    pub value: Option<f64>,
+}
+
+/// A named component in one implementation.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct Component {
+    /// Its name.
+    pub name: String,
+    /// Instances the implementation creates (the paper's reuse frequency).
+    pub frequency: u32,
+    /// Reached framework lines of the component.
+    pub lines: usize,
+    /// Whether the paper's Table 1 counts it (C of the component rule).
+    pub table1: bool,
+}
+
+impl ImplementationFigures {
+    /// The value of the rule named `rule`.
+    pub fn rule(&self, rule: &str) -> Option<f64> {
+        self.rules.iter().find(|r| r.rule == rule)?.value
+    }
+}
+
+impl TaskFigures {
+    /// The implementation of `approach`.
+    pub fn implementation(&self, approach: &str) -> Option<&ImplementationFigures> {
+        self.implementations.iter().find(|i| i.approach == approach)
+    }
+}
+
+fn implementation(i: &ImplementationReport, config: &Config) -> ImplementationFigures {
+    let table1 = |name: &str| {
+        config
+            .approaches
+            .iter()
+            .filter(|a| a.id == i.approach)
+            .flat_map(|a| &a.components)
+            .any(|c| c.name == name && c.table1)
+    };
+    ImplementationFigures {
+        approach: i.approach.clone(),
+        lines: i.lines,
+        component_lines: i.component_lines,
+        xml_reader_lines: i.xml_reader_lines,
+        new_code: i.new_code,
+        rules: Rule::ALL
+            .iter()
+            .map(|&rule| {
+                let (numerator, denominator) = rule.fraction(i);
+                RuleValue {
+                    rule: rule.name().to_string(),
+                    numerator,
+                    denominator,
+                    value: analysis::reuse::report::ratio(numerator, denominator),
+                }
+            })
+            .collect(),
+        components: i
+            .components
+            .iter()
+            .map(|c| Component {
+                name: c.name.clone(),
+                frequency: c.frequency,
+                lines: c.lines,
+                table1: table1(&c.name),
+            })
+            .collect(),
+    }
+}
+
+fn task(t: &TaskReport, config: &Config) -> TaskFigures {
+    TaskFigures {
+        id: t.id.clone(),
+        name: t.name.clone(),
+        implementations: t
+            .implementations
+            .iter()
+            .map(|i| implementation(i, config))
+            .collect(),
+        orderings: t
+            .orderings
+            .iter()
+            .map(|o| Ordering {
+                rule: o.rule.clone(),
+                order: o.order.clone(),
+                text: o.text(),
+            })
+            .collect(),
+        disagreements: t.disagreements.clone(),
+    }
+}
+
+impl ReuseFigures {
+    /// The figures of the tasks `implemented` (task ids) in `report`, the analysis of
+    /// `config`.
+    pub fn new(report: &Report, config: &Config, implemented: &[String]) -> ReuseFigures {
+        let (kept, left): (Vec<&TaskReport>, Vec<&TaskReport>) = report
+            .tasks
+            .iter()
+            .partition(|t| implemented.contains(&t.id));
+        let left_files: Vec<&std::path::Path> = left
+            .iter()
+            .flat_map(|t| {
+                std::iter::once(t.domain.as_path()).chain(
+                    t.implementations
+                        .iter()
+                        .flat_map(|i| i.files.iter().chain(&i.trees).map(|p| p.as_path())),
+                )
+            })
+            .collect();
+        ReuseFigures {
+            tasks: kept.into_iter().map(|t| task(t, config)).collect(),
+            diagnostics: report
+                .diagnostics
+                .iter()
+                .filter(|d| d.file.as_deref().is_none_or(|f| !left_files.contains(&f)))
+                .cloned()
+                .collect(),
+        }
+    }
+
+    /// Per approach, the mean of `rule` over the tasks where the approach has a value.
+    pub fn mean(&self, approach: &str, rule: &str) -> Option<f64> {
+        let values: Vec<f64> = self
+            .tasks
+            .iter()
+            .filter_map(|t| t.implementation(approach)?.rule(rule))
+            .collect();
+        (!values.is_empty()).then(|| values.iter().sum::<f64>() / values.len() as f64)
+    }
+
+    /// The approaches in the order they first appear.
+    pub fn approaches(&self) -> Vec<String> {
+        let mut out: Vec<String> = Vec::new();
+        for i in self.tasks.iter().flat_map(|t| &t.implementations) {
+            if !out.contains(&i.approach) {
+                out.push(i.approach.clone());
+            }
+        }
+        out
+    }
+
+    /// Per approach, the component names in the order they first appear.
+    pub fn components(&self) -> BTreeMap<String, Vec<String>> {
+        let mut out: BTreeMap<String, Vec<String>> = BTreeMap::new();
+        for i in self.tasks.iter().flat_map(|t| &t.implementations) {
+            let names = out.entry(i.approach.clone()).or_default();
+            for c in &i.components {
+                if !names.contains(&c.name) {
+                    names.push(c.name.clone());
+                }
+            }
+        }
+        out
+    }
+}

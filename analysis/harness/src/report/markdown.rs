@@ -1,0 +1,740 @@
+//! `reports/REPORT.md`: the report's text, every figure taken from [`Results`] (the same
+//! values the data files hold), in this order: new code per task and approach and what each
+//! ratio measures, how to read the report, the method, Table 1 beside the paper's values,
+//! reuse frequency (Figure 17), lines by category (Figure 18), the sensitivity table, success
+//! rates, task metrics, framework changes, differences from the paper, threats to validity
+//! and the analyzer's diagnostics.
+
+use std::fmt::Write;
+
+use analysis::reuse::diagnostics::Severity;
+
+use super::Results;
+use super::figures::{ImplementationFigures, TaskFigures};
+use super::paper;
+use super::task_metrics::COMPARISONS;
+
+/// A ratio as the paper prints it (three decimals), `-` without a value.
+fn r3(v: Option<f64>) -> String {
+    v.map_or_else(|| "-".to_string(), |v| format!("{v:.3}"))
+}
+
+fn percent(v: f64) -> String {
+    format!("{:.1}%", v * 100.0)
+}
+
+/// A Markdown table: the header, an alignment per column (`l` left, `r` right), the rows.
+struct Table {
+    text: String,
+}
+
+impl Table {
+    fn new<S: AsRef<str>>(header: &[S], align: &str) -> Table {
+        let names: Vec<&str> = header.iter().map(AsRef::as_ref).collect();
+        let rule: String = align
+            .chars()
+            .map(|a| if a == 'r' { "---:|" } else { "---|" })
+            .collect();
+        Table {
+            text: format!("| {} |\n|{rule}\n", names.join(" | ")),
+        }
+    }
+
+    fn row(&mut self, cells: impl IntoIterator<Item = String>) {
+        let cells: Vec<String> = cells.into_iter().collect();
+        let _ = writeln!(self.text, "| {} |", cells.join(" | "));
+    }
+
+    /// Writes the table and a blank line.
+    fn write(self, out: &mut String) {
+        let _ = writeln!(out, "{}", self.text);
+    }
+}
+
+/// A second-level heading and the blank line after it.
+fn heading(out: &mut String, title: &str) {
+    let _ = writeln!(out, "## {title}\n");
+}
+
+/// The Table 1 components an implementation instantiates, with their instance counts.
+pub fn table1_components(i: &ImplementationFigures) -> String {
+    let used: Vec<String> = i
+        .components
+        .iter()
+        .filter(|c| c.table1 && c.frequency > 0)
+        .map(|c| format!("{} x{}", c.name, c.frequency))
+        .collect();
+    if used.is_empty() {
+        "none".to_string()
+    } else {
+        used.join(", ")
+    }
+}
+
+/// What each rule of the analyzer is, in the report's words.
+fn rule_meaning(rule: &str) -> &'static str {
+    match rule {
+        "component" => "C / (C + G + D + T), C of the Table 1 components (the paper's rule)",
+        "component_all" => "C / (C + G + D + T), C of all named components",
+        "headline" => "F / (F + G + D + T), every framework line reached",
+        "glue_only" => "F / (F + G)",
+        "solvers_as_task_code" => "F / (F + G + D + T + L)",
+        "solvers_as_reused" => "(F + L) / (F + G + D + T + L)",
+        "headline_type_closure" => "the headline with the coarse type closure",
+        "headline_without_xml_reader" => "the headline without the tree XML reader in F",
+        "reuse_level" => "Frakes-Terry reuse level: framework items / items reached",
+        "reference_share" => "Frakes-Terry reference share: framework references / references",
+        _ => "",
+    }
+}
+
+/// The whole REPORT.md.
+pub fn report(results: &Results) -> String {
+    let mut out = String::new();
+    header(&mut out, results);
+    new_code(&mut out, results);
+    how_to_read(&mut out);
+    method(&mut out, results);
+    table1(&mut out, results);
+    frequency(&mut out, results);
+    loc(&mut out, results);
+    sensitivity(&mut out, results);
+    success(&mut out, results);
+    task_metrics(&mut out, results);
+    framework_changes(&mut out, results);
+    differences(&mut out, results);
+    threats(&mut out, results);
+    diagnostics(&mut out, results);
+    out
+}
+
+fn tasks_sentence(results: &Results) -> String {
+    let covered: Vec<String> = results
+        .figures
+        .tasks
+        .iter()
+        .map(|t| format!("{} ({})", t.id, t.name))
+        .collect();
+    let missing: Vec<&str> = ["t1", "t2", "t3", "t4"]
+        .into_iter()
+        .filter(|id| !results.figures.tasks.iter().any(|t| t.id == *id))
+        .collect();
+    let mut s = format!(
+        "Tasks covered: {} ({} of the paper's four).",
+        covered.join(", "),
+        covered.len()
+    );
+    if !missing.is_empty() {
+        let _ = write!(
+            s,
+            " Not implemented yet, so absent from every table: {}; the report includes a task \
+             as soon as its implementations exist.",
+            missing.join(", ")
+        );
+    }
+    s
+}
+
+fn header(out: &mut String, results: &Results) {
+    let plan = &results.plan;
+    let _ = writeln!(out, "# Reuse report\n");
+    let _ = writeln!(
+        out,
+        "Generated by `cargo run --release` (the harness's `report` command) from the code of \
+         this commit. The success rates come from running every implementation on the \
+         simulated robot over seeds {}..{}, the reuse figures from the analyzer reading the \
+         sources as `reuse.toml` describes them. Every number here is in `data/` (JSON and \
+         CSV); the only numbers not computed are the paper's published values, marked as the \
+         paper's.\n",
+        plan.seeds.start, plan.seeds.end
+    );
+    let _ = writeln!(out, "{}\n", tasks_sentence(results));
+}
+
+fn new_code(out: &mut String, results: &Results) {
+    heading(out, "What a developer had to write");
+    let _ = writeln!(
+        out,
+        "New code is the lines the task's developer wrote: G, the implementation's own files \
+         and tree XML, and G + D with the task's domain file, which the three implementations \
+         of a task share. It does not depend on how large a framework is.\n"
+    );
+    let mut table = Table::new(
+        &["task", "approach", "G (glue)", "D (domain)", "G + D"],
+        "llrrr",
+    );
+    for t in &results.figures.tasks {
+        for i in &t.implementations {
+            table.row([
+                t.id.clone(),
+                i.approach.clone(),
+                i.new_code.glue.to_string(),
+                i.lines.domain.to_string(),
+                i.new_code.glue_and_domain.to_string(),
+            ]);
+        }
+    }
+    table.write(out);
+    for t in &results.figures.tasks {
+        let mut by_glue: Vec<&ImplementationFigures> = t.implementations.iter().collect();
+        by_glue.sort_by_key(|i| (i.new_code.glue, i.approach.clone()));
+        if let (Some(least), Some(most)) = (by_glue.first(), by_glue.last()) {
+            let _ = writeln!(
+                out,
+                "On {} the {} implementation needed the least glue ({} lines), the {} one the \
+                 most ({} lines).",
+                t.id, least.approach, least.new_code.glue, most.approach, most.new_code.glue
+            );
+        }
+    }
+    let _ = writeln!(out, "\nWhat each ratio measures:\n");
+    let _ = writeln!(
+        out,
+        "- **The component rule** (the paper's Table 1), C / (C + G + D + T): C is the lines \
+         of the named components' own items that the implementation reaches (topic-service: \
+         Topic, Service, Timer, Action; classical-bt: Sequence, Fallback; structural-bt: S-P, \
+         P-A/S, S-A). It depends on how large the named components' own code is, not on how \
+         much task code they save."
+    );
+    for t in &results.figures.tasks {
+        let parts: Vec<String> = t
+            .implementations
+            .iter()
+            .map(|i| {
+                format!(
+                    "{} C = {} lines against G + D + T = {}",
+                    i.approach,
+                    i.component_lines.table1,
+                    i.lines.glue + i.lines.domain + i.lines.skills
+                )
+            })
+            .collect();
+        let _ = writeln!(out, "  On {}: {}.", t.id, parts.join("; "));
+    }
+    let _ = writeln!(
+        out,
+        "- **The reachability ratio** (the headline), F / (F + G + D + T): F is every framework \
+         line the implementation reaches, engine, tree loading and transport included. It grows \
+         with the size of the framework's engine even when the task code stays small."
+    );
+    for t in &results.figures.tasks {
+        let parts: Vec<String> = t
+            .implementations
+            .iter()
+            .map(|i| {
+                format!(
+                    "{} {} (F = {} for G = {})",
+                    i.approach,
+                    r3(i.rule("headline")),
+                    i.lines.framework,
+                    i.lines.glue
+                )
+            })
+            .collect();
+        let _ = writeln!(out, "  On {}: {}.", t.id, parts.join("; "));
+    }
+    let _ = writeln!(
+        out,
+        "- **The variants** (the sensitivity table below) move the solvers L between task code \
+         and reused code, drop the domain and skills from the denominator, count whole types \
+         instead of reached functions, or count items and references instead of lines \
+         (Frakes-Terry). The ordering of the approaches is given under each.\n"
+    );
+}
+
+fn how_to_read(out: &mut String) {
+    heading(out, "How to read this report");
+    let _ = writeln!(
+        out,
+        "- Compare the approaches within a task, by new code first: it is what a developer \
+         wrote. Then the ratios, each read with what it counts (above).\n\
+         - Ratios are fractions between 0 and 1, printed with three decimals as in the \
+         paper's Table 1; `-` means the denominator is zero.\n\
+         - An ordering `a > b = c` ranks the approaches from the highest value down, ties \
+         grouped.\n\
+         - The success rates show whether the three implementations of a task do the same job; \
+         each failing seed comes with the command that replays it.\n\
+         - The paper's values come from its own C++/ROS implementations; ours from the Rust \
+         frameworks and tasks of this workspace, measured by the same definitions where the \
+         paper gives them (section \"Where our figures differ from the paper's\").\n"
+    );
+}
+
+fn method(out: &mut String, results: &Results) {
+    heading(out, "Method");
+    let _ = writeln!(
+        out,
+        "The analyzer reads Rust sources (syn) and tree XML; it never builds or runs what it \
+         measures. For an implementation I of task T under approach P it counts, in tokei code \
+         lines (no blanks, no comments) of rustfmt-formatted code:\n\n\
+         - **G**, glue: I's own files and the tree XML it loads;\n\
+         - **D**, task domain: the task's `domain.rs`, shared by its three implementations;\n\
+         - **T**, technical algorithms: what I and D reach in `planning::skills`;\n\
+         - **L**, solvers: what I and D reach in `planning::solvers` (treated like the \
+         third-party planners of the paper, so outside the headline);\n\
+         - **F**, framework reuse: what I reaches in P's framework crates;\n\
+         - **C**, the part of F that belongs to the named components.\n\n\
+         Reachability works at function granularity: an item counts when a path names it, a \
+         method when it is called by name on a reached type, a trait method's implementations \
+         for the types that are constructed; registering a node builder reaches nothing until \
+         the implementation uses the registered name in code or XML; a macro reaches the items \
+         its body names; a script in tree XML reaches the script engine. Each item counts once. \
+         Excluded: the simulator, the ROS bridge and the scenarios (environment), the runner's \
+         interface, external crates and std, tests, benches and examples.\n\n\
+         Reuse frequency counts the instances of a component an implementation creates: \
+         constructor calls, node elements in tree XML, publisher, subscription, service, \
+         client, timer and action creations (not each publish or call), each `impl \
+         Sensor`/`Planner`/`Actor` as one S/P/A node, and each paradigm composition.\n"
+    );
+    let _ = writeln!(
+        out,
+        "The sweep runs the {} approaches on {} task(s) over seeds {}..{} ({} episodes), \
+         in-process and deterministic: the same task, approach and seed give the same episode \
+         bit for bit, whatever the number of parallel jobs. Each episode is judged from the \
+         simulator's ground truth (the task's goal, the time limit, any collision).\n",
+        results.plan.approaches.len(),
+        results.plan.tasks.len(),
+        results.plan.seeds.start,
+        results.plan.seeds.end,
+        results.episodes.len()
+    );
+}
+
+fn table1(out: &mut String, results: &Results) {
+    let figures = &results.figures;
+    heading(out, "Table 1: the paper's rule beside the paper's values");
+    let _ = writeln!(
+        out,
+        "The component rule C / (C + G + D + T) is the analogue of the paper's LOC reuse \
+         ratio; the headline reachability ratio is beside it for contrast. The paper's columns \
+         are its published values (ROS for topic-service).\n"
+    );
+    let mut table = Table::new(
+        &[
+            "task",
+            "approach",
+            "paper: components",
+            "paper: ratio",
+            "ours: Table 1 components (instances)",
+            "ours: component rule",
+            "ours: headline",
+        ],
+        "lllrlrr",
+    );
+    for t in &figures.tasks {
+        for i in &t.implementations {
+            let paper = paper::table1(&i.approach, &t.id);
+            table.row([
+                t.id.clone(),
+                i.approach.clone(),
+                paper.map_or("-", |p| p.0).to_string(),
+                r3(paper.map(|p| p.1)),
+                table1_components(i),
+                r3(i.rule("component")),
+                r3(i.rule("headline")),
+            ]);
+        }
+    }
+    let n = figures.tasks.len();
+    for approach in figures.approaches() {
+        let paper = paper::column(&approach);
+        table.row([
+            "average".to_string(),
+            approach.clone(),
+            paper.map_or("-", |_| "over 4 tasks").to_string(),
+            r3(paper.map(|p| p.average)),
+            format!("over {n} task(s)"),
+            r3(figures.mean(&approach, "component")),
+            r3(figures.mean(&approach, "headline")),
+        ]);
+    }
+    table.write(out);
+}
+
+fn frequency(out: &mut String, results: &Results) {
+    let figures = &results.figures;
+    heading(out, "Reuse frequency (the paper's Figure 17)");
+    let _ = writeln!(
+        out,
+        "Instances of each framework component an implementation creates. The paper's Figure \
+         17a counted ROS functional packages (ROSPlan, SARSOP, ...); we count the frameworks' \
+         components for all three approaches alike. Components marked * are those of the \
+         paper's Table 1.\n"
+    );
+    let components = figures.components();
+    for approach in figures.approaches() {
+        let Some(components) = components.get(&approach) else {
+            continue;
+        };
+        let _ = writeln!(out, "**{approach}**\n");
+        let ids: Vec<&str> = figures.tasks.iter().map(|t| t.id.as_str()).collect();
+        let header: Vec<&str> = std::iter::once("component").chain(ids).collect();
+        let mut table = Table::new(&header, &format!("l{}", "r".repeat(header.len() - 1)));
+        for name in components.iter().cloned() {
+            let mut table1 = false;
+            let cells: Vec<String> = figures
+                .tasks
+                .iter()
+                .map(|t| {
+                    t.implementation(&approach)
+                        .and_then(|i| i.components.iter().find(|c| c.name == name))
+                        .map_or_else(
+                            || "-".to_string(),
+                            |c| {
+                                table1 |= c.table1;
+                                c.frequency.to_string()
+                            },
+                        )
+                })
+                .collect();
+            let mark = if table1 { "*" } else { "" };
+            table.row(std::iter::once(format!("{name}{mark}")).chain(cells));
+        }
+        table.write(out);
+    }
+}
+
+fn loc(out: &mut String, results: &Results) {
+    heading(out, "Lines of code by category (the paper's Figure 18)");
+    let mut table = Table::new(
+        &[
+            "task",
+            "approach",
+            "F",
+            "of which C (Table 1)",
+            "of which C (all named)",
+            "of which XML reader",
+            "G",
+            "D",
+            "T",
+            "L",
+        ],
+        "llrrrrrrrr",
+    );
+    for t in &results.figures.tasks {
+        for i in &t.implementations {
+            let l = &i.lines;
+            let counts = [
+                l.framework,
+                i.component_lines.table1,
+                i.component_lines.all,
+                i.xml_reader_lines,
+                l.glue,
+                l.domain,
+                l.skills,
+                l.solvers,
+            ];
+            table.row(
+                [t.id.clone(), i.approach.clone()]
+                    .into_iter()
+                    .chain(counts.iter().map(usize::to_string)),
+            );
+        }
+    }
+    table.write(out);
+}
+
+fn rule_cell(i: Option<&ImplementationFigures>, rule: &str) -> String {
+    i.and_then(|i| i.rules.iter().find(|r| r.rule == rule))
+        .map_or_else(
+            || "-".to_string(),
+            |r| format!("{} ({}/{})", r3(r.value), r.numerator, r.denominator),
+        )
+}
+
+fn sensitivity(out: &mut String, results: &Results) {
+    heading(out, "Sensitivity: every rule and the ordering under it");
+    let _ = writeln!(
+        out,
+        "Each rule's value with its fraction, and the ordering of the approaches under it \
+         (the analyzer's ranking, compared exactly on the fractions).\n"
+    );
+    let approaches = results.figures.approaches();
+    for t in &results.figures.tasks {
+        let _ = writeln!(out, "**{}, {}**\n", t.id, t.name);
+        let header: Vec<&str> = ["rule", "what it is"]
+            .into_iter()
+            .chain(approaches.iter().map(String::as_str))
+            .chain(["ordering"])
+            .collect();
+        let mut table = Table::new(&header, &format!("ll{}l", "r".repeat(approaches.len())));
+        for o in &t.orderings {
+            let cells = approaches
+                .iter()
+                .map(|a| rule_cell(t.implementation(a), &o.rule));
+            table.row(
+                [format!("`{}`", o.rule), rule_meaning(&o.rule).to_string()]
+                    .into_iter()
+                    .chain(cells)
+                    .chain([o.text.clone()]),
+            );
+        }
+        table.write(out);
+        if t.disagreements.is_empty() {
+            let _ = writeln!(out, "Every rule orders the approaches as Table 1 does.\n");
+        } else {
+            let _ = writeln!(
+                out,
+                "Where a rule orders the approaches otherwise than Table 1, and why:\n"
+            );
+            for d in &t.disagreements {
+                let _ = writeln!(out, "- {d}");
+            }
+            let _ = writeln!(out);
+        }
+    }
+}
+
+fn success(out: &mut String, results: &Results) {
+    heading(out, "Do the implementations do the same job? Success rates");
+    let _ = writeln!(
+        out,
+        "Success rate over seeds {}..{} with its Wilson 95% interval; mean simulated time over \
+         all episodes.\n",
+        results.plan.seeds.start, results.plan.seeds.end
+    );
+    let mut table = Table::new(
+        &[
+            "task",
+            "approach",
+            "episodes",
+            "successes",
+            "rate",
+            "95% interval",
+            "mean sim time",
+            "collisions",
+            "failing seeds",
+        ],
+        "llrrrlrrl",
+    );
+    for r in &results.success {
+        let seeds: Vec<String> = r.failed_seeds.iter().map(u64::to_string).collect();
+        table.row([
+            r.task.clone(),
+            r.approach.clone(),
+            r.episodes.to_string(),
+            r.successes.to_string(),
+            percent(r.success_rate),
+            format!("[{}, {}]", percent(r.ci_low), percent(r.ci_high)),
+            format!("{:.1} s", r.mean_sim_time),
+            r.collisions.to_string(),
+            if seeds.is_empty() {
+                "none".to_string()
+            } else {
+                seeds.join(" ")
+            },
+        ]);
+    }
+    table.write(out);
+    let failures: Vec<_> = results
+        .success
+        .iter()
+        .flat_map(|r| r.failures.iter().map(move |f| (r, f)))
+        .collect();
+    if failures.is_empty() {
+        let _ = writeln!(out, "No episode failed.\n");
+    } else {
+        let _ = writeln!(out, "Failing episodes and the command that replays each:\n");
+        for (r, f) in failures {
+            let _ = writeln!(
+                out,
+                "- {} {} seed {}: {} (`{}`)",
+                r.task, r.approach, f.seed, f.reason, f.command
+            );
+        }
+        let _ = writeln!(out);
+    }
+}
+
+fn task_metrics(out: &mut String, results: &Results) {
+    let m = &results.task_metrics;
+    heading(out, "Task metrics");
+    let _ = writeln!(
+        out,
+        "From each episode's metrics, over the successful episodes only.\n"
+    );
+    for c in COMPARISONS
+        .iter()
+        .filter(|c| m.comparisons.iter().any(|r| r.task == c.task))
+    {
+        let _ = writeln!(out, "{} ({}): {}\n", c.task, c.label, c.note);
+    }
+    if !m.comparisons.is_empty() {
+        let mut table = Table::new(
+            &[
+                "task",
+                "approach",
+                "comparison",
+                "ratio of",
+                "episodes",
+                "mean",
+                "min",
+                "max",
+            ],
+            "llllrrrr",
+        );
+        for c in &m.comparisons {
+            let s = c.summary.as_ref();
+            table.row([
+                c.task.clone(),
+                c.approach.clone(),
+                c.label.clone(),
+                format!("`{}`", c.ratio_of),
+                s.map_or(0, |s| s.n).to_string(),
+                r3(s.map(|s| s.mean)),
+                r3(s.map(|s| s.min)),
+                r3(s.map(|s| s.max)),
+            ]);
+        }
+        table.write(out);
+    }
+    let _ = writeln!(out, "Every numeric metric the episodes report:\n");
+    let mut table = Table::new(
+        &[
+            "task", "approach", "metric", "episodes", "mean", "min", "max",
+        ],
+        "lllrrrr",
+    );
+    for r in &m.metrics {
+        let s = &r.summary;
+        table.row([
+            r.task.clone(),
+            r.approach.clone(),
+            format!("`{}`", r.metric),
+            s.n.to_string(),
+            format!("{:.2}", s.mean),
+            format!("{:.2}", s.min),
+            format!("{:.2}", s.max),
+        ]);
+    }
+    table.write(out);
+}
+
+fn framework_changes(out: &mut String, results: &Results) {
+    heading(out, "Framework changes made while the tasks were written");
+    let _ = writeln!(
+        out,
+        "A hand-kept list (`{}`), not derived by the report: each entry was checked against \
+         `git log` of the framework crates when it was written. It shows what grew in the \
+         frameworks while the tasks were implemented, so a reader can judge whether a \
+         framework was fitted to a task.\n",
+        super::FRAMEWORK_CHANGES
+    );
+    let body = results
+        .framework_changes
+        .lines()
+        .skip_while(|l| !l.starts_with("- ") && !l.starts_with("| "))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let _ = writeln!(out, "{}\n", body.trim_end());
+}
+
+fn differences(out: &mut String, results: &Results) {
+    heading(out, "Where our figures differ from the paper's");
+    let _ = writeln!(
+        out,
+        "Our component rule minus the paper's LOC reuse ratio, per task and approach:\n"
+    );
+    let approaches = results.figures.approaches();
+    let header: Vec<&str> = std::iter::once("task")
+        .chain(approaches.iter().map(String::as_str))
+        .collect();
+    let mut table = Table::new(&header, &format!("l{}", "r".repeat(approaches.len())));
+    for t in &results.figures.tasks {
+        table.row(std::iter::once(t.id.clone()).chain(approaches.iter().map(|a| difference(t, a))));
+    }
+    table.write(out);
+    let _ = writeln!(
+        out,
+        "Why they differ:\n\n\
+         - **Other code.** The paper measured ROS 1 C++ packages, BehaviorTree.CPP and its own \
+         Structural-BT; we measure the Rust frameworks of this workspace (`topic_service`, \
+         `classical_bt`, `structural_bt`) and Rust tasks. A component's line count depends on \
+         the language and on how complete the component is: our Action component is an \
+         rclcpp_action analogue with goal handles, cancelling and status (its reached lines \
+         are in the LOC table's C column), which the paper's topic/service count did not \
+         include.\n\
+         - **Other counting.** The paper does not publish how it counted a component's code; \
+         we count the reached items of the named components at function granularity (C), \
+         and report the whole reached framework (F) and the variants beside it.\n\
+         - **Other components on the ROS side.** The paper's ROS column counts topics and \
+         services (T/S); ours counts topics, services, timers and actions (the components \
+         our Table 1 rule names for topic-service).\n\
+         - **Shared technical code.** Our three implementations of a task share their \
+         technical algorithms (`planning::skills`, T) and solvers (`planning::solvers`, L) \
+         through one crate, so the task code in the denominator is smaller and more alike \
+         across approaches than in the paper, where each approach used its own third-party \
+         planner.\n\
+         - **Fewer tasks.** {}\n",
+        if results.figures.tasks.len() < 4 {
+            let n = results.figures.tasks.len();
+            format!(
+                "Only {n} of the four tasks {} implemented, so our averages cover {} alone \
+                 while the paper's cover four.",
+                if n == 1 { "is" } else { "are" },
+                if n == 1 { "it" } else { "those" }
+            )
+        } else {
+            "All four tasks are implemented; the averages cover the same tasks as the \
+             paper's."
+                .to_string()
+        }
+    );
+}
+
+fn difference(t: &TaskFigures, approach: &str) -> String {
+    let ours = t.implementation(approach).and_then(|i| i.rule("component"));
+    match (ours, paper::table1(approach, &t.id)) {
+        (Some(ours), Some((_, theirs))) => format!("{:+.3}", ours - theirs),
+        _ => "-".to_string(),
+    }
+}
+
+fn threats(out: &mut String, results: &Results) {
+    let warnings = results
+        .figures
+        .diagnostics
+        .iter()
+        .filter(|d| d.severity == Severity::Warning)
+        .count();
+    heading(out, "Threats to validity");
+    let _ = writeln!(
+        out,
+        "- **Who wrote the code.** The frameworks and all implementations were written in one \
+         project; how idiomatic each implementation is for its framework shapes G, and the \
+         frameworks' completeness shapes F and C.\n\
+         - **Static reachability** approximates what runs: dynamic dispatch, closures passed \
+         to a framework and macros can hide or add code. The type-closure variant bounds the \
+         effect from above (sensitivity table), and the analyzer's diagnostics below list what \
+         it could not resolve ({warnings} warning(s)).\n\
+         - **Line counts** depend on formatting; all measured code is rustfmt-formatted with \
+         the committed configuration, and the analyzer flags code that is not.\n\
+         - **Ratios depend on their denominator.** The paper's rule and the reachability rule \
+         order the approaches differently where the sensitivity table says so; no single \
+         ratio measures the effort saved. New code (G, G + D) is the figure least sensitive \
+         to framework size.\n\
+         - **Simulation.** Success rates come from {} seeds per implementation on one \
+         simulated robot (the Wilson intervals show the uncertainty); they say the \
+         implementations do the same job there, not on hardware.\n\
+         - **The paper's numbers** are taken from its text; its code was not available to \
+         re-measure.\n",
+        results.plan.seeds.end - results.plan.seeds.start
+    );
+}
+
+fn diagnostics(out: &mut String, results: &Results) {
+    heading(out, "The analyzer's diagnostics");
+    let list = &results.figures.diagnostics;
+    if list.is_empty() {
+        let _ = writeln!(out, "None for the implemented tasks.");
+        return;
+    }
+    let _ = writeln!(
+        out,
+        "For the implemented tasks and the frameworks (warnings may affect the figures, notes \
+         mark a limit of the analysis):\n"
+    );
+    for d in list {
+        let _ = writeln!(out, "- {}", d.to_string().replace('|', "\\|"));
+    }
+}

@@ -1,0 +1,124 @@
+//! The report (`harness report`, what `cargo run --release` runs with no arguments): runs
+//! the simulation sweep of every implemented task (all three approaches over the seeds,
+//! in parallel) and the reuse analysis of `reuse.toml`, then writes `reports/REPORT.md`,
+//! the data files under `reports/data/` ([`data`]) and compares the reuse figures with
+//! `reports/baseline.json` ([`baseline`]).
+//!
+//! A task is covered as soon as `tasks::Task::is_implemented` says so; nothing here names
+//! a task except the paper's values ([`paper`]) and the task metrics set against a
+//! reference ([`task_metrics::COMPARISONS`]).
+//!
+//! - [`episodes`], the sweep's plan, records and shards;
+//! - [`success`], success rates with Wilson intervals;
+//! - [`task_metrics`], the tasks' own figures;
+//! - [`figures`], the analyzer's figures of the implemented tasks;
+//! - [`markdown`], the text of REPORT.md.
+
+pub mod baseline;
+pub mod data;
+pub mod episodes;
+pub mod figures;
+pub mod markdown;
+pub mod paper;
+pub mod success;
+pub mod task_metrics;
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use analysis::reuse::{self, Config};
+use anyhow::Context;
+use tasks::{Approach, Task};
+
+use episodes::{Episode, Plan};
+use figures::ReuseFigures;
+use success::SuccessRow;
+use task_metrics::TaskMetrics;
+
+/// The file of hand-kept framework changes the report quotes, relative to the workspace.
+pub const FRAMEWORK_CHANGES: &str = "docs/framework-changes.md";
+
+/// Everything the report shows.
+#[derive(Debug, Clone)]
+pub struct Results {
+    /// The sweep.
+    pub plan: Plan,
+    /// Its episodes, in plan order.
+    pub episodes: Vec<Episode>,
+    /// Success rates per task and approach.
+    pub success: Vec<SuccessRow>,
+    /// The tasks' own figures.
+    pub task_metrics: TaskMetrics,
+    /// The reuse figures of the implemented tasks.
+    pub figures: ReuseFigures,
+    /// The text of [`FRAMEWORK_CHANGES`].
+    pub framework_changes: String,
+}
+
+/// The ids of the implemented tasks.
+pub fn implemented_tasks() -> Vec<Task> {
+    Task::ALL
+        .into_iter()
+        .filter(|t| t.is_implemented())
+        .collect()
+}
+
+/// Loads `config` and computes the reuse figures of the implemented tasks.
+pub fn reuse_figures(config: &Path) -> anyhow::Result<ReuseFigures> {
+    let config =
+        Config::load(config).with_context(|| format!("reuse analysis of {}", config.display()))?;
+    let report = reuse::analyze(&config);
+    let ids: Vec<String> = implemented_tasks().iter().map(Task::to_string).collect();
+    Ok(ReuseFigures::new(&report, &config, &ids))
+}
+
+/// What the report runs.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// The analyzer's configuration (its folder is the workspace root).
+    pub config: PathBuf,
+    /// The seeds of the sweep.
+    pub seeds: std::ops::Range<u64>,
+    /// Episodes run at once (all CPUs when `None`).
+    pub jobs: Option<usize>,
+}
+
+/// Runs the sweep and the analysis; timings go to standard error.
+pub fn compute(options: &Options) -> anyhow::Result<Results> {
+    let root = options
+        .config
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_default();
+    let tasks = implemented_tasks();
+    let plan = Plan::new(&tasks, &Approach::ALL, options.seeds.clone());
+    let started = Instant::now();
+    let episodes = episodes::run_all(&plan.episodes()?, options.jobs)?;
+    eprintln!(
+        "sweep: {} episodes in {:.1} s",
+        episodes.len(),
+        started.elapsed().as_secs_f64()
+    );
+    let started = Instant::now();
+    let figures = reuse_figures(&options.config)?;
+    eprintln!("reuse analysis: {:.1} s", started.elapsed().as_secs_f64());
+    let changes_path = root.join(FRAMEWORK_CHANGES);
+    let framework_changes = std::fs::read_to_string(&changes_path)
+        .with_context(|| format!("cannot read {}", changes_path.display()))?;
+    Ok(Results {
+        success: success::rows(&plan, &episodes),
+        task_metrics: task_metrics::task_metrics(&plan, &episodes),
+        plan,
+        episodes,
+        figures,
+        framework_changes,
+    })
+}
+
+/// Writes REPORT.md and the data files under `out`.
+pub fn write(results: &Results, out: &Path) -> anyhow::Result<()> {
+    data::write(&out.join("data"), &data::files(results))?;
+    let path = out.join("REPORT.md");
+    std::fs::write(&path, markdown::report(results))
+        .with_context(|| format!("cannot write {}", path.display()))
+}

@@ -1,0 +1,126 @@
+//! `harness report` and `harness check` as CI and a user run them: the committed reuse
+//! figures match `reports/baseline.json` (the regression guard), a shifted figure fails the
+//! check naming it, and two regenerations write identical data files.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use common::{harness, scratch_path, stderr, stdout};
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn config() -> String {
+    workspace().join("reuse.toml").to_str().unwrap().to_string()
+}
+
+#[test]
+fn the_reuse_figures_match_the_committed_baseline() {
+    let out = harness(&["check", "--config", &config()]);
+    assert!(
+        out.status.success(),
+        "the reuse figures moved from reports/baseline.json; if intended, run \
+         `cargo run --release -- report --update-baseline`:\n{}",
+        stderr(&out)
+    );
+    assert!(
+        stdout(&out).contains("reuse figures match"),
+        "{}",
+        stdout(&out)
+    );
+}
+
+#[test]
+fn check_names_every_figure_that_moved() {
+    let text = std::fs::read_to_string(workspace().join("reports/baseline.json")).unwrap();
+    let mut baseline: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let tasks = baseline["tasks"].as_object_mut().unwrap();
+    let (task, figures) = tasks.iter_mut().next().expect("a task in the baseline");
+    let task = task.clone();
+    let implementations = figures["implementations"].as_object_mut().unwrap();
+    let (approach, implementation) = implementations.iter_mut().next().unwrap();
+    let approach = approach.clone();
+    let ratio = implementation["ratios"]["component"].as_f64().unwrap();
+    implementation["ratios"]["component"] = serde_json::json!(ratio + 0.01);
+    let frequencies = implementation["frequencies"].as_object_mut().unwrap();
+    let (component, frequency) = frequencies.iter_mut().next().unwrap();
+    let component = component.clone();
+    *frequency = serde_json::json!(frequency.as_u64().unwrap() + 1);
+    let order = figures["orderings"]["headline"].as_array_mut().unwrap();
+    order.reverse();
+    tasks.insert("t9".to_string(), tasks[&task].clone());
+    let path = scratch_path("report_cli", "baseline.json");
+    std::fs::write(&path, serde_json::to_string(&baseline).unwrap()).unwrap();
+
+    let out = harness(&[
+        "check",
+        "--config",
+        &config(),
+        "--baseline",
+        path.to_str().unwrap(),
+    ]);
+    assert!(!out.status.success());
+    let message = stderr(&out);
+    for needle in [
+        format!(
+            "{task} {approach} ratio component: {:.4} -> {ratio:.4}",
+            ratio + 0.01
+        ),
+        format!("{task} {approach} frequency of {component}"),
+        format!("{task} ordering under headline"),
+        "task t9: in the baseline, not measured now".to_string(),
+    ] {
+        assert!(message.contains(&needle), "{needle:?} not in:\n{message}");
+    }
+    assert!(message.starts_with("4 change(s)"), "{message}");
+}
+
+#[test]
+fn two_regenerations_write_identical_data() {
+    let dirs = ["first", "second"].map(|name| {
+        let dir = scratch_path("report_cli", name);
+        let _ = std::fs::remove_dir_all(&dir);
+        let out = harness(&[
+            "report",
+            "--config",
+            &config(),
+            "--seeds",
+            "0..2",
+            "--jobs",
+            if name == "first" { "1" } else { "2" },
+            "--out",
+            dir.to_str().unwrap(),
+        ]);
+        assert!(out.status.success(), "{}", stderr(&out));
+        assert!(
+            !dir.join("baseline.json").exists(),
+            "a plain report wrote a baseline"
+        );
+        dir
+    });
+    let names = |dir: &Path| {
+        let mut names: Vec<String> = std::fs::read_dir(dir.join("data"))
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        names
+    };
+    let files = names(&dirs[0]);
+    assert_eq!(files, names(&dirs[1]));
+    assert!(files.contains(&"success.csv".to_string()), "{files:?}");
+    for name in files
+        .iter()
+        .map(|f| format!("data/{f}"))
+        .chain(["REPORT.md".to_string()])
+    {
+        let a = std::fs::read(dirs[0].join(&name)).unwrap();
+        let b = std::fs::read(dirs[1].join(&name)).unwrap();
+        assert!(a == b, "{name} differs between two regenerations");
+    }
+    let report = std::fs::read_to_string(dirs[0].join("REPORT.md")).unwrap();
+    assert!(report.contains("## Table 1"), "{report}");
+    assert!(report.contains("seeds 0..2"), "{report}");
+}
