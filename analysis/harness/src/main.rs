@@ -1,6 +1,7 @@
 //! `harness`: the command-line front end of the project (behavior-tree tools, simulator,
 //! planners, ROS demo, reuse analysis and, with no arguments, the report).
 
+mod charts;
 mod cli;
 mod report;
 

@@ -1,6 +1,6 @@
 //! `harness report` and `harness check` as CI and a user run them: the committed reuse
 //! figures match `reports/baseline.json` (the regression guard), a shifted figure fails the
-//! check naming it, and two regenerations write identical data files.
+//! check naming it, and two regenerations write identical data files, charts and text.
 
 mod common;
 
@@ -101,26 +101,40 @@ fn two_regenerations_write_identical_data() {
         dir
     });
     let names = |dir: &Path| {
-        let mut names: Vec<String> = std::fs::read_dir(dir.join("data"))
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        let mut names: Vec<String> = ["data", "charts"]
+            .iter()
+            .flat_map(|sub| {
+                std::fs::read_dir(dir.join(sub))
+                    .unwrap()
+                    .map(move |e| format!("{sub}/{}", e.unwrap().file_name().to_string_lossy()))
+            })
             .collect();
+        names.push("REPORT.md".to_string());
         names.sort();
         names
     };
     let files = names(&dirs[0]);
     assert_eq!(files, names(&dirs[1]));
-    assert!(files.contains(&"success.csv".to_string()), "{files:?}");
-    for name in files
-        .iter()
-        .map(|f| format!("data/{f}"))
-        .chain(["REPORT.md".to_string()])
-    {
-        let a = std::fs::read(dirs[0].join(&name)).unwrap();
-        let b = std::fs::read(dirs[1].join(&name)).unwrap();
+    for needed in [
+        "data/success.csv",
+        "charts/reuse_ratio_table1.png",
+        "charts/trajectories_t1.svg",
+    ] {
+        assert!(
+            files.contains(&needed.to_string()),
+            "{needed} not in {files:?}"
+        );
+    }
+    for name in &files {
+        let a = std::fs::read(dirs[0].join(name)).unwrap();
+        let b = std::fs::read(dirs[1].join(name)).unwrap();
         assert!(a == b, "{name} differs between two regenerations");
     }
     let report = std::fs::read_to_string(dirs[0].join("REPORT.md")).unwrap();
     assert!(report.contains("## Table 1"), "{report}");
     assert!(report.contains("seeds 0..2"), "{report}");
+    assert!(
+        report.contains("](charts/reuse_ratio_table1.png)"),
+        "{report}"
+    );
 }

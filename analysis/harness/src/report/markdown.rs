@@ -11,8 +11,8 @@ use analysis::reuse::diagnostics::Severity;
 
 use super::Results;
 use super::figures::{ImplementationFigures, TaskFigures};
-use super::paper;
 use super::task_metrics::COMPARISONS;
+use super::{paper, plots};
 
 /// A ratio as the paper prints it (three decimals), `-` without a value.
 fn r3(v: Option<f64>) -> String {
@@ -49,6 +49,14 @@ impl Table {
     fn write(self, out: &mut String) {
         let _ = writeln!(out, "{}", self.text);
     }
+}
+
+/// A chart of `reports/charts/`: the PNG shown, the SVG linked.
+fn chart(out: &mut String, what: &str, stem: &str) {
+    let _ = writeln!(
+        out,
+        "![{what}](charts/{stem}.png)\n\n([SVG](charts/{stem}.svg))\n"
+    );
 }
 
 /// A second-level heading and the blank line after it.
@@ -349,6 +357,16 @@ fn table1(out: &mut String, results: &Results) {
         ]);
     }
     table.write(out);
+    chart(
+        out,
+        "the Table 1 rule per task and approach, the paper's values marked",
+        plots::TABLE1_RULE,
+    );
+    chart(
+        out,
+        "the headline ratio per task and approach",
+        plots::HEADLINE,
+    );
 }
 
 fn frequency(out: &mut String, results: &Results) {
@@ -360,6 +378,11 @@ fn frequency(out: &mut String, results: &Results) {
          17a counted ROS functional packages (ROSPlan, SARSOP, ...); we count the frameworks' \
          components for all three approaches alike. Components marked * are those of the \
          paper's Table 1.\n"
+    );
+    chart(
+        out,
+        "reuse frequency per component, task and approach",
+        plots::FREQUENCY,
     );
     let components = figures.components();
     for approach in figures.approaches() {
@@ -432,6 +455,7 @@ fn loc(out: &mut String, results: &Results) {
         }
     }
     table.write(out);
+    chart(out, "code lines by category, stacked", plots::LOC);
 }
 
 fn rule_cell(i: Option<&ImplementationFigures>, rule: &str) -> String {
@@ -526,6 +550,19 @@ fn success(out: &mut String, results: &Results) {
         ]);
     }
     table.write(out);
+    chart(out, "success rates with their intervals", plots::SUCCESS);
+    let _ = writeln!(
+        out,
+        "The robot's ground-truth path under each approach on seed {}:\n",
+        results.plan.seeds.start
+    );
+    for task in &results.plan.tasks {
+        chart(
+            out,
+            &format!("{task}: the three approaches' paths"),
+            &plots::trajectory_stem(task),
+        );
+    }
     let failures: Vec<_> = results
         .success
         .iter()

@@ -1,7 +1,8 @@
 //! The report (`harness report`, what `cargo run --release` runs with no arguments): runs
 //! the simulation sweep of every implemented task (all three approaches over the seeds,
 //! in parallel) and the reuse analysis of `reuse.toml`, then writes `reports/REPORT.md`,
-//! the data files under `reports/data/` ([`data`]) and compares the reuse figures with
+//! the data files under `reports/data/` ([`data`]), the charts under `reports/charts/`
+//! ([`plots`]) and compares the reuse figures with
 //! `reports/baseline.json` ([`baseline`]).
 //!
 //! A task is covered as soon as `tasks::Task::is_implemented` says so; nothing here names
@@ -20,6 +21,7 @@ pub mod episodes;
 pub mod figures;
 pub mod markdown;
 pub mod paper;
+pub mod plots;
 pub mod success;
 pub mod task_metrics;
 
@@ -115,9 +117,10 @@ pub fn compute(options: &Options) -> anyhow::Result<Results> {
     })
 }
 
-/// Writes REPORT.md and the data files under `out`.
+/// Writes REPORT.md, the data files and the charts under `out`.
 pub fn write(results: &Results, out: &Path) -> anyhow::Result<()> {
     data::write(&out.join("data"), &data::files(results))?;
+    plots::write(results, &out.join("charts"))?;
     let path = out.join("REPORT.md");
     std::fs::write(&path, markdown::report(results))
         .with_context(|| format!("cannot write {}", path.display()))
