@@ -123,9 +123,10 @@ fn tasks_sentence(results: &Results) -> String {
         .iter()
         .map(|t| format!("{} ({})", t.id, t.name))
         .collect();
-    let missing: Vec<&str> = ["t1", "t2", "t3", "t4"]
-        .into_iter()
-        .filter(|id| !results.figures.tasks.iter().any(|t| t.id == *id))
+    let missing: Vec<String> = tasks::Task::ALL
+        .iter()
+        .map(tasks::Task::to_string)
+        .filter(|id| !results.figures.tasks.iter().any(|t| &t.id == id))
         .collect();
     let mut s = format!(
         "Tasks covered: {} ({} of the paper's four).",
@@ -196,13 +197,33 @@ fn new_code(out: &mut String, results: &Results) {
         }
     }
     let _ = writeln!(out, "\nWhat each ratio measures:\n");
+    let named: Vec<String> = results
+        .figures
+        .approaches()
+        .iter()
+        .map(|a| {
+            let mut names: Vec<&str> = Vec::new();
+            for i in results
+                .figures
+                .tasks
+                .iter()
+                .filter_map(|t| t.implementation(a))
+            {
+                for c in i.components.iter().filter(|c| c.table1) {
+                    if !names.contains(&c.name.as_str()) {
+                        names.push(&c.name);
+                    }
+                }
+            }
+            format!("{a}: {}", names.join(", "))
+        })
+        .collect();
     let _ = writeln!(
         out,
         "- **The component rule** (the paper's Table 1), C / (C + G + D + T): C is the lines \
-         of the named components' own items that the implementation reaches (topic-service: \
-         Topic, Service, Timer, Action; classical-bt: Sequence, Fallback; structural-bt: S-P, \
-         P-A/S, S-A). It depends on how large the named components' own code is, not on how \
-         much task code they save."
+         of the named components' own items that the implementation reaches ({}). It depends \
+         on how large the named components' own code is, not on how much task code they save.",
+        named.join("; ")
     );
     for t in &results.figures.tasks {
         let parts: Vec<String> = t
