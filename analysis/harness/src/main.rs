@@ -1,10 +1,9 @@
 //! `harness`: the command-line front end of the project (behavior-tree tools, simulator,
 //! planners, ROS demo, reuse analysis and, with no arguments, the report).
 
-// The report (issue 18) calls the charts; until it does, only their tests use them.
-#[cfg(test)]
 mod charts;
 mod cli;
+mod report;
 
 use std::process::ExitCode;
 
@@ -12,7 +11,7 @@ use clap::Parser;
 
 fn main() -> ExitCode {
     let cli = cli::Cli::parse();
-    match cli.command.run() {
+    match cli.command().run() {
         Ok(code) => code,
         Err(err) => {
             eprintln!("error: {err:#}");
