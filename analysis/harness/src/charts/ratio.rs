@@ -1,6 +1,6 @@
 //! The reuse ratio chart: one bar per task and approach for a ratio of the analysis (the
 //! Table 1 component rule, the reachability headline or a variant), with the paper's Table 1
-//! values marked across the bars; and the paper's Table 1 values themselves.
+//! values marked across the bars.
 
 use std::path::Path;
 
@@ -16,22 +16,6 @@ use super::{
     check_unique, pixel, write,
 };
 
-/// The paper's Table 1: the share of the named components' code in each task's
-/// implementation, per approach, for tasks 1 to 4 (topic/service: Topic, Service, Timer,
-/// Action; classical BT: Sequence and Fallback; Structural-BT: the S-P, P-A/S and S-A
-/// structures).
-pub fn paper_table1(task: Task, approach: Approach) -> f64 {
-    let row = match approach {
-        Approach::TopicService => [0.238, 0.163, 0.169, 0.172],
-        Approach::ClassicalBt => [0.281, 0.392, 0.293, 0.183],
-        Approach::StructuralBt => [0.916, 0.781, 0.628, 0.446],
-    };
-    row[Task::ALL
-        .iter()
-        .position(|&t| t == task)
-        .expect("Task::ALL holds every task")]
-}
-
 /// The ratio of one implementation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RatioPoint {
@@ -42,8 +26,8 @@ pub struct RatioPoint {
     /// Our measured ratio (0 to 1); `None` where it is not measured (no implementation yet,
     /// or a zero denominator): the bar is left out and marked "n/a".
     pub ours: Option<f64>,
-    /// The paper's value to mark across the bar (0 to 1; [`paper_table1`] for the component
-    /// rule), `None` for a rule the paper does not report.
+    /// The paper's value to mark across the bar (0 to 1; [`crate::report::paper::ratio`] for the
+    /// component rule), `None` for a rule the paper does not report.
     pub paper: Option<f64>,
 }
 
@@ -166,7 +150,7 @@ mod tests {
                         Approach::ClassicalBt => 0.052,
                         Approach::StructuralBt => 0.874,
                     }),
-                    paper: Some(paper_table1(task, approach)),
+                    paper: crate::report::paper::ratio(task, approach),
                 });
             }
         }
@@ -175,15 +159,6 @@ mod tests {
             rule: "C / (C + G + D + T)".to_owned(),
             points,
         }
-    }
-
-    #[test]
-    fn the_paper_values_are_table_1() {
-        let average = |a| Task::ALL.iter().map(|&t| paper_table1(t, a)).sum::<f64>() / 4.0;
-        assert!((average(Approach::TopicService) - 0.186).abs() <= 0.000_51);
-        assert!((average(Approach::ClassicalBt) - 0.287).abs() <= 0.000_51);
-        assert!((average(Approach::StructuralBt) - 0.693).abs() <= 0.000_51);
-        assert_eq!(paper_table1(Task::T2, Approach::ClassicalBt), 0.392);
     }
 
     #[test]

@@ -1,6 +1,8 @@
 //! The paper's published figures the report sets beside ours: Table 1 (the reused
 //! components and LOC reuse ratio per task and approach, and each approach's average).
 
+use tasks::{Approach, Task};
+
 /// One approach's column of the paper's Table 1.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PaperApproach {
@@ -61,6 +63,11 @@ pub fn table1(approach: &str, task: &str) -> Option<(&'static str, f64)> {
 /// The paper's column of `approach`.
 pub fn column(approach: &str) -> Option<&'static PaperApproach> {
     TABLE1.iter().find(|p| p.approach == approach)
+}
+
+/// The paper's LOC reuse ratio of `approach` on `task`.
+pub fn ratio(task: Task, approach: Approach) -> Option<f64> {
+    table1(&approach.to_string(), &task.to_string()).map(|(_, ratio)| ratio)
 }
 
 #[cfg(test)]

@@ -15,7 +15,7 @@ use tasks::{Approach, Task};
 use super::Results;
 use crate::charts::frequency::{FrequencyChart, FrequencyPoint, reuse_frequency};
 use crate::charts::loc::{LocBar, LocChart, loc_by_category};
-use crate::charts::ratio::{RatioChart, RatioPoint, paper_table1, reuse_ratio};
+use crate::charts::ratio::{RatioChart, RatioPoint, reuse_ratio};
 use crate::charts::success::{SuccessChart, SuccessPoint, success_rates};
 use crate::charts::trajectory::{TrajectoryEpisode, TrajectoryPlot, trajectories};
 
@@ -66,7 +66,7 @@ pub fn write(results: &Results, dir: &Path) -> anyhow::Result<()> {
                 task,
                 approach,
                 ours: i.rule("component"),
-                paper: Some(paper_table1(task, approach)),
+                paper: super::paper::ratio(task, approach),
             });
             headline.push(RatioPoint {
                 task,
