@@ -24,6 +24,7 @@ pub mod scenario;
 pub mod t1_navigation;
 pub mod t2_searching;
 pub mod t3_exploration;
+pub mod t4_chasing;
 
 use std::fmt;
 use std::str::FromStr;
@@ -142,6 +143,7 @@ impl FromStr for Approach {
 pub fn scenario(task: Task, seed: u64) -> Result<Box<dyn Scenario>, RunError> {
     match task {
         Task::T1 => Ok(Box::new(t1_navigation::Navigation::new(seed)?)),
+        Task::T4 => Ok(Box::new(t4_chasing::Chasing::new(seed)?)),
         other => Err(RunError::TaskNotImplemented(other)),
     }
 }
@@ -160,6 +162,9 @@ fn build_bt(
         )),
         (Task::T1, Approach::StructuralBt) => Ok(Box::new(
             t1_navigation::structural_bt::StructuralBt::new(knowledge, robot, log)?,
+        )),
+        (Task::T4, Approach::StructuralBt) => Ok(Box::new(
+            t4_chasing::structural_bt::StructuralBt::new(knowledge, robot, log)?,
         )),
         _ => Err(format!("{approach} has no implementation of {task}")),
     }

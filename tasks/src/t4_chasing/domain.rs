@@ -1,0 +1,988 @@
+//! Task 4's models, shared by its three implementations: the chase POMDP on a grid
+//! abstraction of the known map, the target's motion model from the exported target
+//! parameters, the observation model over the tracking skill's coarse output, the particle
+//! belief, the DESPOT planner with its bounds, and how a planned move is driven.
+//!
+//! - [`CellMap`]: square cells of [`CELL`] m centred on the multiples of 0.5 m, free when
+//!   the centre keeps the robot's radius plus [`CENTRE_MARGIN`] from every wall surface,
+//!   joined by the 8 compass moves whose straight segment keeps the radius plus
+//!   [`MOVE_MARGIN`] (a diagonal move also needs both cells beside it). Every door of world
+//!   t4 (1.2 m wide, centred on a multiple of 0.5 m) holds a free cell on its centre, 0.55 m
+//!   from either jamb's surface, so every door stays passable. The map of t4 has 1008 free
+//!   cells, so the chase has 1008 x 1008 = 1,016,064 states (robot cell, target cell) plus
+//!   the caught state; shortest move counts, the cells' mutual visibility (line of sight
+//!   within laser range) and readings are tabulated once.
+//! - [`ChaseModel`]: a step is one move of the robot to a neighbouring cell at its top speed
+//!   (1 s straight, 1.41 s diagonally), rewarded by minus its duration; the target follows
+//!   the simulator's policy on the cells (it flees along the move that points most directly
+//!   away from the robot when it sees it within its sight range, else wanders to a random
+//!   neighbour), moving one cell with the probability its speed gives over the step's
+//!   duration, and with [`MODEL_NOISE`] to a random neighbour instead. The chase ends
+//!   (caught) when the cells' centres are within the catch distance. The observation is a
+//!   [`Reading`]: the target's world bearing sector and range band from the robot, or none.
+//! - [`Belief`]: particles over the target's cell, updated by `planning`'s particle filter
+//!   from each [`Look`] (a dropped scan only predicts).
+//! - [`ChasePlanner`]: DESPOT with a fixed number of trials ([`TRIALS`]), the greedy chase
+//!   rule of `planning::skills::chase` as its default policy and the closing-speed bound
+//!   [`ChaseModel::upper_value`] as its upper bound.
+//! - [`Sensing`]: the tracking skill on a scan, reduced to the observation.
+//! - [`move_path`] and [`pursuit`]: the path the robot follows for a planned move, on which
+//!   it replans when it enters another cell or the reading changes.
+
+use std::rc::Rc;
+
+use nalgebra::{Isometry2, Point2, Vector2};
+use planning::skills::chase::{most_likely_cell, nearest_cell, step_towards};
+use planning::skills::command::SpeedLimits;
+use planning::skills::path_following::PursuitParams;
+use planning::skills::scan::LaserScan;
+use planning::skills::tracking::{SensorNoise, Tracker, TrackerParams};
+use planning::solvers::geometry::Segment;
+use planning::solvers::pomdp::bounds::{DefaultPolicy, Particle, UpperBound};
+use planning::solvers::pomdp::despot::{Despot, DespotConfig, SearchBudget};
+use planning::solvers::pomdp::model::{GenerativeModel, ObservationLikelihood, Step};
+use planning::solvers::pomdp::particles::{DepletionError, FilterConfig, ParticleBelief};
+use planning::solvers::raycast::WallMap;
+use rand::{Rng, RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use sim::{KnownMap, ModelParams, TargetParams};
+
+/// Cell size of the grid abstraction, metres.
+pub const CELL: f64 = 0.5;
+/// Clearance of a cell's centre from every wall surface beyond the robot's radius, metres.
+pub const CENTRE_MARGIN: f64 = 0.2;
+/// Clearance along a move's segment from every wall surface beyond the robot's radius, m.
+pub const MOVE_MARGIN: f64 = 0.15;
+/// Number of bearing sectors of a reading (world frame, sector 0 centred on +x).
+pub const SECTORS: u8 = 8;
+/// Upper ends of the range bands but the last, metres.
+pub const BANDS: [f64; 2] = [1.5, 3.5];
+/// Probability that the tracker misses a target in sight.
+pub const MISS: f64 = 0.1;
+/// Probability of a reading drawn at random (a false candidate, or the target seen off its
+/// sector), in sight or not.
+pub const FALSE_READING: f64 = 0.02;
+/// Probability of each sector beside the target's true one.
+pub const SECTOR_SPREAD: f64 = 0.1;
+/// Probability of each band beside the target's true one.
+pub const BAND_SPREAD: f64 = 0.05;
+/// Probability that the target moves to a random neighbour (or stays) instead of following
+/// its policy: the cells' rendering of its continuous heading and clearance rules.
+pub const MODEL_NOISE: f64 = 0.1;
+/// Discount per step.
+pub const DISCOUNT: f64 = 0.95;
+/// A candidate's near face lies this far in front of the target's centre, metres (the
+/// target's radius; the map does not give it).
+pub const TARGET_DEPTH: f64 = 0.2;
+/// Candidates wider than this are not taken for the target, metres.
+pub const MAX_TARGET_WIDTH: f64 = 0.8;
+/// The robot claims the catch when the target's estimated centre is this much nearer than
+/// the catch distance, metres (the range noise is 1 cm).
+pub const CAUGHT_MARGIN: f64 = 0.05;
+/// DESPOT trials per plan (see `docs/results.md`, issue 17, for the pilot that chose it).
+pub const TRIALS: usize = 20;
+/// DESPOT scenarios per plan.
+pub const SCENARIOS: usize = 20;
+/// Depth of DESPOT's tree, steps.
+pub const DEPTH: usize = 20;
+/// Steps of a default-policy rollout at most (the rest is valued as a chase that never
+/// ends).
+pub const ROLLOUT_DEPTH: usize = 10;
+/// A new node's rollout value is estimated from this many of its particles.
+pub const ROLLOUT_PARTICLES: usize = 5;
+/// Particles of the belief.
+pub const PARTICLES: usize = 2000;
+/// The stream of the belief's random numbers (the planner's seed is the episode's seed).
+pub const BELIEF_STREAM: u64 = 4;
+
+/// The compass moves `(d_col, d_row)`, counter-clockwise from east; move `k` points at
+/// `k * 45` degrees in the world frame.
+const MOVES: [(i64, i64); 8] = [
+    (1, 0),
+    (1, 1),
+    (0, 1),
+    (-1, 1),
+    (-1, 0),
+    (-1, -1),
+    (0, -1),
+    (1, -1),
+];
+/// The unit vector of each move.
+const MOVE_DIRECTIONS: [(f64, f64); 8] = {
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    [
+        (1.0, 0.0),
+        (h, h),
+        (0.0, 1.0),
+        (-h, h),
+        (-1.0, 0.0),
+        (-h, -h),
+        (0.0, -1.0),
+        (h, -h),
+    ]
+};
+/// No cell.
+const NONE: u32 = u32::MAX;
+/// Spacing of the points checked along a move's segment, metres.
+const MOVE_CHECK: f64 = 0.05;
+
+/// The length of move `k` in cells (1 or the square root of 2).
+fn move_length(k: usize) -> f64 {
+    if k.is_multiple_of(2) {
+        1.0
+    } else {
+        std::f64::consts::SQRT_2
+    }
+}
+
+/// The grid abstraction of the map: free cells, their moves, shortest move counts and
+/// mutual visibility.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CellMap {
+    cols: usize,
+    rows: usize,
+    index: Vec<u32>,
+    centres: Vec<Point2<f64>>,
+    moves: Vec<[u32; 8]>,
+    distances: Vec<u16>,
+    visible: Vec<u64>,
+    /// The reading of cell `b`'s centre from cell `a`'s, per `a * n + b`, packed as
+    /// `sector * bands + band`.
+    readings: Vec<u8>,
+}
+
+impl CellMap {
+    /// The cells of `map` for a robot of `robot_radius` whose laser reaches `laser_range`.
+    pub fn new(map: &KnownMap, robot_radius: f64, laser_range: f64) -> CellMap {
+        let walls: Vec<Segment> = map.walls.iter().map(|w| Segment::new(w.a, w.b)).collect();
+        let surfaces = WallMap::new(&walls, map.wall_thickness);
+        let cols = (map.width / CELL).floor() as usize + 1;
+        let rows = (map.height / CELL).floor() as usize + 1;
+        let mut index = vec![NONE; cols * rows];
+        let mut centres = Vec::new();
+        for r in 0..rows {
+            for c in 0..cols {
+                let p = Point2::new(c as f64 * CELL, r as f64 * CELL);
+                if surfaces.distance_to(&p) >= robot_radius + CENTRE_MARGIN {
+                    index[r * cols + c] = centres.len() as u32;
+                    centres.push(p);
+                }
+            }
+        }
+        let n = centres.len();
+        let clear = |a: &Point2<f64>, b: &Point2<f64>| {
+            let steps = ((b - a).norm() / MOVE_CHECK).ceil() as usize;
+            (0..=steps).all(|i| {
+                let p = a + (b - a) * (i as f64 / steps as f64);
+                surfaces.distance_to(&p) >= robot_radius + MOVE_MARGIN
+            })
+        };
+        let moves: Vec<[u32; 8]> = (0..n)
+            .map(|i| {
+                let (c, r) = (
+                    (centres[i].x / CELL).round() as i64,
+                    (centres[i].y / CELL).round() as i64,
+                );
+                std::array::from_fn(|k| {
+                    let (dc, dr) = MOVES[k];
+                    let (c, r) = (c + dc, r + dr);
+                    if c < 0 || r < 0 || c >= cols as i64 || r >= rows as i64 {
+                        return NONE;
+                    }
+                    let at = |c: i64, r: i64| index[r as usize * cols + c as usize];
+                    let j = at(c, r);
+                    // A diagonal move needs both cells beside it: it cuts no corner.
+                    let beside =
+                        dc == 0 || dr == 0 || (at(c - dc, r) != NONE && at(c, r - dr) != NONE);
+                    if j != NONE && beside && clear(&centres[i], &centres[j as usize]) {
+                        j
+                    } else {
+                        NONE
+                    }
+                })
+            })
+            .collect();
+        let mut distances = vec![u16::MAX; n * n];
+        let mut queue = std::collections::VecDeque::new();
+        for from in 0..n {
+            let row = &mut distances[from * n..(from + 1) * n];
+            row[from] = 0;
+            queue.push_back(from);
+            while let Some(c) = queue.pop_front() {
+                for &m in moves[c].iter().filter(|&&m| m != NONE) {
+                    if row[m as usize] == u16::MAX {
+                        row[m as usize] = row[c] + 1;
+                        queue.push_back(m as usize);
+                    }
+                }
+            }
+        }
+        let words = n.div_ceil(64);
+        let mut visible = vec![0u64; n * words];
+        let mut set = |a: usize, b: usize| visible[a * words + b / 64] |= 1 << (b % 64);
+        for a in 0..n {
+            set(a, a);
+            for b in a + 1..n {
+                let d = centres[b] - centres[a];
+                let len = d.norm();
+                if len <= laser_range && surfaces.cast(&centres[a], d.y.atan2(d.x), len).is_none() {
+                    set(a, b);
+                    set(b, a);
+                }
+            }
+        }
+        let bands = BANDS.len() as u8 + 1;
+        let readings = (0..n * n)
+            .map(|i| match Reading::of(centres[i % n] - centres[i / n]) {
+                Reading::Seen { sector, band } => sector * bands + band,
+                Reading::Unseen => 0,
+            })
+            .collect();
+        CellMap {
+            cols,
+            rows,
+            index,
+            centres,
+            moves,
+            distances,
+            visible,
+            readings,
+        }
+    }
+
+    /// Number of free cells.
+    pub fn len(&self) -> usize {
+        self.centres.len()
+    }
+
+    /// Whether there is no free cell.
+    pub fn is_empty(&self) -> bool {
+        self.centres.is_empty()
+    }
+
+    /// The centre of a cell.
+    pub fn centre(&self, cell: u32) -> Point2<f64> {
+        self.centres[cell as usize]
+    }
+
+    /// The cell move `k` leads to from `cell`, if the move is open.
+    pub fn neighbour(&self, cell: u32, k: usize) -> Option<u32> {
+        Some(self.moves[cell as usize][k]).filter(|&m| m != NONE)
+    }
+
+    /// The open moves from `cell`, as `(move, cell it leads to)`.
+    pub fn open_moves(&self, cell: u32) -> impl Iterator<Item = (usize, u32)> + '_ {
+        self.moves[cell as usize]
+            .iter()
+            .enumerate()
+            .filter(|m| *m.1 != NONE)
+            .map(|(k, &m)| (k, m))
+    }
+
+    /// Shortest number of moves between two cells (`u16::MAX` if unconnected).
+    pub fn distance(&self, a: u32, b: u32) -> u16 {
+        self.distances[a as usize * self.len() + b as usize]
+    }
+
+    /// Whether the centres of two cells see each other within laser range.
+    pub fn visible(&self, a: u32, b: u32) -> bool {
+        let words = self.len().div_ceil(64);
+        self.visible[a as usize * words + b as usize / 64] >> (b % 64) & 1 == 1
+    }
+
+    /// The reading of `b`'s centre from `a`'s.
+    pub fn reading(&self, a: u32, b: u32) -> Reading {
+        let bands = BANDS.len() as u8 + 1;
+        let r = self.readings[a as usize * self.len() + b as usize];
+        Reading::Seen {
+            sector: r / bands,
+            band: r % bands,
+        }
+    }
+
+    /// The free cell holding `p`, or the free cell nearest to it among the cells up to two
+    /// rings around it.
+    pub fn cell_of(&self, p: &Point2<f64>) -> Option<u32> {
+        let (c, r) = ((p.x / CELL).round() as i64, (p.y / CELL).round() as i64);
+        let mut best: Option<(f64, u32)> = None;
+        for ring in 0..=2i64 {
+            for dr in -ring..=ring {
+                for dc in -ring..=ring {
+                    let (c, r) = (c + dc, r + dr);
+                    if c < 0 || r < 0 || c >= self.cols as i64 || r >= self.rows as i64 {
+                        continue;
+                    }
+                    let i = self.index[r as usize * self.cols + c as usize];
+                    if i == NONE {
+                        continue;
+                    }
+                    let d = nalgebra::distance(p, &self.centres[i as usize]);
+                    if best.is_none_or(|b| d < b.0) {
+                        best = Some((d, i));
+                    }
+                }
+            }
+            if best.is_some() {
+                return best.map(|b| b.1);
+            }
+        }
+        None
+    }
+}
+
+/// What the robot observes of the target in one step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Reading {
+    /// No target-like candidate.
+    Unseen,
+    /// A target-like candidate in this world bearing sector and range band.
+    Seen {
+        /// Sector, `0..SECTORS`, sector `k` centred on `k * 360 / SECTORS` degrees.
+        sector: u8,
+        /// Band, `0..=BANDS.len()`.
+        band: u8,
+    },
+}
+
+impl Reading {
+    /// The reading of a target `offset` away from the robot (world frame).
+    pub fn of(offset: Vector2<f64>) -> Reading {
+        let width = std::f64::consts::TAU / f64::from(SECTORS);
+        let sector = (offset.y.atan2(offset.x) / width)
+            .round()
+            .rem_euclid(f64::from(SECTORS));
+        let range = offset.norm();
+        Reading::Seen {
+            sector: sector as u8 % SECTORS,
+            band: BANDS.iter().filter(|&&b| range >= b).count() as u8,
+        }
+    }
+}
+
+/// Number of distinct [`Reading::Seen`] readings.
+const SEEN_READINGS: f64 = SECTORS as f64 * (BANDS.len() + 1) as f64;
+
+/// A state of the chase.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct ChaseState {
+    /// The robot's cell.
+    pub robot: u32,
+    /// The target's cell.
+    pub target: u32,
+    /// Whether the target has been caught (terminal).
+    pub caught: bool,
+}
+
+/// The chase POMDP; see the module docs.
+#[derive(Debug, Clone)]
+pub struct ChaseModel {
+    cells: Rc<CellMap>,
+    target: TargetParams,
+    robot_speed: f64,
+}
+
+impl ChaseModel {
+    /// The model on `cells` from the exported parameters.
+    pub fn new(cells: Rc<CellMap>, params: &ModelParams) -> ChaseModel {
+        ChaseModel {
+            cells,
+            target: params.target.clone(),
+            robot_speed: params.robot.max_speed,
+        }
+    }
+
+    /// The cells.
+    pub fn cells(&self) -> &CellMap {
+        &self.cells
+    }
+
+    /// How long move `k` takes the robot, seconds.
+    pub fn duration(&self, k: usize) -> f64 {
+        move_length(k) * CELL / self.robot_speed
+    }
+
+    /// Whether the target on `target` is caught by the robot on `robot`.
+    pub fn is_caught(&self, robot: u32, target: u32) -> bool {
+        nalgebra::distance(&self.cells.centre(robot), &self.cells.centre(target))
+            <= self.target.catch_distance
+    }
+
+    /// Whether the target on `target` sees the robot on `robot`.
+    pub fn target_sees(&self, robot: u32, target: u32) -> bool {
+        let d = nalgebra::distance(&self.cells.centre(robot), &self.cells.centre(target));
+        d < self.target.sight_range && self.cells.visible(robot, target)
+    }
+
+    /// The target's policy from `target` with the robot on `robot`: the move it takes (or
+    /// `None` for a random neighbour, when it wanders) and its speed.
+    fn policy(&self, robot: u32, target: u32) -> (Option<usize>, f64) {
+        if !self.target_sees(robot, target) {
+            return (None, self.target.wander_speed);
+        }
+        let away = self.cells.centre(target) - self.cells.centre(robot);
+        let flee = self
+            .cells
+            .open_moves(target)
+            .map(|(k, _)| {
+                let (x, y) = MOVE_DIRECTIONS[k];
+                (k, away.x * x + away.y * y)
+            })
+            .fold(None, |best: Option<(usize, f64)>, m| match best {
+                Some(b) if b.1 >= m.1 => best,
+                _ => Some(m),
+            });
+        (flee.map(|f| f.0), self.target.flee_speed)
+    }
+
+    /// The probabilities of the target's next cell over `duration` seconds (at most the
+    /// time of a diagonal move) with the robot on `robot`, as `(cell, probability)` pairs
+    /// that may repeat a cell.
+    pub fn target_moves(&self, robot: u32, target: u32, duration: f64) -> Vec<(u32, f64)> {
+        let open: Vec<(usize, u32)> = self.cells.open_moves(target).collect();
+        let noise = MODEL_NOISE / (open.len() + 1) as f64;
+        let mut out: Vec<(u32, f64)> = open.iter().map(|&(_, c)| (c, noise)).collect();
+        out.push((target, noise));
+        let (chosen, speed) = self.policy(robot, target);
+        let share = 1.0 - MODEL_NOISE;
+        let mut stay = share;
+        let choices: Vec<(usize, u32)> = match chosen {
+            Some(k) => open.iter().copied().filter(|m| m.0 == k).collect(),
+            None => open.clone(),
+        };
+        for &(k, c) in &choices {
+            let p = share / choices.len() as f64 * self.move_probability(k, speed, duration);
+            out.push((c, p));
+            stay -= p;
+        }
+        out.push((target, stay));
+        out
+    }
+
+    /// Probability that a target at `speed` makes move `k` within `duration`.
+    fn move_probability(&self, k: usize, speed: f64, duration: f64) -> f64 {
+        (speed * duration / (move_length(k) * CELL)).min(1.0)
+    }
+
+    /// Samples the target's next cell over `duration` seconds with the robot on `robot`
+    /// (longer durations are taken in steps of at most one second).
+    pub fn sample_target<R: Rng + ?Sized>(
+        &self,
+        robot: u32,
+        mut target: u32,
+        duration: f64,
+        rng: &mut R,
+    ) -> u32 {
+        if duration <= 0.0 {
+            return target;
+        }
+        let steps = duration.ceil().max(1.0);
+        let dt = duration / steps;
+        for _ in 0..steps as usize {
+            let open = self.cells.open_moves(target);
+            if rng.random::<f64>() < MODEL_NOISE {
+                let n = self.cells.open_moves(target).count();
+                let pick = rng.random_range(0..=n);
+                target = open.map(|m| m.1).nth(pick).unwrap_or(target);
+                continue;
+            }
+            let (chosen, speed) = self.policy(robot, target);
+            let pick = match chosen {
+                Some(k) => Some(k),
+                None => {
+                    let n = self.cells.open_moves(target).count();
+                    let i = rng.random_range(0..n.max(1));
+                    open.map(|m| m.0).nth(i)
+                }
+            };
+            let u = rng.random::<f64>();
+            if let Some(k) = pick
+                && u < self.move_probability(k, speed, dt)
+                && let Some(next) = self.cells.neighbour(target, k)
+            {
+                target = next;
+            }
+        }
+        target
+    }
+
+    /// `P(reading | robot, target)`.
+    pub fn reading_likelihood(&self, robot: u32, target: u32, reading: &Reading) -> f64 {
+        let random = FALSE_READING / SEEN_READINGS;
+        if !self.cells.visible(robot, target) {
+            return match reading {
+                Reading::Unseen => 1.0 - FALSE_READING,
+                Reading::Seen { .. } => random,
+            };
+        }
+        let Reading::Seen { sector, band } = reading else {
+            return MISS;
+        };
+        let Reading::Seen {
+            sector: s0,
+            band: b0,
+        } = self.true_reading(robot, target)
+        else {
+            return random;
+        };
+        let ds = (i16::from(*sector) - i16::from(s0)).rem_euclid(i16::from(SECTORS));
+        let ps = match ds {
+            0 => 1.0 - 2.0 * SECTOR_SPREAD,
+            1 => SECTOR_SPREAD,
+            d if d == i16::from(SECTORS) - 1 => SECTOR_SPREAD,
+            _ => 0.0,
+        };
+        let pb = band_probability(*band, b0);
+        (1.0 - MISS - FALSE_READING) * ps * pb + random
+    }
+
+    /// The reading of the target's cell centre from the robot's.
+    fn true_reading(&self, robot: u32, target: u32) -> Reading {
+        self.cells.reading(robot, target)
+    }
+
+    /// Samples a reading.
+    pub fn sample_reading<R: Rng + ?Sized>(&self, robot: u32, target: u32, rng: &mut R) -> Reading {
+        let u = rng.random::<f64>();
+        let random = |rng: &mut R| Reading::Seen {
+            sector: rng.random_range(0..SECTORS),
+            band: rng.random_range(0..=BANDS.len() as u8),
+        };
+        if !self.cells.visible(robot, target) {
+            return if u < FALSE_READING {
+                random(rng)
+            } else {
+                Reading::Unseen
+            };
+        }
+        if u < MISS {
+            return Reading::Unseen;
+        }
+        if u < MISS + FALSE_READING {
+            return random(rng);
+        }
+        let Reading::Seen { sector, band } = self.true_reading(robot, target) else {
+            return Reading::Unseen;
+        };
+        let v = rng.random::<f64>();
+        let sector = if v < SECTOR_SPREAD {
+            (sector + 1) % SECTORS
+        } else if v < 2.0 * SECTOR_SPREAD {
+            (sector + SECTORS - 1) % SECTORS
+        } else {
+            sector
+        };
+        let w = rng.random::<f64>();
+        let mut acc = 0.0;
+        let band = (0..=BANDS.len() as u8)
+            .find(|&b| {
+                acc += band_probability(b, band);
+                w < acc
+            })
+            .unwrap_or(band);
+        Reading::Seen { sector, band }
+    }
+
+    /// An upper bound of a state's value: the robot and the target close in by at most two
+    /// moves per step (one each), and a step lasts at least a second, so the chase lasts at
+    /// least `ceil((d - 1) / 2)` steps for `d` moves between them.
+    pub fn upper_value(&self, state: &ChaseState) -> f64 {
+        if state.caught {
+            return 0.0;
+        }
+        let d = f64::from(self.cells.distance(state.robot, state.target));
+        let steps = ((d - 1.0) / 2.0).ceil().max(0.0);
+        -(1.0 - DISCOUNT.powf(steps)) / (1.0 - DISCOUNT) * self.duration(0)
+    }
+}
+
+/// Probability of band `band` when the target's true band is `truth`: [`BAND_SPREAD`] for
+/// each band beside it, the rest on it.
+fn band_probability(band: u8, truth: u8) -> f64 {
+    let last = BANDS.len() as u8;
+    let neighbours = f64::from(u8::from(truth > 0) + u8::from(truth < last));
+    match band.abs_diff(truth) {
+        0 => 1.0 - neighbours * BAND_SPREAD,
+        1 => BAND_SPREAD,
+        _ => 0.0,
+    }
+}
+
+impl GenerativeModel for ChaseModel {
+    type State = ChaseState;
+    type Action = usize;
+    type Observation = Reading;
+
+    fn discount(&self) -> f64 {
+        DISCOUNT
+    }
+
+    fn actions(&self) -> Vec<usize> {
+        (0..MOVES.len()).collect()
+    }
+
+    fn sample_initial<R: Rng + ?Sized>(&self, rng: &mut R) -> ChaseState {
+        ChaseState {
+            robot: 0,
+            target: rng.random_range(0..self.cells.len() as u32),
+            caught: false,
+        }
+    }
+
+    fn step<R: Rng + ?Sized>(
+        &self,
+        state: &ChaseState,
+        action: &usize,
+        rng: &mut R,
+    ) -> Step<ChaseState, Reading> {
+        if state.caught {
+            return Step {
+                next: *state,
+                observation: Reading::Unseen,
+                reward: 0.0,
+            };
+        }
+        let duration = self.duration(*action);
+        let robot = self
+            .cells
+            .neighbour(state.robot, *action)
+            .unwrap_or(state.robot);
+        let target = self.sample_target(state.robot, state.target, duration, rng);
+        let caught = self.is_caught(robot, target) || self.is_caught(robot, state.target);
+        Step {
+            next: ChaseState {
+                robot,
+                target,
+                caught,
+            },
+            observation: self.sample_reading(robot, target, rng),
+            reward: -duration,
+        }
+    }
+
+    fn is_terminal(&self, state: &ChaseState) -> bool {
+        state.caught
+    }
+}
+
+/// The default policy and upper bound of the chase: the greedy rule that goes for the
+/// nearest cell a particle's target holds (so a spread belief is swept from near to far,
+/// and a concentrated one is chased), and [`ChaseModel::upper_value`].
+#[derive(Debug, Default)]
+pub struct ChaseBounds;
+
+impl DefaultPolicy<ChaseModel> for ChaseBounds {
+    fn action(&self, model: &ChaseModel, particles: &[Particle<ChaseState>]) -> usize {
+        let cells = model.cells();
+        let robot = particles.first().map_or(0, |p| p.state.robot);
+        let goal = nearest_cell(particles.iter().map(|p| p.state.target as usize), |c| {
+            u32::from(cells.distance(robot, c as u32))
+        });
+        goal.and_then(|g| {
+            step_towards(
+                cells.open_moves(robot).map(|(k, c)| (k, c as usize)),
+                g,
+                |a, b| u32::from(cells.distance(a as u32, b as u32)),
+            )
+        })
+        .unwrap_or(0)
+    }
+
+    fn tail_value(&self, model: &ChaseModel, _state: &ChaseState) -> f64 {
+        -model.duration(1) / (1.0 - DISCOUNT)
+    }
+}
+
+impl UpperBound<ChaseModel> for ChaseBounds {
+    fn value(&self, model: &ChaseModel, state: &ChaseState) -> f64 {
+        model.upper_value(state)
+    }
+}
+
+/// The belief's transition between two looks: the robot went from one cell to another in
+/// a given time; the target moved by the model meanwhile. Its observation is the look's
+/// reading, `None` for a dropped scan (which weighs every particle alike).
+struct Transit<'a> {
+    model: &'a ChaseModel,
+    robot: u32,
+    duration: f64,
+}
+
+impl GenerativeModel for Transit<'_> {
+    type State = ChaseState;
+    type Action = ();
+    type Observation = Option<Reading>;
+
+    fn discount(&self) -> f64 {
+        DISCOUNT
+    }
+
+    fn actions(&self) -> Vec<()> {
+        vec![()]
+    }
+
+    fn sample_initial<R: Rng + ?Sized>(&self, rng: &mut R) -> ChaseState {
+        ChaseState {
+            robot: self.robot,
+            ..self.model.sample_initial(rng)
+        }
+    }
+
+    fn step<R: Rng + ?Sized>(
+        &self,
+        state: &ChaseState,
+        _: &(),
+        rng: &mut R,
+    ) -> Step<ChaseState, Option<Reading>> {
+        let target = self
+            .model
+            .sample_target(state.robot, state.target, self.duration, rng);
+        Step {
+            next: ChaseState {
+                robot: self.robot,
+                target,
+                caught: false,
+            },
+            observation: Some(self.model.sample_reading(self.robot, target, rng)),
+            reward: 0.0,
+        }
+    }
+}
+
+impl ObservationLikelihood for Transit<'_> {
+    fn observation_likelihood(
+        &self,
+        _: &(),
+        next: &ChaseState,
+        observation: &Option<Reading>,
+    ) -> f64 {
+        observation.map_or(1.0, |r| {
+            self.model.reading_likelihood(next.robot, next.target, &r)
+        })
+    }
+}
+
+/// The particle belief over the target's cell, with the robot's cell and the time of the
+/// last look.
+#[derive(Debug, Clone)]
+pub struct Belief {
+    particles: ParticleBelief<ChaseState>,
+    time: Option<f64>,
+    rng: ChaCha8Rng,
+    config: FilterConfig,
+}
+
+impl Belief {
+    /// The belief before the first look: the target on any cell alike. Its random numbers
+    /// come from the episode's `seed`.
+    pub fn new(model: &ChaseModel, seed: u64) -> Belief {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        rng.set_stream(BELIEF_STREAM);
+        let particles = ParticleBelief::initial(model, PARTICLES, &mut rng);
+        Belief {
+            particles,
+            time: None,
+            rng,
+            config: FilterConfig {
+                num_particles: PARTICLES,
+                ..FilterConfig::default()
+            },
+        }
+    }
+
+    /// The particles (all on the robot's cell of the last look).
+    pub fn particles(&self) -> &ParticleBelief<ChaseState> {
+        &self.particles
+    }
+
+    /// The belief after `look` at `time`: the target moved meanwhile as the model says, the
+    /// robot is on the look's cell, and the reading weighs the particles (a dropped scan
+    /// weighs none). Fails only if no particle explains the reading, which the filter's
+    /// fresh draws from the whole map make all but impossible.
+    pub fn update(
+        &mut self,
+        model: &ChaseModel,
+        look: &Look,
+        time: f64,
+    ) -> Result<(), DepletionError> {
+        let duration = self.time.map_or(0.0, |t| (time - t).max(0.0));
+        self.time = Some(time);
+        let transit = Transit {
+            model,
+            robot: look.robot,
+            duration,
+        };
+        self.particles =
+            self.particles
+                .update(&transit, &(), &look.reading, &self.config, &mut self.rng)?;
+        Ok(())
+    }
+
+    /// How many distinct cells the particles occupy (a measure of the belief's spread).
+    pub fn support(&self) -> usize {
+        let mut cells: Vec<u32> = self
+            .particles
+            .particles()
+            .iter()
+            .map(|p| p.target)
+            .collect();
+        cells.sort_unstable();
+        cells.dedup();
+        cells.len()
+    }
+
+    /// The cell holding the most particles (the greedy chase's goal).
+    pub fn most_likely(&self, cells: &CellMap) -> Option<u32> {
+        let mut counts = Vec::new();
+        most_likely_cell(
+            self.particles.particles().iter().map(|p| p.target as usize),
+            cells.len(),
+            &mut counts,
+        )
+        .map(|c| c as u32)
+    }
+}
+
+/// DESPOT on the chase model with a fixed number of trials (deterministic per seed).
+#[derive(Debug)]
+pub struct ChasePlanner {
+    despot: Despot<ChaseModel, ChaseBounds, ChaseBounds>,
+}
+
+impl ChasePlanner {
+    /// The planner for `model`, seeded by the episode's `seed`, with `trials` per plan.
+    pub fn new(model: &ChaseModel, seed: u64, trials: usize) -> ChasePlanner {
+        let config = DespotConfig {
+            scenarios: SCENARIOS,
+            max_depth: DEPTH,
+            budget: SearchBudget::Trials(trials),
+            seed,
+            rollout_depth: ROLLOUT_DEPTH,
+            rollout_particles: ROLLOUT_PARTICLES,
+            ..DespotConfig::default()
+        };
+        ChasePlanner {
+            despot: Despot::new(model, config, ChaseBounds, ChaseBounds),
+        }
+    }
+
+    /// The move (`0..8`, counter-clockwise from east) to take from `belief`.
+    pub fn plan(&mut self, model: &ChaseModel, belief: &Belief) -> usize {
+        self.despot.plan(model, belief.particles()).action
+    }
+}
+
+/// What one scan says: the robot's cell, the reading (`None` when the scan was dropped) and
+/// whether the target is within the catch distance.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Look {
+    /// The robot's cell (from its pose estimate).
+    pub robot: u32,
+    /// The reading, `None` when no beam returned anything usable.
+    pub reading: Option<Reading>,
+    /// Whether a target-like candidate's centre is within the catch distance (less
+    /// [`CAUGHT_MARGIN`]).
+    pub caught: bool,
+}
+
+/// The tracking skill reduced to the chase's observation.
+#[derive(Debug, Clone)]
+pub struct Sensing {
+    tracker: Tracker,
+    cells: Rc<CellMap>,
+    catch_distance: f64,
+}
+
+impl Sensing {
+    /// Sensing on `map` for a robot with the exported parameters.
+    pub fn new(map: &KnownMap, cells: Rc<CellMap>, params: &ModelParams) -> Sensing {
+        let walls: Vec<Segment> = map.walls.iter().map(|w| Segment::new(w.a, w.b)).collect();
+        let noise = SensorNoise {
+            range_sigma: params.laser.noise_sigma,
+            position_sigma: params.localization.position_sigma,
+            heading_sigma: params.localization.heading_sigma,
+        };
+        Sensing {
+            tracker: Tracker::new(
+                WallMap::new(&walls, map.wall_thickness),
+                TrackerParams::from_noise(&noise),
+            ),
+            cells,
+            catch_distance: params.target.catch_distance,
+        }
+    }
+
+    /// The look of `scan` taken at `pose` (the pose estimate), or `None` when the pose
+    /// lies on no cell.
+    pub fn look(&mut self, scan: &LaserScan, pose: &Isometry2<f64>) -> Option<Look> {
+        let here = Point2::from(pose.translation.vector);
+        let robot = self.cells.cell_of(&here)?;
+        if !scan.ranges.iter().any(|r| r.is_finite()) {
+            return Some(Look {
+                robot,
+                reading: None,
+                caught: false,
+            });
+        }
+        let heading = pose.rotation.angle();
+        let nearest = self
+            .tracker
+            .update(scan, pose)
+            .iter()
+            .filter(|c| c.width <= MAX_TARGET_WIDTH)
+            .min_by(|a, b| a.range.total_cmp(&b.range))
+            .copied();
+        let (reading, caught) = match nearest {
+            None => (Reading::Unseen, false),
+            Some(c) => {
+                let centre = c.range + TARGET_DEPTH;
+                let a = c.bearing + heading;
+                let target = here + Vector2::new(a.cos(), a.sin()) * centre;
+                let reading = Reading::of(target - self.cells.centre(robot));
+                (reading, centre <= self.catch_distance - CAUGHT_MARGIN)
+            }
+        };
+        Some(Look {
+            robot,
+            reading: Some(reading),
+            caught,
+        })
+    }
+}
+
+/// The path the robot follows for move `k` from `cell`: from the cell's centre to the next
+/// cell's and on to the one after it in the same direction when that move is open, so that
+/// the robot is still under way when it enters the next cell and replans. The robot pursues
+/// it from wherever it is in the cell, and keeps near the segments between centres, whose
+/// clearance the cell map checked. A closed move leads to the cell's own centre.
+pub fn move_path(cells: &CellMap, cell: u32, k: usize) -> Vec<Point2<f64>> {
+    let mut path = vec![cells.centre(cell)];
+    if let Some(next) = cells.neighbour(cell, k) {
+        path.push(cells.centre(next));
+        if let Some(after) = cells.neighbour(next, k) {
+            path.push(cells.centre(after));
+        }
+    }
+    path
+}
+
+/// Pure-pursuit parameters within the robot's exported speed limits.
+pub fn pursuit(params: &ModelParams) -> PursuitParams {
+    PursuitParams {
+        limits: SpeedLimits {
+            max_linear: params.robot.max_speed,
+            max_angular: params.robot.max_turn_rate,
+        },
+        ..PursuitParams::default()
+    }
+}
+
+/// `planning`'s scan type of a simulator scan.
+pub fn planning_scan(scan: &sim::LaserScan) -> LaserScan {
+    LaserScan {
+        angle_min: scan.angle_min,
+        angle_increment: scan.angle_increment,
+        range_min: scan.range_min,
+        range_max: scan.range_max,
+        ranges: scan.ranges.clone(),
+    }
+}

@@ -1,0 +1,292 @@
+//! Task 4 in Structural-BT: the online probabilistic paradigm. Until the `Caught` goal
+//! condition holds, an S-P structure senses (the tracker's look updates the particle
+//! belief) and plans the next operator (DESPOT's move), and a P-A structure executes it with
+//! the `Move` actor, which drives towards the next cell and finishes when the robot enters
+//! another cell or the reading changes, so the next step replans while the robot is still
+//! under way. The task writes only the sensors, the planner and the actor.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+use std::time::Duration;
+
+use classical_bt::{Clock, Factory, ManualClock, NodeSpec, Status, Tree, TreeDocument};
+use planning::skills::path_following::{FollowStatus, PathFollower, PursuitParams};
+use serde_json::json;
+use sim::Twist;
+use structural_bt::compose::{handling, plan_act_sense, sense_plan};
+use structural_bt::paradigms::online_probabilistic;
+use structural_bt::{Act, Actor, Framework, NextOperator, Operator, Planner, Sensor};
+
+use super::domain::{self, Belief, CellMap, ChaseModel, ChasePlanner, Look, Reading, Sensing};
+use crate::interface::{Claim, EventLog, Implementation, Knowledge, Progress, Robot};
+
+/// The plan's one operator: a move from a cell, planned on a reading.
+#[derive(Clone, Debug)]
+struct Move {
+    direction: usize,
+    from: u32,
+    reading: Option<Reading>,
+}
+
+impl Operator for Move {
+    fn name(&self) -> &str {
+        "move"
+    }
+}
+
+/// The look of the robot's latest scan at its pose estimate.
+fn look(robot: &Robot, sensing: &mut Sensing) -> Result<Look, String> {
+    let robot = robot.borrow();
+    let pose = robot.pose().pose.isometry();
+    sensing
+        .look(&domain::planning_scan(robot.scan()), &pose)
+        .ok_or_else(|| "the pose estimate lies on no cell of the map".to_owned())
+}
+
+/// What the planner plans from: the belief after the latest look, and that look.
+struct Problem {
+    belief: Belief,
+    look: Look,
+}
+
+/// Looks at the scan and updates the belief.
+struct TrackTarget {
+    robot: Robot,
+    sensing: Sensing,
+    model: Rc<ChaseModel>,
+    belief: Belief,
+    log: EventLog,
+}
+
+impl Sensor for TrackTarget {
+    type Input = ();
+    type Output = Problem;
+
+    fn sense(&mut self, _: &()) -> Result<Problem, String> {
+        let look = look(&self.robot, &mut self.sensing)?;
+        let now = self.robot.borrow().time();
+        self.belief
+            .update(&self.model, &look, now)
+            .map_err(|e| e.to_string())?;
+        if self.log.is_recording() {
+            self.log.push(
+                "belief",
+                json!({ "cells": self.belief.support(), "reading": format!("{:?}", look.reading) }),
+            );
+        }
+        Ok(Problem {
+            belief: self.belief.clone(),
+            look,
+        })
+    }
+}
+
+/// Whether the target is within the catch distance.
+struct Caught {
+    robot: Robot,
+    sensing: Sensing,
+}
+
+impl Sensor for Caught {
+    type Input = ();
+    type Output = Option<()>;
+
+    fn sense(&mut self, _: &()) -> Result<Option<()>, String> {
+        Ok(look(&self.robot, &mut self.sensing)?.caught.then_some(()))
+    }
+}
+
+/// Plans the next move with DESPOT.
+struct PlanMove {
+    model: Rc<ChaseModel>,
+    planner: ChasePlanner,
+}
+
+impl Planner for PlanMove {
+    type Problem = Problem;
+    type Plan = NextOperator<Move>;
+
+    fn plan(&mut self, problem: &Problem) -> Result<NextOperator<Move>, String> {
+        Ok(NextOperator(Move {
+            direction: self.planner.plan(&self.model, &problem.belief),
+            from: problem.look.robot,
+            reading: problem.look.reading,
+        }))
+    }
+}
+
+/// Drives a move until the robot enters another cell or the reading changes.
+struct Drive {
+    robot: Robot,
+    sensing: Sensing,
+    cells: Rc<CellMap>,
+    pursuit: PursuitParams,
+    follower: Option<PathFollower>,
+}
+
+impl Actor for Drive {
+    type Operator = Move;
+
+    fn start(&mut self, step: &Move) -> Act {
+        let path = domain::move_path(&self.cells, step.from, step.direction);
+        match PathFollower::new(path, self.pursuit) {
+            Ok(f) => self.follower = Some(f),
+            Err(e) => return Act::Failure(e.to_string()),
+        }
+        self.resume(step)
+    }
+
+    fn resume(&mut self, step: &Move) -> Act {
+        let now = match look(&self.robot, &mut self.sensing) {
+            Ok(now) => now,
+            Err(reason) => return Act::Failure(reason),
+        };
+        if now.robot != step.from || now.reading != step.reading {
+            return Act::Success;
+        }
+        let Some(follower) = &mut self.follower else {
+            return Act::Failure("no path to follow".to_owned());
+        };
+        let mut robot = self.robot.borrow_mut();
+        match follower.step(&robot.pose().pose.isometry()) {
+            FollowStatus::Driving(cmd) => {
+                robot.command(Twist::new(cmd.linear, cmd.angular));
+                Act::Running
+            }
+            FollowStatus::Arrived => Act::Success,
+        }
+    }
+
+    fn halt(&mut self) {
+        self.robot.borrow_mut().command(Twist::default());
+    }
+}
+
+/// The implementation: the composed tree, ticked once per control period on simulated
+/// time.
+pub struct StructuralBt {
+    tree: Tree,
+    clock: ManualClock,
+    robot: Robot,
+    failure: Rc<RefCell<Option<String>>>,
+}
+
+impl std::fmt::Debug for StructuralBt {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("StructuralBt").finish_non_exhaustive()
+    }
+}
+
+impl StructuralBt {
+    /// Registers the task's sensors, planner and actor, composes the online probabilistic
+    /// paradigm and builds the tree; its status changes go to `log`.
+    pub fn new(knowledge: &Knowledge, robot: Robot, log: EventLog) -> Result<Self, String> {
+        Self::with_trials(knowledge, robot, log, domain::TRIALS)
+    }
+
+    /// [`Self::new`] with `trials` DESPOT trials per plan (for the trial-count pilot).
+    pub fn with_trials(
+        knowledge: &Knowledge,
+        robot: Robot,
+        log: EventLog,
+        trials: usize,
+    ) -> Result<Self, String> {
+        let params = &knowledge.params;
+        let map = &knowledge.map;
+        let cells = Rc::new(CellMap::new(
+            map,
+            params.robot.radius,
+            params.laser.range_max,
+        ));
+        let model = Rc::new(ChaseModel::new(cells.clone(), params));
+        let failure = Rc::new(RefCell::new(None));
+        let clock = ManualClock::new();
+        let mut factory = Factory::new();
+        factory.set_clock(Rc::new(clock.clone()));
+        let mut framework = Framework::with_factory(factory);
+        let seed = knowledge.seed;
+        let pursuit = domain::pursuit(params);
+        let (f, l) = (failure.clone(), log.clone());
+        let [s1, s2, s3] = std::array::from_fn(|_| Sensing::new(map, cells.clone(), params));
+        let (r1, r2, r3) = (robot.clone(), robot.clone(), robot.clone());
+        let (m1, m2, c) = (model.clone(), model.clone(), cells.clone());
+        framework
+            .sensor("TrackTarget", move || TrackTarget {
+                robot: r1.clone(),
+                sensing: s1.clone(),
+                model: m1.clone(),
+                belief: Belief::new(&m1, seed),
+                log: l.clone(),
+            })
+            .condition("Caught", move || Caught {
+                robot: r2.clone(),
+                sensing: s2.clone(),
+            })
+            .planner("PlanMove", move || PlanMove {
+                model: m2.clone(),
+                planner: ChasePlanner::new(&m2, seed, trials),
+            })
+            .actor("Move", move || Drive {
+                robot: r3.clone(),
+                sensing: s3.clone(),
+                cells: c.clone(),
+                pursuit,
+                follower: None,
+            })
+            .plan_act_sense::<NextOperator<Move>>("ExecuteMove")
+            .on_failure(move |failure| *f.borrow_mut() = Some(failure.to_string()));
+        let root = online_probabilistic(
+            NodeSpec::new("Caught"),
+            sense_plan(
+                NodeSpec::new("TrackTarget"),
+                NodeSpec::new("PlanMove"),
+                "move",
+            ),
+            plan_act_sense(
+                "ExecuteMove",
+                "move",
+                [handling(NodeSpec::new("Move"), &["move"])],
+            ),
+        );
+        let mut tree = framework
+            .build(TreeDocument::single("Chasing", root))
+            .map_err(|e| e.to_string())?;
+        tree.set_observer(move |change| {
+            log.push(
+                "bt",
+                json!({
+                    "path": change.path,
+                    "from": change.previous.to_string(),
+                    "to": change.current.to_string(),
+                }),
+            )
+        });
+        Ok(StructuralBt {
+            tree,
+            clock,
+            robot,
+            failure,
+        })
+    }
+}
+
+impl Implementation for StructuralBt {
+    fn step(&mut self) -> Progress {
+        let now = Duration::from_secs_f64(self.robot.borrow().time());
+        self.clock.advance(now.saturating_sub(self.clock.now()));
+        match self.tree.tick_once() {
+            Ok(Status::Success) => {
+                self.robot.borrow_mut().command(Twist::default());
+                Progress::Finished(Claim::Done)
+            }
+            Ok(Status::Failure) => Progress::Failed(
+                self.failure
+                    .borrow()
+                    .clone()
+                    .unwrap_or_else(|| "the tree failed".to_owned()),
+            ),
+            Ok(_) => Progress::Running,
+            Err(e) => Progress::Failed(e.to_string()),
+        }
+    }
+}

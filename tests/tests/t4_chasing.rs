@@ -1,0 +1,181 @@
+//! Task 4 end to end: the grid abstraction keeps world t4's doors passable, the target's
+//! motion model explains the simulator's target clearly better than a uniform model does,
+//! the structural-bt implementation catches the target and repeats bit for bit, and a
+//! laser dropout burst spreads the belief without ending the chase in a panic. (The full
+//! acceptance sweep is `harness eval --task t4`.)
+
+use std::rc::Rc;
+
+use nalgebra::{Point2, Vector2};
+use sim::{Fault, FaultKind, FaultPlan, SimConfig, World};
+use tasks::runner::{RunOptions, RunResult, run};
+use tasks::t4_chasing::domain::{Belief, CellMap, ChaseModel, Look, Reading};
+use tasks::{Approach, Task};
+
+/// The seeds checked here.
+const SEEDS: [u64; 2] = [3, 7];
+
+fn cells() -> (World, Rc<CellMap>) {
+    let world = World::builtin("t4").expect("world t4");
+    let params = SimConfig::with_seed(0).params;
+    let map = world.known_map(|_| false);
+    let cells = CellMap::new(&map, params.robot.radius, params.laser.range_max);
+    (world, Rc::new(cells))
+}
+
+fn episode(approach: Approach, seed: u64, options: &RunOptions) -> RunResult {
+    run(Task::T4, approach, seed, options).expect("the episode runs")
+}
+
+#[test]
+fn every_door_is_passable_on_the_cells() {
+    let (world, cells) = cells();
+    assert_eq!(cells.len(), 1008);
+    let n = cells.len() as u32;
+    assert!(
+        (0..n).all(|c| cells.distance(0, c) != u16::MAX),
+        "connected"
+    );
+    for door in &world.passages {
+        let mid = Point2::from((door.a.coords + door.b.coords) / 2.0);
+        let side = Vector2::new(0.0, 0.5);
+        let (a, b) = (mid - side, mid + side);
+        let (ca, cb) = (cells.cell_of(&a).unwrap(), cells.cell_of(&b).unwrap());
+        assert!(
+            nalgebra::distance(&cells.centre(ca), &a) < 1e-9,
+            "{}",
+            door.name
+        );
+        assert!(
+            nalgebra::distance(&cells.centre(cb), &b) < 1e-9,
+            "{}",
+            door.name
+        );
+        assert_eq!(cells.distance(ca, cb), 2, "{}", door.name);
+    }
+}
+
+#[test]
+fn the_motion_model_explains_the_simulated_target_better_than_chance() {
+    let (_, cells) = cells();
+    let params = SimConfig::with_seed(0).params;
+    let model = ChaseModel::new(cells.clone(), &params);
+    let options = RunOptions {
+        trace: true,
+        ..RunOptions::default()
+    };
+    // One sample per second of the physics' 20 Hz trace.
+    let per_second = params.physics_rate as usize;
+    for seed in SEEDS {
+        let trace = episode(Approach::StructuralBt, seed, &options)
+            .trace
+            .expect("a trace");
+        let (mut model_ll, mut uniform_ll, mut steps, mut unexplained) = (0.0, 0.0, 0, 0);
+        let cell = |p: &Point2<f64>| cells.cell_of(p).expect("on the map");
+        for i in (0..trace.target.len().saturating_sub(per_second)).step_by(per_second) {
+            let (robot, from) = (cell(&trace.robot[i]), cell(&trace.target[i]));
+            let to = cell(&trace.target[i + per_second]);
+            let p: f64 = model
+                .target_moves(robot, from, 1.0)
+                .iter()
+                .filter(|m| m.0 == to)
+                .map(|m| m.1)
+                .sum();
+            let options = cells.open_moves(from).count() + 1;
+            let neighbour = to == from || cells.open_moves(from).any(|m| m.1 == to);
+            if !neighbour {
+                unexplained += 1;
+                continue;
+            }
+            steps += 1;
+            model_ll += p.ln();
+            uniform_ll += (1.0 / options as f64).ln();
+        }
+        eprintln!(
+            "seed {seed}: {steps} steps, log-likelihood {model_ll:.1} (uniform {uniform_ll:.1}), {unexplained} moves beyond a neighbour"
+        );
+        assert!(steps >= 20, "seed {seed}: {steps} steps");
+        assert!(
+            unexplained * 20 <= steps,
+            "seed {seed}: {unexplained} jumps"
+        );
+        // At least a factor 2 per step on average.
+        assert!(
+            model_ll - uniform_ll >= steps as f64 * 2f64.ln(),
+            "seed {seed}: {model_ll} vs {uniform_ll}"
+        );
+    }
+}
+
+#[test]
+fn the_structural_bt_chase_catches_the_target_and_repeats_bit_for_bit() {
+    let options = RunOptions {
+        record: true,
+        ..RunOptions::default()
+    };
+    for seed in SEEDS {
+        let a = episode(Approach::StructuralBt, seed, &options);
+        assert!(a.success, "seed {seed}: {:?}", a.reason);
+        assert_eq!(a.collisions, 0, "seed {seed}");
+        let caught = a.metrics["time_to_catch"].as_f64().expect("a catch time");
+        assert!(caught <= a.sim_time, "seed {seed}");
+        let b = episode(Approach::StructuralBt, seed, &options);
+        assert_eq!(a.to_json(), b.to_json(), "seed {seed}");
+        let recording = a.recording.expect("a recording");
+        assert!(
+            recording == b.recording.expect("a recording"),
+            "seed {seed}"
+        );
+        let text = String::from_utf8_lossy(&recording);
+        assert!(text.contains("/events/bt") && text.contains("/events/belief"));
+    }
+}
+
+#[test]
+fn a_dropped_scan_spreads_the_belief_and_a_reading_gathers_it_again() {
+    let (_, cells) = cells();
+    let model = ChaseModel::new(cells.clone(), &SimConfig::with_seed(0).params);
+    let mut belief = Belief::new(&model, 1);
+    let robot = cells.cell_of(&Point2::new(1.5, 7.5)).unwrap();
+    let seen = Look {
+        robot,
+        reading: Some(Reading::Seen { sector: 0, band: 1 }),
+        caught: false,
+    };
+    for t in 0..5 {
+        belief.update(&model, &seen, f64::from(t)).unwrap();
+    }
+    let gathered = belief.support();
+    let blind = Look {
+        reading: None,
+        ..seen
+    };
+    for t in 5..25 {
+        belief.update(&model, &blind, f64::from(t)).unwrap();
+    }
+    let spread = belief.support();
+    for t in 25..30 {
+        belief.update(&model, &seen, f64::from(t)).unwrap();
+    }
+    let again = belief.support();
+    eprintln!("cells: {gathered} seen, {spread} after 20 s blind, {again} seen again");
+    assert!(2 * spread >= 3 * gathered, "{gathered} -> {spread}");
+    assert!(again < spread, "{spread} -> {again}");
+}
+
+#[test]
+fn the_chase_resumes_after_a_laser_dropout_burst() {
+    let options = RunOptions {
+        faults: FaultPlan {
+            faults: vec![Fault {
+                kind: FaultKind::LaserDropout,
+                start: 10.0,
+                duration: 15.0,
+            }],
+        },
+        ..RunOptions::default()
+    };
+    let r = episode(Approach::StructuralBt, SEEDS[0], &options);
+    // The chase resumes after the burst (a failure would carry its reason here).
+    assert!(r.success, "{:?}", r.reason);
+}
