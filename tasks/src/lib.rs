@@ -52,7 +52,7 @@ impl Task {
 
     /// Whether the task has its implementations (the others come in later issues).
     pub fn is_implemented(self) -> bool {
-        self == Task::T1
+        matches!(self, Task::T1 | Task::T4)
     }
 }
 
@@ -163,6 +163,9 @@ fn build_bt(
         (Task::T1, Approach::StructuralBt) => Ok(Box::new(
             t1_navigation::structural_bt::StructuralBt::new(knowledge, robot, log)?,
         )),
+        (Task::T4, Approach::ClassicalBt) => Ok(Box::new(
+            t4_chasing::classical_bt::ClassicalBt::new(knowledge, robot, log)?,
+        )),
         (Task::T4, Approach::StructuralBt) => Ok(Box::new(
             t4_chasing::structural_bt::StructuralBt::new(knowledge, robot, log)?,
         )),
@@ -174,6 +177,9 @@ fn build_bt(
 fn build_ros(task: Task, launch: Launch, log: EventLog) -> Result<Box<dyn Implementation>, String> {
     match task {
         Task::T1 => Ok(Box::new(t1_navigation::topic_service::TopicService::new(
+            launch, log,
+        )?)),
+        Task::T4 => Ok(Box::new(t4_chasing::topic_service::TopicService::new(
             launch, log,
         )?)),
         _ => Err(format!("topic-service has no implementation of {task}")),

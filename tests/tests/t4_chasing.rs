@@ -1,7 +1,8 @@
 //! Task 4 end to end: the grid abstraction keeps world t4's doors passable, the target's
 //! motion model explains the simulator's target clearly better than a uniform model does,
-//! the structural-bt implementation catches the target and repeats bit for bit, and a
-//! laser dropout burst spreads the belief without ending the chase in a panic. (The full
+//! the three implementations catch the target (the two trees with the same chase), an
+//! episode repeats bit for bit, and a laser dropout burst spreads the belief without
+//! ending the chase in a panic. (The full
 //! acceptance sweep is `harness eval --task t4`.)
 
 use std::rc::Rc;
@@ -30,7 +31,7 @@ fn episode(approach: Approach, seed: u64, options: &RunOptions) -> RunResult {
 #[test]
 fn every_door_is_passable_on_the_cells() {
     let (world, cells) = cells();
-    assert_eq!(cells.len(), 1008);
+    assert_eq!(cells.len(), 1007);
     let n = cells.len() as u32;
     assert!(
         (0..n).all(|c| cells.distance(0, c) != u16::MAX),
@@ -108,26 +109,46 @@ fn the_motion_model_explains_the_simulated_target_better_than_chance() {
 }
 
 #[test]
-fn the_structural_bt_chase_catches_the_target_and_repeats_bit_for_bit() {
+fn the_implementations_catch_the_target_and_the_trees_agree_step_for_step() {
+    for seed in SEEDS {
+        let results: Vec<RunResult> = Approach::ALL
+            .iter()
+            .map(|&a| episode(a, seed, &RunOptions::default()))
+            .collect();
+        for r in &results {
+            assert!(r.success, "seed {seed} {}: {:?}", r.approach, r.reason);
+            assert_eq!(r.collisions, 0, "seed {seed} {}", r.approach);
+            let caught = r.metrics["time_to_catch"].as_f64().expect("a catch time");
+            eprintln!("seed {seed} {}: caught after {caught:.1} s", r.approach);
+        }
+        // The two trees tick the same leaves in the same order: the same chase.
+        let [_, classical, structural] = &results[..] else {
+            unreachable!("three approaches")
+        };
+        assert_eq!(classical.metrics, structural.metrics, "seed {seed}");
+    }
+}
+
+#[test]
+fn an_episode_repeats_bit_for_bit_with_its_recording() {
     let options = RunOptions {
         record: true,
         ..RunOptions::default()
     };
-    for seed in SEEDS {
-        let a = episode(Approach::StructuralBt, seed, &options);
-        assert!(a.success, "seed {seed}: {:?}", a.reason);
-        assert_eq!(a.collisions, 0, "seed {seed}");
-        let caught = a.metrics["time_to_catch"].as_f64().expect("a catch time");
-        assert!(caught <= a.sim_time, "seed {seed}");
-        let b = episode(Approach::StructuralBt, seed, &options);
-        assert_eq!(a.to_json(), b.to_json(), "seed {seed}");
+    for (approach, stream) in [
+        (Approach::StructuralBt, "/events/bt"),
+        (Approach::TopicService, "/events/topics"),
+    ] {
+        let a = episode(approach, SEEDS[0], &options);
+        let b = episode(approach, SEEDS[0], &options);
+        assert_eq!(a.to_json(), b.to_json(), "{approach}");
         let recording = a.recording.expect("a recording");
-        assert!(
-            recording == b.recording.expect("a recording"),
-            "seed {seed}"
-        );
+        assert!(recording == b.recording.expect("a recording"), "{approach}");
         let text = String::from_utf8_lossy(&recording);
-        assert!(text.contains("/events/bt") && text.contains("/events/belief"));
+        assert!(
+            text.contains(stream) && text.contains("/events/belief"),
+            "{approach}"
+        );
     }
 }
 

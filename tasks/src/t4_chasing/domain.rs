@@ -8,8 +8,8 @@
 //!   joined by the 8 compass moves whose straight segment keeps the radius plus
 //!   [`MOVE_MARGIN`] (a diagonal move also needs both cells beside it). Every door of world
 //!   t4 (1.2 m wide, centred on a multiple of 0.5 m) holds a free cell on its centre, 0.55 m
-//!   from either jamb's surface, so every door stays passable. The map of t4 has 1008 free
-//!   cells, so the chase has 1008 x 1008 = 1,016,064 states (robot cell, target cell) plus
+//!   from either jamb's surface, so every door stays passable. The map of t4 has 1007 free
+//!   cells that connect, so the chase has 1007 x 1007 = 1,014,049 states (robot cell, target cell) plus
 //!   the caught state; shortest move counts, the cells' mutual visibility (line of sight
 //!   within laser range) and readings are tabulated once.
 //! - [`ChaseModel`]: a step is one move of the robot to a neighbouring cell at its top speed
@@ -177,7 +177,7 @@ impl CellMap {
                 surfaces.distance_to(&p) >= robot_radius + MOVE_MARGIN
             })
         };
-        let moves: Vec<[u32; 8]> = (0..n)
+        let all_moves: Vec<[u32; 8]> = (0..n)
             .map(|i| {
                 let (c, r) = (
                     (centres[i].x / CELL).round() as i64,
@@ -202,6 +202,55 @@ impl CellMap {
                 })
             })
             .collect();
+        // Only the largest connected set of cells is kept (a closed cabinet has free cells
+        // inside that nothing can reach).
+        let mut label = vec![usize::MAX; n];
+        let mut sizes = Vec::new();
+        for start in 0..n {
+            if label[start] != usize::MAX {
+                continue;
+            }
+            let mut stack = vec![start];
+            label[start] = sizes.len();
+            let mut size = 0;
+            while let Some(c) = stack.pop() {
+                size += 1;
+                for &m in all_moves[c].iter().filter(|&&m| m != NONE) {
+                    if label[m as usize] == usize::MAX {
+                        label[m as usize] = sizes.len();
+                        stack.push(m as usize);
+                    }
+                }
+            }
+            sizes.push(size);
+        }
+        let largest = (0..sizes.len()).max_by_key(|&l| (sizes[l], usize::MAX - l));
+        let mut renumber = vec![NONE; n];
+        let mut kept = 0;
+        for (i, l) in label.iter().enumerate() {
+            if Some(*l) == largest {
+                renumber[i] = kept;
+                kept += 1;
+            }
+        }
+        let keep = |i: &usize| renumber[*i] != NONE;
+        let centres: Vec<Point2<f64>> = (0..n).filter(keep).map(|i| centres[i]).collect();
+        let moves: Vec<[u32; 8]> = (0..n)
+            .filter(keep)
+            .map(|i| {
+                all_moves[i].map(|m| {
+                    if m == NONE {
+                        NONE
+                    } else {
+                        renumber[m as usize]
+                    }
+                })
+            })
+            .collect();
+        for i in index.iter_mut().filter(|i| **i != NONE) {
+            *i = renumber[*i as usize];
+        }
+        let n = centres.len();
         let mut distances = vec![u16::MAX; n * n];
         let mut queue = std::collections::VecDeque::new();
         for from in 0..n {
@@ -865,9 +914,10 @@ impl ChasePlanner {
         }
     }
 
-    /// The move (`0..8`, counter-clockwise from east) to take from `belief`.
-    pub fn plan(&mut self, model: &ChaseModel, belief: &Belief) -> usize {
-        self.despot.plan(model, belief.particles()).action
+    /// The move (`0..8`, counter-clockwise from east) to take from `belief` (the particles
+    /// of a [`Belief`]).
+    pub fn plan(&mut self, model: &ChaseModel, belief: &ParticleBelief<ChaseState>) -> usize {
+        self.despot.plan(model, belief).action
     }
 }
 

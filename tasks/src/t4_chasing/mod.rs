@@ -18,8 +18,10 @@
 //! The implementations share `domain.rs`, the chase POMDP on a grid abstraction of the map
 //! with a particle belief, planned online by DESPOT.
 
+pub mod classical_bt;
 pub mod domain;
 pub mod structural_bt;
+pub mod topic_service;
 
 use nalgebra::Point2;
 use planning::solvers::geometry::Segment;

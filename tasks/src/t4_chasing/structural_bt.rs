@@ -108,7 +108,7 @@ impl Planner for PlanMove {
 
     fn plan(&mut self, problem: &Problem) -> Result<NextOperator<Move>, String> {
         Ok(NextOperator(Move {
-            direction: self.planner.plan(&self.model, &problem.belief),
+            direction: self.planner.plan(&self.model, problem.belief.particles()),
             from: problem.look.robot,
             reading: problem.look.reading,
         }))

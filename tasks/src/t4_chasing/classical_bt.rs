@@ -1,0 +1,248 @@
+//! Task 4 in the classical behavior-tree framework: one tree of stock nodes
+//! (`classical_bt.xml`: a ReactiveFallback that succeeds as soon as `TargetCaught` holds,
+//! over a KeepRunningUntilFailure loop of "update the belief, plan one move, execute it")
+//! with task-written leaves. `ExecuteMove` finishes when the robot enters another cell or
+//! the reading changes, so the loop replans while the robot is under way. Leaves exchange
+//! the belief, the look and the move on the blackboard; a failing leaf leaves its reason
+//! in the entry `error`.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+use std::time::Duration;
+
+use classical_bt::{
+    BtError, Clock, Factory, ManualClock, StatefulAction, Status, TickCtx, Tree, input_port_of,
+    output_port,
+};
+use planning::skills::path_following::{FollowStatus, PathFollower, PursuitParams};
+use serde_json::json;
+use sim::Twist;
+
+use super::domain::{self, Belief, CellMap, ChaseModel, ChasePlanner, Look, Reading, Sensing};
+use crate::interface::{Claim, EventLog, Implementation, Knowledge, Progress, Robot};
+
+/// The tree, in BehaviorTree.CPP v4 XML.
+const TREE: &str = include_str!("classical_bt.xml");
+
+/// A planned move: its direction, the cell it starts from and the reading it was planned
+/// on.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Move {
+    direction: usize,
+    from: u32,
+    reading: Option<Reading>,
+}
+
+/// Fails the leaf with `reason`, left in the blackboard entry `error`.
+fn fail(ctx: &mut TickCtx<'_>, reason: String) -> Result<Status, BtError> {
+    let written = ctx.blackboard().set("error", reason);
+    written.map_err(|kind| ctx.error(kind))?;
+    Ok(Status::Failure)
+}
+
+/// The look of the robot's latest scan at its pose estimate.
+fn look(robot: &Robot, sensing: &mut Sensing) -> Option<Look> {
+    let robot = robot.borrow();
+    let pose = robot.pose().pose.isometry();
+    sensing.look(&domain::planning_scan(robot.scan()), &pose)
+}
+
+/// Why a look failed.
+const OFF_THE_MAP: &str = "the pose estimate lies on no cell of the map";
+
+/// `ExecuteMove`: drives `{move}` until the robot enters another cell or the reading
+/// changes.
+struct ExecuteMove {
+    robot: Robot,
+    sensing: Sensing,
+    cells: Rc<CellMap>,
+    pursuit: PursuitParams,
+    current: Option<(Move, PathFollower)>,
+}
+
+impl ExecuteMove {
+    fn drive(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
+        let Some(now) = look(&self.robot, &mut self.sensing) else {
+            return fail(ctx, OFF_THE_MAP.to_owned());
+        };
+        let Some((step, follower)) = &mut self.current else {
+            return fail(ctx, "no move to execute".to_owned());
+        };
+        if now.robot != step.from || now.reading != step.reading {
+            return Ok(Status::Success);
+        }
+        let mut robot = self.robot.borrow_mut();
+        match follower.step(&robot.pose().pose.isometry()) {
+            FollowStatus::Driving(cmd) => {
+                robot.command(Twist::new(cmd.linear, cmd.angular));
+                Ok(Status::Running)
+            }
+            FollowStatus::Arrived => Ok(Status::Success),
+        }
+    }
+}
+
+impl StatefulAction for ExecuteMove {
+    fn on_start(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
+        let step: Move = ctx.input("move")?;
+        let path = domain::move_path(&self.cells, step.from, step.direction);
+        match PathFollower::new(path, self.pursuit) {
+            Ok(follower) => self.current = Some((step, follower)),
+            Err(e) => return fail(ctx, e.to_string()),
+        }
+        self.drive(ctx)
+    }
+
+    fn on_running(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
+        self.drive(ctx)
+    }
+
+    fn on_halted(&mut self, _: &mut TickCtx<'_>) {
+        self.robot.borrow_mut().command(Twist::default());
+    }
+}
+
+/// The implementation: the tree, ticked once per control period on simulated time.
+pub struct ClassicalBt {
+    tree: Tree,
+    clock: ManualClock,
+    robot: Robot,
+}
+
+impl std::fmt::Debug for ClassicalBt {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ClassicalBt")
+            .field("status", &self.tree.status())
+            .finish_non_exhaustive()
+    }
+}
+
+impl ClassicalBt {
+    /// Registers the leaves and builds the tree; its status changes go to `log`.
+    pub fn new(knowledge: &Knowledge, robot: Robot, log: EventLog) -> Result<Self, String> {
+        let params = &knowledge.params;
+        let map = &knowledge.map;
+        let cells = Rc::new(CellMap::new(
+            map,
+            params.robot.radius,
+            params.laser.range_max,
+        ));
+        let model = Rc::new(ChaseModel::new(cells.clone(), params));
+        let pursuit = domain::pursuit(params);
+        let clock = ManualClock::new();
+        let mut factory = Factory::new();
+        factory.set_clock(Rc::new(clock.clone()));
+
+        let (r, sensing) = (
+            robot.clone(),
+            Rc::new(RefCell::new(Sensing::new(map, cells.clone(), params))),
+        );
+        factory.register_simple_condition("TargetCaught", vec![], move |_| {
+            Ok(look(&r, &mut sensing.borrow_mut()).is_some_and(|l| l.caught))
+        });
+        let (r, m, belief_log) = (robot.clone(), model.clone(), log.clone());
+        let sensing = Rc::new(RefCell::new(Sensing::new(map, cells.clone(), params)));
+        let belief = Rc::new(RefCell::new(Belief::new(&model, knowledge.seed)));
+        factory.register_simple_action(
+            "UpdateBelief",
+            vec![output_port::<Belief>("belief"), output_port::<Look>("look")],
+            move |ctx| {
+                let Some(now) = look(&r, &mut sensing.borrow_mut()) else {
+                    return fail(ctx, OFF_THE_MAP.to_owned());
+                };
+                let time = r.borrow().time();
+                let mut belief = belief.borrow_mut();
+                if let Err(e) = belief.update(&m, &now, time) {
+                    return fail(ctx, e.to_string());
+                }
+                if belief_log.is_recording() {
+                    belief_log.push(
+                        "belief",
+                        json!({ "cells": belief.support(), "reading": format!("{:?}", now.reading) }),
+                    );
+                }
+                ctx.set_output("belief", belief.clone())?;
+                ctx.set_output("look", now)?;
+                Ok(Status::Success)
+            },
+        );
+        let m = model.clone();
+        let planner = Rc::new(RefCell::new(ChasePlanner::new(
+            &model,
+            knowledge.seed,
+            domain::TRIALS,
+        )));
+        factory.register_simple_action(
+            "PlanMove",
+            vec![
+                input_port_of::<Belief>("belief"),
+                input_port_of::<Look>("look"),
+                output_port::<Move>("move"),
+            ],
+            move |ctx| {
+                let direction = ctx.with_input("belief", |b: &Belief| {
+                    planner.borrow_mut().plan(&m, b.particles())
+                })?;
+                let now: Look = ctx.input("look")?;
+                ctx.set_output(
+                    "move",
+                    Move {
+                        direction,
+                        from: now.robot,
+                        reading: now.reading,
+                    },
+                )?;
+                Ok(Status::Success)
+            },
+        );
+        let r = robot.clone();
+        let (map, params) = (map.clone(), params.clone());
+        factory.register_stateful_action(
+            "ExecuteMove",
+            vec![input_port_of::<Move>("move")],
+            move || ExecuteMove {
+                robot: r.clone(),
+                sensing: Sensing::new(&map, cells.clone(), &params),
+                cells: cells.clone(),
+                pursuit,
+                current: None,
+            },
+        );
+
+        let mut tree = factory
+            .build_from_xml(TREE, "t4_chasing/classical_bt.xml")
+            .map_err(|e| e.to_string())?;
+        tree.set_observer(move |change| {
+            log.push(
+                "bt",
+                json!({
+                    "path": change.path,
+                    "from": change.previous.to_string(),
+                    "to": change.current.to_string(),
+                }),
+            )
+        });
+        Ok(ClassicalBt { tree, clock, robot })
+    }
+}
+
+impl Implementation for ClassicalBt {
+    fn step(&mut self) -> Progress {
+        let now = Duration::from_secs_f64(self.robot.borrow().time());
+        self.clock.advance(now.saturating_sub(self.clock.now()));
+        match self.tree.tick_once() {
+            Ok(Status::Success) => {
+                self.robot.borrow_mut().command(Twist::default());
+                Progress::Finished(Claim::Done)
+            }
+            Ok(Status::Failure) => Progress::Failed(
+                self.tree
+                    .blackboard()
+                    .get::<String>("error")
+                    .unwrap_or_else(|_| "the tree failed".to_owned()),
+            ),
+            Ok(_) => Progress::Running,
+            Err(e) => Progress::Failed(e.to_string()),
+        }
+    }
+}

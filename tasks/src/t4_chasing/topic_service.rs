@@ -1,0 +1,593 @@
+//! Task 4 in the topic-service framework: three ROS nodes on the simulator's bridge
+//! (`/scan`, `/pose`, `/cmd_vel`) and the latched `/map`.
+//!
+//! - `tracker` keeps the belief: it reads every `/scan` at the latest `/pose`, publishes the
+//!   look on `/target_look` (the robot's cell, the reading, whether the target is caught),
+//!   and serves `/update_belief`, which updates the belief with the latest look and answers
+//!   its particles.
+//! - `chase_planner` runs the chase: it asks `/update_belief` for the belief, plans the next
+//!   move with DESPOT and sends it to `move_cell` as a goal; when the goal finishes it asks
+//!   again, and it stops (cancelling the goal) once a look says the target is caught.
+//! - `motion` is the `move_cell` action server: it follows the move's path on a 10 Hz timer,
+//!   publishing `/cmd_vel`, and succeeds when a look puts the robot in another cell or
+//!   changes the reading.
+//!
+//! Every node reads the model parameters and the seed from the launch parameters, and runs
+//! on simulated time (`/clock`).
+
+use std::cell::RefCell;
+use std::rc::Rc;
+use std::time::Duration;
+
+use planning::skills::path_following::{FollowStatus, PathFollower};
+use planning::solvers::pomdp::particles::ParticleBelief;
+use serde::{Deserialize, Serialize};
+use serde_json::json;
+use sim::bridge::convert;
+use sim::bridge::map_server::{KnownMapMsg, MAP_TOPIC, SEED_PARAMETER};
+use sim::{KnownMap, ModelParams, Pose2, Twist};
+use topic_service::action::{CancelResponse, GoalResponse, SendGoalOptions, ServerGoalHandle};
+use topic_service::msg::geometry_msgs::{PoseStamped, Twist as TwistMsg};
+use topic_service::msg::sensor_msgs::LaserScan as ScanMsg;
+use topic_service::{
+    ActionClient, ActionServer, Client, Executor, GoalStatusCode, Node, NodeOptions, Publisher,
+    Qos, Service, Subscription, Timer, define_action, define_service, impl_message,
+};
+
+use super::domain::{self, Belief, CellMap, ChaseModel, ChasePlanner, ChaseState, Look, Reading};
+use crate::interface::{Claim, EventLog, Implementation, Launch, Progress};
+
+/// `t4_msgs/msg/TargetLook`: `uint32 robot_cell`, `bool blind`, `bool seen`, `uint8 sector`,
+/// `uint8 band`, `bool caught`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct TargetLook {
+    /// The robot's cell.
+    pub robot_cell: u32,
+    /// The scan returned nothing usable.
+    pub blind: bool,
+    /// A target-like candidate was seen (in `sector` and `band`).
+    pub seen: bool,
+    /// Its bearing sector.
+    pub sector: u8,
+    /// Its range band.
+    pub band: u8,
+    /// The target is within the catch distance.
+    pub caught: bool,
+}
+
+impl TargetLook {
+    fn from_look(look: &Look) -> Self {
+        let (seen, sector, band) = match look.reading {
+            Some(Reading::Seen { sector, band }) => (true, sector, band),
+            _ => (false, 0, 0),
+        };
+        TargetLook {
+            robot_cell: look.robot,
+            blind: look.reading.is_none(),
+            seen,
+            sector,
+            band,
+            caught: look.caught,
+        }
+    }
+
+    fn reading(&self) -> Option<Reading> {
+        match (self.blind, self.seen) {
+            (true, _) => None,
+            (false, true) => Some(Reading::Seen {
+                sector: self.sector,
+                band: self.band,
+            }),
+            (false, false) => Some(Reading::Unseen),
+        }
+    }
+}
+
+/// `t4_msgs/srv/UpdateBelief` request: empty.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct UpdateBeliefRequest {}
+
+/// `t4_msgs/srv/UpdateBelief` response: `bool success`, `string message`, `TargetLook look`,
+/// `uint32[] target_cells` (one per particle).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct UpdateBeliefResponse {
+    /// Whether the belief was updated.
+    pub success: bool,
+    /// Why not, on failure.
+    pub message: String,
+    /// The look it was updated with.
+    pub look: TargetLook,
+    /// The particles' target cells.
+    pub target_cells: Vec<u32>,
+}
+
+/// `t4_msgs/action/MoveCell` goal: `uint8 direction`, `TargetLook planned_on`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct MoveCellGoal {
+    /// The move, counter-clockwise from east in 45-degree steps.
+    pub direction: u8,
+    /// The look the move was planned on (its cell and reading).
+    pub planned_on: TargetLook,
+}
+
+/// `t4_msgs/action/MoveCell` result: `bool success`, `string message`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct MoveCellResult {
+    /// Whether the move ended as planned (another cell or another reading).
+    pub success: bool,
+    /// Why not, on failure.
+    pub message: String,
+}
+
+/// `t4_msgs/action/MoveCell` feedback: `uint32 robot_cell`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct MoveCellFeedback {
+    /// The robot's cell.
+    pub robot_cell: u32,
+}
+
+impl_message!(TargetLook => "t4_msgs/msg/TargetLook");
+
+define_service! {
+    /// `t4_msgs/srv/UpdateBelief`: update the belief with the latest look and return it.
+    pub UpdateBelief: "t4_msgs/srv/UpdateBelief" {
+        request: UpdateBeliefRequest, response: UpdateBeliefResponse
+    }
+}
+
+define_action! {
+    /// `t4_msgs/action/MoveCell`: drive one planned move.
+    pub MoveCell: "t4_msgs/action/MoveCell" {
+        goal: MoveCellGoal, result: MoveCellResult, feedback: MoveCellFeedback
+    }
+}
+
+/// The control period of the motion node, node (simulated) time.
+const CONTROL_PERIOD: Duration = Duration::from_millis(100);
+/// The look topic.
+const LOOK_TOPIC: &str = "/target_look";
+
+/// The model parameters the nodes need, read from the launch parameters.
+fn model_params(node: &Node) -> Result<(ModelParams, u64), topic_service::Error> {
+    let mut p = ModelParams::default();
+    p.robot.radius = node.declare_parameter("robot.radius", p.robot.radius)?;
+    p.robot.max_speed = node.declare_parameter("robot.max_speed", p.robot.max_speed)?;
+    p.robot.max_turn_rate = node.declare_parameter("robot.max_turn_rate", p.robot.max_turn_rate)?;
+    p.laser.range_max = node.declare_parameter("laser.range_max", p.laser.range_max)?;
+    p.laser.noise_sigma = node.declare_parameter("laser.noise_sigma", p.laser.noise_sigma)?;
+    let l = &mut p.localization;
+    l.position_sigma = node.declare_parameter("localization.position_sigma", l.position_sigma)?;
+    l.heading_sigma = node.declare_parameter("localization.heading_sigma", l.heading_sigma)?;
+    let t = &mut p.target;
+    t.sight_range = node.declare_parameter("target.sight_range", t.sight_range)?;
+    t.flee_speed = node.declare_parameter("target.flee_speed", t.flee_speed)?;
+    t.wander_speed = node.declare_parameter("target.wander_speed", t.wander_speed)?;
+    t.catch_distance = node.declare_parameter("target.catch_distance", t.catch_distance)?;
+    let seed: i64 = node.declare_parameter(SEED_PARAMETER, 0)?;
+    Ok((p, seed as u64))
+}
+
+/// The cells and the model of the map.
+fn model_of(map: &KnownMap, params: &ModelParams) -> (Rc<CellMap>, ChaseModel) {
+    let cells = Rc::new(CellMap::new(
+        map,
+        params.robot.radius,
+        params.laser.range_max,
+    ));
+    let model = ChaseModel::new(cells.clone(), params);
+    (cells, model)
+}
+
+/// The tracker's state once `/map` arrived.
+struct Tracking {
+    model: ChaseModel,
+    sensing: domain::Sensing,
+    belief: Belief,
+    look: Option<(Look, f64)>,
+}
+
+/// `tracker`: reads the scans, publishes the looks and keeps the belief.
+struct TrackerNode {
+    _map: Subscription<KnownMapMsg>,
+    _pose: Subscription<PoseStamped>,
+    _scan: Subscription<ScanMsg>,
+    _service: Service<UpdateBelief>,
+}
+
+impl TrackerNode {
+    fn new(node: &Node, log: EventLog) -> Result<Self, topic_service::Error> {
+        let (params, seed) = model_params(node)?;
+        let state: Rc<RefCell<Option<Tracking>>> = Rc::default();
+        let pose: Rc<RefCell<Option<Pose2>>> = Rc::default();
+        let keep = state.clone();
+        let map = node.create_subscription(MAP_TOPIC, Qos::latched(), move |m: &KnownMapMsg| {
+            let map = m.to_map();
+            let (cells, model) = model_of(&map, &params);
+            *keep.borrow_mut() = Some(Tracking {
+                sensing: domain::Sensing::new(&map, cells, &params),
+                belief: Belief::new(&model, seed),
+                model,
+                look: None,
+            });
+        })?;
+        let latest = pose.clone();
+        let pose_sub =
+            node.create_subscription("/pose", Qos::keep_last(10), move |m: &PoseStamped| {
+                *latest.borrow_mut() = Some(convert::planar(&m.pose));
+            })?;
+        let looks: Publisher<TargetLook> = node.create_publisher(LOOK_TOPIC, Qos::keep_last(10))?;
+        let keep = state.clone();
+        let scan = node.create_subscription("/scan", Qos::keep_last(10), move |m: &ScanMsg| {
+            let (Some(tracking), Some(pose)) = (&mut *keep.borrow_mut(), *pose.borrow()) else {
+                return;
+            };
+            let scan = domain::planning_scan(&convert::scan(m));
+            if let Some(look) = tracking.sensing.look(&scan, &pose.isometry()) {
+                tracking.look = Some((look, convert::seconds(&m.header.stamp)));
+                let _ = looks.publish(&TargetLook::from_look(&look));
+            }
+        })?;
+        let service = node.create_service::<UpdateBelief>("/update_belief", move |_| {
+            let mut state = state.borrow_mut();
+            let Some(Tracking {
+                model,
+                belief,
+                look: Some((look, time)),
+                ..
+            }) = &mut *state
+            else {
+                return UpdateBeliefResponse {
+                    message: "no map or scan yet".to_owned(),
+                    ..UpdateBeliefResponse::default()
+                };
+            };
+            if let Err(e) = belief.update(model, look, *time) {
+                return UpdateBeliefResponse {
+                    message: e.to_string(),
+                    ..UpdateBeliefResponse::default()
+                };
+            }
+            if log.is_recording() {
+                log.push(
+                    "belief",
+                    json!({ "cells": belief.support(), "reading": format!("{:?}", look.reading) }),
+                );
+            }
+            UpdateBeliefResponse {
+                success: true,
+                message: String::new(),
+                look: TargetLook::from_look(look),
+                target_cells: belief
+                    .particles()
+                    .particles()
+                    .iter()
+                    .map(|p| p.target)
+                    .collect(),
+            }
+        })?;
+        Ok(TrackerNode {
+            _map: map,
+            _pose: pose_sub,
+            _scan: scan,
+            _service: service,
+        })
+    }
+}
+
+/// Where the chase stands.
+#[derive(Debug, Clone, PartialEq)]
+enum Chase {
+    /// Waiting for the first look.
+    Idle,
+    /// Asked for the belief, or driving a move.
+    Chasing,
+    /// The target is caught.
+    Caught,
+    /// Failed, with the reason.
+    Failed(String),
+}
+
+/// The planner node's parts, shared by its callbacks.
+struct Planning {
+    model: Option<(ChaseModel, ChasePlanner)>,
+    chase: Chase,
+}
+
+/// `chase_planner`: belief, plan, move, again, until the target is caught.
+struct PlannerNode {
+    _map: Subscription<KnownMapMsg>,
+    _look: Subscription<TargetLook>,
+    _belief: Rc<Client<UpdateBelief>>,
+    _motion: Rc<ActionClient<MoveCell>>,
+}
+
+/// Asks for the belief, plans on it and sends the move; on its end, starts over.
+fn chase_step(
+    state: &Rc<RefCell<Planning>>,
+    belief: &Rc<Client<UpdateBelief>>,
+    motion: &Rc<ActionClient<MoveCell>>,
+) {
+    let (planned, client, actions) = (state.clone(), belief.clone(), motion.clone());
+    let sent = belief.async_send_request_with_callback(
+        &UpdateBeliefRequest {},
+        move |response: &UpdateBeliefResponse| {
+            if planned.borrow().chase != Chase::Chasing {
+                return;
+            }
+            if !response.success {
+                planned.borrow_mut().chase =
+                    Chase::Failed(format!("updating the belief: {}", response.message));
+                return;
+            }
+            let direction = {
+                let mut state = planned.borrow_mut();
+                let Some((model, planner)) = &mut state.model else {
+                    return;
+                };
+                let robot = response.look.robot_cell;
+                let particles = response.target_cells.iter().map(|&target| ChaseState {
+                    robot,
+                    target,
+                    caught: false,
+                });
+                let belief = ParticleBelief::from_particles(particles.collect());
+                planner.plan(model, &belief)
+            };
+            let goal = MoveCellGoal {
+                direction: direction as u8,
+                planned_on: response.look.clone(),
+            };
+            let (done, again, motion) = (planned.clone(), client.clone(), actions.clone());
+            let options = SendGoalOptions::<MoveCell>::new().result(move |outcome| match outcome {
+                Ok(wrapped) if wrapped.code == GoalStatusCode::Succeeded => {
+                    chase_step(&done, &again, &motion)
+                }
+                Ok(wrapped) if wrapped.code == GoalStatusCode::Canceled => {}
+                Ok(wrapped) => {
+                    done.borrow_mut().chase = Chase::Failed(format!(
+                        "the move ended {}: {}",
+                        wrapped.code.name(),
+                        wrapped.result.message
+                    ))
+                }
+                Err(e) => done.borrow_mut().chase = Chase::Failed(format!("the move: {e}")),
+            });
+            if let Err(e) = actions.async_send_goal(&goal, options) {
+                planned.borrow_mut().chase = Chase::Failed(format!("sending a move: {e}"));
+            }
+        },
+    );
+    if let Err(e) = sent {
+        state.borrow_mut().chase = Chase::Failed(format!("asking for the belief: {e}"));
+    }
+}
+
+impl PlannerNode {
+    fn new(node: &Node, state: Rc<RefCell<Planning>>) -> Result<Self, topic_service::Error> {
+        let (params, seed) = model_params(node)?;
+        let keep = state.clone();
+        let map = node.create_subscription(MAP_TOPIC, Qos::latched(), move |m: &KnownMapMsg| {
+            let (_, model) = model_of(&m.to_map(), &params);
+            let planner = ChasePlanner::new(&model, seed, domain::TRIALS);
+            keep.borrow_mut().model = Some((model, planner));
+        })?;
+        let belief = Rc::new(node.create_client::<UpdateBelief>("/update_belief")?);
+        let motion = Rc::new(node.create_action_client::<MoveCell>("move_cell")?);
+        let (client, actions) = (belief.clone(), motion.clone());
+        let look =
+            node.create_subscription(LOOK_TOPIC, Qos::keep_last(10), move |m: &TargetLook| {
+                let chase = state.borrow().chase.clone();
+                match chase {
+                    Chase::Chasing if m.caught => {
+                        state.borrow_mut().chase = Chase::Caught;
+                        let _ = actions.async_cancel_all_goals();
+                    }
+                    Chase::Idle if m.caught => state.borrow_mut().chase = Chase::Caught,
+                    Chase::Idle if state.borrow().model.is_some() => {
+                        state.borrow_mut().chase = Chase::Chasing;
+                        chase_step(&state, &client, &actions);
+                    }
+                    _ => {}
+                }
+            })?;
+        Ok(PlannerNode {
+            _map: map,
+            _look: look,
+            _belief: belief,
+            _motion: motion,
+        })
+    }
+}
+
+/// The motion node's state: the cells, the latest pose and look, the move being driven.
+#[derive(Default)]
+struct MotionState {
+    cells: Option<Rc<CellMap>>,
+    pose: Option<Pose2>,
+    look: Option<TargetLook>,
+    goal: Option<(ServerGoalHandle<MoveCell>, PathFollower)>,
+}
+
+/// `motion`: the `move_cell` action server.
+struct MotionNode {
+    _map: Subscription<KnownMapMsg>,
+    _pose: Subscription<PoseStamped>,
+    _look: Subscription<TargetLook>,
+    _server: ActionServer<MoveCell>,
+    _timer: Timer,
+}
+
+impl MotionNode {
+    fn new(node: &Node) -> Result<Self, topic_service::Error> {
+        let (params, _) = model_params(node)?;
+        let pursuit = domain::pursuit(&params);
+        let state = Rc::new(RefCell::new(MotionState::default()));
+        let keep = state.clone();
+        let map = node.create_subscription(MAP_TOPIC, Qos::latched(), move |m: &KnownMapMsg| {
+            keep.borrow_mut().cells = Some(model_of(&m.to_map(), &params).0);
+        })?;
+        let keep = state.clone();
+        let pose =
+            node.create_subscription("/pose", Qos::keep_last(10), move |m: &PoseStamped| {
+                keep.borrow_mut().pose = Some(convert::planar(&m.pose));
+            })?;
+        let keep = state.clone();
+        let look =
+            node.create_subscription(LOOK_TOPIC, Qos::keep_last(10), move |m: &TargetLook| {
+                keep.borrow_mut().look = Some(m.clone());
+            })?;
+        let accepted = state.clone();
+        let server = node.create_action_server::<MoveCell>(
+            "move_cell",
+            |_, _| GoalResponse::AcceptAndExecute,
+            |_| CancelResponse::Accept,
+            move |handle| {
+                let mut state = accepted.borrow_mut();
+                let Some(cells) = &state.cells else {
+                    let _ = handle.abort(MoveCellResult {
+                        success: false,
+                        message: "no map yet".to_owned(),
+                    });
+                    return;
+                };
+                let goal = handle.goal();
+                let path = domain::move_path(
+                    cells,
+                    goal.planned_on.robot_cell,
+                    usize::from(goal.direction),
+                );
+                match PathFollower::new(path, pursuit) {
+                    Ok(follower) => state.goal = Some((handle, follower)),
+                    Err(e) => {
+                        let _ = handle.abort(MoveCellResult {
+                            success: false,
+                            message: e.to_string(),
+                        });
+                    }
+                }
+            },
+        )?;
+        let cmd_vel: Publisher<TwistMsg> = node.create_publisher("/cmd_vel", Qos::keep_last(10))?;
+        let timer = node.create_timer(CONTROL_PERIOD, move || {
+            let mut state = state.borrow_mut();
+            let (Some(pose), Some(look)) = (state.pose, state.look.clone()) else {
+                return;
+            };
+            let Some((handle, follower)) = &mut state.goal else {
+                return;
+            };
+            let planned = &handle.goal().planned_on;
+            let moved =
+                look.robot_cell != planned.robot_cell || look.reading() != planned.reading();
+            if handle.is_canceling() {
+                let _ = cmd_vel.publish(&TwistMsg::default());
+                let _ = handle.canceled(MoveCellResult::default());
+                state.goal = None;
+                return;
+            }
+            let command = match follower.step(&pose.isometry()) {
+                FollowStatus::Driving(cmd) if !moved => Twist::new(cmd.linear, cmd.angular),
+                _ => {
+                    let _ = handle.succeed(MoveCellResult {
+                        success: true,
+                        message: String::new(),
+                    });
+                    state.goal = None;
+                    return;
+                }
+            };
+            let mut twist = TwistMsg::default();
+            twist.linear.x = command.v;
+            twist.angular.z = command.omega;
+            let _ = cmd_vel.publish(&twist);
+            let _ = handle.publish_feedback(&MoveCellFeedback {
+                robot_cell: look.robot_cell,
+            });
+        })?;
+        Ok(MotionNode {
+            _map: map,
+            _pose: pose,
+            _look: look,
+            _server: server,
+            _timer: timer,
+        })
+    }
+}
+
+/// The implementation: the three nodes in the launched executor, spun once per control
+/// period.
+pub struct TopicService {
+    executor: Executor,
+    _nodes: Vec<Node>,
+    state: Rc<RefCell<Planning>>,
+    _tracker: TrackerNode,
+    _planner: PlannerNode,
+    _motion: MotionNode,
+}
+
+impl std::fmt::Debug for TopicService {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("TopicService")
+            .field("chase", &self.state.borrow().chase)
+            .finish_non_exhaustive()
+    }
+}
+
+impl TopicService {
+    /// Launches the nodes with the launch parameters; their topic traffic goes to `log`.
+    pub fn new(launch: Launch, log: EventLog) -> Result<Self, String> {
+        let Launch {
+            executor,
+            parameters,
+        } = launch;
+        let node = |name: &str| {
+            let options = parameters.iter().fold(NodeOptions::new(), |o, (k, v)| {
+                o.parameter_override(k, v.clone())
+            });
+            executor
+                .create_node_with_options(name, options)
+                .map_err(|e| e.to_string())
+        };
+        let state = Rc::new(RefCell::new(Planning {
+            model: None,
+            chase: Chase::Idle,
+        }));
+        let nodes = vec![node("tracker")?, node("chase_planner")?, node("motion")?];
+        let tracker = TrackerNode::new(&nodes[0], log.clone()).map_err(|e| e.to_string())?;
+        let planner = PlannerNode::new(&nodes[1], state.clone()).map_err(|e| e.to_string())?;
+        let motion = MotionNode::new(&nodes[2]).map_err(|e| e.to_string())?;
+        if log.is_recording() {
+            executor.set_tap(move |record| {
+                log.push(
+                    "topics",
+                    json!({
+                        "topic": record.topic,
+                        "type": record.type_name,
+                        "node": record.node,
+                    }),
+                )
+            });
+        }
+        Ok(TopicService {
+            executor,
+            _nodes: nodes,
+            state,
+            _tracker: tracker,
+            _planner: planner,
+            _motion: motion,
+        })
+    }
+}
+
+impl Implementation for TopicService {
+    fn step(&mut self) -> Progress {
+        if let Err(e) = self.executor.spin_some(usize::MAX) {
+            return Progress::Failed(e.to_string());
+        }
+        match &self.state.borrow().chase {
+            Chase::Caught => Progress::Finished(Claim::Done),
+            Chase::Failed(reason) => Progress::Failed(reason.clone()),
+            _ => Progress::Running,
+        }
+    }
+}
