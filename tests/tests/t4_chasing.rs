@@ -10,7 +10,8 @@ use std::rc::Rc;
 use nalgebra::{Point2, Vector2};
 use sim::{Fault, FaultKind, FaultPlan, SimConfig, World};
 use tasks::runner::{RunOptions, RunResult, run};
-use tasks::t4_chasing::domain::{Belief, CellMap, ChaseModel, Look, Reading};
+use tasks::t4_chasing::domain::{Belief, CellMap, ChaseModel, Look, Reading, TRIALS};
+use tasks::t4_chasing::driver::{Chooser, drive};
 use tasks::{Approach, Task};
 
 /// The seeds checked here.
@@ -199,4 +200,53 @@ fn the_chase_resumes_after_a_laser_dropout_burst() {
     let r = episode(Approach::StructuralBt, SEEDS[0], &options);
     // The chase resumes after the burst (a failure would carry its reason here).
     assert!(r.success, "{:?}", r.reason);
+}
+
+#[test]
+fn planning_takes_at_most_a_cpu_second_per_episode() {
+    for seed in SEEDS {
+        let d = drive(seed, Chooser::Despot(TRIALS)).expect("the episode runs");
+        eprintln!("seed {seed}: {d:?}");
+        assert!(d.success, "seed {seed}: {d:?}");
+        assert!(d.planning.as_secs_f64() <= 1.0, "seed {seed}: {d:?}");
+    }
+}
+
+/// The pilot of the trial count (`docs/results.md`, issue 17): catch rate, catch time and
+/// planning CPU time per episode for DESPOT with several trial counts and for the greedy
+/// chase, on seeds 0..50. Run with `cargo test --release -p tests --test t4_chasing pilot
+/// -- --ignored --nocapture`.
+#[test]
+#[ignore = "a pilot of several minutes"]
+fn pilot_of_the_trial_count() {
+    let choosers = [
+        Chooser::Greedy,
+        Chooser::Despot(1),
+        Chooser::Despot(5),
+        Chooser::Despot(10),
+        Chooser::Despot(20),
+        Chooser::Despot(40),
+    ];
+    for chooser in choosers {
+        let drives: Vec<_> = (0..50)
+            .map(|seed| drive(seed, chooser).expect("the episode runs"))
+            .collect();
+        let caught: Vec<f64> = drives
+            .iter()
+            .filter(|d| d.success)
+            .filter_map(|d| d.time_to_catch)
+            .collect();
+        let cpu: Vec<f64> = drives.iter().map(|d| d.planning.as_secs_f64()).collect();
+        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
+        let max = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
+        eprintln!(
+            "{chooser:?}: {}/50 caught, catch time mean {:.1} s max {:.1} s, planning CPU per episode mean {:.3} s max {:.3} s",
+            caught.len(),
+            mean(&caught),
+            max(&caught),
+            mean(&cpu),
+            max(&cpu)
+        );
+        assert!(drives.iter().all(|d| d.plans > 0), "{chooser:?}");
+    }
 }

@@ -20,6 +20,7 @@
 
 pub mod classical_bt;
 pub mod domain;
+pub mod driver;
 pub mod structural_bt;
 pub mod topic_service;
 

@@ -1,0 +1,137 @@
+//! The comparison driver of task 4 (not a fourth implementation, and not measured for
+//! reuse): the chase of `domain.rs` in a plain loop, with the move chosen either by DESPOT
+//! with a given number of trials or by the greedy chase rule (drive to the belief's most
+//! likely cell, `planning::skills::chase`), so the report can show what planning under
+//! uncertainty buys in catch time, and the pilot can weigh DESPOT's trial count against its
+//! planning cost. It senses, replans and drives as the implementations do (a new plan when
+//! the robot enters another cell, the reading changes or the move's path ends), on the
+//! scenario's seeded world and time limit, and counts the planning's CPU time.
+
+use std::time::Duration;
+
+use planning::skills::chase::step_towards;
+use planning::skills::path_following::{FollowStatus, PathFollower};
+use sim::{RobotInterface, Sim, Twist};
+
+use super::domain::{self, Belief, CellMap, ChaseModel, ChasePlanner, Reading, Sensing};
+use super::{Chasing, TIME_LIMIT};
+use crate::interface::Claim;
+use crate::scenario::{Scenario, SetupError};
+
+/// How the driver chooses a move.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Chooser {
+    /// DESPOT with this many trials per plan.
+    Despot(usize),
+    /// The greedy chase rule: the move towards the belief's most likely cell.
+    Greedy,
+}
+
+/// One driven episode.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Drive {
+    /// Caught, with no collision, within the time limit.
+    pub success: bool,
+    /// When the target was first within the catch distance (ground truth).
+    pub time_to_catch: Option<f64>,
+    /// Collisions counted by the simulator.
+    pub collisions: u32,
+    /// Number of plans.
+    pub plans: usize,
+    /// CPU time the choices of moves took.
+    pub planning: Duration,
+}
+
+/// The CPU time the calling thread has used (zero where the system does not tell it).
+fn thread_cpu_time() -> Duration {
+    nix::time::clock_gettime(nix::time::ClockId::CLOCK_THREAD_CPUTIME_ID)
+        .map(Duration::from)
+        .unwrap_or_default()
+}
+
+/// The move the greedy chase rule takes from `belief` with the robot on `robot`.
+fn greedy(cells: &CellMap, belief: &Belief, robot: u32) -> usize {
+    belief
+        .most_likely(cells)
+        .and_then(|goal| {
+            step_towards(
+                cells.open_moves(robot).map(|(k, c)| (k, c as usize)),
+                goal as usize,
+                |a, b| u32::from(cells.distance(a as u32, b as u32)),
+            )
+        })
+        .unwrap_or(0)
+}
+
+/// Drives the episode of `seed` with `chooser`.
+pub fn drive(seed: u64, chooser: Chooser) -> Result<Drive, SetupError> {
+    let mut scenario = Chasing::new(seed)?;
+    let knowledge = scenario.knowledge();
+    let params = &knowledge.params;
+    let mut sim = Sim::new(scenario.world().clone(), scenario.config())?;
+    scenario.observe(&sim);
+    let cells = std::rc::Rc::new(CellMap::new(
+        &knowledge.map,
+        params.robot.radius,
+        params.laser.range_max,
+    ));
+    let model = ChaseModel::new(cells.clone(), params);
+    let mut sensing = Sensing::new(&knowledge.map, cells.clone(), params);
+    let mut belief = Belief::new(&model, seed);
+    let mut planner = match chooser {
+        Chooser::Despot(trials) => Some(ChasePlanner::new(&model, seed, trials)),
+        Chooser::Greedy => None,
+    };
+    let pursuit = domain::pursuit(params);
+    let mut current: Option<(u32, Option<Reading>, PathFollower)> = None;
+    let (mut plans, mut planning, mut claimed) = (0, Duration::ZERO, false);
+    while sim.time() < TIME_LIMIT {
+        let pose = sim.pose().pose.isometry();
+        let Some(look) = sensing.look(&domain::planning_scan(sim.scan()), &pose) else {
+            break;
+        };
+        if look.caught {
+            claimed = true;
+            break;
+        }
+        let stale = current
+            .as_ref()
+            .is_none_or(|(from, reading, _)| look.robot != *from || look.reading != *reading);
+        if stale {
+            if belief.update(&model, &look, sim.time()).is_err() {
+                break;
+            }
+            let started = thread_cpu_time();
+            let k = match &mut planner {
+                Some(p) => p.plan(&model, belief.particles()),
+                None => greedy(&cells, &belief, look.robot),
+            };
+            planning += thread_cpu_time().saturating_sub(started);
+            plans += 1;
+            let path = domain::move_path(&cells, look.robot, k);
+            current = PathFollower::new(path, pursuit)
+                .ok()
+                .map(|f| (look.robot, look.reading, f));
+        }
+        let command = match current.as_mut().map(|c| c.2.step(&pose)) {
+            Some(FollowStatus::Driving(cmd)) => Twist::new(cmd.linear, cmd.angular),
+            _ => {
+                current = None;
+                Twist::default()
+            }
+        };
+        sim.command(command);
+        for _ in 0..params.steps_per_control() {
+            sim.step();
+            scenario.observe(&sim);
+        }
+    }
+    let judgement = scenario.judge(claimed.then_some(&Claim::Done));
+    Ok(Drive {
+        success: claimed && judgement.reason.is_none() && sim.collisions() == 0,
+        time_to_catch: judgement.metrics["time_to_catch"].as_f64(),
+        collisions: sim.collisions(),
+        plans,
+        planning,
+    })
+}
