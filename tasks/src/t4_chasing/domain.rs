@@ -80,7 +80,7 @@ pub const MAX_TARGET_WIDTH: f64 = 0.8;
 /// the catch distance, metres (the range noise is 1 cm).
 pub const CAUGHT_MARGIN: f64 = 0.05;
 /// DESPOT trials per plan (see `docs/results.md`, issue 17, for the pilot that chose it).
-pub const TRIALS: usize = 20;
+pub const TRIALS: usize = 10;
 /// DESPOT scenarios per plan.
 pub const SCENARIOS: usize = 20;
 /// Depth of DESPOT's tree, steps.
