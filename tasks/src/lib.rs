@@ -24,6 +24,7 @@ pub mod scenario;
 pub mod t1_navigation;
 pub mod t2_searching;
 pub mod t3_exploration;
+pub mod t4_chasing;
 
 use std::fmt;
 use std::str::FromStr;
@@ -48,11 +49,6 @@ pub enum Task {
 impl Task {
     /// All tasks, in order.
     pub const ALL: [Task; 4] = [Task::T1, Task::T2, Task::T3, Task::T4];
-
-    /// Whether the task has its implementations (the others come in later issues).
-    pub fn is_implemented(self) -> bool {
-        matches!(self, Task::T1 | Task::T2 | Task::T3)
-    }
 }
 
 /// The three approaches.
@@ -144,7 +140,7 @@ pub fn scenario(task: Task, seed: u64) -> Result<Box<dyn Scenario>, RunError> {
         Task::T1 => Ok(Box::new(t1_navigation::Navigation::new(seed)?)),
         Task::T2 => Ok(Box::new(t2_searching::Searching::new(seed)?)),
         Task::T3 => Ok(Box::new(t3_exploration::Exploration::new(seed)?)),
-        other => Err(RunError::TaskNotImplemented(other)),
+        Task::T4 => Ok(Box::new(t4_chasing::Chasing::new(seed)?)),
     }
 }
 
@@ -175,7 +171,13 @@ fn build_bt(
         (Task::T3, Approach::StructuralBt) => Ok(Box::new(
             t3_exploration::structural_bt::StructuralBt::new(knowledge, robot, log)?,
         )),
-        _ => Err(format!("{approach} has no implementation of {task}")),
+        (Task::T4, Approach::ClassicalBt) => Ok(Box::new(
+            t4_chasing::classical_bt::ClassicalBt::new(knowledge, robot, log)?,
+        )),
+        (Task::T4, Approach::StructuralBt) => Ok(Box::new(
+            t4_chasing::structural_bt::StructuralBt::new(knowledge, robot, log)?,
+        )),
+        (_, Approach::TopicService) => Err(format!("{approach} is not a behavior-tree approach")),
     }
 }
 
@@ -191,6 +193,8 @@ fn build_ros(task: Task, launch: Launch, log: EventLog) -> Result<Box<dyn Implem
         Task::T3 => Ok(Box::new(t3_exploration::topic_service::TopicService::new(
             launch, log,
         )?)),
-        _ => Err(format!("topic-service has no implementation of {task}")),
+        Task::T4 => Ok(Box::new(t4_chasing::topic_service::TopicService::new(
+            launch, log,
+        )?)),
     }
 }

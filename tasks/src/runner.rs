@@ -58,9 +58,6 @@ impl Default for RunOptions {
 /// Why an episode could not be run at all (a failed episode is a [`RunResult`]).
 #[derive(Debug, thiserror::Error)]
 pub enum RunError {
-    /// The task has no implementations yet.
-    #[error("task {0} is not implemented yet")]
-    TaskNotImplemented(Task),
     /// Only the topic-service approach runs over DDS.
     #[error("--transport dds is for the topic-service approach only, not {0}")]
     TransportNotSupported(Approach),

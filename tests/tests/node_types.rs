@@ -1,4 +1,4 @@
-//! The reuse analysis against run time: for every implemented task (`Task::is_implemented`)
+//! The reuse analysis against run time: for every task
 //! and both behavior-tree approaches, the framework node types the analyzer counts as
 //! instantiated from the source (`node_types` of the implementation's report, under the
 //! workspace's `reuse.toml`) are exactly the framework types of the nodes in the trees the
@@ -61,11 +61,7 @@ fn counted_node_types(report: &Report, task: Task, approach: Approach) -> BTreeS
 fn the_node_types_counted_from_the_source_are_those_the_trees_are_built_of() {
     let config = Config::load(&config_file()).expect("the workspace's reuse.toml loads");
     let report = analyze(&config);
-    let tasks: Vec<Task> = Task::ALL
-        .into_iter()
-        .filter(|t| t.is_implemented())
-        .collect();
-    assert!(!tasks.is_empty(), "no task is implemented");
+    let tasks = Task::ALL;
     let mut mismatches = Vec::new();
     for task in tasks {
         for approach in [Approach::ClassicalBt, Approach::StructuralBt] {

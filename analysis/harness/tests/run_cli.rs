@@ -66,7 +66,7 @@ fn run_prints_the_result_and_writes_the_recording_and_plot() {
 
 #[test]
 fn bad_input_is_an_error_naming_the_value() {
-    let cases: [(&[&str], &str); 7] = [
+    let cases: [(&[&str], &str); 6] = [
         (
             &[
                 "run",
@@ -82,18 +82,6 @@ fn bad_input_is_an_error_naming_the_value() {
         (
             &["run", "--task", "t1", "--approach", "ros", "--seed", "1"],
             "ros",
-        ),
-        (
-            &[
-                "run",
-                "--task",
-                "t4",
-                "--approach",
-                "classical-bt",
-                "--seed",
-                "1",
-            ],
-            "task t4 is not implemented yet",
         ),
         (
             &[

@@ -113,14 +113,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
     let Some(seeds) = args.seeds else {
         bail!("--seeds is required");
     };
-    let tasks: Vec<Task> = match args.task {
-        Some(task) if !task.is_implemented() => bail!("task {task} is not implemented yet"),
-        Some(task) => vec![task],
-        None => Task::ALL
-            .into_iter()
-            .filter(|t| t.is_implemented())
-            .collect(),
-    };
+    let tasks: Vec<Task> = args.task.map_or(Task::ALL.to_vec(), |task| vec![task]);
     let approaches: Vec<Approach> = args.approach.map_or(Approach::ALL.to_vec(), |a| vec![a]);
     let plan = Plan::new(&tasks, &approaches, seeds.0);
     let shard = args.shard.unwrap_or(Shard::ALL);

@@ -5,8 +5,7 @@
 //! ([`plots`]) and compares the reuse figures with
 //! `reports/baseline.json` ([`baseline`]).
 //!
-//! A task is covered as soon as `tasks::Task::is_implemented` says so; nothing here names
-//! a task except the paper's values ([`paper`]) and the task metrics set against a
+//! The report covers every task of `tasks::Task::ALL`; nothing here names a task except the paper's values ([`paper`]) and the task metrics set against a
 //! reference ([`task_metrics::COMPARISONS`]).
 //!
 //! - [`episodes`], the sweep's plan, records and shards;
@@ -57,20 +56,12 @@ pub struct Results {
     pub framework_changes: String,
 }
 
-/// The ids of the implemented tasks.
-pub fn implemented_tasks() -> Vec<Task> {
-    Task::ALL
-        .into_iter()
-        .filter(|t| t.is_implemented())
-        .collect()
-}
-
-/// Loads `config` and computes the reuse figures of the implemented tasks.
+/// Loads `config` and computes the reuse figures of the tasks.
 pub fn reuse_figures(config: &Path) -> anyhow::Result<ReuseFigures> {
     let config =
         Config::load(config).with_context(|| format!("reuse analysis of {}", config.display()))?;
     let report = reuse::analyze(&config);
-    let ids: Vec<String> = implemented_tasks().iter().map(Task::to_string).collect();
+    let ids: Vec<String> = Task::ALL.iter().map(Task::to_string).collect();
     Ok(ReuseFigures::new(&report, &config, &ids))
 }
 
@@ -92,7 +83,7 @@ pub fn compute(options: &Options) -> anyhow::Result<Results> {
         .parent()
         .map(Path::to_path_buf)
         .unwrap_or_default();
-    let tasks = implemented_tasks();
+    let tasks = Task::ALL;
     let plan = Plan::new(&tasks, &Approach::ALL, options.seeds.clone());
     let started = Instant::now();
     let episodes = episodes::run_all(&plan.episodes()?, options.jobs)?;

@@ -1,10 +1,11 @@
 //! Skills: path following and goal seeking, laser-scan processing, obstacle detection
 //! (frontal, or against a known map), avoidance and evasion, wander and covering search,
-//! approach, target recognition and tracking.
+//! approach, target recognition and tracking, and the greedy chase rule.
 
 pub mod angles;
 pub mod approach;
 pub mod avoidance;
+pub mod chase;
 pub mod command;
 pub mod coverage;
 pub mod evasion;

@@ -1,0 +1,252 @@
+//! Task 4 end to end: the grid abstraction keeps world t4's doors passable, the target's
+//! motion model explains the simulator's target clearly better than a uniform model does,
+//! the three implementations catch the target (the two trees with the same chase), an
+//! episode repeats bit for bit, and a laser dropout burst spreads the belief without
+//! ending the chase in a panic. (The full
+//! acceptance sweep is `harness eval --task t4`.)
+
+use std::rc::Rc;
+
+use nalgebra::{Point2, Vector2};
+use sim::{Fault, FaultKind, FaultPlan, SimConfig, World};
+use tasks::runner::{RunOptions, RunResult, run};
+use tasks::t4_chasing::domain::{Belief, CellMap, ChaseModel, Look, Reading, TRIALS};
+use tasks::t4_chasing::driver::{Chooser, drive};
+use tasks::{Approach, Task};
+
+/// The seeds checked here.
+const SEEDS: [u64; 2] = [3, 7];
+
+fn cells() -> (World, Rc<CellMap>) {
+    let world = World::builtin("t4").expect("world t4");
+    let params = SimConfig::with_seed(0).params;
+    let map = world.known_map(|_| false);
+    let cells = CellMap::new(&map, params.robot.radius, params.laser.range_max);
+    (world, Rc::new(cells))
+}
+
+fn episode(approach: Approach, seed: u64, options: &RunOptions) -> RunResult {
+    run(Task::T4, approach, seed, options).expect("the episode runs")
+}
+
+#[test]
+fn every_door_is_passable_on_the_cells() {
+    let (world, cells) = cells();
+    assert_eq!(cells.len(), 1007);
+    let n = cells.len() as u32;
+    assert!(
+        (0..n).all(|c| cells.distance(0, c) != u16::MAX),
+        "connected"
+    );
+    for door in &world.passages {
+        let mid = Point2::from((door.a.coords + door.b.coords) / 2.0);
+        let side = Vector2::new(0.0, 0.5);
+        let (a, b) = (mid - side, mid + side);
+        let (ca, cb) = (cells.cell_of(&a).unwrap(), cells.cell_of(&b).unwrap());
+        assert!(
+            nalgebra::distance(&cells.centre(ca), &a) < 1e-9,
+            "{}",
+            door.name
+        );
+        assert!(
+            nalgebra::distance(&cells.centre(cb), &b) < 1e-9,
+            "{}",
+            door.name
+        );
+        assert_eq!(cells.distance(ca, cb), 2, "{}", door.name);
+    }
+}
+
+#[test]
+fn the_motion_model_explains_the_simulated_target_better_than_chance() {
+    let (_, cells) = cells();
+    let params = SimConfig::with_seed(0).params;
+    let model = ChaseModel::new(cells.clone(), &params);
+    let options = RunOptions {
+        trace: true,
+        ..RunOptions::default()
+    };
+    // One sample per second of the physics' 20 Hz trace.
+    let per_second = params.physics_rate as usize;
+    for seed in SEEDS {
+        let trace = episode(Approach::StructuralBt, seed, &options)
+            .trace
+            .expect("a trace");
+        let (mut model_ll, mut uniform_ll, mut steps, mut unexplained) = (0.0, 0.0, 0, 0);
+        let cell = |p: &Point2<f64>| cells.cell_of(p).expect("on the map");
+        for i in (0..trace.target.len().saturating_sub(per_second)).step_by(per_second) {
+            let (robot, from) = (cell(&trace.robot[i]), cell(&trace.target[i]));
+            let to = cell(&trace.target[i + per_second]);
+            let p: f64 = model
+                .target_moves(robot, from, 1.0)
+                .iter()
+                .filter(|m| m.0 == to)
+                .map(|m| m.1)
+                .sum();
+            let options = cells.open_moves(from).count() + 1;
+            let neighbour = to == from || cells.open_moves(from).any(|m| m.1 == to);
+            if !neighbour {
+                unexplained += 1;
+                continue;
+            }
+            steps += 1;
+            model_ll += p.ln();
+            uniform_ll += (1.0 / options as f64).ln();
+        }
+        eprintln!(
+            "seed {seed}: {steps} steps, log-likelihood {model_ll:.1} (uniform {uniform_ll:.1}), {unexplained} moves beyond a neighbour"
+        );
+        assert!(steps >= 20, "seed {seed}: {steps} steps");
+        assert!(
+            unexplained * 20 <= steps,
+            "seed {seed}: {unexplained} jumps"
+        );
+        // At least a factor 2 per step on average.
+        assert!(
+            model_ll - uniform_ll >= steps as f64 * 2f64.ln(),
+            "seed {seed}: {model_ll} vs {uniform_ll}"
+        );
+    }
+}
+
+#[test]
+fn the_implementations_catch_the_target_and_the_trees_agree_step_for_step() {
+    for seed in SEEDS {
+        let results: Vec<RunResult> = Approach::ALL
+            .iter()
+            .map(|&a| episode(a, seed, &RunOptions::default()))
+            .collect();
+        for r in &results {
+            assert!(r.success, "seed {seed} {}: {:?}", r.approach, r.reason);
+            assert_eq!(r.collisions, 0, "seed {seed} {}", r.approach);
+            let caught = r.metrics["time_to_catch"].as_f64().expect("a catch time");
+            eprintln!("seed {seed} {}: caught after {caught:.1} s", r.approach);
+        }
+        // The two trees tick the same leaves in the same order: the same chase.
+        let [_, classical, structural] = &results[..] else {
+            unreachable!("three approaches")
+        };
+        assert_eq!(classical.metrics, structural.metrics, "seed {seed}");
+    }
+}
+
+#[test]
+fn an_episode_repeats_bit_for_bit_with_its_recording() {
+    let options = RunOptions {
+        record: true,
+        ..RunOptions::default()
+    };
+    for (approach, stream) in [
+        (Approach::StructuralBt, "/events/bt"),
+        (Approach::TopicService, "/events/topics"),
+    ] {
+        let a = episode(approach, SEEDS[0], &options);
+        let b = episode(approach, SEEDS[0], &options);
+        assert_eq!(a.to_json(), b.to_json(), "{approach}");
+        let recording = a.recording.expect("a recording");
+        assert!(recording == b.recording.expect("a recording"), "{approach}");
+        let text = String::from_utf8_lossy(&recording);
+        assert!(
+            text.contains(stream) && text.contains("/events/belief"),
+            "{approach}"
+        );
+    }
+}
+
+#[test]
+fn a_dropped_scan_spreads_the_belief_and_a_reading_gathers_it_again() {
+    let (_, cells) = cells();
+    let model = ChaseModel::new(cells.clone(), &SimConfig::with_seed(0).params);
+    let mut belief = Belief::new(&model, 1);
+    let robot = cells.cell_of(&Point2::new(1.5, 7.5)).unwrap();
+    let seen = Look {
+        robot,
+        reading: Some(Reading::Seen { sector: 0, band: 1 }),
+        caught: false,
+    };
+    for t in 0..5 {
+        belief.update(&model, &seen, f64::from(t)).unwrap();
+    }
+    let gathered = belief.support();
+    let blind = Look {
+        reading: None,
+        ..seen
+    };
+    for t in 5..25 {
+        belief.update(&model, &blind, f64::from(t)).unwrap();
+    }
+    let spread = belief.support();
+    for t in 25..30 {
+        belief.update(&model, &seen, f64::from(t)).unwrap();
+    }
+    let again = belief.support();
+    eprintln!("cells: {gathered} seen, {spread} after 20 s blind, {again} seen again");
+    assert!(2 * spread >= 3 * gathered, "{gathered} -> {spread}");
+    assert!(again < spread, "{spread} -> {again}");
+}
+
+#[test]
+fn the_chase_resumes_after_a_laser_dropout_burst() {
+    let options = RunOptions {
+        faults: FaultPlan {
+            faults: vec![Fault {
+                kind: FaultKind::LaserDropout,
+                start: 10.0,
+                duration: 15.0,
+            }],
+        },
+        ..RunOptions::default()
+    };
+    let r = episode(Approach::StructuralBt, SEEDS[0], &options);
+    // The chase resumes after the burst (a failure would carry its reason here).
+    assert!(r.success, "{:?}", r.reason);
+}
+
+#[test]
+fn planning_takes_at_most_a_cpu_second_per_episode() {
+    for seed in SEEDS {
+        let d = drive(seed, Chooser::Despot(TRIALS)).expect("the episode runs");
+        eprintln!("seed {seed}: {d:?}");
+        assert!(d.success, "seed {seed}: {d:?}");
+        assert!(d.planning.as_secs_f64() <= 1.0, "seed {seed}: {d:?}");
+    }
+}
+
+/// The pilot of the trial count (`docs/results.md`, issue 17): catch rate, catch time and
+/// planning CPU time per episode for DESPOT with several trial counts and for the greedy
+/// chase, on seeds 0..50. Run with `cargo test --release -p tests --test t4_chasing pilot
+/// -- --ignored --nocapture`.
+#[test]
+#[ignore = "a pilot of several minutes"]
+fn pilot_of_the_trial_count() {
+    let choosers = [
+        Chooser::Greedy,
+        Chooser::Despot(1),
+        Chooser::Despot(5),
+        Chooser::Despot(10),
+        Chooser::Despot(20),
+        Chooser::Despot(40),
+    ];
+    for chooser in choosers {
+        let drives: Vec<_> = (0..50)
+            .map(|seed| drive(seed, chooser).expect("the episode runs"))
+            .collect();
+        let caught: Vec<f64> = drives
+            .iter()
+            .filter(|d| d.success)
+            .filter_map(|d| d.time_to_catch)
+            .collect();
+        let cpu: Vec<f64> = drives.iter().map(|d| d.planning.as_secs_f64()).collect();
+        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
+        let max = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
+        eprintln!(
+            "{chooser:?}: {}/50 caught, catch time mean {:.1} s max {:.1} s, planning CPU per episode mean {:.3} s max {:.3} s",
+            caught.len(),
+            mean(&caught),
+            max(&caught),
+            mean(&cpu),
+            max(&cpu)
+        );
+        assert!(drives.iter().all(|d| d.plans > 0), "{chooser:?}");
+    }
+}
