@@ -101,7 +101,7 @@ fn two_regenerations_write_identical_data() {
         dir
     });
     let names = |dir: &Path| {
-        let mut names: Vec<String> = ["data", "charts"]
+        let mut names: Vec<String> = ["data", "figures"]
             .iter()
             .flat_map(|sub| {
                 std::fs::read_dir(dir.join(sub))
@@ -117,8 +117,8 @@ fn two_regenerations_write_identical_data() {
     assert_eq!(files, names(&dirs[1]));
     for needed in [
         "data/success.csv",
-        "charts/reuse_ratio_table1.png",
-        "charts/trajectories_t1.svg",
+        "figures/reuse_ratio_table1.png",
+        "figures/trajectories_t1.svg",
     ] {
         assert!(
             files.contains(&needed.to_string()),
@@ -134,7 +134,7 @@ fn two_regenerations_write_identical_data() {
     assert!(report.contains("## Table 1"), "{report}");
     assert!(report.contains("seeds 0..2"), "{report}");
     assert!(
-        report.contains("](charts/reuse_ratio_table1.png)"),
+        report.contains("](figures/reuse_ratio_table1.png)"),
         "{report}"
     );
 }

@@ -12,12 +12,12 @@ use analysis::reuse::report::{ImplementationReport, TaskReport};
 use analysis::reuse::{Config, Report};
 use serde::Serialize;
 
-/// The figures of every implemented task.
+/// The figures of every task.
 #[derive(Debug, Clone, Serialize)]
 pub struct ReuseFigures {
-    /// Per implemented task, in the configuration's order.
+    /// Per task, in the configuration's order.
     pub tasks: Vec<TaskFigures>,
-    /// The analyzer's diagnostics that concern the implemented tasks or the frameworks
+    /// The analyzer's diagnostics that concern the tasks or the frameworks
     /// (those about the files of tasks not implemented yet are left out).
     pub diagnostics: Vec<Diagnostic>,
 }

@@ -51,11 +51,11 @@ impl Table {
     }
 }
 
-/// A chart of `reports/charts/`: the PNG shown, the SVG linked.
+/// A chart of `reports/figures/`: the PNG shown, the SVG linked.
 fn chart(out: &mut String, what: &str, stem: &str) {
     let _ = writeln!(
         out,
-        "![{what}](charts/{stem}.png)\n\n([SVG](charts/{stem}.svg))\n"
+        "![{what}](figures/{stem}.png)\n\n([SVG](figures/{stem}.svg))\n"
     );
 }
 
@@ -784,12 +784,12 @@ fn diagnostics(out: &mut String, results: &Results) {
     heading(out, "The analyzer's diagnostics");
     let list = &results.figures.diagnostics;
     if list.is_empty() {
-        let _ = writeln!(out, "None for the implemented tasks.");
+        let _ = writeln!(out, "None for the tasks.");
         return;
     }
     let _ = writeln!(
         out,
-        "For the implemented tasks and the frameworks (warnings may affect the figures, notes \
+        "For the tasks and the frameworks (warnings may affect the figures, notes \
          mark a limit of the analysis):\n"
     );
     for d in list {

@@ -1,7 +1,7 @@
 //! The report (`harness report`, what `cargo run --release` runs with no arguments): runs
-//! the simulation sweep of every implemented task (all three approaches over the seeds,
+//! the simulation sweep of every task (all three approaches over the seeds,
 //! in parallel) and the reuse analysis of `reuse.toml`, then writes `reports/REPORT.md`,
-//! the data files under `reports/data/` ([`data`]), the charts under `reports/charts/`
+//! the data files under `reports/data/` ([`data`]), the charts under `reports/figures/`
 //! ([`plots`]) and compares the reuse figures with
 //! `reports/baseline.json` ([`baseline`]).
 //!
@@ -11,7 +11,7 @@
 //! - [`episodes`], the sweep's plan, records and shards;
 //! - [`success`], success rates with Wilson intervals;
 //! - [`task_metrics`], the tasks' own figures;
-//! - [`figures`], the analyzer's figures of the implemented tasks;
+//! - [`figures`], the analyzer's figures of the tasks;
 //! - [`markdown`], the text of REPORT.md.
 
 pub mod baseline;
@@ -50,7 +50,7 @@ pub struct Results {
     pub success: Vec<SuccessRow>,
     /// The tasks' own figures.
     pub task_metrics: TaskMetrics,
-    /// The reuse figures of the implemented tasks.
+    /// The reuse figures of the tasks.
     pub figures: ReuseFigures,
     /// The text of [`FRAMEWORK_CHANGES`].
     pub framework_changes: String,
@@ -111,7 +111,7 @@ pub fn compute(options: &Options) -> anyhow::Result<Results> {
 /// Writes REPORT.md, the data files and the charts under `out`.
 pub fn write(results: &Results, out: &Path) -> anyhow::Result<()> {
     data::write(&out.join("data"), &data::files(results))?;
-    plots::write(results, &out.join("charts"))?;
+    plots::write(results, &out.join("figures"))?;
     let path = out.join("REPORT.md");
     std::fs::write(&path, markdown::report(results))
         .with_context(|| format!("cannot write {}", path.display()))

@@ -1,4 +1,4 @@
-//! The report's charts (`reports/charts/`, SVG and PNG): fills the inputs of the
+//! The report's charts (`reports/figures/`, SVG and PNG): fills the inputs of the
 //! [`crate::charts`] drawing functions from the report's [`Results`] (reuse frequency, the
 //! Table 1 rule and the headline per task and approach with the paper's values, lines by
 //! category, success rates) and, for the trajectory plot of each task, runs the three
