@@ -31,7 +31,7 @@ use std::str::FromStr;
 
 use interface::{EventLog, Implementation, Knowledge, Launch, Robot};
 use runner::RunError;
-use scenario::Scenario;
+use scenario::{Scenario, SetupError};
 
 /// The four tasks.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -142,6 +142,21 @@ pub fn scenario(task: Task, seed: u64) -> Result<Box<dyn Scenario>, RunError> {
         Task::T3 => Ok(Box::new(t3_exploration::Exploration::new(seed)?)),
         Task::T4 => Ok(Box::new(t4_chasing::Chasing::new(seed)?)),
     }
+}
+
+/// Reference figures of the episode of `task` and `seed` that no implementation computes,
+/// set beside an implementation's metrics by the report: for task 4 the greedy chase's
+/// catch time on the same seed (`greedy_time_to_catch`, from [`t4_chasing::driver`], `null`
+/// when the greedy chase does not catch the target); an empty object for the other tasks
+/// (task 1's optimal tour is in its scenario's own metrics).
+pub fn reference_metrics(task: Task, seed: u64) -> Result<serde_json::Value, SetupError> {
+    Ok(match task {
+        Task::T4 => {
+            let greedy = t4_chasing::driver::drive(seed, t4_chasing::driver::Chooser::Greedy)?;
+            serde_json::json!({ "greedy_time_to_catch": greedy.time_to_catch })
+        }
+        Task::T1 | Task::T2 | Task::T3 => serde_json::json!({}),
+    })
 }
 
 /// Builds a behavior-tree implementation of `task` on the robot handle.

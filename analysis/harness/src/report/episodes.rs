@@ -6,7 +6,7 @@
 //! holds one [`Episode`] per line. Merging checks that every file has the same plan, and
 //! that together they hold each of its episodes exactly once.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::ops::Range;
 use std::path::Path;
 
@@ -190,7 +190,9 @@ impl Episode {
 }
 
 /// Runs `episodes` on `jobs` threads (all CPUs when `None`) with a progress bar on standard
-/// error; the records come back in the order of `episodes`, whatever the job count.
+/// error; the records come back in the order of `episodes`, whatever the job count, each
+/// with the reference figures of its task and seed ([`tasks::reference_metrics`]) added to
+/// its metrics.
 pub fn run_all(episodes: &[EpisodeId], jobs: Option<usize>) -> anyhow::Result<Vec<Episode>> {
     if jobs == Some(0) {
         bail!("--jobs must be at least 1");
@@ -215,7 +217,28 @@ pub fn run_all(episodes: &[EpisodeId], jobs: Option<usize>) -> anyhow::Result<Ve
             .collect::<anyhow::Result<Vec<Episode>>>()
     })?;
     bar.finish_and_clear();
-    Ok(records)
+    let runs: BTreeSet<(Task, u64)> = episodes.iter().map(|id| (id.task, id.seed)).collect();
+    let references = pool.install(|| {
+        runs.par_iter()
+            .map(|&(task, seed)| {
+                let reference = tasks::reference_metrics(task, seed)
+                    .with_context(|| format!("reference figures of {task} seed {seed}"))?;
+                Ok(((task.to_string(), seed), reference))
+            })
+            .collect::<anyhow::Result<BTreeMap<(String, u64), serde_json::Value>>>()
+    })?;
+    Ok(records
+        .into_iter()
+        .map(|mut record| {
+            if let (Some(metrics), Some(serde_json::Value::Object(reference))) = (
+                record.metrics.as_object_mut(),
+                references.get(&(record.task.clone(), record.seed)),
+            ) {
+                metrics.extend(reference.clone());
+            }
+            record
+        })
+        .collect())
 }
 
 /// The header line of a records file.

@@ -39,8 +39,8 @@ pub const COMPARISONS: [Comparison; 2] = [
     Comparison {
         task: "t4",
         label: "catch time against the greedy chase",
-        value: "catch_time",
-        reference: "greedy_catch_time",
+        value: "time_to_catch",
+        reference: "greedy_time_to_catch",
         note: "the reference is the catch time of the greedy chase (drive to the belief's \
                most likely cell) on the same seed; below 1 the planner catches sooner",
     },
