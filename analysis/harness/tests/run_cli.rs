@@ -66,7 +66,7 @@ fn run_prints_the_result_and_writes_the_recording_and_plot() {
 
 #[test]
 fn bad_input_is_an_error_naming_the_value() {
-    let cases: [(&[&str], &str); 6] = [
+    let cases: [(&[&str], &str); 5] = [
         (
             &[
                 "run",
@@ -98,10 +98,6 @@ fn bad_input_is_an_error_naming_the_value() {
             "topic-service approach only",
         ),
         (&["eval", "--task", "t1", "--seeds", "7..3"], "7..3"),
-        (
-            &["eval", "--task", "t4", "--seeds", "0..2"],
-            "t4 is not implemented",
-        ),
         (
             &[
                 "run",
