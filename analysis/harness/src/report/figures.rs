@@ -18,7 +18,7 @@ pub struct ReuseFigures {
     /// Per task, in the configuration's order.
     pub tasks: Vec<TaskFigures>,
     /// The analyzer's diagnostics that concern the tasks or the frameworks
-    /// (those about the files of tasks not implemented yet are left out).
+    /// (those about the files of tasks the report does not cover are left out).
     pub diagnostics: Vec<Diagnostic>,
 }
 
