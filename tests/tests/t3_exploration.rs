@@ -9,9 +9,14 @@ use tasks::runner::{RunOptions, RunResult, run};
 use tasks::t3_exploration::domain::ContingentPlan;
 use tasks::{Approach, Task};
 
-/// The seeds checked here, one per area holding the target (the full acceptance sweep is
-/// `harness eval --task t3`).
+/// The seeds of the fault and repetition tests, one per area holding the target (the full
+/// acceptance sweep is `harness eval --task t3`).
 const SEEDS: [u64; 2] = [0, 1];
+
+/// The seeds on which the three must execute the same operators (both areas, and looks
+/// that say `decoy` and `inconclusive` as well as `target`); the ignored pilot below checks
+/// any range.
+const EQUIVALENCE_SEEDS: std::ops::Range<u64> = 0..20;
 
 fn recorded(faults: FaultPlan) -> RunOptions {
     RunOptions {
@@ -37,7 +42,7 @@ fn plan_and_operators(result: &RunResult) -> (Value, Vec<(f64, Value)>) {
 
 #[test]
 fn the_implementations_share_the_plan_and_execute_the_same_operators() {
-    for seed in SEEDS {
+    for seed in EQUIVALENCE_SEEDS {
         let scenario = tasks::scenario(Task::T3, seed).unwrap();
         let knowledge = scenario.knowledge();
         let plan = ContingentPlan::solve(&knowledge.map, &knowledge.params.camera).unwrap();
@@ -112,4 +117,52 @@ fn a_camera_dropout_during_a_look_repeats_it_and_a_dark_camera_fails_the_run() {
             "{approach}: {reason}"
         );
     }
+}
+
+/// Pilot: over `T3_SEEDS` (default 0..50), that the three approaches execute the same
+/// operators; prints each approach's operators with their times where they do not, and
+/// the times where the operators agree but their times do not.
+/// `T3_SEEDS=50..250 cargo test --release -p tests --test t3_exploration pilot -- --ignored --nocapture`
+#[test]
+#[ignore]
+fn pilot_operator_sequences() {
+    let range = std::env::var("T3_SEEDS").unwrap_or_else(|_| "0..50".to_owned());
+    let seeds = range
+        .split_once("..")
+        .and_then(|(a, b)| Some(a.parse::<u64>().ok()?..b.parse::<u64>().ok()?))
+        .unwrap_or_else(|| panic!("T3_SEEDS={range}: expected a range like 0..50"));
+    let (mut agree, mut timed_alike, total) = (0, 0, seeds.end - seeds.start);
+    for seed in seeds {
+        let runs: Vec<(Approach, Vec<(f64, Value)>)> = Approach::ALL
+            .into_iter()
+            .map(|a| {
+                let r = episode(a, seed, &recorded(FaultPlan::none()));
+                (a, plan_and_operators(&r).1)
+            })
+            .collect();
+        let names = |ops: &[(f64, Value)]| ops.iter().map(|(_, e)| e.clone()).collect::<Vec<_>>();
+        let times = |ops: &[(f64, Value)]| ops.iter().map(|(t, _)| *t).collect::<Vec<_>>();
+        if runs.iter().all(|(_, ops)| names(ops) == names(&runs[0].1)) {
+            agree += 1;
+            if runs.iter().all(|(_, ops)| times(ops) == times(&runs[0].1)) {
+                timed_alike += 1;
+            } else {
+                println!("seed {seed}: the same operators at other times");
+                for (a, ops) in &runs {
+                    println!("  {a}: {:?}", times(ops));
+                }
+            }
+            continue;
+        }
+        println!("seed {seed}:");
+        for (a, ops) in &runs {
+            let line: Vec<String> = ops
+                .iter()
+                .map(|(t, e)| format!("{t:.2} {} {}", e["operator"], e["observation"]))
+                .collect();
+            println!("  {a}: {}", line.join(" | "));
+        }
+    }
+    println!("the same operators on {agree} of {total} seeds, at the same times on {timed_alike}");
+    assert_eq!(agree, total);
 }

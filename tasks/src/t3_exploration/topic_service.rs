@@ -6,13 +6,17 @@
 //!   latched `/policy_graph`) and walks it: each operator's stages become goals, `look`
 //!   goals (the plan's looks, and a declaration's longer look placing the object) to the
 //!   perception node and `navigate_to` goals (a vantage point, or the object
-//!   a look placed) to the navigation node; a look's observation picks the branch.
-//! - `perception` is the `look` action server: it summarizes the camera frames of a look
-//!   into an area and answers the observation and where it saw the area's object; it
-//!   aborts when the camera stays dark.
+//!   a look placed) to the navigation node; a look's observation picks the branch. A
+//!   stage's goal follows the one before at once; the next operator is dispatched by the
+//!   executive's 10 Hz timer, on the period after its predecessor completed (as the trees'
+//!   loops start it on the next tick).
+//! - `perception` is the `look` action server: it summarizes the camera frames of a look,
+//!   from the latest frame when the goal arrives, into an area and answers the observation
+//!   and where it saw the area's object; it aborts when the camera stays dark.
 //! - `navigation` is the `navigate_to` action server: it plans a grid path from the latest
-//!   pose, follows it on a 10 Hz timer publishing `/cmd_vel` (then turns to the goal's
-//!   heading when it has one) and succeeds on arrival, aborting when there is no path.
+//!   pose, publishes the first `/cmd_vel` when the goal arrives and follows the path on a
+//!   10 Hz timer (then turns to the goal's heading when it has one), succeeding on arrival
+//!   and aborting when there is no path.
 //!
 //! Every node reads the model parameters it needs from the launch parameters and runs on
 //! simulated time (`/clock`).
@@ -162,6 +166,8 @@ enum Execution {
     Idle,
     /// Executing stage `stage` of node `node`'s operator.
     Executing { node: usize, stage: usize },
+    /// The last operator completed; node `node` is dispatched on the next period.
+    Next(usize),
     /// The declared area's object is reached.
     Done(String),
     /// Failed, with the reason.
@@ -180,6 +186,7 @@ struct ExecutorState {
 struct ExecutorNode {
     _map: Subscription<KnownMapMsg>,
     _graph: Rc<Publisher<StringMsg>>,
+    _timer: Timer,
 }
 
 /// The clients the executor sends its goals with.
@@ -294,7 +301,7 @@ impl Clients {
         };
         drop(state);
         match next {
-            Some(next) => self.dispatch(next, 0),
+            Some(next) => self.state.borrow_mut().execution = Execution::Next(next),
             None => self.fail(format!(
                 "the plan has no branch after {} on {z:?}",
                 operator.name()
@@ -311,6 +318,7 @@ impl ExecutorNode {
                 .map_err(|e| e.to_string())?,
         );
         let publish = graph.clone();
+        let executing = clients.clone();
         let map = node
             .create_subscription(MAP_TOPIC, Qos::latched(), move |m: &KnownMapMsg| {
                 if clients.state.borrow().execution != Execution::Idle {
@@ -330,19 +338,62 @@ impl ExecutorNode {
                 }
             })
             .map_err(|e| e.to_string())?;
+        let timer = node
+            .create_timer(CONTROL_PERIOD, move || {
+                let next = match executing.state.borrow().execution {
+                    Execution::Next(next) => next,
+                    _ => return,
+                };
+                executing.dispatch(next, 0);
+            })
+            .map_err(|e| e.to_string())?;
         Ok(ExecutorNode {
             _map: map,
             _graph: graph,
+            _timer: timer,
         })
     }
 }
 
-/// The perception node's state: the map, the latest pose, the look in progress.
+/// The perception node's state: the map, the latest pose and camera frame, the look in
+/// progress.
 #[derive(Default)]
 struct PerceptionState {
     map: Option<KnownMap>,
     pose: Option<sim::Pose2>,
+    frame: Option<sim::Detections>,
     look: Option<(ServerGoalHandle<LookAction>, Look)>,
+}
+
+impl PerceptionState {
+    /// Adds the latest frame to the look in progress; finishes its goal when the look
+    /// completes or fails.
+    fn take_frame(&mut self) {
+        let (Some(pose), Some(frame)) = (self.pose, &self.frame) else {
+            return;
+        };
+        let Some((handle, look)) = &mut self.look else {
+            return;
+        };
+        let _ = match look.add(&pose, frame) {
+            LookStatus::Looking => return,
+            LookStatus::Observed(z) => {
+                let object = look.object();
+                handle.succeed(LookResult {
+                    success: true,
+                    message: String::new(),
+                    observation: z.to_owned(),
+                    object_seen: object.is_some(),
+                    object: object.map(point).unwrap_or_default(),
+                })
+            }
+            LookStatus::Failed(message) => handle.abort(LookResult {
+                message,
+                ..LookResult::default()
+            }),
+        };
+        self.look = None;
+    }
 }
 
 /// `perception`: the `look` action server on the camera's detections.
@@ -377,29 +428,8 @@ impl PerceptionNode {
                 Qos::keep_last(10),
                 move |m: &DetectionArray| {
                     let mut state = keep.borrow_mut();
-                    let Some(pose) = state.pose else { return };
-                    let Some((handle, look)) = &mut state.look else {
-                        return;
-                    };
-                    let result = match look.add(&pose, &convert::detections_from(m)) {
-                        LookStatus::Looking => return,
-                        LookStatus::Observed(z) => {
-                            let object = look.object();
-                            handle.succeed(LookResult {
-                                success: true,
-                                message: String::new(),
-                                observation: z.to_owned(),
-                                object_seen: object.is_some(),
-                                object: object.map(point).unwrap_or_default(),
-                            })
-                        }
-                        LookStatus::Failed(message) => handle.abort(LookResult {
-                            message,
-                            ..LookResult::default()
-                        }),
-                    };
-                    let _ = result;
-                    state.look = None;
+                    state.frame = Some(convert::detections_from(m));
+                    state.take_frame();
                 },
             )
             .map_err(e)?;
@@ -423,7 +453,11 @@ impl PerceptionNode {
                         None => Err("no map yet".to_owned()),
                     };
                     match look {
-                        Ok(look) => state.look = Some((handle, look)),
+                        // A look starts with the latest frame.
+                        Ok(look) => {
+                            state.look = Some((handle, look));
+                            state.take_frame();
+                        }
                         Err(message) => {
                             let _ = handle.abort(LookResult {
                                 message,
@@ -444,11 +478,47 @@ impl PerceptionNode {
 }
 
 /// The navigation node's state: the grid, the latest pose, the goal being driven to.
-#[derive(Default)]
 struct NavigationState {
     grid: Option<planning::solvers::grid::OccupancyGrid>,
     pose: Option<sim::Pose2>,
     goal: Option<(ServerGoalHandle<NavigateTo>, Drive)>,
+    cmd_vel: Publisher<TwistMsg>,
+}
+
+impl NavigationState {
+    /// One control step of the goal being driven to from the latest pose: publishes the
+    /// command, and finishes the goal on arrival.
+    fn control(&mut self) {
+        let Some(pose) = self.pose else { return };
+        let Some((handle, drive)) = &mut self.goal else {
+            return;
+        };
+        let status = drive.step(&pose);
+        let command = match status {
+            DriveStatus::Driving(cmd) => Twist::new(cmd.linear, cmd.angular),
+            DriveStatus::Arrived => Twist::default(),
+        };
+        let mut twist = TwistMsg::default();
+        twist.linear.x = command.v;
+        twist.angular.z = command.omega;
+        let _ = self.cmd_vel.publish(&twist);
+        let goal = &handle.goal().position;
+        let left = nalgebra::distance(&pose.position, &Point2::new(goal.x, goal.y));
+        match status {
+            DriveStatus::Driving(_) => {
+                let _ = handle.publish_feedback(&NavigateToFeedback {
+                    distance_left: left,
+                });
+            }
+            DriveStatus::Arrived => {
+                let _ = handle.succeed(NavigateToResult {
+                    success: true,
+                    message: String::new(),
+                });
+                self.goal = None;
+            }
+        }
+    }
 }
 
 /// `navigation`: the `navigate_to` action server following grid paths.
@@ -463,8 +533,15 @@ impl NavigationNode {
     fn new(node: &Node) -> Result<Self, String> {
         let params = model_params(node)?;
         let pursuit = domain::pursuit(&params);
-        let state = Rc::new(RefCell::new(NavigationState::default()));
         let e = |e: topic_service::Error| e.to_string();
+        let state = Rc::new(RefCell::new(NavigationState {
+            grid: None,
+            pose: None,
+            goal: None,
+            cmd_vel: node
+                .create_publisher("/cmd_vel", Qos::keep_last(10))
+                .map_err(e)?,
+        }));
         let keep = state.clone();
         let map = node
             .create_subscription(MAP_TOPIC, Qos::latched(), move |m: &KnownMapMsg| {
@@ -495,7 +572,11 @@ impl NavigationNode {
                         _ => Err("no map or pose yet".to_owned()),
                     };
                     match drive {
-                        Ok(drive) => state.goal = Some((handle, drive)),
+                        // The first command goes out at once.
+                        Ok(drive) => {
+                            state.goal = Some((handle, drive));
+                            state.control();
+                        }
                         Err(message) => {
                             let _ = handle.abort(NavigateToResult {
                                 success: false,
@@ -506,42 +587,8 @@ impl NavigationNode {
                 },
             )
             .map_err(e)?;
-        let cmd_vel: Publisher<TwistMsg> = node
-            .create_publisher("/cmd_vel", Qos::keep_last(10))
-            .map_err(e)?;
         let timer = node
-            .create_timer(CONTROL_PERIOD, move || {
-                let mut state = state.borrow_mut();
-                let Some(pose) = state.pose else { return };
-                let Some((handle, drive)) = &mut state.goal else {
-                    return;
-                };
-                let status = drive.step(&pose);
-                let command = match status {
-                    DriveStatus::Driving(cmd) => Twist::new(cmd.linear, cmd.angular),
-                    DriveStatus::Arrived => Twist::default(),
-                };
-                let mut twist = TwistMsg::default();
-                twist.linear.x = command.v;
-                twist.angular.z = command.omega;
-                let _ = cmd_vel.publish(&twist);
-                let goal = &handle.goal().position;
-                let left = nalgebra::distance(&pose.position, &Point2::new(goal.x, goal.y));
-                match status {
-                    DriveStatus::Driving(_) => {
-                        let _ = handle.publish_feedback(&NavigateToFeedback {
-                            distance_left: left,
-                        });
-                    }
-                    DriveStatus::Arrived => {
-                        let _ = handle.succeed(NavigateToResult {
-                            success: true,
-                            message: String::new(),
-                        });
-                        state.goal = None;
-                    }
-                }
-            })
+            .create_timer(CONTROL_PERIOD, move || state.borrow_mut().control())
             .map_err(e)?;
         Ok(NavigationNode {
             _map: map,

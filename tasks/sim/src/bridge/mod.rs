@@ -16,6 +16,15 @@
 //! [`RosBridge::step`] once per physics step and spins the executor in between (in real
 //! time over DDS, as fast as possible in-process), so the software's callbacks and timers
 //! see simulated time advance exactly as the simulator does.
+//!
+//! A step's samples are published in this order: odometry and the pose estimate, then the
+//! laser scan and the camera frame, then the `/clock` message that moves time to the
+//! step's end. In-process, messages are delivered in publishing order and a due timer runs
+//! before queued messages (as rclcpp's executor does), so a callback on a scan or a frame
+//! finds the pose estimate of its own instant, and a timer due at time `t` runs after every
+//! sample stamped up to `t` has been delivered: a 10 Hz control timer reads the sensors of
+//! its own instant, as a behavior tree ticked after the step does, rather than those of the
+//! step before. Over DDS there is no order across topics.
 
 pub mod convert;
 pub mod demo;
@@ -108,41 +117,43 @@ impl RosBridge {
     /// Publishes the simulator's current time and every sensor's latest sample (for the
     /// start of an episode, before the first step).
     pub fn publish_all(&self, sim: &Sim) -> Result<(), topic_service::Error> {
-        self.clock.publish(&Clock {
-            clock: convert::stamp(sim.time()),
-        })?;
-        self.publish_scan(sim)?;
         self.odom.publish(&convert::odometry(&sim.odometry()))?;
         self.pose.publish(&convert::pose_estimate(&sim.pose()))?;
+        self.publish_scan(sim)?;
         self.detections
-            .publish(&convert::detections(sim.detections()))
+            .publish(&convert::detections(sim.detections()))?;
+        self.publish_clock(sim)
     }
 
     /// Applies the latest `/cmd_vel` (if one came since the last step), advances the
-    /// simulator one physics step, and publishes `/clock` and the samples the step produced.
+    /// simulator one physics step, and publishes the samples the step produced, then
+    /// `/clock` (see the module docs for why in this order).
     pub fn step(&self, sim: &mut Sim) -> Result<(), topic_service::Error> {
         if let Some(command) = self.pending_command.take() {
             sim.command(command);
         }
         sim.step();
-        self.clock.publish(&Clock {
-            clock: convert::stamp(sim.time()),
-        })?;
         let updates = sim.updates();
-        if updates.laser {
-            self.publish_scan(sim)?;
-        }
         if updates.odometry {
             self.odom.publish(&convert::odometry(&sim.odometry()))?;
         }
         if updates.pose {
             self.pose.publish(&convert::pose_estimate(&sim.pose()))?;
         }
+        if updates.laser {
+            self.publish_scan(sim)?;
+        }
         if updates.camera {
             self.detections
                 .publish(&convert::detections(sim.detections()))?;
         }
-        Ok(())
+        self.publish_clock(sim)
+    }
+
+    fn publish_clock(&self, sim: &Sim) -> Result<(), topic_service::Error> {
+        self.clock.publish(&Clock {
+            clock: convert::stamp(sim.time()),
+        })
     }
 
     fn publish_scan(&self, sim: &Sim) -> Result<(), topic_service::Error> {
