@@ -722,20 +722,15 @@ fn differences(out: &mut String, results: &Results) {
          technical algorithms (`planning::skills`, T) and solvers (`planning::solvers`, L) \
          through one crate, so the task code in the denominator is smaller and more alike \
          across approaches than in the paper, where each approach used its own third-party \
-         planner.\n\
-         - **Fewer tasks.** {}\n",
-        if results.figures.tasks.len() < 4 {
-            let n = results.figures.tasks.len();
-            format!(
-                "Only {n} of the four tasks {} implemented, so our averages cover {} alone \
-                 while the paper's cover four.",
+         planner.\n{}",
+        match results.figures.tasks.len() {
+            n @ 1..=3 => format!(
+                "- **Fewer tasks.** Only {n} of the four tasks {} implemented, so our averages \
+                 cover {} alone while the paper's cover four.\n",
                 if n == 1 { "is" } else { "are" },
                 if n == 1 { "it" } else { "those" }
-            )
-        } else {
-            "All four tasks are implemented; the averages cover the same tasks as the \
-             paper's."
-                .to_string()
+            ),
+            _ => String::new(),
         }
     );
 }
