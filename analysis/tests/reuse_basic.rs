@@ -612,3 +612,65 @@ fn rules_fixture_diagnostics_task_crate_boundary_and_token_scanned_macros() {
         ]
     );
 }
+
+/// The `gates` fixture: the script engine opens for any script, the condition wrapper only
+/// for a condition attribute, in tree XML or named in the code (line numbers refer to the
+/// fixture files).
+#[test]
+fn a_script_node_reaches_the_script_engine_and_only_a_condition_attribute_the_wrapper() {
+    let report =
+        analyze_file(&fixture("gates").join("reuse.toml")).expect("the gates config loads");
+    assert!(report.diagnostics.is_empty(), "{:?}", report.diagnostics);
+    let engine = "fw::script::eval";
+    let wrapper = [
+        "fw::conditions::Conditioned",
+        "fw::conditions::Conditioned::tick",
+        "fw::conditions::Factory::conditioned",
+    ];
+    // (F, reaches the engine, wrapper items reached, node types)
+    let figures = |task: &str| {
+        let i = report.implementation(task, "bt").unwrap();
+        let reached = |path: &str| i.reached.framework.iter().any(|p| p == path);
+        let wrapped: Vec<&str> = wrapper.iter().copied().filter(|p| reached(p)).collect();
+        (
+            i.lines.framework,
+            reached(engine),
+            wrapped,
+            i.node_types.clone(),
+        )
+    };
+    let types = |names: &[&str]| -> Vec<String> { names.iter().map(|n| n.to_string()).collect() };
+    // no script, fw/src/lib.rs: Node 3, Action 1 + tick 3 + shell 2 (built by the code and
+    // the XML), Factory 1 + build 3 + shell 2 = 15; the wrapping that build calls for
+    // every node is not entered (fw/src/conditions.rs), nor is the engine
+    assert_eq!(
+        figures("plain"),
+        (15, false, vec![], types(&["fw::Action"]))
+    );
+    // a ScriptCondition node: adds ScriptCondition 3 + tick 3 + shell 2 and the engine's
+    // eval 3 = 26; the wrapper stays closed, so `Conditioned` is not counted as built
+    assert_eq!(
+        figures("script_node"),
+        (
+            26,
+            true,
+            vec![],
+            types(&["fw::Action", "fw::ScriptCondition"])
+        )
+    );
+    // a `_skipIf` attribute, in the XML or as a literal of the code: the 15 of no script,
+    // the engine's eval 3, the wrapper's conditioned 7 + shell 2, Conditioned 4 + tick 3 +
+    // shell 2 = 36
+    for task in ["condition", "condition_in_code"] {
+        assert_eq!(
+            figures(task),
+            (
+                36,
+                true,
+                wrapper.to_vec(),
+                types(&["fw::Action", "fw::conditions::Conditioned"])
+            ),
+            "{task}"
+        );
+    }
+}

@@ -100,7 +100,7 @@ fn analyze_here(config: &Config) -> Report {
         implicit: &implicit,
     };
     let components = analysis.resolve_components(&mut diagnostics);
-    let script_engine = analysis.resolve_script_engine(&mut diagnostics);
+    let gates = analysis.resolve_gates(&mut diagnostics);
     let node_traits = analysis.resolve_node_traits(&mut diagnostics);
     let mut measured_files: BTreeSet<FileId> = BTreeSet::new();
     let mut tasks = Vec::new();
@@ -116,7 +116,7 @@ fn analyze_here(config: &Config) -> Report {
                 implementation,
                 approach,
                 &components[&approach.id],
-                &script_engine,
+                &gates,
                 &node_traits,
                 &mut diagnostics,
                 &mut measured_files,
@@ -229,7 +229,7 @@ struct Subject<'s> {
     glue_items: Vec<ItemId>,
     domain_items: Vec<ItemId>,
     glue_impls: Vec<ImplId>,
-    /// Items never entered (the script engine's listed items when no tree runs a script).
+    /// Items never entered (the listed items of every gate its trees do not open).
     gated: HashSet<ItemId>,
 }
 
@@ -250,8 +250,51 @@ struct Trees {
     instantiated: Vec<ItemId>,
     /// The node ids the implementation uses: element names and its code's string literals.
     used_ids: HashSet<String>,
-    /// Whether an element runs a script (a script element or attribute).
-    uses_script: bool,
+    /// Whether a tree has a script node: an element of `script_elements`, or its name as a
+    /// string literal of the code.
+    script_nodes: bool,
+    /// Whether a node has a pre- or post-condition: an element with an attribute of
+    /// `script_attributes`, or its name as a string literal of the code.
+    condition_attributes: bool,
+}
+
+impl Trees {
+    /// Whether the trees run a script at all: in a script node or a condition attribute.
+    fn runs_script(&self) -> bool {
+        self.script_nodes || self.condition_attributes
+    }
+}
+
+/// The configured gates, resolved: framework code that a tree reaches only when it runs
+/// what the code serves, and that is never entered otherwise.
+struct Gates {
+    /// `script_engine`: opened by any script (a script node or a condition attribute).
+    script_engine: Vec<ItemId>,
+    /// `condition_wrapper`: opened by a condition attribute only.
+    condition_wrapper: Vec<ItemId>,
+}
+
+impl Gates {
+    /// Each gate's items and configured paths, with whether `trees` open it.
+    fn with_paths<'g>(
+        &'g self,
+        config: &'g Config,
+        trees: &Trees,
+    ) -> [(&'g [ItemId], &'g [String], bool); 2] {
+        let options = &config.analysis;
+        [
+            (
+                &self.script_engine,
+                &options.script_engine,
+                trees.runs_script(),
+            ),
+            (
+                &self.condition_wrapper,
+                &options.condition_wrapper,
+                trees.condition_attributes,
+            ),
+        ]
+    }
 }
 
 /// What an implementation's registrations do.
@@ -435,12 +478,34 @@ impl Analysis<'_> {
         out
     }
 
-    /// The items a tree's script reaches: the configured items, and every item of the
+    /// The items each gate opens to: the configured items, and every item of the
     /// configured modules.
-    fn resolve_script_engine(&self, diagnostics: &mut Vec<Diagnostic>) -> Vec<ItemId> {
+    fn resolve_gates(&self, diagnostics: &mut Vec<Diagnostic>) -> Gates {
+        let options = &self.config.analysis;
+        Gates {
+            script_engine: self.resolve_gate(
+                "script engine item",
+                &options.script_engine,
+                diagnostics,
+            ),
+            condition_wrapper: self.resolve_gate(
+                "condition wrapper item",
+                &options.condition_wrapper,
+                diagnostics,
+            ),
+        }
+    }
+
+    /// The items of one gate's configured paths (`what` names them in diagnostics).
+    fn resolve_gate(
+        &self,
+        what: &str,
+        paths: &[String],
+        diagnostics: &mut Vec<Diagnostic>,
+    ) -> Vec<ItemId> {
         let mut out = Vec::new();
-        for path in &self.config.analysis.script_engine {
-            match self.item("script engine item", path, diagnostics) {
+        for path in paths {
+            match self.item(what, path, diagnostics) {
                 Some(Def::Item(i) | Def::Variant(i)) => out.push(i),
                 Some(Def::Module(m)) => out.extend(
                     self.program
@@ -580,7 +645,7 @@ impl Analysis<'_> {
         implementation: &Implementation,
         approach: &Approach,
         resolved: &ResolvedApproach,
-        script_engine: &[ItemId],
+        gates: &Gates,
         node_traits: &HashSet<ItemId>,
         diagnostics: &mut Vec<Diagnostic>,
         measured: &mut BTreeSet<FileId>,
@@ -588,8 +653,10 @@ impl Analysis<'_> {
         let (components, builders) = resolved;
         let mut subject = self.subject(task, implementation, approach);
         let trees = self.read_trees(&subject, builders, diagnostics);
-        if !trees.uses_script {
-            self.gate_script_engine(&mut subject, script_engine);
+        for (items, paths, open) in gates.with_paths(self.config, &trees) {
+            if !open {
+                self.close_gate(&mut subject, items, paths);
+            }
         }
         let registered = self.registrations(&subject, builders, &trees, diagnostics);
         let mut roots = Roots {
@@ -603,8 +670,10 @@ impl Analysis<'_> {
             used_ids: trees.used_ids.clone(),
         };
         roots.instantiated.extend(&registered.instantiated);
-        if trees.uses_script {
-            roots.items.extend(script_engine);
+        for (items, _, open) in gates.with_paths(self.config, &trees) {
+            if open {
+                roots.items.extend(items);
+            }
         }
         let fine = self.reach_measured(&subject, builders, &roots, Granularity::Function);
         let coarse = self.reach_measured(&subject, builders, &roots, Granularity::TypeClosure);
@@ -738,12 +807,11 @@ impl Analysis<'_> {
             trees.lines += parsed.code_lines;
             for element in parsed.elements {
                 *trees.counts.entry(element.name.clone()).or_default() += 1;
-                let scripted = options.script_elements.contains(&element.name)
-                    || element
-                        .attributes
-                        .iter()
-                        .any(|a| options.script_attributes.contains(a));
-                trees.uses_script |= scripted;
+                trees.script_nodes |= options.script_elements.contains(&element.name);
+                trees.condition_attributes |= element
+                    .attributes
+                    .iter()
+                    .any(|a| options.script_attributes.contains(a));
                 trees.used_ids.insert(element.name.clone());
                 if subject.approach.xml_ignore.contains(&element.name) {
                     continue;
@@ -766,25 +834,28 @@ impl Analysis<'_> {
                 }
             }
         }
-        // the code route: a script attribute or element named by a literal of the code
+        // the code route: a script element or attribute named by a literal of the code
         let options = &self.config.analysis;
-        trees.uses_script |= options
-            .script_attributes
-            .iter()
-            .chain(&options.script_elements)
-            .any(|name| trees.used_ids.contains(name));
+        let named = |names: &[String]| names.iter().any(|name| trees.used_ids.contains(name));
+        let (nodes, conditions) = (
+            named(&options.script_elements),
+            named(&options.script_attributes),
+        );
+        trees.script_nodes |= nodes;
+        trees.condition_attributes |= conditions;
         trees
     }
 
-    /// Step 2b, for an implementation that runs no script: the modules and items of the
-    /// script engine are not entered at all, so framework code that would run a script does
-    /// not bring the engine into F.
-    fn gate_script_engine(&self, subject: &mut Subject<'_>, script_engine: &[ItemId]) {
-        subject.gated.extend(script_engine);
-        let engine = &self.config.analysis.script_engine;
+    /// Step 2b, for each gate the implementation's trees do not open (the script engine
+    /// when they run no script, the condition wrapper when no node has a condition
+    /// attribute): the gate's modules and items are not entered at all, so framework code
+    /// that would run them (the tree builder, which wraps every node whose attributes call
+    /// for it) does not bring them into F.
+    fn close_gate(&self, subject: &mut Subject<'_>, items: &[ItemId], paths: &[String]) {
+        subject.gated.extend(items);
         for (m, module) in self.program.modules.enumerate() {
             let path = module.path_string();
-            if engine.iter().any(|e| under(&path, e)) {
+            if paths.iter().any(|e| under(&path, e)) {
                 subject.categories[m] = Category::Other;
             }
         }

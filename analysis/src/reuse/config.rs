@@ -73,11 +73,19 @@ pub struct AnalysisOptions {
     /// an implementation that loads XML and one that builds its tree in code compare alike.
     #[serde(default)]
     pub xml_reader: Vec<String>,
-    /// Items (or whole modules) of the script engine, reached when a tree uses a script:
-    /// an attribute of `script_attributes` or an element of `script_elements`.
+    /// Items (or whole modules) of the script engine, reached when a tree runs a script:
+    /// an element of `script_elements` or an attribute of `script_attributes`; never
+    /// entered otherwise.
     #[serde(default)]
     pub script_engine: Vec<String>,
-    /// Tree XML attributes whose value is a script.
+    /// Items (or whole modules) of the condition wrapper, the code that wraps a node in its
+    /// pre- and post-condition scripts: reached only when an element has an attribute of
+    /// `script_attributes` (which also reaches `script_engine`), never entered otherwise,
+    /// so a tree that runs its scripts in script nodes alone does not reach it.
+    #[serde(default)]
+    pub condition_wrapper: Vec<String>,
+    /// Tree XML attributes whose value is a script (the pre- and post-conditions any node
+    /// may have).
     #[serde(default = "default_script_attributes")]
     pub script_attributes: Vec<String>,
     /// Tree XML elements that run a script.
@@ -106,6 +114,7 @@ impl Default for AnalysisOptions {
             rustfmt_check: true,
             xml_reader: Vec::new(),
             script_engine: Vec::new(),
+            condition_wrapper: Vec::new(),
             script_attributes: default_script_attributes(),
             script_elements: default_script_elements(),
             task_crate: None,
