@@ -9,10 +9,6 @@
 //! is built inside `classical_bt`'s condition wrapper, which `Tree::rust_types` lists in
 //! its place: no implementation uses such attributes yet, and one that does will show its
 //! wrapped node's type as counted but not built here unless it is also built unwrapped.
-//! Known overcount, tolerated for this one type only: the script engine is one gate in the
-//! analyzer, so a tree that runs a script node (task 3's ScriptCondition) reaches the
-//! condition wrapper ([`WRAPPER`]) too and counts it, though no node of the tree has a
-//! condition attribute; the wrapper is ignored when counted and never built.
 
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
@@ -21,9 +17,6 @@ use analysis::reuse::{Config, Report, analyze};
 use classical_bt::BuildWatch;
 use tasks::runner::{RunOptions, run};
 use tasks::{Approach, Task};
-
-/// The condition wrapper's type, which the analyzer counts for any tree running a script.
-const WRAPPER: &str = "classical_bt::conditions::Conditioned";
 
 /// Any seed builds the same tree.
 const SEED: u64 = 1;
@@ -84,10 +77,7 @@ fn the_node_types_counted_from_the_source_are_those_the_trees_are_built_of() {
                 !built.is_empty(),
                 "{task} under {approach}: no framework node"
             );
-            let mut counted = counted_node_types(&report, task, approach);
-            if !built.contains(WRAPPER) {
-                counted.remove(WRAPPER);
-            }
+            let counted = counted_node_types(&report, task, approach);
             if built != counted {
                 mismatches.push(format!(
                     "{task} under {approach}:\n  counted, never built: {:?}\n  built, not counted: {:?}",
