@@ -2,13 +2,17 @@
 //! implementation receives (the task's knowledge and a robot handle, or for the
 //! topic-service approach an executor and its launch parameters, and in both cases the
 //! event log through which the runner records its tree's status changes or its topic
-//! traffic), and how it reports its progress and its claimed outcome.
+//! traffic), and how it reports its progress and its claimed outcome. What the launch and
+//! the recording do for every implementation alike is here too: [`Launch::node_options`]
+//! gives a node the launch parameters, [`EventLog::observe_tree`] and
+//! [`EventLog::tap`] attach the recording to a tree or an executor.
 
 use std::cell::RefCell;
 use std::rc::Rc;
 
+use serde_json::json;
 use sim::{KnownMap, ModelParams, RobotInterface};
-use topic_service::{Executor, ParameterValue};
+use topic_service::{Executor, NodeOptions, ParameterValue};
 
 /// What an implementation may know before it starts, the same for all three approaches.
 #[derive(Debug, Clone, PartialEq)]
@@ -39,6 +43,19 @@ pub struct Launch {
     pub executor: Executor,
     /// Parameter overrides for every node, by name.
     pub parameters: Vec<(String, ParameterValue)>,
+}
+
+impl Launch {
+    /// The options every node is created with: the launch parameters as its parameter
+    /// overrides, as a launch file's `parameters` entry gives them (the node declares the
+    /// ones it reads).
+    pub fn node_options(&self) -> NodeOptions {
+        self.parameters
+            .iter()
+            .fold(NodeOptions::new(), |o, (k, v)| {
+                o.parameter_override(k, v.clone())
+            })
+    }
 }
 
 /// What an implementation claims it achieved when it finishes; the runner judges the claim
@@ -97,6 +114,44 @@ impl EventLog {
         if let Some(events) = &self.0 {
             events.borrow_mut().push(Event { stream, data });
         }
+    }
+
+    /// Logs every status change of `tree` as a `bt` event: the node's path, the status it
+    /// left and the one it entered (only while recording).
+    pub fn observe_tree(&self, tree: &mut classical_bt::Tree) {
+        if !self.is_recording() {
+            return;
+        }
+        let log = self.clone();
+        tree.set_observer(move |change| {
+            log.push(
+                "bt",
+                json!({
+                    "path": change.path,
+                    "from": change.previous.to_string(),
+                    "to": change.current.to_string(),
+                }),
+            )
+        });
+    }
+
+    /// Logs every message `executor` carries as a `topics` event: its topic, type and
+    /// sending node (only while recording).
+    pub fn tap(&self, executor: &Executor) {
+        if !self.is_recording() {
+            return;
+        }
+        let log = self.clone();
+        executor.set_tap(move |record| {
+            log.push(
+                "topics",
+                json!({
+                    "topic": record.topic,
+                    "type": record.type_name,
+                    "node": record.node,
+                }),
+            )
+        });
     }
 
     /// Takes the events logged since the last call.

@@ -97,7 +97,7 @@ pub struct AnalysisOptions {
     #[serde(default)]
     pub task_crate: Option<String>,
     /// Files of the task crate every implementation may use (the runner's interface:
-    /// types and traits only).
+    /// types, traits, and the launch and recording helpers every implementation calls).
     #[serde(default)]
     pub task_interface: Vec<PathBuf>,
     /// Traits of tree nodes (`classical_bt::TreeNode`): the framework types implementing

@@ -197,16 +197,7 @@ impl ClassicalBt {
         tree.blackboard()
             .set("visited", Vec::<String>::new())
             .map_err(|e| e.to_string())?;
-        tree.set_observer(move |change| {
-            log.push(
-                "bt",
-                json!({
-                    "path": change.path,
-                    "from": change.previous.to_string(),
-                    "to": change.current.to_string(),
-                }),
-            )
-        });
+        log.observe_tree(&mut tree);
         Ok(ClassicalBt { tree, clock, robot })
     }
 }

@@ -189,16 +189,7 @@ impl StructuralBt {
         let mut tree = framework
             .build(TreeDocument::single("Navigation", root))
             .map_err(|e| e.to_string())?;
-        tree.set_observer(move |change| {
-            log.push(
-                "bt",
-                json!({
-                    "path": change.path,
-                    "from": change.previous.to_string(),
-                    "to": change.current.to_string(),
-                }),
-            )
-        });
+        log.observe_tree(&mut tree);
         Ok(StructuralBt {
             tree,
             clock,

@@ -34,8 +34,8 @@ use topic_service::action::{CancelResponse, GoalResponse, SendGoalOptions, Serve
 use topic_service::msg::geometry_msgs::{Point, PoseStamped, Twist as TwistMsg};
 use topic_service::msg::std_msgs::String as StringMsg;
 use topic_service::{
-    ActionClient, ActionServer, Client, Executor, GoalStatusCode, Node, NodeOptions, Publisher,
-    Qos, Service, Subscription, Timer, define_action, define_service, impl_message,
+    ActionClient, ActionServer, Client, Executor, GoalStatusCode, Node, Publisher, Qos, Service,
+    Subscription, Timer, define_action, define_service, impl_message,
 };
 
 use super::domain;
@@ -420,15 +420,10 @@ impl std::fmt::Debug for TopicService {
 impl TopicService {
     /// Launches the nodes with the launch parameters; their topic traffic goes to `log`.
     pub fn new(launch: Launch, log: EventLog) -> Result<Self, String> {
-        let Launch {
-            executor,
-            parameters,
-        } = launch;
         let node = |name: &str| {
-            let options = parameters.iter().fold(NodeOptions::new(), |o, (k, v)| {
-                o.parameter_override(k, v.clone())
-            });
-            executor
+            let options = launch.node_options();
+            launch
+                .executor
                 .create_node_with_options(name, options)
                 .map_err(|e| e.to_string())
         };
@@ -445,18 +440,8 @@ impl TopicService {
         let dispatcher =
             DispatcherNode::new(&nodes[1], state.clone()).map_err(|e| e.to_string())?;
         let navigation = NavigationNode::new(&nodes[2]).map_err(|e| e.to_string())?;
-        if log.is_recording() {
-            executor.set_tap(move |record| {
-                log.push(
-                    "topics",
-                    json!({
-                        "topic": record.topic,
-                        "type": record.type_name,
-                        "node": record.node,
-                    }),
-                )
-            });
-        }
+        let executor = launch.executor;
+        log.tap(&executor);
         Ok(TopicService {
             executor,
             _nodes: nodes,

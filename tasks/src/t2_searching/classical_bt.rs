@@ -20,7 +20,6 @@ use planning::skills::coverage::Coverage;
 use planning::skills::goal_seeking::{GoalSeeker, SeekStatus};
 use planning::skills::hazard::Hazard;
 use planning::solvers::grid::OccupancyGrid;
-use serde_json::json;
 use sim::Twist;
 
 use super::domain;
@@ -252,16 +251,7 @@ impl ClassicalBt {
         let mut tree = factory
             .build_from_xml(TREE, "t2_searching/classical_bt.xml")
             .map_err(|e| e.to_string())?;
-        tree.set_observer(move |change| {
-            log.push(
-                "bt",
-                json!({
-                    "path": change.path,
-                    "from": change.previous.to_string(),
-                    "to": change.current.to_string(),
-                }),
-            )
-        });
+        log.observe_tree(&mut tree);
         Ok(ClassicalBt { tree, clock, robot })
     }
 }

@@ -15,7 +15,6 @@ use planning::skills::goal_seeking::{GoalSeeker, SeekStatus};
 use planning::skills::hazard::{Hazard, HazardDetector};
 use planning::skills::sighting::TargetSighting;
 use planning::solvers::grid::OccupancyGrid;
-use serde_json::json;
 use sim::Twist;
 use structural_bt::compose::sense_act;
 use structural_bt::paradigms::reactive;
@@ -243,16 +242,7 @@ impl StructuralBt {
         let mut tree = framework
             .build(TreeDocument::single("Searching", root))
             .map_err(|e| e.to_string())?;
-        tree.set_observer(move |change| {
-            log.push(
-                "bt",
-                json!({
-                    "path": change.path,
-                    "from": change.previous.to_string(),
-                    "to": change.current.to_string(),
-                }),
-            )
-        });
+        log.observe_tree(&mut tree);
         Ok(StructuralBt {
             tree,
             clock,

@@ -27,7 +27,6 @@ use planning::skills::scan::LaserScan;
 use planning::skills::sighting::TargetSighting;
 use planning::solvers::grid::OccupancyGrid;
 use serde::{Deserialize, Serialize};
-use serde_json::json;
 use sim::bridge::convert;
 use sim::bridge::map_server::{KnownMapMsg, MAP_TOPIC, SEED_PARAMETER};
 use sim::{ModelParams, Pose2};
@@ -35,9 +34,7 @@ use topic_service::msg::geometry_msgs::{Point, PoseStamped, Twist as TwistMsg};
 use topic_service::msg::robot_msgs::DetectionArray;
 use topic_service::msg::sensor_msgs::LaserScan as LaserScanMsg;
 use topic_service::msg::std_msgs::Header;
-use topic_service::{
-    Executor, Node, NodeOptions, Publisher, Qos, Subscription, Timer, impl_message,
-};
+use topic_service::{Executor, Node, Publisher, Qos, Subscription, Timer, impl_message};
 
 use super::domain;
 use crate::interface::{Claim, EventLog, Implementation, Launch, Progress};
@@ -388,15 +385,10 @@ impl std::fmt::Debug for TopicService {
 impl TopicService {
     /// Launches the nodes with the launch parameters; their topic traffic goes to `log`.
     pub fn new(launch: Launch, log: EventLog) -> Result<Self, String> {
-        let Launch {
-            executor,
-            parameters,
-        } = launch;
         let node = |name: &str| {
-            let options = parameters.iter().fold(NodeOptions::new(), |o, (k, v)| {
-                o.parameter_override(k, v.clone())
-            });
-            executor
+            let options = launch.node_options();
+            launch
+                .executor
                 .create_node_with_options(name, options)
                 .map_err(|e| e.to_string())
         };
@@ -426,18 +418,8 @@ impl TopicService {
             outcome: Outcome::Searching,
         }));
         let arbiter = ArbiterNode::new(arbiter_node, state.clone()).map_err(|e| e.to_string())?;
-        if log.is_recording() {
-            executor.set_tap(move |record| {
-                log.push(
-                    "topics",
-                    json!({
-                        "topic": record.topic,
-                        "type": record.type_name,
-                        "node": record.node,
-                    }),
-                )
-            });
-        }
+        let executor = launch.executor;
+        log.tap(&executor);
         Ok(TopicService {
             executor,
             _nodes: nodes,

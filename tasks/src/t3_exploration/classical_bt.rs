@@ -16,7 +16,6 @@ use classical_bt::{
 };
 use planning::skills::path_following::PursuitParams;
 use planning::solvers::grid::OccupancyGrid;
-use serde_json::json;
 use sim::{KnownMap, ModelParams, Twist};
 
 use super::domain::{self, ContingentPlan, Drive, DriveStatus, Look, LookStatus, Operator};
@@ -297,16 +296,7 @@ impl ClassicalBt {
         let mut tree = factory
             .build_from_xml(TREE, "t3_exploration/classical_bt.xml")
             .map_err(|e| e.to_string())?;
-        tree.set_observer(move |change| {
-            log.push(
-                "bt",
-                json!({
-                    "path": change.path,
-                    "from": change.previous.to_string(),
-                    "to": change.current.to_string(),
-                }),
-            )
-        });
+        log.observe_tree(&mut tree);
         Ok(ClassicalBt { tree, clock, robot })
     }
 }

@@ -13,7 +13,6 @@ use std::time::Duration;
 use classical_bt::{Clock, Factory, ManualClock, NodeSpec, Status, Tree, TreeDocument};
 use planning::skills::path_following::PursuitParams;
 use planning::solvers::grid::OccupancyGrid;
-use serde_json::json;
 use sim::{KnownMap, ModelParams, Twist};
 use structural_bt::compose::{handling, plan_act_sense, sense_plan};
 use structural_bt::paradigms::offline_probabilistic;
@@ -378,16 +377,7 @@ impl StructuralBt {
         let mut tree = framework
             .build(TreeDocument::single("Exploration", root))
             .map_err(|e| e.to_string())?;
-        tree.set_observer(move |change| {
-            log.push(
-                "bt",
-                json!({
-                    "path": change.path,
-                    "from": change.previous.to_string(),
-                    "to": change.current.to_string(),
-                }),
-            )
-        });
+        log.observe_tree(&mut tree);
         Ok(StructuralBt {
             tree,
             clock,

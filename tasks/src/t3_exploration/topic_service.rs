@@ -36,8 +36,8 @@ use topic_service::msg::geometry_msgs::{Point, PoseStamped, Twist as TwistMsg};
 use topic_service::msg::robot_msgs::DetectionArray;
 use topic_service::msg::std_msgs::String as StringMsg;
 use topic_service::{
-    ActionClient, ActionServer, Executor, GoalStatusCode, Node, NodeOptions, Publisher, Qos,
-    Subscription, Timer, define_action,
+    ActionClient, ActionServer, Executor, GoalStatusCode, Node, Publisher, Qos, Subscription,
+    Timer, define_action,
 };
 
 use super::domain::{self, ContingentPlan, Drive, DriveStatus, Look, LookStatus, Operator, Stage};
@@ -621,15 +621,10 @@ impl std::fmt::Debug for TopicService {
 impl TopicService {
     /// Launches the nodes with the launch parameters; their topic traffic goes to `log`.
     pub fn new(launch: Launch, log: EventLog) -> Result<Self, String> {
-        let Launch {
-            executor,
-            parameters,
-        } = launch;
         let node = |name: &str| {
-            let options = parameters.iter().fold(NodeOptions::new(), |o, (k, v)| {
-                o.parameter_override(k, v.clone())
-            });
-            executor
+            let options = launch.node_options();
+            launch
+                .executor
                 .create_node_with_options(name, options)
                 .map_err(|e| e.to_string())
         };
@@ -653,18 +648,8 @@ impl TopicService {
         let executor_node = ExecutorNode::new(&nodes[0], clients)?;
         let perception = PerceptionNode::new(&nodes[1])?;
         let navigation = NavigationNode::new(&nodes[2])?;
-        if log.is_recording() {
-            executor.set_tap(move |record| {
-                log.push(
-                    "topics",
-                    json!({
-                        "topic": record.topic,
-                        "type": record.type_name,
-                        "node": record.node,
-                    }),
-                )
-            });
-        }
+        let executor = launch.executor;
+        log.tap(&executor);
         Ok(TopicService {
             executor,
             _nodes: nodes,

@@ -212,16 +212,7 @@ impl ClassicalBt {
         let mut tree = factory
             .build_from_xml(TREE, "t4_chasing/classical_bt.xml")
             .map_err(|e| e.to_string())?;
-        tree.set_observer(move |change| {
-            log.push(
-                "bt",
-                json!({
-                    "path": change.path,
-                    "from": change.previous.to_string(),
-                    "to": change.current.to_string(),
-                }),
-            )
-        });
+        log.observe_tree(&mut tree);
         Ok(ClassicalBt { tree, clock, robot })
     }
 }

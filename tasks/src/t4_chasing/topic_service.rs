@@ -30,8 +30,8 @@ use topic_service::action::{CancelResponse, GoalResponse, SendGoalOptions, Serve
 use topic_service::msg::geometry_msgs::{PoseStamped, Twist as TwistMsg};
 use topic_service::msg::sensor_msgs::LaserScan as ScanMsg;
 use topic_service::{
-    ActionClient, ActionServer, Client, Executor, GoalStatusCode, Node, NodeOptions, Publisher,
-    Qos, Service, Subscription, Timer, define_action, define_service, impl_message,
+    ActionClient, ActionServer, Client, Executor, GoalStatusCode, Node, Publisher, Qos, Service,
+    Subscription, Timer, define_action, define_service, impl_message,
 };
 
 use super::domain::{self, Belief, CellMap, ChaseModel, ChasePlanner, ChaseState, Look, Reading};
@@ -536,15 +536,10 @@ impl std::fmt::Debug for TopicService {
 impl TopicService {
     /// Launches the nodes with the launch parameters; their topic traffic goes to `log`.
     pub fn new(launch: Launch, log: EventLog) -> Result<Self, String> {
-        let Launch {
-            executor,
-            parameters,
-        } = launch;
         let node = |name: &str| {
-            let options = parameters.iter().fold(NodeOptions::new(), |o, (k, v)| {
-                o.parameter_override(k, v.clone())
-            });
-            executor
+            let options = launch.node_options();
+            launch
+                .executor
                 .create_node_with_options(name, options)
                 .map_err(|e| e.to_string())
         };
@@ -556,18 +551,8 @@ impl TopicService {
         let tracker = TrackerNode::new(&nodes[0], log.clone()).map_err(|e| e.to_string())?;
         let planner = PlannerNode::new(&nodes[1], state.clone()).map_err(|e| e.to_string())?;
         let motion = MotionNode::new(&nodes[2]).map_err(|e| e.to_string())?;
-        if log.is_recording() {
-            executor.set_tap(move |record| {
-                log.push(
-                    "topics",
-                    json!({
-                        "topic": record.topic,
-                        "type": record.type_name,
-                        "node": record.node,
-                    }),
-                )
-            });
-        }
+        let executor = launch.executor;
+        log.tap(&executor);
         Ok(TopicService {
             executor,
             _nodes: nodes,
