@@ -186,6 +186,30 @@ fn a_dropped_scan_spreads_the_belief_and_a_reading_gathers_it_again() {
 }
 
 #[test]
+fn the_target_model_does_not_depend_on_how_a_clock_rounds_a_duration() {
+    use rand::SeedableRng;
+    let (_, cells) = cells();
+    let model = ChaseModel::new(cells.clone(), &SimConfig::with_seed(0).params);
+    let robot = cells.cell_of(&Point2::new(1.5, 7.5)).unwrap();
+    let target = cells.cell_of(&Point2::new(4.5, 7.5)).unwrap();
+    let walk = |duration: f64| {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        (0..200)
+            .map(|_| model.sample_target(robot, target, duration, &mut rng))
+            .collect::<Vec<_>>()
+    };
+    // A second between two f64 simulated times, against the same second between two
+    // nanosecond stamps: rounded up or down, it is one step of the model.
+    let (from, to) = (0.1 * 13.0, 0.1 * 23.0);
+    assert!(to - from > 1.0, "{}", to - from);
+    assert_eq!(walk(to - from), walk(1.0));
+    assert_eq!(walk(1.0 + 1e-12), walk(1.0));
+    assert_eq!(walk(1.0 - 1e-12), walk(1.0));
+    assert_eq!(walk(1e-12), walk(0.0));
+    assert_ne!(walk(1.5), walk(1.0), "a longer duration takes another step");
+}
+
+#[test]
 fn the_chase_resumes_after_a_laser_dropout_burst() {
     let options = RunOptions {
         faults: FaultPlan {

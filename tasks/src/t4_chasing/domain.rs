@@ -83,6 +83,10 @@ pub const CAUGHT_MARGIN: f64 = 0.05;
 pub const TRIALS: usize = 10;
 /// DESPOT scenarios per plan.
 pub const SCENARIOS: usize = 20;
+/// How far a duration may be from a whole number of seconds and still count as it: the
+/// implementations' clocks give the same interval as f64 seconds of simulated time or as
+/// the difference of nanosecond stamps, which differ by rounding.
+pub const DURATION_TOLERANCE: f64 = 1e-6;
 /// Depth of DESPOT's tree, steps.
 pub const DEPTH: usize = 20;
 /// Steps of a default-policy rollout at most (the rest is valued as a chase that never
@@ -513,7 +517,9 @@ impl ChaseModel {
     }
 
     /// Samples the target's next cell over `duration` seconds with the robot on `robot`
-    /// (longer durations are taken in steps of at most one second).
+    /// (longer durations are taken in steps of at most one second). A duration within
+    /// [`DURATION_TOLERANCE`] of a whole number of seconds counts as that number, so that
+    /// the step count does not depend on how a clock rounded it.
     pub fn sample_target<R: Rng + ?Sized>(
         &self,
         robot: u32,
@@ -521,10 +527,10 @@ impl ChaseModel {
         duration: f64,
         rng: &mut R,
     ) -> u32 {
-        if duration <= 0.0 {
+        if duration <= DURATION_TOLERANCE {
             return target;
         }
-        let steps = duration.ceil().max(1.0);
+        let steps = (duration - DURATION_TOLERANCE).ceil().max(1.0);
         let dt = duration / steps;
         for _ in 0..steps as usize {
             let open = self.cells.open_moves(target);

@@ -39,7 +39,7 @@ use crate::scenario::{Judgement, Scenario, SetupError};
 pub const CLEARANCE: f64 = 0.6;
 /// The episode's time limit, simulated seconds: in the pilot of the trial count (the
 /// comparison driver on seeds 0..50, `docs/results.md`, issue 17) the longest catch took
-/// 131 s at the chosen 10 trials and 172 s at 20.
+/// 127 s at the chosen 10 trials and 172 s at 20.
 pub const TIME_LIMIT: f64 = 300.0;
 /// Cell size of the grid that checks the target's clearance, metres.
 const CLEARANCE_RESOLUTION: f64 = 0.1;
