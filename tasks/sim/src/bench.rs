@@ -2,40 +2,8 @@
 //! a fixed command pattern at the control rate, the default 360-beam laser at 10 Hz, the
 //! world's moving obstacles, optionally recording to MCAP in memory.
 //!
-//! # Measured figures
-//!
-//! `harness sim bench --world W --seconds 600 --record --repeat 3` (release build, one
-//! core; each line prints the fastest of 3 runs), run 5 times per world, 2026-12-13 23:59
-//! UTC, `uptime` load average 2.7-2.8 (another engineer's benchmark held both cores, so runs
-//! were time-sliced with it; the recorder's share is measured inside each run, and the
-//! median of the 5 is given, with the range):
-//!
-//! | world | real-time factor | recorder, s | recorder / simulation | range of 5 | MCAP bytes |
-//! |---|---|---|---|---|---|
-//! | t1 | 4667 | 0.0195 | 14.8 % | 14.3-19.4 % | 17.7 M |
-//! | t2 | 3612 | 0.0211 | 12.5 % | 12.3-13.3 % | 20.3 M |
-//! | t3 | 4668 | 0.0194 | 14.9 % | 14.5-17.3 % | 17.7 M |
-//! | t4 | 4257 | 0.0198 | 13.6 % | 13.4-13.9 % | 18.3 M |
-//!
-//! Repeated on an idle machine (00:21 UTC, load average 0.3-0.6, 5 runs per world, medians
-//! with ranges): the recorder's share 14.2 % (14.0-14.8) on t1, 12.5 % (12.3-20.8) on t2,
-//! 15.9 % (14.7-21.1) on t3, 16.7 % (15.0-19.0) on t4; the recorded run's extra wall-clock
-//! time over the unrecorded one (`overhead_percent`, a difference of two 0.15 s runs, so
-//! noisier) 17.5 %, 16.4 %, 19.5 % and 18.3 %; real-time factors 4499, 3463, 3748, 3915.
-//!
-//! So the recording overhead target (under 20 % of simulation time) is met, with the
-//! simulation itself at 3600-4700 times real time. The recorder writes about 72,000
-//! messages per 600 simulated seconds (true pose and `/tf` every 20 Hz step; pose, odometry,
-//! scan and scene at 10 or 20 Hz; commands; detections), 0.27 µs each. The JSON recorder
-//! before it (Foxglove's JSON schemas, `f64` and `f32` numbers as text) cost 0.115 s for
-//! t2 (64-73 % on the four worlds, 38.9-43.5 MB) at 23:25, load 3.7; ROS 2 messages in CDR
-//! for everything but the event streams (the scene too: as JSON its 56 numbers per message
-//! were 40 % of the remaining time) made it 0.029 s. Leaving out the chunk and data-section
-//! CRCs (see [`crate::record`]) saved another sixth: alternating runs of both
-//! builds at 23:57, load 3.3-3.7, gave medians of 15.6-23.4 % with CRCs and 13.6-21.2 %
-//! without. Of what remains (`perf record -g`, t1), about 60 % is the MCAP writer's record
-//! framing and the first touch of the in-memory output's pages, a tenth the scene, the
-//! rest CDR encoding and the conversions.
+//! Measured figures (real-time factors, the recorder's share) are in `docs/results.md`,
+//! issue 4, with the commands that made them.
 
 use std::io::Cursor;
 use std::time::{Duration, Instant};
