@@ -27,9 +27,9 @@ use planning::solvers::tour::held_karp::plan_tour;
 use planning::solvers::tour::problem::Waypoint;
 use serde::{Deserialize, Serialize};
 use serde_json::json;
+use sim::ModelParams;
 use sim::bridge::convert;
 use sim::bridge::map_server::{KnownMapMsg, MAP_TOPIC};
-use sim::{ModelParams, Twist};
 use topic_service::action::{CancelResponse, GoalResponse, SendGoalOptions, ServerGoalHandle};
 use topic_service::msg::geometry_msgs::{Point, PoseStamped, Twist as TwistMsg};
 use topic_service::msg::std_msgs::String as StringMsg;
@@ -367,13 +367,10 @@ impl NavigationNode {
             let status = follower.step(&pose.isometry());
             let left = nalgebra::distance(&pose.position, &planar(&handle.goal().target.position));
             let command = match status {
-                FollowStatus::Driving(cmd) => Twist::new(cmd.linear, cmd.angular),
-                FollowStatus::Arrived => Twist::default(),
+                FollowStatus::Driving(cmd) => TwistMsg::planar(cmd.linear, cmd.angular),
+                FollowStatus::Arrived => TwistMsg::default(),
             };
-            let mut twist = TwistMsg::default();
-            twist.linear.x = command.v;
-            twist.angular.z = command.omega;
-            let _ = cmd_vel.publish(&twist);
+            let _ = cmd_vel.publish(&command);
             match status {
                 FollowStatus::Driving(_) => {
                     let _ = handle.publish_feedback(&NavigateToFeedback {

@@ -30,7 +30,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 use sim::bridge::convert;
 use sim::bridge::map_server::{KnownMapMsg, MAP_TOPIC};
-use sim::{KnownMap, ModelParams, Twist};
+use sim::{KnownMap, ModelParams};
 use topic_service::action::{CancelResponse, GoalResponse, SendGoalOptions, ServerGoalHandle};
 use topic_service::msg::geometry_msgs::{Point, PoseStamped, Twist as TwistMsg};
 use topic_service::msg::robot_msgs::DetectionArray;
@@ -495,13 +495,10 @@ impl NavigationState {
         };
         let status = drive.step(&pose);
         let command = match status {
-            DriveStatus::Driving(cmd) => Twist::new(cmd.linear, cmd.angular),
-            DriveStatus::Arrived => Twist::default(),
+            DriveStatus::Driving(cmd) => TwistMsg::planar(cmd.linear, cmd.angular),
+            DriveStatus::Arrived => TwistMsg::default(),
         };
-        let mut twist = TwistMsg::default();
-        twist.linear.x = command.v;
-        twist.angular.z = command.omega;
-        let _ = self.cmd_vel.publish(&twist);
+        let _ = self.cmd_vel.publish(&command);
         let goal = &handle.goal().position;
         let left = nalgebra::distance(&pose.position, &Point2::new(goal.x, goal.y));
         match status {

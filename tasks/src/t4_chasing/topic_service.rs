@@ -25,7 +25,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::json;
 use sim::bridge::convert;
 use sim::bridge::map_server::{KnownMapMsg, MAP_TOPIC, SEED_PARAMETER};
-use sim::{KnownMap, ModelParams, Pose2, Twist};
+use sim::{KnownMap, ModelParams, Pose2};
 use topic_service::action::{CancelResponse, GoalResponse, SendGoalOptions, ServerGoalHandle};
 use topic_service::msg::geometry_msgs::{PoseStamped, Twist as TwistMsg};
 use topic_service::msg::sensor_msgs::LaserScan as ScanMsg;
@@ -486,7 +486,7 @@ impl MotionNode {
                 return;
             }
             let command = match follower.step(&pose.isometry()) {
-                FollowStatus::Driving(cmd) if !moved => Twist::new(cmd.linear, cmd.angular),
+                FollowStatus::Driving(cmd) if !moved => TwistMsg::planar(cmd.linear, cmd.angular),
                 _ => {
                     let _ = handle.succeed(MoveCellResult {
                         success: true,
@@ -496,10 +496,7 @@ impl MotionNode {
                     return;
                 }
             };
-            let mut twist = TwistMsg::default();
-            twist.linear.x = command.v;
-            twist.angular.z = command.omega;
-            let _ = cmd_vel.publish(&twist);
+            let _ = cmd_vel.publish(&command);
             let _ = handle.publish_feedback(&MoveCellFeedback {
                 robot_cell: look.robot_cell,
             });
