@@ -1,6 +1,7 @@
 //! `harness report` and `harness check` as CI and a user run them: the committed reuse
 //! figures match `reports/baseline.json` (the regression guard), a shifted figure fails the
-//! check naming it, and two regenerations write identical data files, charts and text.
+//! check naming it, and two regenerations write identical data files, charts and text, as
+//! does a report made from the records a sweep kept.
 
 mod common;
 
@@ -78,21 +79,26 @@ fn check_names_every_figure_that_moved() {
 }
 
 #[test]
-fn two_regenerations_write_identical_data() {
-    let dirs = ["first", "second"].map(|name| {
+fn two_regenerations_and_one_from_records_write_identical_data() {
+    let records = scratch_path("report_cli", "records.jsonl");
+    let records = records.to_str().unwrap();
+    let config = config();
+    let dirs = ["first", "second", "from-records"].map(|name| {
         let dir = scratch_path("report_cli", name);
         let _ = std::fs::remove_dir_all(&dir);
-        let out = harness(&[
+        let mut args = vec![
             "report",
             "--config",
-            &config(),
-            "--seeds",
-            "0..2",
-            "--jobs",
-            if name == "first" { "1" } else { "2" },
+            &config,
             "--out",
             dir.to_str().unwrap(),
-        ]);
+        ];
+        match name {
+            "first" => args.extend(["--seeds", "0..2", "--jobs", "1", "--records", records]),
+            "second" => args.extend(["--seeds", "0..2", "--jobs", "2"]),
+            _ => args.extend(["--from-records", records]),
+        }
+        let out = harness(&args);
         assert!(out.status.success(), "{}", stderr(&out));
         assert!(
             !dir.join("baseline.json").exists(),
@@ -115,6 +121,7 @@ fn two_regenerations_write_identical_data() {
     };
     let files = names(&dirs[0]);
     assert_eq!(files, names(&dirs[1]));
+    assert_eq!(files, names(&dirs[2]));
     for needed in [
         "data/success.csv",
         "figures/reuse_ratio_table1.png",
@@ -127,8 +134,10 @@ fn two_regenerations_write_identical_data() {
     }
     for name in &files {
         let a = std::fs::read(dirs[0].join(name)).unwrap();
-        let b = std::fs::read(dirs[1].join(name)).unwrap();
-        assert!(a == b, "{name} differs between two regenerations");
+        for other in &dirs[1..] {
+            let b = std::fs::read(other.join(name)).unwrap();
+            assert!(a == b, "{name} differs between {dirs:?}");
+        }
     }
     let report = std::fs::read_to_string(dirs[0].join("REPORT.md")).unwrap();
     assert!(report.contains("## Table 1"), "{report}");

@@ -74,8 +74,9 @@ pub fn success_rates(chart: &SuccessChart, stem: &Path) -> anyhow::Result<Figure
     write(WHAT, &Rates::new(chart), stem)
 }
 
+/// The point's rate, as the report computes it ([`crate::interval::rate`]).
 fn rate(p: &SuccessPoint) -> f64 {
-    f64::from(p.successes) / f64::from(p.episodes)
+    crate::interval::rate(p.successes as usize, p.episodes as usize)
 }
 
 /// A checked chart.

@@ -30,6 +30,8 @@ pub fn run(args: CheckArgs) -> anyhow::Result<ExitCode> {
             .unwrap_or_default()
             .join("reports/baseline.json")
     });
+    let root = args.config.parent().map(PathBuf::from).unwrap_or_default();
+    crate::sources::check(&root)?;
     let expected = Baseline::load(&path)?;
     let current = Baseline::of(&crate::report::reuse_figures(&args.config)?);
     let changes = baseline::compare(&expected, &current);

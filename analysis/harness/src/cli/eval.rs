@@ -19,8 +19,10 @@ use anyhow::bail;
 use clap::{Args, Subcommand};
 use tasks::{Approach, Task};
 
+use super::output_file;
 use crate::report::episodes::{self, Episode, Plan, Shard};
 use crate::report::success;
+use crate::sources::{self, Stamp};
 
 /// A half-open range of seeds, `A..B`.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -44,7 +46,14 @@ impl FromStr for Seeds {
                 "seed range {s:?} is empty (the range is half-open: {a}..{b} holds no seed)"
             ));
         }
+        episodes::check_seeds(&(a..b)).map_err(|e| e.to_string())?;
         Ok(Seeds(a..b))
+    }
+}
+
+impl std::fmt::Display for Seeds {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}..{}", self.0.start, self.0.end)
     }
 }
 
@@ -61,7 +70,7 @@ pub struct EvalArgs {
     /// Only this approach (default: all three).
     #[arg(long)]
     pub approach: Option<Approach>,
-    /// The seeds, a half-open range: `0..50` is 50 seeds.
+    /// The seeds, a half-open range: `0..50` is 50 seeds (at most 100000).
     #[arg(long, required = true)]
     pub seeds: Option<Seeds>,
     /// Episodes run at once (default: the number of CPUs).
@@ -99,13 +108,15 @@ pub struct MergeArgs {
 /// Runs the sweep, or merges shards.
 pub fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
     if let Some(EvalCommand::Merge(merge)) = args.merge {
-        let (plan, records) = episodes::merge_records(&merge.files)?;
+        let (plan, stamp, records) = episodes::merge_records(&merge.files)?;
         println!(
-            "{} episodes (seeds {}..{}) from {} file(s)",
+            "{} episodes (seeds {}..{}) from {} file(s), commit {}, sources {}",
             records.len(),
             plan.seeds.start,
             plan.seeds.end,
-            merge.files.len()
+            merge.files.len(),
+            stamp.commit,
+            stamp.sources
         );
         print_rows(&plan, &records, merge.json);
         return Ok(ExitCode::SUCCESS);
@@ -113,6 +124,10 @@ pub fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
     let Some(seeds) = args.seeds else {
         bail!("--seeds is required");
     };
+    sources::check_build_root()?;
+    if let Some(path) = &args.records {
+        output_file::check_path("--records", path)?;
+    }
     let tasks: Vec<Task> = args.task.map_or(Task::ALL.to_vec(), |task| vec![task]);
     let approaches: Vec<Approach> = args.approach.map_or(Approach::ALL.to_vec(), |a| vec![a]);
     let plan = Plan::new(&tasks, &approaches, seeds.0);
@@ -121,7 +136,8 @@ pub fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
     let started = std::time::Instant::now();
     let records = episodes::run_all(&selected, args.jobs)?;
     if let Some(path) = &args.records {
-        episodes::write_records(path, &plan, shard, &records)?;
+        let stamp = Stamp::current(&sources::build_root());
+        episodes::write_records(path, &plan, shard, &stamp, &records)?;
     }
     let shard_note = if shard == Shard::ALL {
         String::new()
@@ -166,5 +182,7 @@ mod tests {
         assert!("9..3".parse::<Seeds>().is_err());
         assert!("7".parse::<Seeds>().unwrap_err().contains("A..B"));
         assert!("a..3".parse::<Seeds>().unwrap_err().contains("\"a\""));
+        let err = "0..18446744073709551615".parse::<Seeds>().unwrap_err();
+        assert!(err.contains("at most 100000"), "{err}");
     }
 }

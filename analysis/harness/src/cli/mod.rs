@@ -8,6 +8,7 @@ use clap::{Parser, Subcommand};
 mod bt;
 mod check;
 mod eval;
+mod output_file;
 mod pomdp;
 mod report;
 mod reuse;

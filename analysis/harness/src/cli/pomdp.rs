@@ -109,8 +109,11 @@ pub fn run(command: PomdpCommand) -> anyhow::Result<ExitCode> {
 }
 
 fn run_solve(args: &SolveArgs) -> anyhow::Result<ExitCode> {
-    if args.precision.is_nan() || args.precision <= 0.0 {
-        bail!("--precision must be positive, got {}", args.precision);
+    if !(args.precision > 0.0 && args.precision.is_finite()) {
+        bail!(
+            "--precision must be a positive finite number, got {}",
+            args.precision
+        );
     }
     if args.max_trials == 0 {
         bail!("--max-trials must be at least 1");
@@ -119,12 +122,20 @@ fn run_solve(args: &SolveArgs) -> anyhow::Result<ExitCode> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
     let model = parse_pomdp(&text).with_context(|| format!("parsing {}", path.display()))?;
+    let discount = DiscreteModel::discount(&model);
+    if !(0.0..1.0).contains(&discount) {
+        bail!(
+            "{}: discount {discount}: the point-based solver plans over an infinite horizon, \
+             which needs a discount in [0, 1) (the file gives no horizon)",
+            path.display()
+        );
+    }
     println!(
         "states={} actions={} observations={} discount={}",
         model.num_states(),
         model.num_actions(),
         model.num_observations(),
-        DiscreteModel::discount(&model)
+        discount
     );
     let config = SolverConfig {
         precision: args.precision,
@@ -156,6 +167,9 @@ fn run_solve(args: &SolveArgs) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// The longest search time per step `pomdp bench` accepts.
+const MAX_TIME_PER_STEP: Duration = Duration::from_secs(3600);
+
 fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
     if args.episodes == 0 {
         bail!("--episodes must be at least 1");
@@ -164,11 +178,22 @@ fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
         bail!("--cpu-time only applies to --time-per-step");
     }
     let budget = match (args.time_per_step, args.simulations) {
-        (Some(t), _) if t > 0.0 && t.is_finite() && args.cpu_time => {
-            SearchBudget::ThreadTime(Duration::from_secs_f64(t))
+        (Some(t), _) => {
+            let step = Duration::try_from_secs_f64(t)
+                .ok()
+                .filter(|d| !d.is_zero() && *d <= MAX_TIME_PER_STEP)
+                .with_context(|| {
+                    format!(
+                        "--time-per-step must be a positive number of seconds, at most {}, got {t:?}",
+                        MAX_TIME_PER_STEP.as_secs()
+                    )
+                })?;
+            if args.cpu_time {
+                SearchBudget::ThreadTime(step)
+            } else {
+                SearchBudget::Time(step)
+            }
         }
-        (Some(t), _) if t > 0.0 && t.is_finite() => SearchBudget::Time(Duration::from_secs_f64(t)),
-        (Some(t), _) => bail!("--time-per-step must be a positive number of seconds, got {t}"),
         (None, Some(k)) if k > 0 => SearchBudget::Trials(k),
         _ => bail!("--simulations must be at least 1"),
     };

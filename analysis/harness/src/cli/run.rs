@@ -4,7 +4,7 @@
 //! `--plot` the episode's plot, and for task 3 `--policy-graph` its contingent plan in DOT;
 //! each file appears complete or not at all.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Context, bail};
@@ -13,6 +13,7 @@ use tasks::runner::{RunOptions, run as run_episode};
 use tasks::{Approach, Task};
 use topic_service::{DdsOptions, Transport};
 
+use super::output_file::{OutputFile, distinct};
 use super::ros::TransportArg;
 
 /// Arguments of `harness run`.
@@ -44,40 +45,6 @@ pub struct RunArgs {
     pub policy_graph: Option<PathBuf>,
 }
 
-/// A file written under a temporary name next to its destination and renamed into place
-/// when complete, so a failed run leaves no half-written file. Creating it checks that the
-/// destination's directory is writable before the episode runs.
-struct Output {
-    path: PathBuf,
-    partial: PathBuf,
-}
-
-impl Output {
-    fn new(path: &Path) -> anyhow::Result<Output> {
-        let name = path
-            .file_name()
-            .with_context(|| format!("{} is not a file name", path.display()))?;
-        let partial = path.with_file_name(format!(".partial-{}", name.to_string_lossy()));
-        std::fs::write(&partial, b"")
-            .with_context(|| format!("cannot write {}", path.display()))?;
-        Ok(Output {
-            path: path.to_owned(),
-            partial,
-        })
-    }
-
-    fn commit(&self) -> anyhow::Result<()> {
-        std::fs::rename(&self.partial, &self.path)
-            .with_context(|| format!("cannot write {}", self.path.display()))
-    }
-}
-
-impl Drop for Output {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_file(&self.partial);
-    }
-}
-
 /// Runs one episode.
 pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     let transport = match args.transport {
@@ -98,9 +65,19 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
             args.task
         );
     }
-    let policy_graph = args.policy_graph.as_deref().map(Output::new).transpose()?;
-    let record = args.record.as_deref().map(Output::new).transpose()?;
-    let plot = args.plot.as_deref().map(Output::new).transpose()?;
+    crate::sources::check_build_root()?;
+    distinct(&[
+        ("--record", args.record.as_deref()),
+        ("--plot", args.plot.as_deref()),
+        ("--policy-graph", args.policy_graph.as_deref()),
+    ])?;
+    let policy_graph = args
+        .policy_graph
+        .as_deref()
+        .map(OutputFile::new)
+        .transpose()?;
+    let record = args.record.as_deref().map(OutputFile::new).transpose()?;
+    let plot = args.plot.as_deref().map(OutputFile::new).transpose()?;
     let options = RunOptions {
         transport,
         record: record.is_some(),
@@ -113,12 +90,10 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
             args.task, args.approach, args.seed
         )
     })?;
-    if let (Some(output), Some(bytes)) = (&record, &result.recording) {
-        std::fs::write(&output.partial, bytes)
-            .with_context(|| format!("cannot write {}", output.path.display()))?;
-        output.commit()?;
+    if let (Some(output), Some(bytes)) = (record, &result.recording) {
+        output.write(bytes)?;
     }
-    if let (Some(output), Some(trace)) = (&plot, &result.trace) {
+    if let (Some(output), Some(trace)) = (plot, &result.trace) {
         let title = format!(
             "{} {} seed {}: {}",
             result.task,
@@ -126,18 +101,16 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
             result.seed,
             if result.success { "success" } else { "failure" }
         );
-        sim::plot::plot(&result.world, Some(trace), &title, &output.partial)?;
+        sim::plot::plot(&result.world, Some(trace), &title, output.partial())?;
         output.commit()?;
     }
-    if let Some(output) = &policy_graph {
+    if let Some(output) = policy_graph {
         let knowledge = tasks::scenario(args.task, args.seed)?.knowledge();
         let plan = tasks::t3_exploration::domain::ContingentPlan::solve(
             &knowledge.map,
             &knowledge.params.camera,
         )?;
-        std::fs::write(&output.partial, plan.graph.to_dot())
-            .with_context(|| format!("cannot write {}", output.path.display()))?;
-        output.commit()?;
+        output.write(plan.graph.to_dot().as_bytes())?;
     }
     println!(
         "{} {} seed {}: {} after {:.1} s simulated, {} collision(s)",

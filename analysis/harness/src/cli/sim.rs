@@ -6,6 +6,8 @@ use std::process::ExitCode;
 
 use anyhow::Context;
 use clap::{Args, Subcommand};
+
+use super::output_file::{OutputFile, distinct};
 use sim::bench::{self, command_pattern};
 use sim::{ModelParams, Recorder, RobotInterface, Sim, SimConfig, Trace, World};
 
@@ -99,21 +101,31 @@ fn load_world(name: &str) -> anyhow::Result<World> {
     }
 }
 
+/// The longest simulated time `sim bench` and `sim record` accept, seconds (a day).
+const MAX_SECONDS: f64 = 86_400.0;
+
+/// Checks a `--seconds` value: finite, positive and at most [`MAX_SECONDS`].
+fn check_seconds(seconds: f64) -> anyhow::Result<()> {
+    anyhow::ensure!(
+        seconds > 0.0 && seconds <= MAX_SECONDS,
+        "--seconds must be a positive number of seconds, at most {MAX_SECONDS}, got {seconds}"
+    );
+    Ok(())
+}
+
 fn show(args: &ShowArgs) -> anyhow::Result<ExitCode> {
+    let out = OutputFile::new(&args.out)?;
     let world = load_world(&args.world)?;
     let title = format!("world {}: {}", world.name, world.description);
-    sim::plot::plot(&world, None, &title, &args.out)
+    sim::plot::plot(&world, None, &title, out.partial())
         .with_context(|| format!("drawing {}", args.out.display()))?;
+    out.commit()?;
     println!("wrote {}", args.out.display());
     Ok(ExitCode::SUCCESS)
 }
 
 fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
-    anyhow::ensure!(
-        args.seconds > 0.0 && args.seconds.is_finite(),
-        "--seconds must be positive, got {}",
-        args.seconds
-    );
+    check_seconds(args.seconds)?;
     let world = load_world(&args.world)?;
     let fastest = |best: Option<bench::BenchResult>, run: bench::BenchResult| match best {
         Some(b) if b.wall_seconds <= run.wall_seconds => Some(b),
@@ -151,11 +163,15 @@ fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
 }
 
 fn record(args: &RecordArgs) -> anyhow::Result<ExitCode> {
+    check_seconds(args.seconds)?;
+    distinct(&[("--out", Some(&args.out)), ("--plot", args.plot.as_deref())])?;
+    let out = OutputFile::new(&args.out)?;
+    let plot = args.plot.as_deref().map(OutputFile::new).transpose()?;
     let world = load_world(&args.world)?;
     let mut sim =
         Sim::new(world, SimConfig::with_seed(args.seed)).context("setting up the episode")?;
-    let mut recorder =
-        Recorder::create(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
+    let mut recorder = Recorder::create(out.partial())
+        .with_context(|| format!("creating {}", args.out.display()))?;
     let mut trace = Trace::default();
     trace.capture(&sim);
     let periods = (args.seconds * sim.params().control_rate).ceil() as u64;
@@ -172,15 +188,17 @@ fn record(args: &RecordArgs) -> anyhow::Result<ExitCode> {
     recorder
         .finish()
         .with_context(|| format!("finishing {}", args.out.display()))?;
-    if let Some(plot) = &args.plot {
+    out.commit()?;
+    if let Some(plot) = plot {
         let title = format!(
             "world {}, seed {}, {} s",
             sim.world().name,
             args.seed,
             sim.time()
         );
-        sim::plot::plot(sim.world(), Some(&trace), &title, plot)
-            .with_context(|| format!("drawing {}", plot.display()))?;
+        sim::plot::plot(sim.world(), Some(&trace), &title, plot.partial())
+            .with_context(|| format!("drawing {}", plot.path().display()))?;
+        plot.commit()?;
     }
     println!(
         "wrote {} ({} s, {} collisions)",

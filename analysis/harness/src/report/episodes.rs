@@ -4,7 +4,10 @@
 //!
 //! A records file starts with one header line naming the whole plan and the shard, then
 //! holds one [`Episode`] per line. Merging checks that every file has the same plan, and
-//! that together they hold each of its episodes exactly once.
+//! that together they hold each of its episodes exactly once. The header also carries the
+//! stamp of the binary that ran the shard (the commit and the digest of its sources), and
+//! each record its checksum: shards of different builds, a record edited by hand or one
+//! outside its shard are refused, naming the file and line.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::ops::Range;
@@ -14,7 +17,10 @@ use anyhow::{Context, bail};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
 use tasks::runner::{RunOptions, RunResult, run as run_episode};
+
+use crate::sources::{Stamp, hex};
 use tasks::{Approach, Task};
 
 /// One episode to run.
@@ -75,6 +81,21 @@ impl Plan {
             .collect()
     }
 
+    /// Checks a plan read from a file: known, distinct tasks and approaches, at least one
+    /// of each, and a non-empty seed range of at most [`MAX_SEEDS`] seeds.
+    pub fn validate(&self) -> anyhow::Result<()> {
+        let (tasks, approaches) = (self.task_list()?, self.approach_list()?);
+        if tasks.is_empty() || approaches.is_empty() {
+            bail!("the plan names no task or no approach");
+        }
+        if tasks.iter().collect::<BTreeSet<_>>().len() != tasks.len()
+            || approaches.iter().collect::<BTreeSet<_>>().len() != approaches.len()
+        {
+            bail!("the plan names a task or an approach twice");
+        }
+        check_seeds(&self.seeds)
+    }
+
     /// Every episode, task by task, approach by approach, seed by seed.
     pub fn episodes(&self) -> anyhow::Result<Vec<EpisodeId>> {
         let approaches = self.approach_list()?;
@@ -92,6 +113,29 @@ impl Plan {
         }
         Ok(out)
     }
+}
+
+/// The most seeds one sweep may hold.
+pub const MAX_SEEDS: u64 = 100_000;
+
+/// Fails unless `seeds` is a non-empty range of at most [`MAX_SEEDS`] seeds.
+pub fn check_seeds(seeds: &Range<u64>) -> anyhow::Result<()> {
+    if seeds.start >= seeds.end {
+        bail!(
+            "the seed range {}..{} is empty (it is half-open)",
+            seeds.start,
+            seeds.end
+        );
+    }
+    if seeds.end - seeds.start > MAX_SEEDS {
+        bail!(
+            "the seed range {}..{} holds {} seeds; a sweep holds at most {MAX_SEEDS}",
+            seeds.start,
+            seeds.end,
+            seeds.end - seeds.start
+        );
+    }
+    Ok(())
 }
 
 /// Shard `index` of `count`: the episodes whose position in the plan is `index` modulo
@@ -194,11 +238,9 @@ impl Episode {
 /// with the reference figures of its task and seed ([`tasks::reference_metrics`]) added to
 /// its metrics.
 pub fn run_all(episodes: &[EpisodeId], jobs: Option<usize>) -> anyhow::Result<Vec<Episode>> {
-    if jobs == Some(0) {
-        bail!("--jobs must be at least 1");
-    }
+    let jobs = job_count(jobs)?;
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs.unwrap_or(0))
+        .num_threads(jobs)
         .build()
         .context("starting the worker threads")?;
     let bar = ProgressBar::new(episodes.len() as u64).with_style(
@@ -241,37 +283,83 @@ pub fn run_all(episodes: &[EpisodeId], jobs: Option<usize>) -> anyhow::Result<Ve
         .collect())
 }
 
-/// The header line of a records file.
+/// The threads a sweep runs on: `jobs`, at least 1, and at most the CPUs (episodes are
+/// bound by the CPU, so more threads only add switching; a larger `--jobs` is lowered
+/// with a message); all CPUs when `None`.
+pub fn job_count(jobs: Option<usize>) -> anyhow::Result<usize> {
+    let cpus = std::thread::available_parallelism().map_or(1, usize::from);
+    match jobs {
+        None => Ok(cpus),
+        Some(0) => bail!("--jobs must be at least 1"),
+        Some(n) if n > cpus => {
+            eprintln!("--jobs {n} is more than the {cpus} CPU(s): running {cpus} at once");
+            Ok(cpus)
+        }
+        Some(n) => Ok(n),
+    }
+}
+
+/// The header line of a records file: the whole plan, the shard and the binary's stamp.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 struct Header {
     plan: Plan,
     shard: Shard,
+    stamp: Stamp,
 }
 
-/// Writes a shard's records as JSON lines (header first).
+/// A record line: the episode and the SHA-256 of its JSON, so an edited value is found.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct Line {
+    #[serde(flatten)]
+    episode: Episode,
+    checksum: String,
+}
+
+/// The checksum of a record: the SHA-256 of its JSON.
+fn checksum(episode: &Episode) -> anyhow::Result<String> {
+    Ok(hex(&Sha256::digest(
+        serde_json::to_string(episode)?.as_bytes(),
+    )))
+}
+
+/// Writes a shard's records as JSON lines (header first, with `stamp`), each with its
+/// checksum, under a temporary name renamed into place.
 pub fn write_records(
     path: &Path,
     plan: &Plan,
     shard: Shard,
+    stamp: &Stamp,
     records: &[Episode],
 ) -> anyhow::Result<()> {
     let mut text = serde_json::to_string(&Header {
         plan: plan.clone(),
         shard,
+        stamp: stamp.clone(),
     })?;
     text.push('\n');
     for r in records {
-        text.push_str(&serde_json::to_string(r)?);
+        let line = Line {
+            episode: r.clone(),
+            checksum: checksum(r)?,
+        };
+        text.push_str(&serde_json::to_string(&line)?);
         text.push('\n');
     }
-    std::fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))
+    let name = path
+        .file_name()
+        .with_context(|| format!("{} is not a file name", path.display()))?;
+    let partial = path.with_file_name(format!(".partial-{}", name.to_string_lossy()));
+    std::fs::write(&partial, text)
+        .and_then(|()| std::fs::rename(&partial, path))
+        .with_context(|| format!("cannot write {}", path.display()))
 }
 
 /// Reads records files written by shards of one plan and returns the plan and all its
 /// records in plan order; an episode held twice, one missing, one outside the plan, or a
 /// file of another plan is an error naming it.
-pub fn merge_records(paths: &[impl AsRef<Path>]) -> anyhow::Result<(Plan, Vec<Episode>)> {
-    let mut plan: Option<(Plan, String)> = None;
+pub fn merge_records(paths: &[impl AsRef<Path>]) -> anyhow::Result<(Plan, Stamp, Vec<Episode>)> {
+    let mut plan: Option<(Plan, Stamp, String)> = None;
     let mut found: BTreeMap<(String, String, u64), (Episode, String)> = BTreeMap::new();
     for path in paths {
         let path = path.as_ref();
@@ -283,22 +371,68 @@ pub fn merge_records(paths: &[impl AsRef<Path>]) -> anyhow::Result<(Plan, Vec<Ep
                 .with_context(|| format!("{name}:1: not a records header"))?,
             None => bail!("{name} is empty (no records header)"),
         };
+        header
+            .plan
+            .validate()
+            .with_context(|| format!("{name}:1: the header's plan"))?;
+        if header.shard.count == 0 || header.shard.index >= header.shard.count {
+            bail!(
+                "{name}:1: shard {}/{} is not a shard (K must be in 0..N)",
+                header.shard.index,
+                header.shard.count
+            );
+        }
         match &plan {
-            None => plan = Some((header.plan.clone(), name.clone())),
-            Some((p, first)) if *p != header.plan => bail!(
+            None => plan = Some((header.plan.clone(), header.stamp.clone(), name.clone())),
+            Some((p, _, first)) if *p != header.plan => bail!(
                 "{name} is a shard of another sweep than {first} ({:?} against {:?})",
                 header.plan,
                 p
             ),
+            Some((_, stamp, first)) if *stamp != header.stamp => bail!(
+                "{name} was made by another build than {first} (commit {}, sources {} against \
+                 commit {}, sources {})",
+                header.stamp.commit,
+                header.stamp.sources,
+                stamp.commit,
+                stamp.sources
+            ),
             Some(_) => {}
         }
+        let shard_episodes: BTreeSet<(String, String, u64)> = header
+            .shard
+            .select(&header.plan.episodes()?)
+            .iter()
+            .map(|id| (id.task.to_string(), id.approach.to_string(), id.seed))
+            .collect();
         for (i, line) in lines {
             if line.trim().is_empty() {
                 continue;
             }
-            let record: Episode = serde_json::from_str(line)
+            let Line {
+                episode: record,
+                checksum: stated,
+            } = serde_json::from_str(line)
                 .with_context(|| format!("{name}:{}: not an episode record", i + 1))?;
+            if checksum(&record)? != stated {
+                bail!(
+                    "{name}:{}: the record does not match its checksum (edited or damaged)",
+                    i + 1
+                );
+            }
             let key = record.key();
+            if !shard_episodes.contains(&key) {
+                bail!(
+                    "{name}:{}: --task {} --approach {} --seed {} is not an episode of the \
+                     shard {}/{} its header names",
+                    i + 1,
+                    key.0,
+                    key.1,
+                    key.2,
+                    header.shard.index,
+                    header.shard.count
+                );
+            }
             if let Some((_, other)) = found.get(&key) {
                 bail!(
                     "episode --task {} --approach {} --seed {} is in both {other} and {name}",
@@ -310,7 +444,7 @@ pub fn merge_records(paths: &[impl AsRef<Path>]) -> anyhow::Result<(Plan, Vec<Ep
             found.insert(key, (record, name.clone()));
         }
     }
-    let Some((plan, _)) = plan else {
+    let Some((plan, stamp, _)) = plan else {
         bail!("no records files given");
     };
     let mut records = Vec::new();
@@ -333,7 +467,7 @@ pub fn merge_records(paths: &[impl AsRef<Path>]) -> anyhow::Result<(Plan, Vec<Ep
             missing.join("; ")
         );
     }
-    Ok((plan, records))
+    Ok((plan, stamp, records))
 }
 
 #[cfg(test)]

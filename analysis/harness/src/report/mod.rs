@@ -12,21 +12,24 @@
 //! - [`success`], success rates with Wilson intervals;
 //! - [`task_metrics`], the tasks' own figures;
 //! - [`figures`], the analyzer's figures of the tasks;
-//! - [`markdown`], the text of REPORT.md.
+//! - [`markdown`], the text of REPORT.md;
+//! - [`output`], the report's folder written whole or not at all.
 
 pub mod baseline;
 pub mod data;
 pub mod episodes;
 pub mod figures;
 pub mod markdown;
+pub mod output;
 pub mod paper;
 pub mod plots;
 pub mod success;
 pub mod task_metrics;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
 
+use analysis::reuse::diagnostics::Kind;
 use analysis::reuse::{self, Config};
 use anyhow::Context;
 use tasks::{Approach, Task};
@@ -56,56 +59,92 @@ pub struct Results {
     pub framework_changes: String,
 }
 
-/// Loads `config` and computes the reuse figures of the tasks.
+/// Loads `config` and computes the reuse figures of the tasks; fails, naming each file and
+/// position, when a source or tree file the analysis needs is missing or does not parse
+/// (its items would silently not count).
 pub fn reuse_figures(config: &Path) -> anyhow::Result<ReuseFigures> {
     let config =
         Config::load(config).with_context(|| format!("reuse analysis of {}", config.display()))?;
     let report = reuse::analyze(&config);
+    let unreadable: Vec<String> = report
+        .diagnostics
+        .iter()
+        .filter(|d| {
+            matches!(
+                d.kind,
+                Kind::MissingFile | Kind::ParseError | Kind::NotUtf8 | Kind::MissingModule
+            )
+        })
+        .map(ToString::to_string)
+        .collect();
+    anyhow::ensure!(
+        unreadable.is_empty(),
+        "the reuse analysis could not read {} file(s) it measures:\n  {}",
+        unreadable.len(),
+        unreadable.join("\n  ")
+    );
     let ids: Vec<String> = Task::ALL.iter().map(Task::to_string).collect();
     Ok(ReuseFigures::new(&report, &config, &ids))
 }
 
-/// What the report runs.
+/// What the report reads besides the episodes, loaded before the sweep so that a bad
+/// configuration fails before any episode runs.
 #[derive(Debug, Clone)]
-pub struct Options {
-    /// The analyzer's configuration (its folder is the workspace root).
-    pub config: PathBuf,
-    /// The seeds of the sweep.
-    pub seeds: std::ops::Range<u64>,
-    /// Episodes run at once (all CPUs when `None`).
-    pub jobs: Option<usize>,
+pub struct Inputs {
+    /// The reuse figures of the tasks.
+    pub figures: ReuseFigures,
+    /// The text of [`FRAMEWORK_CHANGES`].
+    pub framework_changes: String,
 }
 
-/// Runs the sweep and the analysis; timings go to standard error.
-pub fn compute(options: &Options) -> anyhow::Result<Results> {
-    let root = options
-        .config
-        .parent()
-        .map(Path::to_path_buf)
-        .unwrap_or_default();
-    let tasks = Task::ALL;
-    let plan = Plan::new(&tasks, &Approach::ALL, options.seeds.clone());
+impl Inputs {
+    /// Runs the reuse analysis of `config` (its folder is the workspace root) and reads
+    /// [`FRAMEWORK_CHANGES`] there; the analysis time goes to standard error.
+    pub fn load(config: &Path) -> anyhow::Result<Inputs> {
+        let root = config.parent().map(Path::to_path_buf).unwrap_or_default();
+        let started = Instant::now();
+        let figures = reuse_figures(config)?;
+        eprintln!("reuse analysis: {:.1} s", started.elapsed().as_secs_f64());
+        let changes_path = root.join(FRAMEWORK_CHANGES);
+        let framework_changes = std::fs::read_to_string(&changes_path)
+            .with_context(|| format!("cannot read {}", changes_path.display()))?;
+        Ok(Inputs {
+            figures,
+            framework_changes,
+        })
+    }
+}
+
+/// The plan of the report's sweep: every task and approach over `seeds`.
+pub fn plan(seeds: std::ops::Range<u64>) -> Plan {
+    Plan::new(&Task::ALL, &Approach::ALL, seeds)
+}
+
+/// Runs `plan`'s episodes on `jobs` threads (all CPUs when `None`); the time goes to
+/// standard error.
+pub fn sweep(plan: &Plan, jobs: Option<usize>) -> anyhow::Result<Vec<Episode>> {
     let started = Instant::now();
-    let episodes = episodes::run_all(&plan.episodes()?, options.jobs)?;
+    let episodes = episodes::run_all(&plan.episodes()?, jobs)?;
     eprintln!(
         "sweep: {} episodes in {:.1} s",
         episodes.len(),
         started.elapsed().as_secs_f64()
     );
-    let started = Instant::now();
-    let figures = reuse_figures(&options.config)?;
-    eprintln!("reuse analysis: {:.1} s", started.elapsed().as_secs_f64());
-    let changes_path = root.join(FRAMEWORK_CHANGES);
-    let framework_changes = std::fs::read_to_string(&changes_path)
-        .with_context(|| format!("cannot read {}", changes_path.display()))?;
-    Ok(Results {
-        success: success::rows(&plan, &episodes),
-        task_metrics: task_metrics::task_metrics(&plan, &episodes),
-        plan,
-        episodes,
-        figures,
-        framework_changes,
-    })
+    Ok(episodes)
+}
+
+impl Results {
+    /// Everything the report shows, from the sweep's episodes (in plan order) and the inputs.
+    pub fn new(plan: Plan, episodes: Vec<Episode>, inputs: Inputs) -> Results {
+        Results {
+            success: success::rows(&plan, &episodes),
+            task_metrics: task_metrics::task_metrics(&plan, &episodes),
+            plan,
+            episodes,
+            figures: inputs.figures,
+            framework_changes: inputs.framework_changes,
+        }
+    }
 }
 
 /// Writes REPORT.md, the data files and the charts under `out`.

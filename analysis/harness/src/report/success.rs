@@ -1,24 +1,11 @@
 //! Success rates: per task and approach, the episodes, successes, the rate with its Wilson
-//! 95% interval, the mean simulated time, collisions and the failing seeds, from episode
-//! records (so one run and merged shards give the same rows).
+//! 95% interval ([`crate::interval`]), the mean simulated time, collisions and the failing
+//! seeds, from episode records (so one run and merged shards give the same rows).
 
 use serde::Serialize;
 
 use super::episodes::{Episode, Plan};
-
-/// The Wilson score interval of `successes` in `n` trials at 95% confidence.
-pub fn wilson(successes: usize, n: usize) -> (f64, f64) {
-    const Z: f64 = 1.959_963_984_540_054;
-    if n == 0 {
-        return (0.0, 1.0);
-    }
-    let n = n as f64;
-    let p = successes as f64 / n;
-    let z2 = Z * Z;
-    let centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
-    let half = Z * (p * (1.0 - p) / n + z2 / (4.0 * n * n)).sqrt() / (1.0 + z2 / n);
-    ((centre - half).max(0.0), (centre + half).min(1.0))
-}
+use crate::interval::{rate, wilson};
 
 /// A failing episode and why it failed.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -94,7 +81,7 @@ fn row(task: &str, approach: &str, results: &[&Episode]) -> SuccessRow {
         approach: approach.to_string(),
         episodes: n,
         successes,
-        success_rate: per_episode(successes as f64),
+        success_rate: rate(successes, n),
         ci_low,
         ci_high,
         mean_sim_time: per_episode(results.iter().map(|r| r.sim_time).sum()),
@@ -141,21 +128,6 @@ pub fn table(rows: &[SuccessRow]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn wilson_matches_the_textbook_values() {
-        // 50 of 50: [92.9%, 100%]; 48 of 50: [86.5%, 98.9%] (Wilson 1927, z = 1.96).
-        let (lo, hi) = wilson(50, 50);
-        assert!(
-            (lo - 0.9286).abs() < 5e-4 && (hi - 1.0).abs() < 1e-9,
-            "{lo} {hi}"
-        );
-        let (lo, hi) = wilson(48, 50);
-        assert!(
-            (lo - 0.8654).abs() < 5e-4 && (hi - 0.9890).abs() < 5e-4,
-            "{lo} {hi}"
-        );
-    }
 
     #[test]
     fn rows_follow_the_plan_and_name_failures() {
