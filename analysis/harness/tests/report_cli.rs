@@ -1,7 +1,8 @@
 //! `harness report` and `harness check` as CI and a user run them: the committed reuse
 //! figures match `reports/baseline.json` (the regression guard), a shifted figure fails the
 //! check naming it, and two regenerations write identical data files, charts and text, as
-//! does a report made from the records a sweep kept.
+//! do a report made from the records a sweep kept and one made by `scripts/slurm-sweep.sh`
+//! from the records of three shards (with a stand-in for Slurm's `sbatch`).
 
 mod common;
 
@@ -78,12 +79,68 @@ fn check_names_every_figure_that_moved() {
     assert!(message.starts_with("4 change(s)"), "{message}");
 }
 
+/// A stand-in for Slurm's `sbatch`: runs each job at once (an array's tasks in turn, with
+/// `SLURM_ARRAY_TASK_ID` set), its output on standard error, and prints a job id.
+const FAKE_SBATCH: &str = r#"#!/usr/bin/env bash
+set -euo pipefail
+array=""
+wrap=""
+for arg in "$@"; do
+    case "$arg" in
+        --array=*) array=${arg#--array=} ;;
+        --wrap=*) wrap=${arg#--wrap=} ;;
+    esac
+done
+if [ -n "$array" ]; then
+    for i in $(seq "${array%-*}" "${array#*-}"); do
+        SLURM_ARRAY_TASK_ID=$i bash -c "$wrap" >&2
+    done
+else
+    bash -c "$wrap" >&2
+fi
+echo 4242
+"#;
+
+/// Runs `scripts/slurm-sweep.sh` over seeds 0..2 in three shards with the stand-in `sbatch`
+/// and returns the folder of the report it makes.
+fn slurm_report() -> PathBuf {
+    let bin = scratch_path("report_cli", "fake-slurm-bin");
+    let _ = std::fs::remove_dir_all(&bin);
+    std::fs::create_dir_all(&bin).unwrap();
+    let sbatch = bin.join("sbatch");
+    std::fs::write(&sbatch, FAKE_SBATCH).unwrap();
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::set_permissions(&sbatch, std::fs::Permissions::from_mode(0o755)).unwrap();
+    let out = scratch_path("report_cli", "slurm");
+    let _ = std::fs::remove_dir_all(&out);
+    let path = format!(
+        "{}:{}",
+        bin.display(),
+        std::env::var("PATH").unwrap_or_default()
+    );
+    let run = std::process::Command::new("bash")
+        .arg("scripts/slurm-sweep.sh")
+        .args(["0..2", "3"])
+        .arg(&out)
+        .current_dir(workspace())
+        .env("PATH", path)
+        .env("HARNESS", env!("CARGO_BIN_EXE_harness"))
+        .output()
+        .unwrap();
+    assert!(run.status.success(), "{}", stderr(&run));
+    assert!(stdout(&run).contains("submitted shards as job 4242"));
+    out.join("report")
+}
+
 #[test]
-fn two_regenerations_and_one_from_records_write_identical_data() {
+fn regenerations_from_a_sweep_its_records_and_its_shards_are_identical() {
     let records = scratch_path("report_cli", "records.jsonl");
     let records = records.to_str().unwrap();
     let config = config();
-    let dirs = ["first", "second", "from-records"].map(|name| {
+    let dirs = ["first", "second", "from-records", "slurm"].map(|name| {
+        if name == "slurm" {
+            return slurm_report();
+        }
         let dir = scratch_path("report_cli", name);
         let _ = std::fs::remove_dir_all(&dir);
         let mut args = vec![
@@ -122,6 +179,7 @@ fn two_regenerations_and_one_from_records_write_identical_data() {
     let files = names(&dirs[0]);
     assert_eq!(files, names(&dirs[1]));
     assert_eq!(files, names(&dirs[2]));
+    assert_eq!(files, names(&dirs[3]));
     for needed in [
         "data/success.csv",
         "figures/reuse_ratio_table1.png",
