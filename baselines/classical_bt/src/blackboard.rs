@@ -54,6 +54,31 @@ impl Entry {
         }
     }
 
+    /// The text of an entry that a `String` port declared, converted by `parse` (a port of
+    /// another type reading it, as BehaviorTree.CPP's `convertFromString`); the entry keeps
+    /// its text for the string ports.
+    #[cold]
+    fn converted(&self, parse: Option<ParseFn>) -> Result<Box<dyn Any>, BtErrorKind> {
+        let Some(value) = self.value.as_ref().filter(|_| !self.removed) else {
+            return Err(BtErrorKind::EmptyEntry {
+                port: self.key.clone(),
+                key: self.key.clone(),
+            });
+        };
+        let (Some(text), Some(parse)) = (value.downcast_ref::<String>(), parse) else {
+            return Err(BtErrorKind::TypeMismatch {
+                name: self.key.clone(),
+                expected: "a type that converts from text",
+                found: self.value_type,
+            });
+        };
+        parse(text).map_err(|reason| BtErrorKind::BadValue {
+            port: self.key.clone(),
+            text: text.clone(),
+            reason,
+        })
+    }
+
     /// The value as a `T`, converting text once with `parse` (or the declared type's
     /// parser) when it holds text.
     fn typed_mut<T: 'static>(&mut self, parse: Option<ParseFn>) -> Result<&mut T, BtErrorKind> {
@@ -207,6 +232,11 @@ impl Blackboard {
                 first.clone = first.clone.or(declared.clone);
                 Ok(())
             }
+            // A string entry may feed a port of a type that converts from text, as in
+            // BehaviorTree.CPP; it stays a string (see `with_value`).
+            Some(first) if first.type_id == TypeId::of::<String>() && declared.parse.is_some() => {
+                Ok(())
+            }
             Some(first) => Err(first.type_name),
             None => {
                 entry.declared = Some(declared);
@@ -329,6 +359,17 @@ impl Blackboard {
         f: impl FnOnce(&T) -> R,
     ) -> Result<R, BtErrorKind> {
         let entry = &mut self.entries[id];
+        if TypeId::of::<T>() != TypeId::of::<String>()
+            && entry
+                .declared
+                .is_some_and(|d| d.type_id == TypeId::of::<String>())
+        {
+            let value = entry.converted(parse)?;
+            return value
+                .downcast_ref::<T>()
+                .map(f)
+                .ok_or_else(|| entry.mismatch::<T>());
+        }
         // A number a script wrote reads as text like BehaviorTree.CPP's `getInput<string>`
         // (the check is a constant for every other `T`).
         if TypeId::of::<T>() == TypeId::of::<String>()

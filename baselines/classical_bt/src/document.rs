@@ -1,7 +1,9 @@
-//! A tree description: the trees of a BehaviorTree.CPP XML file (or built in code), before
-//! they are instantiated by a [`crate::Factory`].
+//! A tree description: the trees of a BehaviorTree.CPP XML file (or built in code), with
+//! its node models, includes and the warnings of reading it, before they are instantiated
+//! by a [`crate::Factory`].
 
 use crate::error::Position;
+use crate::ports::PortDirection;
 
 /// One node element: its type, instance name, attributes (ports) and children.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -93,14 +95,84 @@ impl NodeSpec {
 /// One `<BehaviorTree ID="...">`.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct TreeDef {
-    /// The tree's ID.
+    /// The tree's ID; empty for the one unnamed tree a document may have (a
+    /// [`crate::Factory`] registers it as `BehaviorTree_N`, as BehaviorTree.CPP does).
     pub id: String,
     /// Its single root node.
     pub root: NodeSpec,
+    /// The element's other attributes, kept for writing back (Groot2's `_description`,
+    /// `_favorite`, ...).
+    pub attributes: Vec<(String, String)>,
     /// Where the `BehaviorTree` element starts.
     pub line: u32,
     /// Column of its start.
     pub column: u32,
+}
+
+/// One port of a node model in `<TreeNodesModel>`: `<input_port name="x" type="double"
+/// default="1">description</input_port>`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ModelPort {
+    /// Input, output or inout (the element name).
+    pub direction: PortDirection,
+    /// The `name` attribute.
+    pub name: String,
+    /// The `type` attribute: a BehaviorTree.CPP type name such as `double`.
+    pub type_name: Option<String>,
+    /// The `default` attribute.
+    pub default: Option<String>,
+    /// The element's text, or its `description` attribute.
+    pub description: String,
+}
+
+/// One node model of `<TreeNodesModel>`, as Groot2 saves it: `<Action ID="Move">` with
+/// its ports, or `<SubTree ID="Pick">`, whose port defaults a SubTree instance uses.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ModelDef {
+    /// `Action`, `Condition`, `Control`, `Decorator` or `SubTree`.
+    pub kind: String,
+    /// The node type or tree ID.
+    pub id: String,
+    /// The element's other attributes (Groot2's `editable`, ...), kept for writing back.
+    pub attributes: Vec<(String, String)>,
+    /// Its ports, in document order.
+    pub ports: Vec<ModelPort>,
+    /// The `<metadata>` items (`key`, `value`).
+    pub metadata: Vec<(String, String)>,
+    /// Where the element starts.
+    pub line: u32,
+    /// Column of its start.
+    pub column: u32,
+}
+
+/// An `<include path="..." ros_pkg="..."/>` of another file, read relative to the
+/// including one.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Include {
+    /// The `path` attribute.
+    pub path: String,
+    /// The `ros_pkg` attribute (a ROS package whose share folder the path is relative to).
+    pub ros_pkg: Option<String>,
+    /// Where the element starts.
+    pub line: u32,
+    /// Column of its start.
+    pub column: u32,
+}
+
+/// Something read leniently, as BehaviorTree.CPP reads it, that a strict reader would
+/// refuse (an unescaped `&` in an attribute, text before `<root>`, ...).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct LoadWarning {
+    /// Where it is.
+    pub position: Position,
+    /// What was read leniently.
+    pub message: String,
+}
+
+impl std::fmt::Display for LoadWarning {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: warning: {}", self.position, self.message)
+    }
 }
 
 /// A set of trees and the one to execute.
@@ -110,6 +182,14 @@ pub struct TreeDocument {
     pub main_tree: Option<String>,
     /// The trees, in document order.
     pub trees: Vec<TreeDef>,
+    /// The node models of its `<TreeNodesModel>`.
+    pub models: Vec<ModelDef>,
+    /// Its `<include>` elements, in document order.
+    pub includes: Vec<Include>,
+    /// The other attributes of `<root>`, kept for writing back.
+    pub attributes: Vec<(String, String)>,
+    /// What was read leniently.
+    pub warnings: Vec<LoadWarning>,
     /// File name (or `<string>`) used in error positions.
     pub source: String,
 }
@@ -118,9 +198,8 @@ impl TreeDocument {
     /// An empty document; `source` names it in error messages.
     pub fn new(source: &str) -> Self {
         Self {
-            main_tree: None,
-            trees: Vec::new(),
             source: source.to_owned(),
+            ..Self::default()
         }
     }
 
@@ -134,6 +213,7 @@ impl TreeDocument {
         self.trees.push(TreeDef {
             id: id.to_owned(),
             root,
+            attributes: Vec::new(),
             line: 0,
             column: 0,
         });
@@ -146,9 +226,15 @@ impl TreeDocument {
         self
     }
 
-    /// The tree with that ID.
+    /// The tree with that ID (the last one, if the ID is given twice, as BehaviorTree.CPP
+    /// keeps the last).
     pub fn tree(&self, id: &str) -> Option<&TreeDef> {
-        self.trees.iter().find(|t| t.id == id)
+        self.trees.iter().rev().find(|t| t.id == id)
+    }
+
+    /// The model of node type or SubTree `id` in the document's `<TreeNodesModel>`.
+    pub fn model(&self, id: &str) -> Option<&ModelDef> {
+        self.models.iter().find(|m| m.id == id)
     }
 
     pub(crate) fn position(&self, line: u32, column: u32) -> Position {

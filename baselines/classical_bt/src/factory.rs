@@ -7,10 +7,9 @@ use std::rc::Rc;
 
 use crate::blackboard::{Blackboard, Declared};
 use crate::clock::{Clock, SystemClock};
-use crate::conditions::is_condition;
 use crate::context::TickCtx;
-use crate::document::{NodeSpec, TreeDocument};
-use crate::error::{BtError, LoadError, LoadErrorKind, Position};
+use crate::document::{ModelDef, NodeSpec, TreeDef, TreeDocument};
+use crate::error::{BtError, LoadError, LoadErrorKind};
 use crate::leaves::{SimpleAction, SimpleCondition, StatefulAction, StatefulNode};
 use crate::node::{NodeKind, TreeNode};
 use crate::ports::{FromPortStr, PortDecl, PortDirection, PortKind, blackboard_key};
@@ -102,6 +101,10 @@ pub struct Factory {
     registry: HashMap<String, Registration>,
     clock: Rc<dyn Clock>,
     pub(crate) enums: Enums,
+    /// The documents registered for [`Factory::build_tree`], in order.
+    pub(crate) documents: Vec<TreeDocument>,
+    /// How many unnamed trees were registered (the next is `BehaviorTree_N`).
+    pub(crate) unnamed_trees: usize,
 }
 
 impl std::fmt::Debug for Factory {
@@ -125,6 +128,8 @@ impl Factory {
             registry: HashMap::new(),
             clock: Rc::new(SystemClock::new()),
             enums: Enums::default(),
+            documents: Vec::new(),
+            unnamed_trees: 0,
         };
         crate::builtins::register_builtins(&mut factory);
         factory
@@ -212,46 +217,75 @@ impl Factory {
     }
 
     /// Builds the main tree of BehaviorTree.CPP v4 XML text; `source` names it in errors.
+    /// Its `<include>` paths are read relative to the current directory.
     pub fn build_from_xml(&self, xml: &str, source: &str) -> Result<Tree, LoadError> {
         let doc = crate::xml::parse_document(xml, source)?;
         self.build(doc)
     }
 
-    /// Reads and builds a BehaviorTree.CPP v4 XML file.
+    /// Reads and builds a BehaviorTree.CPP v4 XML file, with the files it includes
+    /// (relative to it).
     pub fn build_from_file(&self, path: &Path) -> Result<Tree, LoadError> {
-        let source = path.display().to_string();
-        let xml = std::fs::read_to_string(path).map_err(|e| LoadError {
-            position: Position {
-                source: source.clone(),
-                line: 0,
-                column: 0,
-            },
-            kind: LoadErrorKind::Io(e.to_string()),
-        })?;
-        self.build_from_xml(&xml, &source)
+        let docs = crate::project::read_with_includes(path)?;
+        self.build_main(docs)
     }
 
-    /// Instantiates the document's main tree.
+    /// Instantiates the document's main tree: `main_tree_to_execute`, or its only tree.
+    /// Its `<include>` paths are read relative to the current directory.
     pub fn build(&self, document: TreeDocument) -> Result<Tree, LoadError> {
+        let docs = crate::project::with_includes(document, Path::new("."))?;
+        self.build_main(docs)
+    }
+
+    /// Builds the main tree of `docs` (included documents first, the document itself last)
+    /// as BehaviorTree.CPP does: the one its `main_tree_to_execute` names, or the only tree.
+    fn build_main(&self, docs: Vec<TreeDocument>) -> Result<Tree, LoadError> {
+        let document = docs.last().expect("the document itself");
+        let set = TreeSet::new(docs.iter());
         let main = match &document.main_tree {
-            Some(id) => document.tree(id).ok_or_else(|| LoadError {
+            Some(id) => set.tree(id).ok_or_else(|| LoadError {
                 position: document.position(1, 1),
                 kind: LoadErrorKind::UnknownSubtree(id.clone()),
             })?,
-            None if document.trees.len() == 1 => &document.trees[0],
+            None if set.trees.len() == 1 => *set.trees.values().next().expect("one tree"),
             None => {
+                let message = if set.trees.is_empty() {
+                    "no <BehaviorTree> in the document".to_owned()
+                } else {
+                    format!(
+                        "{} trees and no main_tree_to_execute (build one by ID with \
+                         Factory::register_behavior_tree_from_text and Factory::build_tree)",
+                        set.trees.len()
+                    )
+                };
                 return Err(LoadError {
                     position: document.position(1, 1),
-                    kind: LoadErrorKind::Structure(format!(
-                        "{} trees and no main_tree_to_execute",
-                        document.trees.len()
-                    )),
+                    kind: LoadErrorKind::Structure(message),
                 });
             }
         };
+        self.instantiate(&set, main)
+    }
+
+    /// Instantiates tree `main` with the trees and SubTree models of `set`.
+    pub(crate) fn instantiate(
+        &self,
+        set: &TreeSet<'_>,
+        (doc, main): (&TreeDocument, &TreeDef),
+    ) -> Result<Tree, LoadError> {
+        if self.registry.contains_key(&main.id) {
+            return Err(LoadError {
+                position: doc.position(main.line, main.column),
+                kind: LoadErrorKind::Structure(format!(
+                    "the BehaviorTree ID `{}` is the name of a registered node type",
+                    main.id
+                )),
+            });
+        }
         let mut builder = Builder {
             factory: self,
-            doc: &document,
+            set,
+            doc,
             slots: Vec::new(),
             children: Vec::new(),
             ports: Vec::new(),
@@ -280,18 +314,53 @@ impl Factory {
                 clock: self.clock.clone(),
                 wake_up: false,
             },
-            document,
+            document: doc.clone(),
         };
         crate::introspect::built(&tree);
         Ok(tree)
     }
 }
 
+/// The trees and SubTree models that one build can use: those of a document and the
+/// documents it includes, or of every document registered in a factory. A later document's
+/// tree or model replaces an earlier one's of the same ID, as in BehaviorTree.CPP.
+pub(crate) struct TreeSet<'a> {
+    pub(crate) trees: HashMap<&'a str, (&'a TreeDocument, &'a TreeDef)>,
+    models: HashMap<&'a str, &'a ModelDef>,
+}
+
+impl<'a> TreeSet<'a> {
+    pub(crate) fn new(docs: impl IntoIterator<Item = &'a TreeDocument>) -> Self {
+        let mut set = Self {
+            trees: HashMap::new(),
+            models: HashMap::new(),
+        };
+        for doc in docs {
+            for tree in &doc.trees {
+                set.trees.insert(tree.id.as_str(), (doc, tree));
+            }
+            for model in doc.models.iter().filter(|m| m.kind == "SubTree") {
+                set.models.insert(model.id.as_str(), model);
+            }
+        }
+        set
+    }
+
+    pub(crate) fn tree(&self, id: &str) -> Option<(&'a TreeDocument, &'a TreeDef)> {
+        self.trees.get(id).copied()
+    }
+}
+
+/// The deepest a built tree may be, SubTrees expanded (ticking recurses once per level).
+pub const MAX_TREE_DEPTH: usize = 2000;
+
 /// The state of one [`Factory::build`]: the nodes made so far. Its methods are here, except
 /// that the script engine's modules add the parsing of scripts (`script::load`) and the
 /// wrapping of nodes in their conditions (`conditions`).
 pub(crate) struct Builder<'f> {
     pub(crate) factory: &'f Factory,
+    set: &'f TreeSet<'f>,
+    /// The document of the tree being built, whose file errors name.
     pub(crate) doc: &'f TreeDocument,
     slots: Vec<Slot>,
     children: Vec<u32>,
@@ -316,20 +385,11 @@ impl Builder<'_> {
         parent: Option<usize>,
         parent_path: &str,
     ) -> Result<usize, LoadError> {
-        let reserved =
-            |k: &str| is_condition(k) || (k == "_autoremap" && spec.node_type == "SubTree");
-        if let Some((key, _)) = spec
-            .attributes
-            .iter()
-            .find(|(k, _)| k.starts_with('_') && !reserved(k))
-        {
-            return Err(self.err(
-                spec,
-                LoadErrorKind::Unsupported(format!(
-                    "attribute `{key}` (attributes starting with `_` are reserved; the \
-                     supported ones are the pre/post conditions and `_autoremap` on SubTree)"
-                )),
-            ));
+        let depth = parent.map_or(0, |p| self.meta[p].depth + 1);
+        if depth >= MAX_TREE_DEPTH {
+            let message =
+                format!("the tree is more than {MAX_TREE_DEPTH} levels deep, SubTrees expanded");
+            return Err(self.err(spec, LoadErrorKind::Structure(message)));
         }
         let uid = self.slots.len();
         let display = spec.name.clone().unwrap_or_else(|| spec.node_type.clone());
@@ -338,7 +398,6 @@ impl Builder<'_> {
         } else {
             format!("{parent_path}/{display}")
         };
-        let depth = parent.map_or(0, |p| self.meta[p].depth + 1);
         let first_port = self.ports.len();
         let (kind, node, child_scope): (NodeKind, Box<dyn TreeNode>, usize) =
             if spec.node_type == "SubTree" {
@@ -372,10 +431,13 @@ impl Builder<'_> {
         let mut child_uids = Vec::new();
         if kind == NodeKind::SubTree {
             let id = spec.attribute("ID").unwrap_or_default().to_owned();
-            let def = self.doc.tree(&id).expect("checked in subtree_scope");
+            let (doc, def) = self.set.tree(&id).expect("checked in subtree_scope");
+            let caller = std::mem::replace(&mut self.doc, doc);
             self.stack.push(id);
-            child_uids.push(self.node(&def.root, child_scope, Some(uid), &path)? as u32);
+            let child = self.node(&def.root, child_scope, Some(uid), &path);
             self.stack.pop();
+            self.doc = caller;
+            child_uids.push(child? as u32);
         } else {
             for child in &spec.children {
                 child_uids.push(self.node(child, scope, Some(uid), &path)? as u32);
@@ -429,7 +491,7 @@ impl Builder<'_> {
             ));
         }
         for (key, _) in &spec.attributes {
-            if !is_condition(key) && !model.ports.iter().any(|p| &p.name == key) {
+            if is_port_name(key) && !model.ports.iter().any(|p| &p.name == key) {
                 return Err(self.err(
                     spec,
                     LoadErrorKind::UnknownPort {
@@ -552,7 +614,11 @@ impl Builder<'_> {
             let msg = "SubTree needs an `ID` attribute".to_owned();
             return Err(self.err(spec, LoadErrorKind::Structure(msg)));
         };
-        if self.doc.tree(id).is_none() {
+        if self.factory.registry.contains_key(id) {
+            let message = format!("the SubTree ID `{id}` is the name of a registered node type");
+            return Err(self.err(spec, LoadErrorKind::Structure(message)));
+        }
+        if self.set.tree(id).is_none() {
             return Err(self.err(spec, LoadErrorKind::UnknownSubtree(id.to_owned())));
         }
         if self.stack.iter().any(|s| s == id) {
@@ -560,13 +626,38 @@ impl Builder<'_> {
             return Err(self.err(spec, LoadErrorKind::RecursiveSubtree(chain)));
         }
         let scope = self.bb.new_scope();
-        for (key, value) in &spec.attributes {
-            if key == "ID" || key == "_autoremap" || is_condition(key) {
-                continue;
+        let autoremap = match spec.attribute("_autoremap") {
+            Some(text) => self.autoremap(spec, text)?,
+            None => false,
+        };
+        let mut remaps: Vec<(&str, &str)> = spec
+            .attributes
+            .iter()
+            .filter(|(key, _)| key != "ID" && is_port_name(key))
+            .map(|(k, v)| (k.as_str(), v.as_str()))
+            .collect();
+        // A SubTree model's ports that this instance does not remap take their defaults,
+        // and one without a default must be remapped (unless the SubTree autoremaps).
+        if let Some(model) = self.set.models.get(id).filter(|_| !autoremap) {
+            for port in &model.ports {
+                if remaps.iter().any(|(k, _)| *k == port.name) {
+                    continue;
+                }
+                let Some(default) = &port.default else {
+                    let message = format!(
+                        "the <TreeNodesModel> of SubTree `{id}` (line {}) declares port `{}` \
+                         without a default, and this SubTree does not remap it",
+                        model.line, port.name
+                    );
+                    return Err(self.err(spec, LoadErrorKind::Structure(message)));
+                };
+                remaps.push((&port.name, default));
             }
+        }
+        for (key, value) in remaps {
             match blackboard_key(value) {
                 Some(outer) => {
-                    let outer = if outer == "=" { key.as_str() } else { outer };
+                    let outer = if outer == "=" { key } else { outer };
                     let id = self.bb.entry(parent_scope, outer);
                     self.bb.alias(scope, key, id);
                 }
@@ -576,22 +667,30 @@ impl Builder<'_> {
                 }
             }
         }
-        if let Some(text) = spec.attribute("_autoremap") {
-            let on = bool::from_port_str(text).map_err(|reason| {
-                self.err(
-                    spec,
-                    LoadErrorKind::BadValue {
-                        port: "_autoremap".to_owned(),
-                        value: text.to_owned(),
-                        type_name: "bool",
-                        reason,
-                    },
-                )
-            })?;
-            if on {
-                self.bb.set_autoremap(scope, parent_scope);
-            }
+        if autoremap {
+            self.bb.set_autoremap(scope, parent_scope);
         }
         Ok(scope)
     }
+
+    fn autoremap(&self, spec: &NodeSpec, text: &str) -> Result<bool, LoadError> {
+        bool::from_port_str(text).map_err(|reason| {
+            self.err(
+                spec,
+                LoadErrorKind::BadValue {
+                    port: "_autoremap".to_owned(),
+                    value: text.to_owned(),
+                    type_name: "bool",
+                    reason,
+                },
+            )
+        })
+    }
+}
+
+/// Whether an attribute is a port (or a SubTree remapping), as BehaviorTree.CPP decides:
+/// it starts with a letter and is not `name`, `ID` or a pre- or post-condition. Other
+/// attributes starting with `_` (Groot2's `_collapsed`, `_uid`, ...) are ignored.
+pub(crate) fn is_port_name(key: &str) -> bool {
+    key.starts_with(|c: char| c.is_ascii_alphabetic()) && key != "name" && key != "ID"
 }

@@ -58,21 +58,56 @@
 //! - Blackboard entries count their writes, as BehaviorTree.CPP's `sequence_id`
 //!   ([`BlackboardScope::sequence_id`]); its wall-clock stamp of each write is not kept.
 //! - XML: `<root BTCPP_format="4" main_tree_to_execute="...">`, several
-//!   `<BehaviorTree ID>`, node elements by registered ID or in the explicit form
-//!   `<Action ID="...">`, `name` attributes, ports as attributes (literals parsed into the
-//!   port's type, `{key}` and `{=}` blackboard pointers, defaults), `<SubTree ID=...>` with
-//!   explicit remapping (`port="{key}"` or a literal).
+//!   `<BehaviorTree ID>` or one unnamed `<BehaviorTree>`, node elements by registered ID or
+//!   in the explicit form `<Action ID="...">`, `name` attributes, ports as attributes
+//!   (literals parsed into the port's type, `{key}` and `{=}` blackboard pointers,
+//!   defaults), `<SubTree ID=...>` with explicit remapping (`port="{key}"` or a literal).
+//!   A blackboard entry that a string port declared may feed a port of another type, which
+//!   converts its text when it reads it (BehaviorTree.CPP's `convertFromString`).
+//! - `<TreeNodesModel>` as Groot2 saves it ([`ModelDef`]): a SubTree model's port defaults
+//!   apply to the SubTree instances that do not remap those ports, and a port without a
+//!   default must be remapped, as in BehaviorTree.CPP; node models are kept for tools
+//!   ([`Factory::register_stubs`]) and written back. [`Factory::tree_nodes_model`] writes
+//!   the models of the registered nodes for Groot2, with BehaviorTree.CPP's type names
+//!   ([`PortDecl::btcpp_type`]).
+//! - Attributes that do not start with a letter and are not pre/post conditions (Groot2's
+//!   `_collapsed`, `_description`, `_uid`, ...) are ignored, as BehaviorTree.CPP ignores
+//!   them, and kept for writing back; so are the attributes of `<BehaviorTree>` and `<root>`.
+//! - Projects of several files ([`Factory::register_behavior_tree_from_file`],
+//!   [`Factory::register_behavior_tree_from_text`],
+//!   [`Factory::register_behavior_trees_from_dir`], then [`Factory::build_tree`] by ID),
+//!   with errors naming the file that defines the node at fault; `<include path>` read
+//!   relative to the including file. [`check::check_files`] checks a project offline.
+//! - XML leniencies of BehaviorTree.CPP's reader, each read with a [`LoadWarning`] in
+//!   [`TreeDocument::warnings`]: an unescaped `&` or `<` in an attribute value, text before
+//!   `<root>`, elements of `<root>` other than trees, models and includes (ignored), a tree
+//!   ID defined twice (the last one is used), no `BTCPP_format`.
+//! - Limits with a clear error: elements nested deeper than [`xml::MAX_NESTING`] (499, as
+//!   BehaviorTree.CPP's reader), a built tree deeper than [`MAX_TREE_DEPTH`] with its
+//!   SubTrees expanded, scripts nested deeper than 200 levels.
 //! - Scripting (BehaviorTree.CPP's scripting language, see below): Script, ScriptCondition
 //!   (`code`) and Precondition (`if`, `else`); the pre-conditions `_failureIf`,
 //!   `_successIf`, `_skipIf`, `_while` and post-conditions `_onSuccess`, `_onFailure`,
 //!   `_onHalted`, `_post` on any node; `_autoremap` on SubTree; enum names for scripts
 //!   ([`Factory::register_scripting_enum`]); [`script_port`] for scripts in custom nodes.
-//! - Rejected with an "unsupported" error, never ignored: a script read from the
-//!   blackboard (`code="{key}"`: scripts are parsed when the tree is built), other
-//!   attributes starting with `_`, `<TreeNodesModel>`, `<include>`, and the
-//!   BehaviorTree.CPP nodes that its `BehaviorTreeFactory` does not register by default
+//!
+//! # Not supported
+//!
+//! Rejected with an error naming file and position, never ignored:
+//! - a script read from the blackboard (`code="{key}"`: scripts are parsed when the tree
+//!   is built);
+//! - `<include ros_pkg="...">` with a relative path (finding a ROS package needs ROS);
+//! - the BehaviorTree.CPP nodes that its `BehaviorTreeFactory` does not register by default
 //!   (ManualSelector, SubTreePlus, PopFromQueue, TryCatch). Every node that BehaviorTree.CPP
-//!   4.8.2's factory registers by default is provided.
+//!   4.8.2's factory registers by default is provided;
+//! - a literal on an inout port whose type cannot be written as text ([`inout_port`]; use
+//!   [`inout_port_any`] or a type that converts from text);
+//! - a required input port left out without a default (BehaviorTree.CPP fails only when
+//!   the node reads it);
+//! - include cycles (BehaviorTree.CPP recurses without end).
+//!
+//! Not provided at all: JSON conversion of port values, the Groot2 publisher and loggers,
+//! BehaviorTree.CPP's plugins (`registerFromPlugin`), coroutine and threaded actions.
 //!
 //! # Scripts
 //!
@@ -140,34 +175,16 @@
 //!
 //! # Performance
 //!
-//! `benches/tick.rs` (criterion, release build, one run on an idle 2-core machine of this
-//! project, 2026-12-13), per root tick and per node-tick, with `bonsai-bt` 0.14 on the same
-//! shapes in the same run (its figures include the `reset_bt` a finished bonsai tree needs
-//! before it can run again):
-//!
-//! | tree | nodes | classical_bt | per node-tick | bonsai-bt |
-//! |---|---|---|---|---|
-//! | (a) Sequence of 1000 AlwaysSuccess | 1001 | 8.68 µs | 8.7 ns | 13.45 µs |
-//! | (b) chain of 10 Sequences | 11 | 122 ns | 11.1 ns | 1.43 µs |
-//! | (c) binary tree of Sequences, depth 10 | 1023 | 10.9 µs | 10.6 ns | 139 µs |
-//!
-//! Loading a generated 10,000-node XML tree takes 76 ms. Steady-state ticks allocate
-//! nothing (`tests/zero_alloc.rs`). SKIPPED changed the instructions per tick of these
-//! shapes by -0.6 % (a) and +2.2 % (c); the counts, and why a debug-built `harness bt
-//! bench` used to report more than this benchmark, are in the workspace's
-//! `docs/results.md` (issue 13). Scripts add nothing to nodes without condition
-//! attributes. Since these figures, the tick path (issue 20) takes 41 % fewer instructions
-//! per node-tick on shape (a) and 29 % fewer on shape (c): a node's head is lent to its
-//! [`TickCtx`] rather than copied, ticking a child is inlined into the parent, and resetting
-//! finished children without an observer is one store each. Against BehaviorTree.CPP 4.8.2
-//! in the same run (`benches/btcpp_speed.py`), classical_bt then took 34-41 times fewer
-//! nanoseconds per node-tick on shape (a) and 26-28 times fewer on shape (c), on a loaded
-//! machine where the engine before the change measured 26-34 and 16-17
-//! (`docs/results.md`, issue 20).
+//! Steady-state ticks allocate nothing (`tests/zero_alloc.rs`), and scripts add nothing to
+//! nodes without condition attributes. `benches/tick.rs` (criterion) and
+//! `benches/btcpp_speed.py` (against BehaviorTree.CPP 4.8.2 in the same run) measure the
+//! tick path; their figures, with the commands that made them, are in the workspace's
+//! `docs/results.md` (issues 13, 20 and 27).
 #![deny(missing_docs)]
 
 mod blackboard;
 mod builtins;
+pub mod check;
 mod clock;
 mod conditions;
 mod context;
@@ -179,11 +196,14 @@ mod factory;
 mod introspect;
 pub mod leaves;
 mod node;
+mod nodes_model;
 mod observer;
 mod ports;
+mod project;
 mod script;
 pub mod scripted;
 mod status;
+mod stubs;
 mod subtree;
 mod tree;
 pub mod xml;
@@ -192,15 +212,16 @@ pub use blackboard::{Blackboard, BlackboardScope};
 pub use builtins::BUILTIN_NODES;
 pub use clock::{Clock, ManualClock, SystemClock};
 pub use context::TickCtx;
-pub use document::{NodeSpec, TreeDef, TreeDocument};
+pub use document::{Include, LoadWarning, ModelDef, ModelPort, NodeSpec, TreeDef, TreeDocument};
 pub use error::{BtError, BtErrorDetail, BtErrorKind, LoadError, LoadErrorKind, Position};
-pub use factory::{BuildArgs, Factory, NodeModel};
+pub use factory::{BuildArgs, Factory, MAX_TREE_DEPTH, NodeModel};
 pub use introspect::{BuildWatch, RustType};
 pub use leaves::StatefulAction;
 pub use node::{NodeKind, TreeNode};
 pub use observer::{Observer, StatusChange};
 pub use ports::{
-    FromPortStr, PortDecl, PortDirection, inout_port, input_port, input_port_of, output_port,
+    FromPortStr, PortDecl, PortDirection, inout_port, inout_port_any, input_port, input_port_any,
+    input_port_of, output_port, output_port_any,
 };
 pub use script::script_port;
 pub use status::Status;

@@ -132,6 +132,8 @@ pub struct PortDecl {
     pub(crate) default: Option<String>,
     pub(crate) optional: bool,
     pub(crate) description: String,
+    /// The BehaviorTree.CPP type name given with [`PortDecl::with_btcpp_type`].
+    pub(crate) btcpp_type: Option<String>,
     pub(crate) parse: Option<ParseFn>,
     pub(crate) clone: Option<CloneFn>,
 }
@@ -147,6 +149,7 @@ impl PortDecl {
             default: None,
             optional: false,
             description: String::new(),
+            btcpp_type: None,
             parse,
             clone: None,
         }
@@ -191,6 +194,35 @@ impl PortDecl {
         self.type_name
     }
 
+    /// The port's type as BehaviorTree.CPP names it in node models: `std::string`,
+    /// `double`, `int`, `bool`, `unsigned int`, `std::vector<double>`, `BT::NodeStatus`,
+    /// `BT::AnyTypeAllowed` for a port of any type, the name given with
+    /// [`PortDecl::with_btcpp_type`], or else the Rust type name.
+    pub fn btcpp_type(&self) -> String {
+        match (&self.btcpp_type, self.kind) {
+            (Some(name), _) => name.clone(),
+            (None, PortKind::Any) => "BT::AnyTypeAllowed".to_owned(),
+            (None, _) => btcpp_type_name(self.type_name),
+        }
+    }
+
+    /// Names the port's type for node models (the C++ type of the node this port stands
+    /// for, such as `geometry_msgs::msg::PoseStamped`).
+    pub fn with_btcpp_type(mut self, name: &str) -> Self {
+        self.btcpp_type = Some(name.to_owned());
+        self
+    }
+
+    /// The description (empty when none was given).
+    pub fn description(&self) -> &str {
+        &self.description
+    }
+
+    /// Whether the port may be left out although it has no default.
+    pub fn is_optional(&self) -> bool {
+        self.optional
+    }
+
     /// The default, as text.
     pub fn default_value(&self) -> Option<&str> {
         self.default.as_deref()
@@ -216,9 +248,59 @@ pub fn inout_port_or_text<T: FromPortStr + Clone + Any>(name: &str) -> PortDecl 
 /// An input port of any type (BehaviorTree.CPP's `AnyTypeAllowed`): a literal is read as
 /// text, and `{key}` does not fix the entry's type.
 pub fn input_port_any(name: &str) -> PortDecl {
+    any_port(name, PortDirection::Input)
+}
+
+/// An output port of any type: `{key}` does not fix the entry's type.
+pub fn output_port_any(name: &str) -> PortDecl {
+    any_port(name, PortDirection::Output)
+}
+
+/// A port of any type that is read and written: a literal is read as text, and `{key}`
+/// does not fix the entry's type.
+pub fn inout_port_any(name: &str) -> PortDecl {
+    any_port(name, PortDirection::InOut)
+}
+
+fn any_port(name: &str, direction: PortDirection) -> PortDecl {
     let mut port = input_port::<String>(name);
+    port.direction = direction;
     port.kind = PortKind::Any;
     port
+}
+
+/// BehaviorTree.CPP's name (as its node models print it) of a Rust type name given by
+/// `std::any::type_name`: the primitive and standard types it shares, the rest unchanged.
+pub(crate) fn btcpp_type_name(rust: &str) -> String {
+    let generic = |prefix: &str| {
+        rust.strip_prefix(prefix)
+            .and_then(|r| r.strip_suffix('>'))
+            .map(btcpp_type_name)
+    };
+    if let Some(item) = generic("alloc::vec::Vec<") {
+        return format!("std::vector<{item}>");
+    }
+    if let Some(item) = generic("alloc::collections::vec_deque::VecDeque<") {
+        return format!("std::deque<{item}>");
+    }
+    let name = match rust {
+        "alloc::string::String" | "&str" | "classical_bt::script::Script" => "std::string",
+        "f64" => "double",
+        "f32" => "float",
+        "bool" => "bool",
+        "i8" => "signed char",
+        "i16" => "short",
+        "i32" => "int",
+        "i64" | "isize" => "long",
+        "u8" => "unsigned char",
+        "u16" => "unsigned short",
+        "u32" => "unsigned int",
+        "u64" | "usize" => "unsigned long",
+        "core::time::Duration" => "std::chrono::milliseconds",
+        "classical_bt::status::Status" => "BT::NodeStatus",
+        other => other,
+    };
+    name.to_owned()
 }
 
 /// A port that names a blackboard entry, as `key` or `{key}`, without reading it or fixing
@@ -280,6 +362,23 @@ mod tests {
             Ok(Duration::from_millis(250))
         );
         assert!(u32::from_port_str("-1").is_err());
+    }
+
+    #[test]
+    fn rust_types_have_behaviortree_cpp_names() {
+        assert_eq!(input_port::<String>("a").btcpp_type(), "std::string");
+        assert_eq!(input_port::<f64>("a").btcpp_type(), "double");
+        assert_eq!(input_port::<u32>("a").btcpp_type(), "unsigned int");
+        assert_eq!(input_port::<Vec<i32>>("a").btcpp_type(), "std::vector<int>");
+        assert_eq!(input_port_any("a").btcpp_type(), "BT::AnyTypeAllowed");
+        assert_eq!(
+            output_port::<Duration>("a")
+                .with_btcpp_type("x::Y")
+                .btcpp_type(),
+            "x::Y"
+        );
+        struct Pose;
+        assert!(output_port::<Pose>("p").btcpp_type().ends_with("Pose"));
     }
 
     #[test]

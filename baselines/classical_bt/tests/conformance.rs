@@ -2,8 +2,8 @@
 //! times with scripted leaves, and the trace must equal the committed `NAME.trace`, which
 //! BehaviorTree.CPP 4.8.2 itself produced through `tests/conformance/btcpp_trace.py` (the
 //! folder's README has the command that regenerates them all). A case whose `<root>` has
-//! `trace_entries="KEY ..."` also prints those blackboard entries after each tick. No
-//! Python runs here.
+//! `trace_entries="KEY ..."` also prints those blackboard entries after each tick. Files
+//! that cases include are in `tests/conformance/included/`. No Python runs here.
 
 use std::path::Path;
 
@@ -12,11 +12,11 @@ use classical_bt::scripted::{
     ScriptLog, entries_suffix, register_scripted_leaves, trace_line, traced_entries,
 };
 
-fn trace(xml: &str, source: &str, ticks: usize) -> String {
+fn trace(xml: &str, path: &Path, ticks: usize) -> String {
     let log = ScriptLog::default();
     let mut factory = Factory::new();
     register_scripted_leaves(&mut factory, &log);
-    let mut tree = factory.build_from_xml(xml, source).unwrap();
+    let mut tree = factory.build_from_file(path).unwrap();
     let keys = traced_entries(xml);
     let mut out = String::new();
     for k in 1..=ticks {
@@ -44,7 +44,7 @@ fn traces_match_behaviortree_cpp() {
         cases += 1;
         let xml = std::fs::read_to_string(&path).unwrap();
         let expected = std::fs::read_to_string(path.with_extension("trace")).unwrap();
-        let got = trace(&xml, &path.display().to_string(), 10);
+        let got = trace(&xml, &path, 10);
         if got != expected {
             mismatches.push(format!(
                 "{}:\n--- BehaviorTree.CPP\n{expected}--- classical_bt\n{got}",
@@ -52,6 +52,6 @@ fn traces_match_behaviortree_cpp() {
             ));
         }
     }
-    assert!(cases >= 51, "conformance cases missing: found {cases}");
+    assert!(cases >= 80, "conformance cases missing: found {cases}");
     assert!(mismatches.is_empty(), "{}", mismatches.join("\n"));
 }

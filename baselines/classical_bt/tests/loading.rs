@@ -96,15 +96,11 @@ fn subtree_errors_unknown_and_recursive() {
 fn unsupported_features_are_rejected_by_name() {
     for body in [
         "<Script code=\"{code}\"/>",
-        "<AlwaysSuccess _description=\"x\"/>",
-        "<Sequence _autoremap=\"true\"><AlwaysSuccess/></Sequence>",
         "<ManualSelector><AlwaysSuccess/></ManualSelector>",
     ] {
         let err = load_err(&wrap(body));
         assert!(err.to_string().contains("unsupported"), "{body}: {err}");
     }
-    let err = load_err("<root BTCPP_format=\"4\"><TreeNodesModel/></root>");
-    assert!(matches!(err.kind, LoadErrorKind::Unsupported(_)), "{err}");
     let err = load_err(
         "<root BTCPP_format=\"3\"><BehaviorTree ID=\"A\"><AlwaysSuccess/></BehaviorTree></root>",
     );

@@ -2,9 +2,10 @@
 //! back, and Graphviz DOT export of a built tree.
 
 mod dot;
+mod lenient;
 mod read;
 mod write;
 
 pub use dot::to_dot;
-pub use read::parse_document;
+pub use read::{MAX_NESTING, parse_document};
 pub use write::to_xml;

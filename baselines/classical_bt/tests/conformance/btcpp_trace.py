@@ -31,8 +31,10 @@ Usage:
 """
 
 import argparse
+import os
 import pathlib
 import sys
+import tempfile
 import xml.etree.ElementTree as ET
 
 import behaviortreepy as bt
@@ -54,10 +56,10 @@ PRINTED = {
 }
 
 
-def scripts_of(root):
+def scripts_of(root, scripts=None):
     """Takes the `outcomes` attribute off every scripted leaf (BehaviorTree.CPP refuses
     attributes that are not declared ports) and returns the lists by leaf name."""
-    scripts = {}
+    scripts = {} if scripts is None else scripts
     for element in root.iter():
         if element.tag not in LEAVES:
             continue
@@ -85,11 +87,32 @@ def entry_text(board, key):
         return "-"
 
 
-def run(xml_text, ticks):
-    """The trace lines of `ticks` root ticks of the tree."""
+def stripped_includes(root, folder, scripts, tmp):
+    """Points every <include> of `root` (relative to `folder`) at a copy in `tmp` with the
+    scripted leaves' outcomes taken off (into `scripts`), recursively."""
+    for include in root.findall("include"):
+        path = (folder / include.get("path")).resolve()
+        included = ET.fromstring(path.read_text())
+        scripts_of(included, scripts)
+        stripped_includes(included, path.parent, scripts, tmp)
+        copy = pathlib.Path(tmp) / f"{len(os.listdir(tmp))}_{path.name}"
+        copy.write_text(ET.tostring(included, encoding="unicode"))
+        include.set("path", str(copy))
+
+
+def run(xml_text, ticks, folder=pathlib.Path(".")):
+    """The trace lines of `ticks` root ticks of the tree; its includes are read relative
+    to `folder`."""
     root = ET.fromstring(xml_text)
     traced = root.attrib.pop("trace_entries", "").split()
     scripts = scripts_of(root)
+    with tempfile.TemporaryDirectory() as tmp:
+        stripped_includes(root, folder, scripts, tmp)
+        return run_tree(root, scripts, traced, ticks)
+
+
+def run_tree(root, scripts, traced, ticks):
+    """The trace lines of the tree `root` whose leaves follow `scripts`."""
     used = {name: 0 for name in scripts}
     events = []
 
@@ -125,7 +148,7 @@ def regenerate(folder):
     cases = sorted(folder.glob("*.xml"))
     for case in cases:
         try:
-            lines = run(case.read_text(), TICKS)
+            lines = run(case.read_text(), TICKS, case.parent)
         except RuntimeError as error:
             raise SystemExit(f"{case.name}: {error}") from error
         case.with_suffix(".trace").write_text("".join(line + "\n" for line in lines))
@@ -146,7 +169,8 @@ def main():
         count = regenerate(pathlib.Path(__file__).resolve().parent)
         print(f"{count} traces written", file=sys.stderr)
     elif args.tree:
-        print("\n".join(run(pathlib.Path(args.tree).read_text(), args.ticks)))
+        tree = pathlib.Path(args.tree)
+        print("\n".join(run(tree.read_text(), args.ticks, tree.parent)))
     else:
         parser.error("give a TREE.xml or --regenerate")
 

@@ -1,0 +1,435 @@
+//! What real BehaviorTree.CPP projects write: `<TreeNodesModel>`, Groot2's editor
+//! attributes, projects of several files with includes and trees built by ID, an unnamed
+//! tree, the XML leniencies of BehaviorTree.CPP's reader (with warnings), nesting limits,
+//! stubs for node types a factory lacks, and node models written for Groot2.
+
+use std::path::{Path, PathBuf};
+
+use classical_bt::check::check_files;
+use classical_bt::{
+    Factory, LoadErrorKind, PortDirection, Status, inout_port_any, input_port, output_port,
+    output_port_any, xml,
+};
+
+fn folder(name: &str, files: &[(&str, &str)]) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("classical_bt_{name}_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    for (file, text) in files {
+        let path = dir.join(file);
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(path, text).unwrap();
+    }
+    dir
+}
+
+fn tree(id: &str, body: &str) -> String {
+    format!("<BehaviorTree ID=\"{id}\">{body}</BehaviorTree>")
+}
+
+fn root(inner: &str) -> String {
+    format!("<root BTCPP_format=\"4\">\n{inner}\n</root>\n")
+}
+
+#[test]
+fn subtree_models_give_defaults_and_require_ports_without_one() {
+    let model = "<TreeNodesModel><SubTree ID=\"Sub\" editable=\"true\">\
+        <input_port name=\"n\" default=\"2\">cycles</input_port>\
+        <output_port name=\"out\"/></SubTree></TreeNodesModel>";
+    let sub = tree(
+        "Sub",
+        "<Sequence><Repeat num_cycles=\"{n}\"><AlwaysSuccess/></Repeat>\
+         <SetBlackboard value=\"done\" output_key=\"out\"/></Sequence>",
+    );
+    let remapped = root(&format!(
+        "{}{sub}{model}",
+        tree(
+            "Main",
+            "<SubTree ID=\"Sub\" out=\"{result}\" _collapsed=\"true\"/>"
+        )
+    ));
+    let doc = xml::parse_document(&remapped, "m.xml").unwrap();
+    assert_eq!(doc.models[0].ports[0].default.as_deref(), Some("2"));
+    assert_eq!(doc.models[0].ports[0].description, "cycles");
+    let mut factory = Factory::new();
+    factory.register_document(doc);
+    let mut built = factory.build_tree("Main").unwrap();
+    assert_eq!(built.tick_once().unwrap(), Status::Success);
+    assert_eq!(built.blackboard().get::<String>("result").unwrap(), "done");
+
+    let unmapped = root(&format!(
+        "{}{sub}{model}",
+        tree("Main", "<SubTree ID=\"Sub\"/>")
+    ));
+    let mut factory = Factory::new();
+    factory
+        .register_behavior_tree_from_text(&unmapped, "u.xml")
+        .unwrap();
+    let err = factory.build_tree("Main").unwrap_err();
+    assert!(err.to_string().starts_with("u.xml:2:"), "{err}");
+    assert!(
+        err.to_string().contains("port `out` without a default"),
+        "{err}"
+    );
+}
+
+#[test]
+fn editor_attributes_are_ignored_and_written_back() {
+    let text = root(
+        "<BehaviorTree ID=\"Main\" _description=\"d\" _favorite=\"true\">\
+         <Sequence _collapsed=\"true\" _uid=\"3\"><AlwaysSuccess _skipIf=\"false\"/></Sequence>\
+         </BehaviorTree><TreeNodesModel><Action ID=\"Go\"><input_port name=\"to\" \
+         type=\"std::string\" default=\"x\">where</input_port>\
+         <metadata><item key=\"k\" value=\"v\"/></metadata></Action></TreeNodesModel>",
+    );
+    let doc = xml::parse_document(&text, "e.xml").unwrap();
+    let mut built = Factory::new().build(doc.clone()).unwrap();
+    assert_eq!(built.tick_once().unwrap(), Status::Success);
+    let written = xml::to_xml(&doc);
+    for kept in [
+        "_description=\"d\"",
+        "_collapsed=\"true\"",
+        "<TreeNodesModel>",
+        "where",
+    ] {
+        assert!(written.contains(kept), "{kept} lost:\n{written}");
+    }
+    let again = xml::parse_document(&written, "w.xml").unwrap();
+    let unplaced = |d: &classical_bt::TreeDocument| {
+        let mut models = d.models.clone();
+        for m in &mut models {
+            (m.line, m.column) = (0, 0);
+        }
+        models
+    };
+    assert_eq!(unplaced(&again), unplaced(&doc));
+    assert_eq!(again.trees[0].attributes, doc.trees[0].attributes);
+}
+
+#[test]
+fn one_unnamed_tree_is_read_and_a_second_element_needs_ids() {
+    let one = "<root BTCPP_format=\"4\"><BehaviorTree><AlwaysSuccess/></BehaviorTree></root>";
+    let mut built = Factory::new().build_from_xml(one, "one.xml").unwrap();
+    assert_eq!(built.tick_once().unwrap(), Status::Success);
+    let mut factory = Factory::new();
+    let ids = factory
+        .register_behavior_tree_from_text(one, "one.xml")
+        .unwrap();
+    assert_eq!(ids, ["BehaviorTree_0"]);
+    assert!(factory.build_tree("BehaviorTree_0").is_ok());
+    let two = "<root BTCPP_format=\"4\"><BehaviorTree><AlwaysSuccess/></BehaviorTree>\
+        <TreeNodesModel/></root>";
+    let err = xml::parse_document(two, "two.xml").unwrap_err();
+    assert!(err.to_string().contains("needs an `ID`"), "{err}");
+}
+
+#[test]
+fn xml_leniencies_are_read_with_a_warning_at_their_place() {
+    let text = "generated by a tool\n<root BTCPP_format=\"4\">\n\
+        <BehaviorTree ID=\"Main\">\n\
+        <Script code=\"a := 1; b := a < 2 && true\"/>\n\
+        </BehaviorTree>\n<Extra/>\n</root>";
+    let doc = xml::parse_document(text, "l.xml").unwrap();
+    let at: Vec<(u32, u32)> = doc
+        .warnings
+        .iter()
+        .map(|w| (w.position.line, w.position.column))
+        .collect();
+    assert_eq!(at, [(1, 1), (4, 30), (6, 1)], "{:?}", doc.warnings);
+    assert!(
+        doc.warnings[1]
+            .to_string()
+            .starts_with("l.xml:4:30: warning:")
+    );
+    assert_eq!(
+        doc.trees[0].root.attribute("code"),
+        Some("a := 1; b := a < 2 && true")
+    );
+    let mut built = Factory::new().build(doc).unwrap();
+    assert_eq!(built.tick_once().unwrap(), Status::Success);
+}
+
+#[test]
+fn projects_of_several_files_build_by_id_and_name_the_defining_file() {
+    let dir = folder(
+        "project",
+        &[
+            (
+                "a_main.xml",
+                &root(&tree(
+                    "Main",
+                    "<Sequence><SubTree ID=\"Pick\"/><SubTree ID=\"Bad\"/></Sequence>",
+                )),
+            ),
+            ("b_pick.xml", &root(&tree("Pick", "<AlwaysSuccess/>"))),
+            ("c_bad.xml", &root(&tree("Bad", "<Fly/>"))),
+            ("notes.txt", "not a tree"),
+        ],
+    );
+    let mut factory = Factory::new();
+    let ids = factory.register_behavior_trees_from_dir(&dir).unwrap();
+    assert_eq!(ids, ["Main", "Pick", "Bad"]);
+    assert_eq!(factory.registered_trees(), ["Bad", "Main", "Pick"]);
+    assert!(factory.build_tree("Pick").is_ok());
+    let err = factory.build_tree("Main").unwrap_err();
+    assert_eq!(err.kind, LoadErrorKind::UnknownNodeType("Fly".into()));
+    assert!(err.position.source.ends_with("c_bad.xml"), "{err}");
+    assert_eq!(err.position.line, 2, "{err}");
+    assert!(matches!(
+        factory.build_tree("Nope").unwrap_err().kind,
+        LoadErrorKind::UnknownSubtree(_)
+    ));
+}
+
+#[test]
+fn includes_are_read_relative_to_the_including_file() {
+    let dir = folder(
+        "include",
+        &[
+            (
+                "main.xml",
+                &format!(
+                    "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\
+                     <include path=\"sub/a.xml\"/>{}</root>",
+                    tree("Main", "<SubTree ID=\"A\"/>")
+                ),
+            ),
+            (
+                "sub/a.xml",
+                &root(&format!(
+                    "<include path=\"b.xml\"/>{}",
+                    tree("A", "<SubTree ID=\"B\"/>")
+                )),
+            ),
+            ("sub/b.xml", &root(&tree("B", "<AlwaysFailure/>"))),
+            ("cycle.xml", &root("<include path=\"cycle.xml\"/>")),
+            ("missing.xml", &root("\n<include path=\"nope.xml\"/>")),
+            (
+                "ros.xml",
+                &root("<include ros_pkg=\"pkg\" path=\"t.xml\"/>"),
+            ),
+        ],
+    );
+    let mut built = Factory::new()
+        .build_from_file(&dir.join("main.xml"))
+        .unwrap();
+    assert_eq!(built.tick_once().unwrap(), Status::Failure);
+    let cycle = Factory::new()
+        .build_from_file(&dir.join("cycle.xml"))
+        .unwrap_err();
+    assert!(cycle.to_string().contains("include each other"), "{cycle}");
+    let missing = Factory::new()
+        .build_from_file(&dir.join("missing.xml"))
+        .unwrap_err();
+    assert!(
+        missing
+            .to_string()
+            .contains("missing.xml:3:1: cannot read file: included file"),
+        "{missing}"
+    );
+    let ros = Factory::new()
+        .build_from_file(&dir.join("ros.xml"))
+        .unwrap_err();
+    assert!(matches!(ros.kind, LoadErrorKind::Unsupported(_)), "{ros}");
+    assert!(ros.to_string().contains("ros_pkg"), "{ros}");
+}
+
+#[test]
+fn nesting_beyond_the_limits_is_an_error_not_a_stack_overflow() {
+    let nested = |k: usize| {
+        root(&tree(
+            "Main",
+            &format!(
+                "{}<AlwaysSuccess/>{}",
+                "<Inverter>".repeat(k),
+                "</Inverter>".repeat(k)
+            ),
+        ))
+    };
+    assert!(xml::parse_document(&nested(496), "ok.xml").is_ok());
+    let err = xml::parse_document(&nested(497), "deep.xml").unwrap_err();
+    assert!(
+        err.to_string().contains("nested more than 499 levels"),
+        "{err}"
+    );
+    let err = xml::parse_document(&nested(12_000), "deeper.xml").unwrap_err();
+    assert!(err.to_string().starts_with("deeper.xml:"), "{err}");
+    // SubTrees expanded: 30 trees of 100 levels each.
+    let mut trees = String::new();
+    for i in 0..30 {
+        let body = format!(
+            "{}<SubTree ID=\"T{}\"/>{}",
+            "<Inverter>".repeat(99),
+            i + 1,
+            "</Inverter>".repeat(99)
+        );
+        trees.push_str(&tree(&format!("T{i}"), &body));
+    }
+    trees.push_str(&tree("T30", "<AlwaysSuccess/>"));
+    let text = format!("<root BTCPP_format=\"4\" main_tree_to_execute=\"T0\">{trees}</root>");
+    let err = Factory::new()
+        .build_from_xml(&text, "chain.xml")
+        .unwrap_err();
+    assert!(
+        err.to_string().contains("more than 2000 levels deep"),
+        "{err}"
+    );
+}
+
+#[test]
+fn stubs_come_from_the_model_or_from_use_and_check_reports_per_file() {
+    let dir = folder(
+        "stubs",
+        &[
+            (
+                "a.xml",
+                &root(&format!(
+                    "{}<TreeNodesModel><Condition ID=\"Near\"><input_port name=\"d\" type=\"double\"/>\
+                 </Condition></TreeNodesModel>",
+                    tree(
+                        "A",
+                        "<Sequence><Near d=\"1.5\"/><Move goal=\"{g}\"/><Wrap><Move/></Wrap></Sequence>"
+                    )
+                )),
+            ),
+            ("b.xml", &root(&tree("B", "<Near d=\"2\" typo=\"1\"/>"))),
+            ("c.xml", &root(&tree("C", "<SubTree ID=\"A\"/>"))),
+        ],
+    );
+    let files: Vec<PathBuf> = ["a.xml", "b.xml", "c.xml"]
+        .iter()
+        .map(|f| dir.join(f))
+        .collect();
+    let mut factory = Factory::new();
+    let reports = check_files(&mut factory, &files, true);
+    assert!(reports[0].error.is_none(), "{:?}", reports[0].error);
+    let err = reports[1]
+        .error
+        .as_ref()
+        .expect("typo is not a port of Near's model");
+    assert!(
+        err.to_string().contains("b.xml:2:") && err.to_string().contains("typo"),
+        "{err}"
+    );
+    assert!(reports[2].error.is_none(), "{:?}", reports[2].error);
+    assert_eq!(factory.model("Near").unwrap().kind.as_str(), "Condition");
+    assert_eq!(factory.model("Wrap").unwrap().kind.as_str(), "Decorator");
+    assert_eq!(factory.model("Move").unwrap().ports[0].name(), "goal");
+    let without = check_files(&mut Factory::new(), &files[..1], false);
+    assert!(matches!(
+        without[0].error.as_ref().unwrap().kind,
+        LoadErrorKind::UnknownNodeType(_)
+    ));
+    assert_eq!(
+        check_files(
+            &mut Factory::new(),
+            &[Path::new("/no/file.xml").to_owned()],
+            true
+        )[0]
+        .error
+        .as_ref()
+        .unwrap()
+        .to_string(),
+        "/no/file.xml:0:0: cannot read file: No such file or directory (os error 2)"
+    );
+}
+
+#[test]
+fn the_node_model_for_groot2_round_trips_through_the_reader() {
+    let mut factory = Factory::new();
+    factory.register_simple_action(
+        "Move",
+        vec![
+            input_port::<f64>("speed")
+                .with_default("0.5")
+                .described("m/s"),
+            output_port::<String>("report"),
+            inout_port_any("plan").described("any type"),
+            output_port_any("extra"),
+        ],
+        |_| Ok(Status::Success),
+    );
+    let model = factory.tree_nodes_model();
+    let doc = xml::parse_document(&model, "model.xml").unwrap();
+    assert_eq!(doc.models.len(), 1, "built-in nodes are left out:\n{model}");
+    let m = &doc.models[0];
+    assert_eq!((m.kind.as_str(), m.id.as_str()), ("Action", "Move"));
+    type Port<'a> = (
+        PortDirection,
+        &'a str,
+        Option<&'a str>,
+        Option<&'a str>,
+        &'a str,
+    );
+    let ports: Vec<Port<'_>> = m
+        .ports
+        .iter()
+        .map(|p| {
+            (
+                p.direction,
+                p.name.as_str(),
+                p.type_name.as_deref(),
+                p.default.as_deref(),
+                p.description.as_str(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        ports,
+        [
+            (
+                PortDirection::Input,
+                "speed",
+                Some("double"),
+                Some("0.5"),
+                "m/s"
+            ),
+            (
+                PortDirection::Output,
+                "report",
+                Some("std::string"),
+                None,
+                ""
+            ),
+            (
+                PortDirection::InOut,
+                "plan",
+                Some("BT::AnyTypeAllowed"),
+                None,
+                "any type"
+            ),
+            (
+                PortDirection::Output,
+                "extra",
+                Some("BT::AnyTypeAllowed"),
+                None,
+                ""
+            ),
+        ]
+    );
+    // Stubs made from that model have the same ports, so the model of the stubs is equal.
+    let mut stubbed = Factory::new();
+    let mut used = doc.clone();
+    used.trees = xml::parse_document(&root(&tree("T", "<Move/>")), "t.xml")
+        .unwrap()
+        .trees;
+    stubbed.register_stubs(&[used]);
+    assert_eq!(stubbed.tree_nodes_model(), model);
+}
+
+#[test]
+fn a_literal_on_an_inout_port_and_any_typed_ports_are_accepted() {
+    let mut factory = Factory::new();
+    factory.register_simple_action(
+        "Use",
+        vec![inout_port_any("x"), output_port_any("y")],
+        |ctx| {
+            let x: String = ctx.input("x")?;
+            ctx.set_output("y", x.len() as i64)?;
+            Ok(Status::Success)
+        },
+    );
+    let text = root(&tree("Main", "<Use x=\"abc\" y=\"{n}\"/>"));
+    let mut built = factory.build_from_xml(&text, "io.xml").unwrap();
+    assert_eq!(built.tick_once().unwrap(), Status::Success);
+    assert_eq!(built.blackboard().get::<i64>("n").unwrap(), 3);
+}

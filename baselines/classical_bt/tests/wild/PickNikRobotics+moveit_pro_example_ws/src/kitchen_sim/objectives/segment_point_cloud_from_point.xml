@@ -1,0 +1,95 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<root BTCPP_format="4" main_tree_to_execute="Segment Point Cloud from Point">
+  <!--//////////-->
+  <BehaviorTree
+    ID="Segment Point Cloud from Point"
+    _description="Captures a point cloud and requests the user to click on three objects in the image to be segmented. The point cloud is then filtered to only include the selected objects."
+    _favorite="true"
+  >
+    <Control ID="Sequence" name="TopLevelSequence">
+      <Action ID="ClearSnapshot" />
+      <Action
+        ID="GetImage"
+        message_out="{image}"
+        publisher_timeout_sec="5.000000"
+        message_timeout_sec="5.000000"
+        topic_name="/scene_camera/color"
+      />
+      <Action
+        ID="GetPointsFromUser"
+        pixel_coords="{pixel_coords}"
+        view_name="/scene_camera/color"
+      />
+      <Action
+        ID="GetMasks2DFromPointQuery"
+        image="{image}"
+        masks2d="{masks2d}"
+        pixel_coords="{pixel_coords}"
+        decoder_model_path="models/sam2_decoder.onnx"
+        encoder_model_path="models/sam2_hiera_large_encoder.onnx"
+        model_package="moveit_pro_sam2"
+      />
+      <Action
+        ID="PublishMask2D"
+        image="{image}"
+        masks="{masks2d}"
+        masks_visualization_topic="/masks_visualization"
+        opacity="0.500000"
+        bounding_box_labels="detection"
+      />
+      <Action
+        ID="SwitchUIPrimaryView"
+        primary_view_name="/masks_visualization"
+      />
+      <Action
+        ID="GetCameraInfo"
+        message_out="{camera_info}"
+        publisher_timeout_sec="5.000000"
+        message_timeout_sec="5.000000"
+        topic_name="/scene_camera/camera_info"
+      />
+      <Action
+        ID="GetPointCloud"
+        message_out="{point_cloud}"
+        publisher_timeout_sec="5.000000"
+        message_timeout_sec="5.000000"
+        topic_name="/scene_camera/points"
+      />
+      <Action
+        ID="GetMasks3DFromMasks2D"
+        camera_info="{camera_info}"
+        masks2d="{masks2d}"
+        masks3d="{masks3d}"
+        point_cloud="{point_cloud}"
+      />
+      <Decorator
+        ID="ForEach"
+        index="{index}"
+        out="{mask3d}"
+        vector_in="{masks3d}"
+      >
+        <Control ID="Sequence">
+          <Action
+            ID="GetPointCloudFromMask3D"
+            mask3d="{mask3d}"
+            point_cloud="{point_cloud}"
+            point_cloud_fragment="{point_cloud_fragment}"
+          />
+          <Action
+            ID="SendPointCloudToUI"
+            pcd_topic="/pcd_pointcloud_captures"
+            point_cloud="{point_cloud_fragment}"
+          />
+        </Control>
+      </Decorator>
+    </Control>
+  </BehaviorTree>
+  <TreeNodesModel>
+    <SubTree ID="Segment Point Cloud from Point">
+      <MetadataFields>
+        <Metadata runnable="true" />
+        <Metadata subcategory="Application - ML (GPU Recommended)" />
+      </MetadataFields>
+    </SubTree>
+  </TreeNodesModel>
+</root>

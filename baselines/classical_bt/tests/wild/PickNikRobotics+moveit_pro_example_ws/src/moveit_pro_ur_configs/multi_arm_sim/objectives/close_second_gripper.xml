@@ -1,0 +1,22 @@
+<?xml version="1.0" ?>
+<root BTCPP_format="4" main_tree_to_execute="Close Second Gripper">
+  <BehaviorTree
+    ID="Close Second Gripper"
+    _description="Close the second gripper"
+  >
+    <Control ID="Sequence" name="root">
+      <Action
+        ID="MoveGripperAction"
+        gripper_command_action_name="/second_robotiq_gripper_controller/gripper_cmd"
+        position="0.7929"
+      />
+    </Control>
+  </BehaviorTree>
+  <TreeNodesModel>
+    <SubTree ID="Close Second Gripper">
+      <MetadataFields>
+        <Metadata subcategory="Grasping" />
+      </MetadataFields>
+    </SubTree>
+  </TreeNodesModel>
+</root>

@@ -1,0 +1,20 @@
+<?xml version="1.0" ?>
+<root BTCPP_format="4" main_tree_to_execute="Open Second Gripper">
+  <!-- ////////// -->
+  <BehaviorTree ID="Open Second Gripper" _description="Open the second gripper">
+    <Control ID="Sequence" name="root">
+      <Action
+        ID="MoveGripperAction"
+        gripper_command_action_name="/second_robotiq_gripper_controller/gripper_cmd"
+        position="0.05"
+      />
+    </Control>
+  </BehaviorTree>
+  <TreeNodesModel>
+    <SubTree ID="Open Second Gripper">
+      <MetadataFields>
+        <Metadata subcategory="Grasping" />
+      </MetadataFields>
+    </SubTree>
+  </TreeNodesModel>
+</root>
