@@ -25,10 +25,11 @@ pub struct FileReport {
 
 /// Checks `files` as one project in `factory` (which has the project's node types, or
 /// gets stubs for those it lacks when `stub_unknown` is set; see
-/// [`Factory::register_stubs`]): each file is registered in the order given, then each of
-/// its trees, and of the files it includes, is built by ID. A file fails when it cannot be
-/// read or one of those trees does not build, for example because it uses a SubTree that
-/// no file of the project defines.
+/// [`Factory::register_stubs`]): each file is registered in the order given (a file whose
+/// structure is wrong is not, as in BehaviorTree.CPP), then each of its trees, and of the
+/// files it includes, is built by ID. A file fails when it cannot be read or registered, or
+/// one of those trees does not build, for example because it uses a SubTree that no file
+/// of the project defines.
 pub fn check_files(
     factory: &mut Factory,
     files: &[PathBuf],
@@ -74,8 +75,16 @@ fn register(
         Ok(docs) => {
             report.warnings = docs.iter().flat_map(|d| d.warnings.clone()).collect();
             for doc in docs {
-                report.trees = factory.register_document(doc);
-                built.extend(report.trees.iter().cloned());
+                match factory.register_document(doc) {
+                    Ok(ids) => {
+                        built.extend(ids.iter().cloned());
+                        report.trees = ids;
+                    }
+                    Err(error) => {
+                        report.error = Some(error);
+                        break;
+                    }
+                }
             }
         }
         Err(error) => report.error = Some(error),

@@ -267,6 +267,91 @@ impl Factory {
         self.instantiate(&set, main)
     }
 
+    /// The registration of the node type of `spec`, with a fitting number of children.
+    fn registration(&self, spec: &NodeSpec) -> Result<&Registration, LoadErrorKind> {
+        let Some(reg) = self.registry.get(&spec.node_type) else {
+            return Err(if UNSUPPORTED_NODES.contains(&spec.node_type.as_str()) {
+                LoadErrorKind::Unsupported(format!(
+                    "BehaviorTree.CPP node `{}` is not provided by this engine",
+                    spec.node_type
+                ))
+            } else {
+                LoadErrorKind::UnknownNodeType(spec.node_type.clone())
+            });
+        };
+        let model = &reg.model;
+        let n = spec.children.len();
+        if n < model.min_children || model.max_children.is_some_and(|max| n > max) {
+            let expected = match (model.min_children, model.max_children) {
+                (0, Some(0)) => "is a leaf and takes no children",
+                (1, Some(1)) => "takes exactly one child",
+                (2, Some(3)) => "takes two or three children",
+                (3, Some(3)) => "takes exactly three children (two cases and the default)",
+                (4, Some(4)) => "takes exactly four children (three cases and the default)",
+                (5, Some(5)) => "takes exactly five children (four cases and the default)",
+                (6, Some(6)) => "takes exactly six children (five cases and the default)",
+                (7, Some(7)) => "takes exactly seven children (six cases and the default)",
+                (_, None) => "takes at least one child",
+                _ => "takes another number of children",
+            };
+            return Err(LoadErrorKind::ChildCount {
+                node: spec.node_type.clone(),
+                expected,
+                found: n,
+            });
+        }
+        Ok(reg)
+    }
+
+    /// Checks the structure of a document's trees as BehaviorTree.CPP does when it
+    /// registers them: every node type is registered and has a fitting number of children,
+    /// a SubTree has no child elements, and no tree or SubTree ID is a node type's name.
+    pub(crate) fn verify(&self, document: &TreeDocument) -> Result<(), LoadError> {
+        let at = |line, column, kind| LoadError {
+            position: document.position(line, column),
+            kind,
+        };
+        for tree in &document.trees {
+            if self.registry.contains_key(&tree.id) {
+                let message = format!(
+                    "the BehaviorTree ID `{}` is the name of a registered node type",
+                    tree.id
+                );
+                return Err(at(
+                    tree.line,
+                    tree.column,
+                    LoadErrorKind::Structure(message),
+                ));
+            }
+            let mut stack = vec![&tree.root];
+            while let Some(spec) = stack.pop() {
+                let problem = if spec.node_type == "SubTree" {
+                    let id = spec.attribute("ID").unwrap_or_default();
+                    if !spec.children.is_empty() {
+                        Some(LoadErrorKind::ChildCount {
+                            node: "SubTree".to_owned(),
+                            expected: "takes no child elements (its child is the tree it names)",
+                            found: spec.children.len(),
+                        })
+                    } else if self.registry.contains_key(id) {
+                        Some(LoadErrorKind::Structure(format!(
+                            "the SubTree ID `{id}` is the name of a registered node type"
+                        )))
+                    } else {
+                        None
+                    }
+                } else {
+                    self.registration(spec).err()
+                };
+                if let Some(kind) = problem {
+                    return Err(at(spec.line, spec.column, kind));
+                }
+                stack.extend(spec.children.iter().rev());
+            }
+        }
+        Ok(())
+    }
+
     /// Instantiates tree `main` with the trees and SubTree models of `set`.
     pub(crate) fn instantiate(
         &self,
@@ -455,41 +540,11 @@ impl Builder<'_> {
         spec: &NodeSpec,
         scope: usize,
     ) -> Result<(NodeKind, Box<dyn TreeNode>), LoadError> {
-        let Some(reg) = self.factory.registry.get(&spec.node_type) else {
-            let kind = if UNSUPPORTED_NODES.contains(&spec.node_type.as_str()) {
-                LoadErrorKind::Unsupported(format!(
-                    "BehaviorTree.CPP node `{}` is not provided by this engine",
-                    spec.node_type
-                ))
-            } else {
-                LoadErrorKind::UnknownNodeType(spec.node_type.clone())
-            };
-            return Err(self.err(spec, kind));
+        let reg = match self.factory.registration(spec) {
+            Ok(reg) => reg,
+            Err(kind) => return Err(self.err(spec, kind)),
         };
         let model = &reg.model;
-        let n = spec.children.len();
-        if n < model.min_children || model.max_children.is_some_and(|max| n > max) {
-            let expected = match (model.min_children, model.max_children) {
-                (0, Some(0)) => "is a leaf and takes no children",
-                (1, Some(1)) => "takes exactly one child",
-                (2, Some(3)) => "takes two or three children",
-                (3, Some(3)) => "takes exactly three children (two cases and the default)",
-                (4, Some(4)) => "takes exactly four children (three cases and the default)",
-                (5, Some(5)) => "takes exactly five children (four cases and the default)",
-                (6, Some(6)) => "takes exactly six children (five cases and the default)",
-                (7, Some(7)) => "takes exactly seven children (six cases and the default)",
-                (_, None) => "takes at least one child",
-                _ => "takes another number of children",
-            };
-            return Err(self.err(
-                spec,
-                LoadErrorKind::ChildCount {
-                    node: spec.node_type.clone(),
-                    expected,
-                    found: n,
-                },
-            ));
-        }
         for (key, _) in &spec.attributes {
             if is_port_name(key) && !model.ports.iter().any(|p| &p.name == key) {
                 return Err(self.err(

@@ -117,7 +117,8 @@ fn includes_of(
 impl Factory {
     /// Registers the trees of BehaviorTree.CPP v4 XML text, and of the files it includes
     /// (relative to the current directory), for [`Factory::build_tree`]; `source` names
-    /// the text in errors. Returns the IDs of the trees the text itself defines.
+    /// the text in errors. Returns the IDs of the trees the text itself defines. The node
+    /// types the trees use must be registered first (see [`Factory::register_document`]).
     pub fn register_behavior_tree_from_text(
         &mut self,
         xml: &str,
@@ -125,7 +126,7 @@ impl Factory {
     ) -> Result<Vec<String>, LoadError> {
         let document = crate::xml::parse_document(xml, source)?;
         let docs = with_includes(document, Path::new("."))?;
-        Ok(self.register_documents(docs))
+        self.register_documents(docs)
     }
 
     /// Registers the trees of a BehaviorTree.CPP v4 XML file and of the files it includes
@@ -135,7 +136,7 @@ impl Factory {
         path: &Path,
     ) -> Result<Vec<String>, LoadError> {
         let docs = read_with_includes(path)?;
-        Ok(self.register_documents(docs))
+        self.register_documents(docs)
     }
 
     /// Registers every `*.xml` file of folder `dir` (not its subfolders), in the order of
@@ -161,16 +162,22 @@ impl Factory {
     }
 
     /// Registers the trees of a document (its includes are not read); returns their IDs.
-    pub fn register_document(&mut self, document: TreeDocument) -> Vec<String> {
+    /// As in BehaviorTree.CPP, the node types must be registered first: a tree that uses
+    /// an unknown node type, or one with a wrong number of children, is an error, and then
+    /// none of the document's trees is registered.
+    pub fn register_document(&mut self, document: TreeDocument) -> Result<Vec<String>, LoadError> {
         self.register_documents(vec![document])
     }
 
     /// Registers documents in order (an ID registered again is replaced, as in
-    /// BehaviorTree.CPP); an unnamed tree is named `BehaviorTree_N`, N counting the unnamed
-    /// trees registered so far. Returns the IDs of the last document's trees.
-    fn register_documents(&mut self, docs: Vec<TreeDocument>) -> Vec<String> {
+    /// BehaviorTree.CPP), each after checking its structure (see
+    /// [`Factory::register_document`]); an unnamed tree is named `BehaviorTree_N`, N
+    /// counting the unnamed trees registered so far. Returns the IDs of the last
+    /// document's trees; on an error, the documents before the wrong one stay registered.
+    fn register_documents(&mut self, docs: Vec<TreeDocument>) -> Result<Vec<String>, LoadError> {
         let mut ids = Vec::new();
         for mut doc in docs {
+            self.verify(&doc)?;
             for tree in doc.trees.iter_mut().filter(|t| t.id.is_empty()) {
                 tree.id = format!("BehaviorTree_{}", self.unnamed_trees);
                 self.unnamed_trees += 1;
@@ -178,7 +185,7 @@ impl Factory {
             ids = doc.trees.iter().map(|t| t.id.clone()).collect();
             self.documents.push(doc);
         }
-        ids
+        Ok(ids)
     }
 
     /// The IDs of the registered trees, sorted.

@@ -51,7 +51,7 @@ fn subtree_models_give_defaults_and_require_ports_without_one() {
     assert_eq!(doc.models[0].ports[0].default.as_deref(), Some("2"));
     assert_eq!(doc.models[0].ports[0].description, "cycles");
     let mut factory = Factory::new();
-    factory.register_document(doc);
+    factory.register_document(doc).unwrap();
     let mut built = factory.build_tree("Main").unwrap();
     assert_eq!(built.tick_once().unwrap(), Status::Success);
     assert_eq!(built.blackboard().get::<String>("result").unwrap(), "done");
@@ -166,18 +166,25 @@ fn projects_of_several_files_build_by_id_and_name_the_defining_file() {
         ],
     );
     let mut factory = Factory::new();
-    let ids = factory.register_behavior_trees_from_dir(&dir).unwrap();
-    assert_eq!(ids, ["Main", "Pick", "Bad"]);
-    assert_eq!(factory.registered_trees(), ["Bad", "Main", "Pick"]);
-    assert!(factory.build_tree("Pick").is_ok());
-    let err = factory.build_tree("Main").unwrap_err();
+    let err = factory.register_behavior_trees_from_dir(&dir).unwrap_err();
     assert_eq!(err.kind, LoadErrorKind::UnknownNodeType("Fly".into()));
     assert!(err.position.source.ends_with("c_bad.xml"), "{err}");
     assert_eq!(err.position.line, 2, "{err}");
+    // The files before the wrong one stay registered, as in BehaviorTree.CPP.
+    assert_eq!(factory.registered_trees(), ["Main", "Pick"]);
+    assert!(factory.build_tree("Pick").is_ok());
+    let err = factory.build_tree("Main").unwrap_err();
+    assert_eq!(err.kind, LoadErrorKind::UnknownSubtree("Bad".into()));
+    assert!(err.position.source.ends_with("a_main.xml"), "{err}");
     assert!(matches!(
         factory.build_tree("Nope").unwrap_err().kind,
         LoadErrorKind::UnknownSubtree(_)
     ));
+    let mut other = Factory::new();
+    let ids = other
+        .register_behavior_tree_from_file(&dir.join("b_pick.xml"))
+        .unwrap();
+    assert_eq!(ids, ["Pick"]);
 }
 
 #[test]

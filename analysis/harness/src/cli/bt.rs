@@ -1,4 +1,5 @@
-//! `harness bt ...`: behavior-tree tools (reference traces, tick benchmark, DOT export).
+//! `harness bt ...`: behavior-tree tools (reference traces, tick benchmark, DOT export,
+//! checking a project's trees offline, node models for Groot2).
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -7,6 +8,7 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Context, bail};
 use clap::{Args, Subcommand};
+use classical_bt::check::check_files;
 use classical_bt::scripted::{
     ScriptLog, duplicate_scripted_name, entries_suffix, register_scripted_leaves, trace_line,
     traced_entries,
@@ -24,6 +26,36 @@ pub enum BtCommand {
     Bench(BenchArgs),
     /// Prints the tree as Graphviz DOT.
     Dot(DotArgs),
+    /// Loads and builds a project's trees offline: every file is registered in one
+    /// factory, then every tree each file defines is built; prints per file whether it
+    /// loaded and built, with each problem at file:line:column, and exits non-zero when a
+    /// file fails.
+    Check(CheckArgs),
+    /// Prints the `<TreeNodesModel>` (for Groot2) of the scripted test leaves and of a stub
+    /// for every other node type the given files use.
+    Model(ModelArgs),
+}
+
+/// Arguments of `bt check`.
+#[derive(Debug, Args)]
+pub struct CheckArgs {
+    /// The tree files of the project (BehaviorTree.CPP v4 XML), registered in this order; a
+    /// folder stands for its `*.xml` files, sorted.
+    #[arg(required = true)]
+    pub files: Vec<PathBuf>,
+    /// Stubs every node type the factory (built-in nodes and the scripted test leaves)
+    /// lacks, from the files' `<TreeNodesModel>`, or from its uses when no model describes
+    /// it.
+    #[arg(long)]
+    pub stub_unknown: bool,
+}
+
+/// Arguments of `bt model`.
+#[derive(Debug, Args)]
+pub struct ModelArgs {
+    /// Tree files whose other node types get a stub model (from their `<TreeNodesModel>`,
+    /// or from their uses).
+    pub files: Vec<PathBuf>,
 }
 
 /// Arguments of `bt trace`.
@@ -72,16 +104,97 @@ pub fn run(command: BtCommand) -> anyhow::Result<ExitCode> {
             print!("{}", xml::to_dot(&load(&factory, &args.tree)?));
             Ok(ExitCode::SUCCESS)
         }
+        BtCommand::Check(args) => check(&args),
+        BtCommand::Model(args) => model(&args),
     }
 }
 
-fn trace(args: &TraceArgs) -> anyhow::Result<ExitCode> {
-    if !(args.dt.is_finite() && args.dt >= 0.0) {
-        bail!(
-            "--dt must be a non-negative number of seconds, got {}",
-            args.dt
-        );
+/// The files, with each folder replaced by its `*.xml` files in name order.
+fn expand(paths: &[PathBuf]) -> anyhow::Result<Vec<PathBuf>> {
+    let mut files = Vec::new();
+    for path in paths {
+        if !path.is_dir() {
+            files.push(path.clone());
+            continue;
+        }
+        let mut found = Vec::new();
+        for entry in
+            std::fs::read_dir(path).with_context(|| format!("reading {}", path.display()))?
+        {
+            let file = entry
+                .with_context(|| format!("reading {}", path.display()))?
+                .path();
+            if file.extension().is_some_and(|e| e == "xml") && file.is_file() {
+                found.push(file);
+            }
+        }
+        found.sort();
+        files.extend(found);
     }
+    Ok(files)
+}
+
+fn check(args: &CheckArgs) -> anyhow::Result<ExitCode> {
+    let files = expand(&args.files)?;
+    let mut factory = Factory::new();
+    register_scripted_leaves(&mut factory, &ScriptLog::default());
+    let reports = check_files(&mut factory, &files, args.stub_unknown);
+    let mut failed = 0;
+    for report in &reports {
+        for warning in &report.warnings {
+            println!("{warning}");
+        }
+        match &report.error {
+            None => println!(
+                "ok {} ({} trees: {})",
+                report.file.display(),
+                report.trees.len(),
+                report.trees.join(", ")
+            ),
+            Some(error) => {
+                failed += 1;
+                println!("FAILED {error}");
+            }
+        }
+    }
+    println!(
+        "{} of {} files loaded and built",
+        reports.len() - failed,
+        reports.len()
+    );
+    Ok(if failed == 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    })
+}
+
+fn model(args: &ModelArgs) -> anyhow::Result<ExitCode> {
+    let mut factory = Factory::new();
+    register_scripted_leaves(&mut factory, &ScriptLog::default());
+    let mut docs = Vec::new();
+    for file in expand(&args.files)? {
+        let text = std::fs::read_to_string(&file)
+            .with_context(|| format!("cannot read {}", file.display()))?;
+        docs.push(xml::parse_document(&text, &file.display().to_string())?);
+    }
+    factory.register_stubs(&docs);
+    print!("{}", factory.tree_nodes_model());
+    Ok(ExitCode::SUCCESS)
+}
+
+fn trace(args: &TraceArgs) -> anyhow::Result<ExitCode> {
+    // The virtual clock must reach dt * ticks without overflowing a Duration.
+    let dt = Duration::try_from_secs_f64(args.dt)
+        .ok()
+        .filter(|_| Duration::try_from_secs_f64(args.dt * args.ticks as f64).is_ok())
+        .with_context(|| {
+            format!(
+                "--dt must be a non-negative number of seconds small enough that {} ticks \
+                 of it fit in a duration (about 5.8e11 years), got {}",
+                args.ticks, args.dt
+            )
+        })?;
     let clock = ManualClock::new();
     let log = ScriptLog::default();
     let mut factory = Factory::new();
@@ -89,7 +202,7 @@ fn trace(args: &TraceArgs) -> anyhow::Result<ExitCode> {
     register_scripted_leaves(&mut factory, &log);
     let xml = std::fs::read_to_string(&args.tree)
         .with_context(|| format!("cannot read {}", args.tree.display()))?;
-    let mut tree = factory.build_from_xml(&xml, &args.tree.display().to_string())?;
+    let mut tree = factory.build_from_file(&args.tree)?;
     let keys = traced_entries(&xml);
     if let Some(name) = duplicate_scripted_name(&tree) {
         bail!(
@@ -104,7 +217,7 @@ fn trace(args: &TraceArgs) -> anyhow::Result<ExitCode> {
             .with_context(|| format!("{}: tick {k}", args.tree.display()))?;
         let entries = entries_suffix(&mut tree, &keys);
         println!("{}{entries}", trace_line(k, &log.borrow(), status));
-        clock.advance(Duration::from_secs_f64(args.dt));
+        clock.advance(dt);
     }
     Ok(ExitCode::SUCCESS)
 }
