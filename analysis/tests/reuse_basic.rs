@@ -43,6 +43,7 @@ fn line_counts_of_the_framework_implementation() {
             domain: 12,
             skills: 6,
             solvers: 5,
+            interface: 0,
         }
     );
     // The type closure adds Registry::unused 3 and Idle's impl 5.
@@ -134,13 +135,14 @@ fn glob_and_method_created_components_of_the_topic_approach() {
             domain: 12,
             skills: 6,
             solvers: 5,
+            interface: 0,
         }
     );
     assert_eq!(ros.type_closure.framework, 26);
     let freq: Vec<(&str, u32, usize)> = ros
         .components
         .iter()
-        .map(|c| (c.name.as_str(), c.frequency, c.lines))
+        .map(|c| (c.name.as_str(), c.frequency, c.module_lines))
         .collect();
     assert_eq!(freq, [("Topic", 2, 8), ("Node", 1, 15)]);
 }
@@ -152,7 +154,7 @@ fn component_frequencies_count_instances_in_code_and_xml() {
     let freq: Vec<(&str, u32, usize)> = bt
         .components
         .iter()
-        .map(|c| (c.name.as_str(), c.frequency, c.lines))
+        .map(|c| (c.name.as_str(), c.frequency, c.module_lines))
         .collect();
     assert_eq!(
         freq,
@@ -328,14 +330,20 @@ fn nodes_built_by_name_and_by_builder_functions() {
     let freq: Vec<(&str, u32, usize)> = a
         .components
         .iter()
-        .map(|c| (c.name.as_str(), c.frequency, c.lines))
+        .map(|c| (c.name.as_str(), c.frequency, c.module_lines))
         .collect();
     assert_eq!(
         freq,
         [("Sequence", 2, 6), ("Dynamic", 1, 6), ("Group", 0, 1)]
     );
     // C counts the components the implementation uses: Group's reached line is not in it
-    assert_eq!((a.component_lines.table1, a.component_lines.all), (0, 12));
+    assert_eq!(
+        (
+            a.component_lines.table1_module,
+            a.component_lines.all_module
+        ),
+        (0, 12)
+    );
 }
 
 #[test]
@@ -475,7 +483,10 @@ fn the_component_rule_counts_the_named_components_own_lines() {
         let l = &i.lines;
         (
             (l.framework, l.glue, l.domain),
-            (i.component_lines.table1, i.component_lines.all),
+            (
+                i.component_lines.table1_module,
+                i.component_lines.all_module,
+            ),
             i.xml_reader_lines,
         )
     };
@@ -500,8 +511,7 @@ fn the_component_rule_counts_the_named_components_own_lines() {
     // the invocation's line). C: Publisher 3.
     assert_eq!(figures("topics"), ((31, 5, 3), (3, 3), 0));
     let structural = report.implementation("t", "structural").unwrap();
-    assert_eq!(structural.ratios.component, Some(1.0 / 20.0));
-    assert_eq!(structural.ratios.component_all, Some(4.0 / 23.0));
+    assert_eq!(structural.ratios.component_module, Some(1.0 / 20.0));
     assert_eq!(structural.ratios.headline, Some(33.0 / 52.0));
     assert_eq!(
         structural.ratios.headline_without_xml_reader,
@@ -545,6 +555,42 @@ fn the_component_rule_counts_the_named_components_own_lines() {
 }
 
 #[test]
+fn the_marginal_rule_counts_what_the_instances_bring() {
+    let report = rules();
+    let marginal = |approach: &str| {
+        let i = report.implementation("t", approach).unwrap();
+        let each: Vec<(String, usize)> = i
+            .components
+            .iter()
+            .map(|c| (c.name.clone(), c.lines))
+            .collect();
+        (each, (i.component_lines.table1, i.component_lines.all))
+    };
+    let named = |v: &[(&str, usize)]| -> Vec<(String, usize)> {
+        v.iter().map(|&(n, l)| (n.to_string(), l)).collect()
+    };
+    // classic: without `Spec::new("Sequence")`, Sequence 3; without `Spec::new("Check")`,
+    // SimpleAction 3 and the closure's helper_used 3. Without both, also Spec::new 5 and
+    // its impl shell 2, which no other call reaches: 3 + 6 + 7 = 16.
+    assert_eq!(
+        marginal("classic"),
+        (named(&[("Sequence", 3), ("Actions", 6)]), (3, 16))
+    );
+    // structural: the <Exec> element carries the tree's only `_skipIf`, so without it no
+    // tree runs a script: Structure 1 and the script engine's eval 3 and conditioned 3
+    assert_eq!(
+        marginal("structural"),
+        (named(&[("Structure", 7), ("Sequence", 3)]), (7, 10))
+    );
+    // topics: without the call of advertise, advertise 5 + shell 2 and the Publisher 3 it
+    // returns, which the module rule's Publisher alone (3) leaves out
+    assert_eq!(marginal("topics"), (named(&[("Topic", 10)]), (10, 10)));
+    let structural = report.implementation("t", "structural").unwrap();
+    assert_eq!(structural.ratios.component, Some(7.0 / 26.0));
+    assert_eq!(structural.ratios.component_all, Some(10.0 / 29.0));
+}
+
+#[test]
 fn every_rule_orders_the_approaches_and_disagreements_are_explained() {
     let report = rules();
     let task = &report.tasks[0];
@@ -555,9 +601,11 @@ fn every_rule_orders_the_approaches_and_disagreements_are_explained() {
             .unwrap()
             .text()
     };
-    // component 3/14, 1/20, 3/11; all components 6/17, 4/23, 3/11
-    assert_eq!(order("component"), "topics > classic > structural");
+    // component 3/14, 7/26, 10/18; all components 16/27, 10/29, 10/18; by the module
+    // rule 3/14, 1/20, 3/11
+    assert_eq!(order("component"), "topics > structural > classic");
     assert_eq!(order("component_all"), "classic > topics > structural");
+    assert_eq!(order("component_module"), "topics > classic > structural");
     // 34/45, 33/52, 31/39
     assert_eq!(order("headline"), "topics > classic > structural");
     // type closure: classic 57/68 (all of Factory's and Spec's impls, Sequence's and
@@ -570,25 +618,28 @@ fn every_rule_orders_the_approaches_and_disagreements_are_explained() {
     // own); reference share 9/12, 4/7, 3/6
     assert_eq!(order("reuse_level"), "classic > structural > topics");
     assert_eq!(order("reference_share"), "classic > structural > topics");
+    // the tie rule: 31/39 and 34/45 are within 10% of each other, 33/52 is not
+    let ties = |rule: &str| -> String {
+        task.orderings
+            .iter()
+            .find(|o| o.rule == rule)
+            .unwrap()
+            .ties_text()
+    };
+    assert_eq!(ties("headline"), "topics ~ classic > structural");
+    assert_eq!(ties("component"), "topics > structural > classic");
+    // every other rule orders the three otherwise under the tie rule
     let rules: Vec<&str> = task
         .disagreements
         .iter()
         .map(|d| d.split('`').nth(1).unwrap())
         .collect();
-    assert_eq!(
-        rules,
-        [
-            "component_all",
-            "headline_type_closure",
-            "reuse_level",
-            "reference_share"
-        ]
-    );
+    assert_eq!(rules.len(), 10, "{rules:?}");
     assert!(
         task.disagreements[0].starts_with(
-            "`component_all` orders classic > topics > structural where Table 1 orders \
-             topics > classic > structural: classic above topics (6/17 against 3/11; under \
-             Table 1 3/14 against 3/11); C also counts"
+            "`component_all` orders classic ~ topics > structural where Table 1 orders \
+             topics > structural > classic: classic above structural (16/27 against 10/29; \
+             under Table 1 3/14 against 7/26); C also counts"
         ),
         "{}",
         task.disagreements[0]

@@ -8,18 +8,22 @@
 use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 use std::path::{Component as PathComponent, Path, PathBuf};
 
+use super::clones::{self, CodeLines};
 use super::config::{Approach, Config, Implementation, Task};
 use super::diagnostics::{self, Diagnostic, Kind};
 use super::model::{Def, FileId, ImplId, ItemId, ItemKind, ModId, Program, RefKind, Table};
 use super::ordering;
 use super::parse::Loader;
-use super::reach::{Builders, Category, Granularity, Reached, Ref, Resolution, Run, Target};
+use super::reach::{
+    Builders, Category, Granularity, Reached, Ref, Removed, Resolution, Run, Target,
+};
 use super::report::{
     ClosureLines, ComponentLines, ComponentReport, FrakesTerry, ImplementationReport, Lines,
-    NewCode, Ratios, ReachedItems, Report, SCHEMA_VERSION, TaskReport, ratio,
+    NewCode, Ratios, ReachedItems, Report, SCHEMA_VERSION, TaskReport, TokenCounts, ratio,
 };
 use super::resolve::Resolver;
 use super::rustfmt;
+use super::tokens::{self, Token};
 use super::xml;
 
 /// Stack size of the analysis thread: the parser and visitors recurse once per nesting
@@ -91,6 +95,21 @@ fn analyze_here(config: &Config) -> Report {
     let resolver = Resolver::new(&program);
     let resolution = Resolution::new(&resolver);
     let config_text = std::fs::read_to_string(&config.file).unwrap_or_default();
+    let mut tokens = HashMap::new();
+    for task in &config.tasks {
+        let files = task
+            .implementations
+            .iter()
+            .flat_map(|i| &i.files)
+            .chain(std::iter::once(&task.domain));
+        for f in files {
+            if let Some(file) = program.file_by_display(&normalize(f))
+                && let Some(found) = tokens::rust(program.files[file].lines.text())
+            {
+                tokens.insert(file, found);
+            }
+        }
+    }
     let analysis = Analysis {
         config,
         config_text: &config_text,
@@ -98,12 +117,20 @@ fn analyze_here(config: &Config) -> Report {
         resolver: &resolver,
         resolution: &resolution,
         implicit: &implicit,
+        interface_macros: HashSet::new(),
+        tokens,
+    };
+    let interface_macros = analysis.resolve_interface_macros(&mut diagnostics);
+    let analysis = Analysis {
+        interface_macros,
+        ..analysis
     };
     let components = analysis.resolve_components(&mut diagnostics);
     let gates = analysis.resolve_gates(&mut diagnostics);
     let node_traits = analysis.resolve_node_traits(&mut diagnostics);
     let mut measured_files: BTreeSet<FileId> = BTreeSet::new();
     let mut tasks = Vec::new();
+    let mut copies = Vec::new();
     for task in &config.tasks {
         let mut implementations = Vec::new();
         let mut domain_usage: Vec<(String, BTreeSet<ItemId>)> = Vec::new();
@@ -111,7 +138,7 @@ fn analyze_here(config: &Config) -> Report {
             let approach = config
                 .approach(implementation.approach.get_ref())
                 .expect("validated by Config::parse");
-            let (report, used_domain) = analysis.implementation(
+            let (report, used_domain, code) = analysis.implementation(
                 task,
                 implementation,
                 approach,
@@ -122,6 +149,12 @@ fn analyze_here(config: &Config) -> Report {
                 &mut measured_files,
             );
             domain_usage.push((implementation_label(implementation), used_domain));
+            copies.push(clones::Subject {
+                approach: report.approach.clone(),
+                task: task.id.clone(),
+                files: code,
+                glue_tokens: report.tokens.glue,
+            });
             implementations.push(report);
         }
         analysis.domain_fairness(task, &domain_usage, &mut diagnostics);
@@ -133,6 +166,14 @@ fn analyze_here(config: &Config) -> Report {
             disagreements: ordering::disagreements(&implementations),
             implementations,
         });
+    }
+    let found = clones::clones(&copies);
+    for (report, found) in tasks
+        .iter_mut()
+        .flat_map(|t: &mut TaskReport| &mut t.implementations)
+        .zip(found)
+    {
+        report.clones = found;
     }
     for &file in &measured_files {
         let f = &program.files[file];
@@ -221,6 +262,7 @@ type ResolvedApproach = (Vec<ResolvedComponent>, Builders);
 
 /// One implementation under analysis: its task and approach, the category of every module,
 /// and its own and its domain file's items.
+#[derive(Clone)]
 struct Subject<'s> {
     task: &'s Task,
     implementation: &'s Implementation,
@@ -229,6 +271,9 @@ struct Subject<'s> {
     glue_items: Vec<ItemId>,
     domain_items: Vec<ItemId>,
     glue_impls: Vec<ImplId>,
+    /// Its interface definitions (I): invocations of an interface macro in its files and
+    /// the types of its files they name, directly or through other such types.
+    interface_items: Vec<ItemId>,
     /// Items never entered (the listed items of every gate its trees do not open).
     gated: HashSet<ItemId>,
 }
@@ -244,9 +289,35 @@ impl Subject<'_> {
 struct Trees {
     /// Code lines.
     lines: usize,
+    /// Tokens: elements and attributes.
+    tokens: usize,
     /// Elements per name.
     counts: BTreeMap<String, u32>,
-    /// Node types its elements instantiate.
+    /// Every element, in document order.
+    elements: Vec<TreeElement>,
+    /// The string literals of the implementation's and its domain file's code: the node
+    /// ids its code uses.
+    literals: HashSet<String>,
+}
+
+/// One element of an implementation's tree XML.
+#[derive(Debug)]
+struct TreeElement {
+    /// The node type name.
+    name: String,
+    /// The node type it instantiates, if a configured one.
+    instantiates: Option<ItemId>,
+    /// Whether it is a script element (`script_elements`).
+    script: bool,
+    /// Whether it has a condition attribute (`script_attributes`).
+    condition: bool,
+}
+
+/// What the trees open once some node ids are left out (none for the measurement itself,
+/// a component's for its marginal run).
+#[derive(Debug, Default)]
+struct Opened {
+    /// Node types the elements instantiate.
     instantiated: Vec<ItemId>,
     /// The node ids the implementation uses: element names and its code's string literals.
     used_ids: HashSet<String>,
@@ -258,10 +329,42 @@ struct Trees {
     condition_attributes: bool,
 }
 
-impl Trees {
+impl Opened {
     /// Whether the trees run a script at all: in a script node or a condition attribute.
     fn runs_script(&self) -> bool {
         self.script_nodes || self.condition_attributes
+    }
+}
+
+impl Trees {
+    /// What the trees and the code's literals open without the ids in `left_out`.
+    fn opened(
+        &self,
+        options: &super::config::AnalysisOptions,
+        left_out: &HashSet<String>,
+    ) -> Opened {
+        let mut out = Opened::default();
+        for e in self.elements.iter().filter(|e| !left_out.contains(&e.name)) {
+            out.used_ids.insert(e.name.clone());
+            out.script_nodes |= e.script;
+            out.condition_attributes |= e.condition;
+            out.instantiated.extend(e.instantiates);
+        }
+        out.used_ids.extend(
+            self.literals
+                .iter()
+                .filter(|l| !left_out.contains(*l))
+                .cloned(),
+        );
+        // the code route: a script element or attribute named by a literal of the code
+        let named = |names: &[String]| names.iter().any(|name| out.used_ids.contains(name));
+        let (nodes, conditions) = (
+            named(&options.script_elements),
+            named(&options.script_attributes),
+        );
+        out.script_nodes |= nodes;
+        out.condition_attributes |= conditions;
+        out
     }
 }
 
@@ -279,7 +382,7 @@ impl Gates {
     fn with_paths<'g>(
         &'g self,
         config: &'g Config,
-        trees: &Trees,
+        trees: &Opened,
     ) -> [(&'g [ItemId], &'g [String], bool); 2] {
         let options = &config.analysis;
         [
@@ -315,6 +418,40 @@ struct Roots {
     instantiated: Vec<ItemId>,
     /// The node ids the implementation uses.
     used_ids: HashSet<String>,
+    /// The references and impl blocks left out (a marginal run's).
+    removed: Removed,
+}
+
+/// The instances of one or more components in an implementation: the roots the marginal
+/// rule removes. They are exactly what the reuse frequency counts.
+#[derive(Debug, Default, Clone)]
+struct Instances {
+    /// The references that create an instance and the impl blocks that are one.
+    removed: Removed,
+    /// The node ids whose elements (and string literals) are instances.
+    ids: HashSet<String>,
+    /// How many instances.
+    frequency: u32,
+}
+
+impl Instances {
+    fn extend(&mut self, other: &Instances) {
+        self.removed.extend(&other.removed);
+        self.ids.extend(other.ids.iter().cloned());
+        self.frequency += other.frequency;
+    }
+}
+
+/// One reachability run at function granularity with everything it started from.
+struct Measured<'s> {
+    /// The implementation with the gates its trees leave closed.
+    subject: Subject<'s>,
+    /// Its roots.
+    roots: Roots,
+    /// What its registrations did.
+    registered: Registered,
+    /// What it reached.
+    fine: Reached,
 }
 
 /// Which code measured code may enter: everything but other approaches' frameworks and
@@ -339,6 +476,10 @@ struct Analysis<'a> {
     resolver: &'a Resolver<'a>,
     resolution: &'a Resolution,
     implicit: &'a HashSet<String>,
+    /// The configured interface macros, resolved.
+    interface_macros: HashSet<ItemId>,
+    /// The tokens of every configured implementation and domain file.
+    tokens: HashMap<FileId, Vec<Token>>,
 }
 
 impl Analysis<'_> {
@@ -534,6 +675,21 @@ impl Analysis<'_> {
         out
     }
 
+    /// The configured interface macros, resolved.
+    fn resolve_interface_macros(&self, diagnostics: &mut Vec<Diagnostic>) -> HashSet<ItemId> {
+        let mut out = HashSet::new();
+        for path in &self.config.analysis.interface_macros {
+            match self.item("interface macro", path, diagnostics) {
+                Some(Def::Item(m)) if self.program.items[m].kind == ItemKind::Macro => {
+                    out.insert(m);
+                }
+                Some(_) => self.missing("interface macro (a macro_rules! item)", path, diagnostics),
+                None => {}
+            }
+        }
+        out
+    }
+
     /// Whether `module` is `ancestor` or inside it.
     fn module_under(&self, mut module: ModId, ancestor: ModId) -> bool {
         loop {
@@ -649,73 +805,93 @@ impl Analysis<'_> {
         node_traits: &HashSet<ItemId>,
         diagnostics: &mut Vec<Diagnostic>,
         measured: &mut BTreeSet<FileId>,
-    ) -> (ImplementationReport, BTreeSet<ItemId>) {
+    ) -> (ImplementationReport, BTreeSet<ItemId>, Vec<CodeLines>) {
         let (components, builders) = resolved;
-        let mut subject = self.subject(task, implementation, approach);
-        let trees = self.read_trees(&subject, builders, diagnostics);
-        for (items, paths, open) in gates.with_paths(self.config, &trees) {
-            if !open {
-                self.close_gate(&mut subject, items, paths);
-            }
-        }
-        let registered = self.registrations(&subject, builders, &trees, diagnostics);
-        let mut roots = Roots {
-            items: subject
-                .glue_items
-                .iter()
-                .chain(&subject.domain_items)
-                .copied()
-                .collect(),
-            instantiated: trees.instantiated.clone(),
-            used_ids: trees.used_ids.clone(),
-        };
-        roots.instantiated.extend(&registered.instantiated);
-        for (items, _, open) in gates.with_paths(self.config, &trees) {
-            if open {
-                roots.items.extend(items);
-            }
-        }
-        let fine = self.reach_measured(&subject, builders, &roots, Granularity::Function);
-        let coarse = self.reach_measured(&subject, builders, &roots, Granularity::TypeClosure);
-        let lines = self.lines(&subject, &fine, trees.lines);
+        let base = self.subject(task, implementation, approach);
+        let trees = self.read_trees(&base, builders, diagnostics);
+        self.note_unnamed_registrations(&base, builders, diagnostics);
+        let full = self.measure(&base, builders, gates, &trees, &Instances::default());
+        let Measured {
+            subject,
+            roots,
+            registered,
+            fine,
+        } = &full;
+        let coarse = self.reach_measured(subject, builders, roots, Granularity::TypeClosure);
+        let lines = self.lines(subject, fine, trees.lines);
+        let (token_counts, code) = self.tokens(subject, trees.tokens);
         let type_closure = ClosureLines {
             framework: self.category_lines(&coarse, &subject.categories, Category::Framework),
             skills: self.category_lines(&coarse, &subject.categories, Category::Skill),
             solvers: self.category_lines(&coarse, &subject.categories, Category::Solver),
         };
-        self.mark_measured(&subject, &fine, measured);
-        self.diagnose_unresolved(&fine, diagnostics);
-        self.diagnose_opaque_macros(&fine, diagnostics);
-        self.diagnose_references(&subject, diagnostics);
-        let frakes_terry = self.frakes_terry(&subject, &fine);
+        self.mark_measured(subject, fine, measured);
+        self.diagnose_unresolved(fine, diagnostics);
+        self.diagnose_opaque_macros(fine, diagnostics);
+        self.diagnose_references(subject, diagnostics);
+        let frakes_terry = self.frakes_terry(subject, fine);
+        // Step 7: each component's instances, and its marginal lines: F less what the
+        // implementation reaches without them
+        let instances: Vec<Instances> = components
+            .iter()
+            .map(|c| self.instances(subject, c, builders, &trees, registered))
+            .collect();
+        // the marginal lines of a set of components (by index), each set measured once
+        let cache: std::cell::RefCell<HashMap<Vec<usize>, usize>> = Default::default();
+        let marginal = |set: Vec<usize>| -> usize {
+            let mut without = Instances::default();
+            for &k in &set {
+                without.extend(&instances[k]);
+            }
+            if without.frequency == 0 {
+                return 0;
+            }
+            if let Some(&known) = cache.borrow().get(&set) {
+                return known;
+            }
+            let rest = self.measure(&base, builders, gates, &trees, &without);
+            let rest =
+                self.category_lines(&rest.fine, &rest.subject.categories, Category::Framework);
+            let lines = lines.framework.saturating_sub(rest);
+            cache.borrow_mut().insert(set, lines);
+            lines
+        };
         let component_reports: Vec<ComponentReport> = components
             .iter()
-            .map(|c| ComponentReport {
+            .enumerate()
+            .map(|(k, c)| ComponentReport {
                 name: c.name.clone(),
-                frequency: self.frequency(&subject, c, builders, &trees, &registered),
-                lines: self.component_lines(&subject, &fine, &[c]),
+                frequency: instances[k].frequency,
+                lines: marginal(vec![k]),
+                module_lines: self.component_lines(subject, fine, &[c]),
             })
             .collect();
-        // C: the components the implementation uses, that is creates an instance of
-        let used: Vec<&ResolvedComponent> = components
-            .iter()
-            .zip(&component_reports)
-            .filter(|(_, r)| r.frequency > 0)
-            .map(|(c, _)| c)
-            .collect();
-        let table1: Vec<&ResolvedComponent> = used.iter().copied().filter(|c| c.table1).collect();
-        let all = used;
-        let component_lines = ComponentLines {
-            table1: self.component_lines(&subject, &fine, &table1),
-            all: self.component_lines(&subject, &fine, &all),
+        // a set's marginal lines: without the instances of every component of the set; its
+        // module lines: of the components the implementation uses (creates an instance of)
+        let set = |table1_only: bool| -> (usize, usize) {
+            let used: Vec<usize> = (0..components.len())
+                .filter(|&k| instances[k].frequency > 0 && (components[k].table1 || !table1_only))
+                .collect();
+            let own: Vec<&ResolvedComponent> = used.iter().map(|&k| &components[k]).collect();
+            let module = self.component_lines(subject, fine, &own);
+            (marginal(used), module)
         };
-        let xml_reader_lines = self.xml_reader_lines(&subject, &fine);
-        let used_domain = self.domain_used_by_glue(&subject, builders, &roots);
+        let ((table1, table1_module), (all, all_module)) = (set(true), set(false));
+        let component_lines = ComponentLines {
+            table1,
+            all,
+            table1_module,
+            all_module,
+        };
+        let xml_reader_lines = self.xml_reader_lines(subject, fine);
+        let used_domain = self.domain_used_by_glue(subject, builders, roots);
         let report = ImplementationReport {
             approach: approach.id.clone(),
             files: implementation.files.iter().map(|f| normalize(f)).collect(),
             trees: implementation.trees.iter().map(|f| normalize(f)).collect(),
             lines,
+            tokens: token_counts,
+            clones: Default::default(),
             type_closure,
             component_lines,
             xml_reader_lines,
@@ -723,13 +899,59 @@ impl Analysis<'_> {
             new_code: NewCode {
                 glue: lines.glue,
                 glue_and_domain: lines.glue + lines.domain,
+                glue_tokens: token_counts.glue,
+                glue_and_domain_tokens: token_counts.glue + token_counts.domain,
             },
             frakes_terry,
             components: component_reports,
-            node_types: self.node_types(&subject, &fine, node_traits),
-            reached: self.reached_paths(&subject, &fine),
+            node_types: self.node_types(subject, fine, node_traits),
+            reached: self.reached_paths(subject, fine),
         };
-        (report, used_domain)
+        (report, used_domain, code)
+    }
+
+    /// Steps 2b to 4: closes the gates the trees leave closed, follows the registrations
+    /// and reaches from the implementation and its domain file at function granularity,
+    /// all without the instances `without` (none for the measurement itself).
+    fn measure<'s>(
+        &self,
+        base: &Subject<'s>,
+        builders: &Builders,
+        gates: &Gates,
+        trees: &Trees,
+        without: &Instances,
+    ) -> Measured<'s> {
+        let mut subject = base.clone();
+        let opened = trees.opened(&self.config.analysis, &without.ids);
+        let mut open_items: Vec<ItemId> = Vec::new();
+        for (items, paths, open) in gates.with_paths(self.config, &opened) {
+            if open {
+                open_items.extend(items);
+            } else {
+                self.close_gate(&mut subject, items, paths);
+            }
+        }
+        let registered = self.registrations(&subject, builders, &opened, &without.removed);
+        let mut roots = Roots {
+            items: subject
+                .glue_items
+                .iter()
+                .chain(&subject.domain_items)
+                .copied()
+                .collect(),
+            instantiated: opened.instantiated,
+            used_ids: opened.used_ids,
+            removed: without.removed.clone(),
+        };
+        roots.instantiated.extend(&registered.instantiated);
+        roots.items.extend(open_items);
+        let fine = self.reach_measured(&subject, builders, &roots, Granularity::Function);
+        Measured {
+            subject,
+            roots,
+            registered,
+            fine,
+        }
     }
 
     /// Step 1: the category of every module for this implementation, and its own items.
@@ -755,6 +977,7 @@ impl Analysis<'_> {
             .ids()
             .filter(|&i| categories[program.impls[i].module] == Category::Glue)
             .collect();
+        let interface_items = self.interface_items(&glue_items);
         Subject {
             task,
             implementation,
@@ -763,13 +986,46 @@ impl Analysis<'_> {
             glue_items,
             domain_items,
             glue_impls,
+            interface_items,
             gated: HashSet::new(),
         }
     }
 
+    /// Step 1b: the interface definitions among the implementation's items: the
+    /// invocations of an interface macro, and the types of the implementation they name,
+    /// directly or through other such types' definitions.
+    fn interface_items(&self, glue_items: &[ItemId]) -> Vec<ItemId> {
+        let glue: HashSet<ItemId> = glue_items.iter().copied().collect();
+        let names_interface_macro = |i: ItemId| {
+            self.program.items[i].kind == ItemKind::MacroCall
+                && self.resolution.items[i].iter().any(|r| {
+                    r.kind == RefKind::Macro
+                        && r.named.is_some_and(|m| self.interface_macros.contains(&m))
+                })
+        };
+        let mut found: BTreeSet<ItemId> = glue_items
+            .iter()
+            .copied()
+            .filter(|&i| names_interface_macro(i))
+            .collect();
+        let mut work: Vec<ItemId> = found.iter().copied().collect();
+        while let Some(i) = work.pop() {
+            for r in &self.resolution.items[i] {
+                if let Some(t) = r.named
+                    && glue.contains(&t)
+                    && self.program.items[t].kind.is_type()
+                    && found.insert(t)
+                {
+                    work.push(t);
+                }
+            }
+        }
+        found.into_iter().collect()
+    }
+
     /// Step 2: the implementation's tree XML: its lines, element counts, the node types its
-    /// elements instantiate, the ids it uses, whether it runs scripts; elements that name
-    /// nothing known are diagnosed.
+    /// elements instantiate, which are script elements or have condition attributes, and
+    /// the string literals of the code; elements that name nothing known are diagnosed.
     fn read_trees(
         &self,
         subject: &Subject<'_>,
@@ -779,10 +1035,9 @@ impl Analysis<'_> {
         let program = self.program;
         let options = &self.config.analysis;
         let mut trees = Trees::default();
-        // ids the code uses: its string literals
         for &i in subject.glue_items.iter().chain(&subject.domain_items) {
             trees
-                .used_ids
+                .literals
                 .extend(program.items[i].literals.iter().cloned());
         }
         let glue_type_names: HashSet<&str> = subject
@@ -793,7 +1048,7 @@ impl Analysis<'_> {
             .collect();
         let registered_ids: HashSet<String> = self
             .registration_refs(subject, builders)
-            .filter_map(|(_, r)| r.literal.clone())
+            .filter_map(|(_, _, r)| r.literal.clone())
             .collect();
         for tree in &subject.implementation.trees {
             let display = normalize(tree);
@@ -806,43 +1061,38 @@ impl Analysis<'_> {
             };
             trees.lines += parsed.code_lines;
             for element in parsed.elements {
+                trees.tokens += 1 + element.attributes.len();
                 *trees.counts.entry(element.name.clone()).or_default() += 1;
-                trees.script_nodes |= options.script_elements.contains(&element.name);
-                trees.condition_attributes |= element
-                    .attributes
-                    .iter()
-                    .any(|a| options.script_attributes.contains(a));
-                trees.used_ids.insert(element.name.clone());
-                if subject.approach.xml_ignore.contains(&element.name) {
-                    continue;
+                let mut kept = TreeElement {
+                    script: options.script_elements.contains(&element.name),
+                    condition: element
+                        .attributes
+                        .iter()
+                        .any(|a| options.script_attributes.contains(a)),
+                    instantiates: None,
+                    name: element.name,
+                };
+                if !subject.approach.xml_ignore.contains(&kept.name) {
+                    if let Some(&t) = builders.spec_nodes.get(&kept.name) {
+                        kept.instantiates = Some(t);
+                    } else if !glue_type_names.contains(kept.name.as_str())
+                        && !registered_ids.contains(&kept.name)
+                    {
+                        diagnostics.push(
+                            Diagnostic::warning(
+                                Kind::UnknownXmlElement,
+                                format!(
+                                    "element `{}` names neither a configured node type of `{}`, a type of the implementation nor an id it registers",
+                                    kept.name, subject.approach.id
+                                ),
+                            )
+                            .at(&display, element.line, element.column),
+                        );
+                    }
                 }
-                if let Some(&t) = builders.spec_nodes.get(&element.name) {
-                    trees.instantiated.push(t);
-                } else if !glue_type_names.contains(element.name.as_str())
-                    && !registered_ids.contains(&element.name)
-                {
-                    diagnostics.push(
-                        Diagnostic::warning(
-                            Kind::UnknownXmlElement,
-                            format!(
-                                "element `{}` names neither a configured node type of `{}`, a type of the implementation nor an id it registers",
-                                element.name, subject.approach.id
-                            ),
-                        )
-                        .at(&display, element.line, element.column),
-                    );
-                }
+                trees.elements.push(kept);
             }
         }
-        // the code route: a script element or attribute named by a literal of the code
-        let options = &self.config.analysis;
-        let named = |names: &[String]| names.iter().any(|name| trees.used_ids.contains(name));
-        let (nodes, conditions) = (
-            named(&options.script_elements),
-            named(&options.script_attributes),
-        );
-        trees.script_nodes |= nodes;
-        trees.condition_attributes |= conditions;
         trees
     }
 
@@ -862,62 +1112,79 @@ impl Analysis<'_> {
     }
 
     /// The references of the implementation and its domain file that call a registration
-    /// function, with the function.
+    /// function, with the item that holds each and the function.
     fn registration_refs<'r>(
         &'r self,
         subject: &'r Subject<'_>,
         builders: &'r Builders,
-    ) -> impl Iterator<Item = (ItemId, &'r Ref)> + 'r {
+    ) -> impl Iterator<Item = (ItemId, ItemId, &'r Ref)> + 'r {
         subject
             .glue_items
             .iter()
             .chain(&subject.domain_items)
-            .flat_map(|&i| &self.resolution.items[i])
-            .filter_map(|r| builders.registration(r).map(|f| (f, r)))
+            .flat_map(|&i| self.resolution.items[i].iter().map(move |r| (i, r)))
+            .filter_map(|(i, r)| builders.registration(r).map(|f| (i, f, r)))
     }
 
     /// Step 3: the node types behind the implementation's registrations, instantiated
     /// where it uses the registered id (or at once for an id that is no literal), and the
-    /// ids each registration function registered.
+    /// ids each registration function registered; the references `removed` leaves out do
+    /// not register.
     fn registrations(
         &self,
         subject: &Subject<'_>,
         builders: &Builders,
-        trees: &Trees,
-        diagnostics: &mut Vec<Diagnostic>,
+        opened: &Opened,
+        removed: &Removed,
     ) -> Registered {
         let mut out = Registered::default();
-        let file = |item: ItemId| &self.program.files[self.program.item_file(item)].display;
         for &i in subject.glue_items.iter().chain(&subject.domain_items) {
-            for r in &self.resolution.items[i] {
+            for (at, r) in self.resolution.items[i].iter().enumerate() {
                 let Some(f) = builders.registration(r) else {
                     continue;
                 };
+                if removed.item_refs.contains(&(i, at)) {
+                    continue;
+                }
                 let types = builders.registrations.get(&f).into_iter().flatten();
                 match &r.literal {
                     Some(id) => {
                         out.ids.entry(f).or_default().insert(id.clone());
-                        if trees.used_ids.contains(id) {
+                        if opened.used_ids.contains(id) {
                             out.instantiated.extend(types);
                         }
                     }
-                    None => {
-                        out.instantiated.extend(types);
-                        diagnostics.push(
-                            Diagnostic::note(
-                                Kind::UnnamedRegistration,
-                                format!(
-                                    "`{}` registers a node under an id that is no string literal: its node type counts here, whether or not a tree uses it",
-                                    self.program.item_path(f)
-                                ),
-                            )
-                            .at(file(i), r.line, r.column),
-                        );
-                    }
+                    None => out.instantiated.extend(types),
                 }
             }
         }
         out
+    }
+
+    /// The registrations under an id that is no string literal, whose node types count
+    /// whether or not a tree uses them.
+    fn note_unnamed_registrations(
+        &self,
+        subject: &Subject<'_>,
+        builders: &Builders,
+        diagnostics: &mut Vec<Diagnostic>,
+    ) {
+        for (i, f, r) in self.registration_refs(subject, builders) {
+            if r.literal.is_some() {
+                continue;
+            }
+            let file = &self.program.files[self.program.item_file(i)].display;
+            diagnostics.push(
+                Diagnostic::note(
+                    Kind::UnnamedRegistration,
+                    format!(
+                        "`{}` registers a node under an id that is no string literal: its node type counts here, whether or not a tree uses it",
+                        self.program.item_path(f)
+                    ),
+                )
+                .at(file, r.line, r.column),
+            );
+        }
     }
 
     fn run<'r>(
@@ -927,6 +1194,7 @@ impl Analysis<'_> {
         allow: &'r dyn Fn(Category, Category) -> bool,
         granularity: Granularity,
         used_ids: &'r HashSet<String>,
+        removed: &'r Removed,
     ) -> Run<'r> {
         Run {
             resolver: self.resolver,
@@ -938,6 +1206,7 @@ impl Analysis<'_> {
             builders,
             used_ids,
             gated: &subject.gated,
+            removed,
         }
     }
 
@@ -956,6 +1225,7 @@ impl Analysis<'_> {
             &measured_entry,
             granularity,
             &roots.used_ids,
+            &roots.removed,
         )
         .run_with(roots.items.iter().copied(), &roots.instantiated)
     }
@@ -976,6 +1246,7 @@ impl Analysis<'_> {
                 &domain_only,
                 Granularity::Function,
                 &roots.used_ids,
+                &Removed::default(),
             )
             .run_with(subject.glue_items.iter().copied(), &[]);
         usage
@@ -988,6 +1259,11 @@ impl Analysis<'_> {
     /// Step 5: code lines per category.
     fn lines(&self, subject: &Subject<'_>, fine: &Reached, tree_lines: usize) -> Lines {
         let program = self.program;
+        let interface: usize = subject
+            .interface_items
+            .iter()
+            .map(|&i| self.item_lines(i))
+            .sum();
         let file_lines = |files: &[PathBuf]| -> usize {
             files
                 .iter()
@@ -998,11 +1274,66 @@ impl Analysis<'_> {
         let categories = &subject.categories;
         Lines {
             framework: self.category_lines(fine, categories, Category::Framework),
-            glue: file_lines(&subject.implementation.files) + tree_lines,
+            glue: (file_lines(&subject.implementation.files) + tree_lines)
+                .saturating_sub(interface),
             domain: file_lines(std::slice::from_ref(&subject.task.domain)),
             skills: self.category_lines(fine, categories, Category::Skill),
             solvers: self.category_lines(fine, categories, Category::Solver),
+            interface,
         }
+    }
+
+    /// Step 5b: G, D and I in tokens (comments and test code left out), and the tokens of
+    /// G's Rust code line by line, normalized, for the clone detection.
+    fn tokens(&self, subject: &Subject<'_>, tree_tokens: usize) -> (TokenCounts, Vec<CodeLines>) {
+        let program = self.program;
+        let mut counts = TokenCounts {
+            glue: tree_tokens,
+            ..TokenCounts::default()
+        };
+        let interface_ranges: Vec<(FileId, usize, usize)> = subject
+            .interface_items
+            .iter()
+            .map(|&i| {
+                let it = &program.items[i];
+                (program.item_file(i), it.first_line, it.last_line)
+            })
+            .collect();
+        let mut code = Vec::new();
+        for f in &subject.implementation.files {
+            let Some(file) = program.file_by_display(&normalize(f)) else {
+                continue;
+            };
+            let Some(tokens) = self.tokens.get(&file) else {
+                continue;
+            };
+            let mut lines = CodeLines::default();
+            for t in tokens::outside(tokens, &program.files[file].test_ranges) {
+                let interface = interface_ranges
+                    .iter()
+                    .any(|&(at, first, last)| at == file && (first..=last).contains(&t.line));
+                if interface {
+                    counts.interface += 1;
+                    continue;
+                }
+                counts.glue += 1;
+                match lines.lines.last_mut() {
+                    Some((line, normalized)) if *line == t.line => {
+                        normalized.push(t.normalized.clone())
+                    }
+                    _ => lines.lines.push((t.line, vec![t.normalized.clone()])),
+                }
+            }
+            code.push(lines);
+        }
+        for f in std::slice::from_ref(&subject.task.domain) {
+            if let Some(file) = program.file_by_display(&normalize(f))
+                && let Some(tokens) = self.tokens.get(&file)
+            {
+                counts.domain += tokens::outside(tokens, &program.files[file].test_ranges).count();
+            }
+        }
+        (counts, code)
     }
 
     /// The files that hold measured lines (for the formatting checks).
@@ -1236,69 +1567,103 @@ impl Analysis<'_> {
             )
     }
 
-    /// Step 7a: the instances of a component the implementation creates.
-    fn frequency(
+    /// Step 7a: the instances of a component the implementation creates (their count is
+    /// its reuse frequency): the references that construct one, call one of its
+    /// constructor methods or compositions, or build one of its nodes in code; the impl
+    /// blocks of its traits; its tree XML elements, including those named by an id one of
+    /// its registration functions registered.
+    fn instances(
         &self,
         subject: &Subject<'_>,
         c: &ResolvedComponent,
         builders: &Builders,
         trees: &Trees,
         registered: &Registered,
-    ) -> u32 {
-        let mut frequency = 0u32;
+    ) -> Instances {
+        let mut out = Instances::default();
         let registered_names: HashSet<&String> = c
             .registered_elements
             .iter()
             .flat_map(|f| registered.ids.get(f).into_iter().flatten())
             .collect();
-        for r in self.glue_refs(subject) {
-            if let Some(name) = &r.method {
-                if c.constructor_methods.contains(name) {
-                    frequency += 1;
+        for &i in &subject.glue_items {
+            for (at, r) in self.resolution.items[i].iter().enumerate() {
+                let n = self.instance_weight(c, builders, &registered_names, r);
+                if n > 0 {
+                    out.removed.item_refs.insert((i, at));
+                    out.frequency += n;
                 }
-                continue;
-            }
-            let Some(named) = r.named else { continue };
-            let creates = matches!(r.kind, RefKind::Call | RefKind::Construct)
-                || r.targets.iter().any(|t| matches!(t, Target::Construct(_)));
-            if creates && c.constructors.contains(&named) {
-                frequency += 1;
-            }
-            if r.kind == RefKind::Call
-                && let Some(weight) = c.compositions.get(&named)
-            {
-                frequency += weight;
-            }
-            if builders.spec_node(r).is_some()
-                && r.literal
-                    .as_ref()
-                    .is_some_and(|l| c.xml_elements.contains(l))
-            {
-                frequency += 1;
-            }
-            // a node built in code by the id a registration gave it, as in tree XML
-            if r.kind == RefKind::Call
-                && builders.spec_constructors.contains(&named)
-                && r.literal
-                    .as_ref()
-                    .is_some_and(|l| registered_names.contains(l))
-            {
-                frequency += 1;
             }
         }
         for &imp in &subject.glue_impls {
+            for (at, r) in self.resolution.shells[imp].iter().enumerate() {
+                let n = self.instance_weight(c, builders, &registered_names, r);
+                if n > 0 {
+                    out.removed.shell_refs.insert((imp, at));
+                    out.frequency += n;
+                }
+            }
             if let Some(Some(t)) = self.resolver.impl_trait[imp]
                 && c.impl_traits.contains(&t)
             {
-                frequency += 1;
+                out.removed.impls.insert(imp);
+                out.frequency += 1;
             }
         }
         for (element, &count) in &trees.counts {
             if c.xml_elements.contains(element) || registered_names.contains(element) {
-                frequency += count;
+                out.frequency += count;
             }
         }
-        frequency
+        out.ids = c
+            .xml_elements
+            .iter()
+            .chain(registered_names.iter().copied())
+            .cloned()
+            .collect();
+        out
+    }
+
+    /// How many instances of `c` one reference of the implementation creates.
+    fn instance_weight(
+        &self,
+        c: &ResolvedComponent,
+        builders: &Builders,
+        registered_names: &HashSet<&String>,
+        r: &Ref,
+    ) -> u32 {
+        if let Some(name) = &r.method {
+            return u32::from(c.constructor_methods.contains(name));
+        }
+        let Some(named) = r.named else { return 0 };
+        let mut n = 0;
+        let creates = matches!(r.kind, RefKind::Call | RefKind::Construct)
+            || r.targets.iter().any(|t| matches!(t, Target::Construct(_)));
+        if creates && c.constructors.contains(&named) {
+            n += 1;
+        }
+        if r.kind == RefKind::Call
+            && let Some(weight) = c.compositions.get(&named)
+        {
+            n += weight;
+        }
+        if builders.spec_node(r).is_some()
+            && r.literal
+                .as_ref()
+                .is_some_and(|l| c.xml_elements.contains(l))
+        {
+            n += 1;
+        }
+        // a node built in code by the id a registration gave it, as in tree XML
+        if r.kind == RefKind::Call
+            && builders.spec_constructors.contains(&named)
+            && r.literal
+                .as_ref()
+                .is_some_and(|l| registered_names.contains(l))
+        {
+            n += 1;
+        }
+        n
     }
 
     /// Step 7b: the reached framework lines of the items these components cover (each

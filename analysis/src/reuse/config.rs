@@ -104,6 +104,12 @@ pub struct AnalysisOptions {
     /// one that an implementation instantiates are reported as its node types.
     #[serde(default)]
     pub node_traits: Vec<String>,
+    /// Macros (full path) that define message, service and action types
+    /// (`topic_service::define_service`): their invocations in an implementation's files,
+    /// with the implementation's types they name (and the types those name), are its
+    /// interface definitions, I, counted apart from G.
+    #[serde(default)]
+    pub interface_macros: Vec<String>,
 }
 
 impl Default for AnalysisOptions {
@@ -120,6 +126,7 @@ impl Default for AnalysisOptions {
             task_crate: None,
             task_interface: Vec::new(),
             node_traits: Vec::new(),
+            interface_macros: Vec::new(),
         }
     }
 }

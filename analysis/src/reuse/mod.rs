@@ -1,17 +1,19 @@
 //! The reuse analyzer: reads Rust sources (syn) and behavior-tree XML, and computes for each
 //! task implementation how much of it is reused framework code, following the metric
-//! definitions of the design (DESIGN.md section 6). It reads sources only: it never builds,
-//! links or runs the code it measures.
+//! definitions of `docs/metrics.md`. It reads sources only: it never builds, links or runs
+//! the code it measures.
 //!
 //! Pipeline: [`config`] names the crates, approaches, components and tasks; [`parse`]
 //! builds the [`model`] (modules, items, impls, raw references collected by [`refs`]);
 //! [`resolve`] resolves names through `use` declarations; [`reach`] computes what each
-//! implementation reaches; [`lines`] counts code lines with tokei; [`analyze`] puts it all
+//! implementation reaches; [`lines`] counts code lines with tokei and [`tokens`] Rust
+//! tokens; [`clones`] finds the glue copied between tasks; [`analyze`] puts it all
 //! together into a [`report::Report`], with [`ordering`] ranking each task's approaches
 //! under every rule and [`diagnostics`] for everything it could not do; [`render`] prints
 //! the tables.
 
 pub mod analyze;
+pub mod clones;
 pub mod config;
 pub mod diagnostics;
 pub mod error;
@@ -26,6 +28,7 @@ pub mod render;
 pub mod report;
 pub mod resolve;
 pub mod rustfmt;
+pub mod tokens;
 pub mod xml;
 
 pub use analyze::analyze;

@@ -1,6 +1,8 @@
 //! The ordering of a task's approaches under every rule (the paper's Table 1 component
-//! rule, its all-components variant, the reachability ratios, Frakes-Terry), and where a
-//! rule orders them otherwise than the Table 1 rule, with the figures that make it so.
+//! rule, its all-components and module variants, the reachability ratios, Frakes-Terry),
+//! exactly and under the tie rule ([`decisive`]: a winner only when the difference exceeds
+//! 10% of the smaller value), and where a rule orders them otherwise than the Table 1 rule
+//! under the tie rule, with the figures that make it so.
 
 use std::cmp::Ordering;
 
@@ -15,6 +17,8 @@ pub enum Rule {
     Component,
     /// C over all named components.
     ComponentAll,
+    /// The Table 1 rule with C by the module rule.
+    ComponentModule,
     /// F / (F + G + D + T).
     Headline,
     /// F / (F + G).
@@ -35,9 +39,10 @@ pub enum Rule {
 
 impl Rule {
     /// Every rule, the Table 1 rule first.
-    pub const ALL: [Rule; 10] = [
+    pub const ALL: [Rule; 11] = [
         Rule::Component,
         Rule::ComponentAll,
+        Rule::ComponentModule,
         Rule::Headline,
         Rule::GlueOnly,
         Rule::SolversAsTaskCode,
@@ -53,6 +58,7 @@ impl Rule {
         match self {
             Rule::Component => "component",
             Rule::ComponentAll => "component_all",
+            Rule::ComponentModule => "component_module",
             Rule::Headline => "headline",
             Rule::GlueOnly => "glue_only",
             Rule::SolversAsTaskCode => "solvers_as_task_code",
@@ -69,10 +75,13 @@ impl Rule {
         match self {
             Rule::Component => "it is the Table 1 rule",
             Rule::ComponentAll => {
-                "C also counts the named components beyond the paper's Table 1 (the other control nodes, decorators, blackboard, S/P/A nodes, paradigms)"
+                "C also counts the named components beyond the paper's Table 1 (timers, actions, the other control nodes, decorators, blackboard, paradigms)"
+            }
+            Rule::ComponentModule => {
+                "C counts the reached lines of the modules configured as the components', not what their instances bring"
             }
             Rule::Headline => {
-                "F counts every framework line the implementation reaches (engine, tree loading, infrastructure), C only the named components' own items"
+                "F counts every framework line the implementation reaches (engine, tree loading, infrastructure), C only what the instances of the paper's components bring"
             }
             Rule::GlueOnly => {
                 "F is set against the glue alone, so the domain file and skills do not dilute it"
@@ -103,6 +112,7 @@ impl Rule {
         match self {
             Rule::Component => (c.table1, c.table1 + own),
             Rule::ComponentAll => (c.all, c.all + own),
+            Rule::ComponentModule => (c.table1_module, c.table1_module + own),
             Rule::Headline => (l.framework, l.framework + own),
             Rule::GlueOnly => (l.framework, l.framework + l.glue),
             Rule::SolversAsTaskCode => (l.framework, l.framework + own + l.solvers),
@@ -126,23 +136,64 @@ pub struct RuleOrdering {
     /// Approach ids from the highest ratio down, equal ratios grouped; implementations
     /// whose denominator is zero are left out.
     pub order: Vec<Vec<String>>,
+    /// The same under the tie rule: approaches whose values are not [`decisive`]ly apart
+    /// from their neighbour's are grouped as a tie.
+    pub ties: Vec<Vec<String>>,
 }
 
 impl RuleOrdering {
     /// `a > b = c`, or `no figures` when no implementation has a value.
     pub fn text(&self) -> String {
-        if self.order.is_empty() {
-            return "no figures".to_string();
-        }
-        let ranks: Vec<String> = self.order.iter().map(|tied| tied.join(" = ")).collect();
-        ranks.join(" > ")
+        order_text(&self.order, " = ")
+    }
+
+    /// The order under the tie rule, `a > b ~ c` (`~` a tie), or `no figures`.
+    pub fn ties_text(&self) -> String {
+        order_text(&self.ties, " ~ ")
     }
 
     fn rank(&self, approach: &str) -> Option<usize> {
-        self.order
+        self.ties
             .iter()
             .position(|tied| tied.iter().any(|a| a == approach))
     }
+}
+
+fn order_text(order: &[Vec<String>], tie: &str) -> String {
+    if order.is_empty() {
+        return "no figures".to_string();
+    }
+    let ranks: Vec<String> = order.iter().map(|tied| tied.join(tie)).collect();
+    ranks.join(" > ")
+}
+
+/// The tie rule's margin: a difference counts when it exceeds this share of the smaller
+/// value.
+pub const TIE_MARGIN_PERCENT: u128 = 10;
+
+/// Whether two fractions `a / b` and `c / d` (denominators not zero) differ by more than
+/// [`TIE_MARGIN_PERCENT`] of the smaller, compared exactly: the tie rule names a winner
+/// only then.
+pub fn decisive((a, b): (usize, usize), (c, d): (usize, usize)) -> bool {
+    let (x, y) = (a as u128 * d as u128, c as u128 * b as u128);
+    let (high, low) = if x >= y { (x, y) } else { (y, x) };
+    100 * (high - low) > TIE_MARGIN_PERCENT * low
+}
+
+/// Groups values ordered from the highest down into ties: a value joins its predecessor's
+/// group unless the two are [`decisive`]ly apart, so every two approaches in different
+/// groups are decisively apart.
+pub fn tie_groups<K: Clone>(sorted: &[(K, (usize, usize))]) -> Vec<Vec<K>> {
+    let mut out: Vec<Vec<K>> = Vec::new();
+    let mut last: Option<(usize, usize)> = None;
+    for (key, value) in sorted {
+        match (last, out.last_mut()) {
+            (Some(previous), Some(group)) if !decisive(previous, *value) => group.push(key.clone()),
+            _ => out.push(vec![key.clone()]),
+        }
+        last = Some(*value);
+    }
+    out
 }
 
 /// Compares two fractions exactly (their denominators are not zero).
@@ -158,6 +209,10 @@ pub fn order(rule: Rule, implementations: &[ImplementationReport]) -> RuleOrderi
         .filter(|(_, (_, den))| *den > 0)
         .collect();
     valued.sort_by(|x, y| compare(y.1, x.1));
+    let ties = tie_groups(&valued)
+        .into_iter()
+        .map(|group| group.into_iter().map(str::to_string).collect())
+        .collect();
     let mut order: Vec<Vec<String>> = Vec::new();
     let mut last: Option<(usize, usize)> = None;
     for (approach, value) in valued {
@@ -172,6 +227,7 @@ pub fn order(rule: Rule, implementations: &[ImplementationReport]) -> RuleOrderi
     RuleOrdering {
         rule: rule.name().to_string(),
         order,
+        ties,
     }
 }
 
@@ -183,21 +239,21 @@ pub fn orderings(implementations: &[ImplementationReport]) -> Vec<RuleOrdering> 
         .collect()
 }
 
-/// One sentence per rule that orders the approaches otherwise than the Table 1 rule:
-/// both orders, each pair the two rules rank oppositely with its figures, and what the
-/// rule counts that Table 1 does not.
+/// One sentence per rule that orders the approaches otherwise than the Table 1 rule under
+/// the tie rule: both orders, each pair the two rules rank oppositely (each decisively)
+/// with its figures, and what the rule counts that Table 1 does not.
 pub fn disagreements(implementations: &[ImplementationReport]) -> Vec<String> {
     let table1 = order(Rule::Component, implementations);
     let by_approach = |approach: &str| implementations.iter().find(|i| i.approach == approach);
     let mut out = Vec::new();
     for &rule in &Rule::ALL[1..] {
         let other = order(rule, implementations);
-        if other.order == table1.order {
+        if other.ties == table1.ties {
             continue;
         }
         let mut pairs = Vec::new();
-        for x in other.order.iter().flatten() {
-            for y in other.order.iter().flatten() {
+        for x in other.ties.iter().flatten() {
+            for y in other.ties.iter().flatten() {
                 let (Some(rx), Some(ry), Some(tx), Some(ty)) =
                     (other.rank(x), other.rank(y), table1.rank(x), table1.rank(y))
                 else {
@@ -225,8 +281,8 @@ pub fn disagreements(implementations: &[ImplementationReport]) -> Vec<String> {
         out.push(format!(
             "`{}` orders {} where Table 1 orders {}: {reversed}; {}",
             rule.name(),
-            other.text(),
-            table1.text(),
+            other.ties_text(),
+            table1.ties_text(),
             rule.differs_from_table1()
         ));
     }

@@ -224,6 +224,30 @@ pub struct Run<'a> {
     pub builders: &'a Builders,
     /// Items never entered, whoever names them.
     pub gated: &'a HashSet<ItemId>,
+    /// The roots a marginal run leaves out.
+    pub removed: &'a Removed,
+}
+
+/// What a marginal run leaves out: the references by which the implementation's own code
+/// instantiates the components measured (by their position in an item's or an impl
+/// shell's resolved references) and the impl blocks that are instances themselves.
+#[derive(Debug, Default, Clone)]
+pub struct Removed {
+    /// References of items, as (item, index in [`Resolution::items`]).
+    pub item_refs: HashSet<(ItemId, usize)>,
+    /// References of impl shells, as (impl block, index in [`Resolution::shells`]).
+    pub shell_refs: HashSet<(ImplId, usize)>,
+    /// Impl blocks neither entered nor dispatched (nor their methods).
+    pub impls: HashSet<ImplId>,
+}
+
+impl Removed {
+    /// Adds everything `other` removes.
+    pub fn extend(&mut self, other: &Removed) {
+        self.item_refs.extend(&other.item_refs);
+        self.shell_refs.extend(&other.shell_refs);
+        self.impls.extend(&other.impls);
+    }
 }
 
 /// What a reached type brings.
@@ -335,7 +359,13 @@ impl Run<'_> {
 
     /// Reaches `item` unless it is gated; true when it is new.
     fn enter(&self, state: &mut State, item: ItemId) -> bool {
-        let new = !self.gated.contains(&item) && state.reached.items.insert(item);
+        let removed_impl = || {
+            self.program().items[item]
+                .impl_of
+                .is_some_and(|imp| self.removed.impls.contains(&imp))
+        };
+        let new =
+            !self.gated.contains(&item) && !removed_impl() && state.reached.items.insert(item);
         if new {
             state.work.push(item);
         }
@@ -371,16 +401,20 @@ impl Run<'_> {
                 self.shell(state, imp);
             }
         }
-        for r in &self.resolution.items[item] {
-            self.apply(state, from, r);
+        for (at, r) in self.resolution.items[item].iter().enumerate() {
+            if !self.removed.item_refs.contains(&(item, at)) {
+                self.apply(state, from, r);
+            }
         }
     }
 
     fn shell(&self, state: &mut State, imp: ImplId) {
-        if state.reached.shells.insert(imp) {
+        if !self.removed.impls.contains(&imp) && state.reached.shells.insert(imp) {
             let from = self.module_category(self.program().impls[imp].module);
-            for r in &self.resolution.shells[imp] {
-                self.apply(state, from, r);
+            for (at, r) in self.resolution.shells[imp].iter().enumerate() {
+                if !self.removed.shell_refs.contains(&(imp, at)) {
+                    self.apply(state, from, r);
+                }
             }
         }
     }
@@ -432,7 +466,7 @@ impl Run<'_> {
         let mut changed = false;
         for (imp_id, imp) in program.impls.enumerate() {
             let category = self.module_category(imp.module);
-            if category == Category::Other {
+            if category == Category::Other || self.removed.impls.contains(&imp_id) {
                 continue;
             }
             let reached = &state.reached;

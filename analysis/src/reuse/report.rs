@@ -1,4 +1,5 @@
-//! The analyzer's output: per task and implementation the line counts F, G, D, T, L and C,
+//! The analyzer's output: per task and implementation the line counts F, G, D, T, L and C
+//! (by the marginal and the module rule),
 //! the component reuse frequencies, every ratio, per task the ordering of approaches under
 //! every rule and where the rules disagree, and the diagnostics. Serialized as JSON with a
 //! [`SCHEMA_VERSION`] (documented in `docs/reuse-config.md`), which CI regression compares.
@@ -11,7 +12,7 @@ use super::diagnostics::Diagnostic;
 use super::ordering::RuleOrdering;
 
 /// Version of the JSON schema; bumped on any incompatible change.
-pub const SCHEMA_VERSION: u32 = 1;
+pub const SCHEMA_VERSION: u32 = 2;
 
 /// The whole analysis.
 #[derive(Debug, Clone, Serialize)]
@@ -54,9 +55,14 @@ pub struct ImplementationReport {
     pub trees: Vec<PathBuf>,
     /// Code lines per category, function-granularity reachability.
     pub lines: Lines,
+    /// G, D and I in tokens.
+    pub tokens: TokenCounts,
+    /// The part of G (in tokens) that is a clone of code in another task's implementation
+    /// under the same approach.
+    pub clones: Clones,
     /// Code lines of F, T, L under the coarse type closure.
     pub type_closure: ClosureLines,
-    /// C: the reached lines of the named components' own items.
+    /// C of the component sets, by the marginal rule and by the module rule.
     pub component_lines: ComponentLines,
     /// The part of F that is the tree XML reader.
     pub xml_reader_lines: usize,
@@ -81,7 +87,8 @@ pub struct Lines {
     /// F: framework code reached by the implementation.
     #[serde(rename = "F")]
     pub framework: usize,
-    /// G: the implementation's own files (and tree XML).
+    /// G: the implementation's own files (and tree XML), its interface definitions (I)
+    /// excepted.
     #[serde(rename = "G")]
     pub glue: usize,
     /// D: the task's domain file.
@@ -93,6 +100,35 @@ pub struct Lines {
     /// L: solvers reached by the implementation and the domain file.
     #[serde(rename = "L")]
     pub solvers: usize,
+    /// I: the message, service and action type definitions in the implementation's files
+    /// (what ROS 2 keeps in .msg/.srv/.action files), apart from G.
+    #[serde(rename = "I")]
+    pub interface: usize,
+}
+
+/// G, D and I in tokens: Rust tokens of the code (comments and test code left out), and
+/// for G also the elements and attributes of the tree XML.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct TokenCounts {
+    /// G.
+    #[serde(rename = "G")]
+    pub glue: usize,
+    /// D.
+    #[serde(rename = "D")]
+    pub domain: usize,
+    /// I.
+    #[serde(rename = "I")]
+    pub interface: usize,
+}
+
+/// Reuse by copy: G's tokens on lines that belong to a window of at least six code lines
+/// whose normalized tokens also appear in another task's implementation of the approach.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct Clones {
+    /// Cloned tokens.
+    pub tokens: usize,
+    /// Cloned tokens / G in tokens (`null` when G has no tokens).
+    pub share: Option<f64>,
 }
 
 /// F, T and L under the type closure.
@@ -109,22 +145,31 @@ pub struct ClosureLines {
     pub solvers: usize,
 }
 
-/// C, the reached lines of named components' own items (a part of F).
+/// C, a part of F: by the marginal rule, the framework lines the implementation reaches
+/// only through the instances of a set of components (F less F without them); by the module
+/// rule, the reached lines of the set's own items (the modules configured as theirs).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
 pub struct ComponentLines {
-    /// Of the components the paper's Table 1 counts.
+    /// Marginal rule, the components the paper's Table 1 counts.
     pub table1: usize,
-    /// Of all the approach's named components.
+    /// Marginal rule, all the approach's named components.
     pub all: usize,
+    /// Module rule, the Table 1 components the implementation creates an instance of.
+    pub table1_module: usize,
+    /// Module rule, all the named components it creates an instance of.
+    pub all_module: usize,
 }
 
 /// The reuse ratios (`null` when the denominator is zero).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct Ratios {
-    /// The paper's Table 1 rule: C / (C + G + D + T), C of the Table 1 components.
+    /// The paper's Table 1 rule: C / (C + G + D + T), C of the Table 1 components by the
+    /// marginal rule.
     pub component: Option<f64>,
     /// The component rule with C over all named components.
     pub component_all: Option<f64>,
+    /// The component rule with C of the Table 1 components by the module rule.
+    pub component_module: Option<f64>,
     /// F / (F + G + D + T).
     pub headline: Option<f64>,
     /// F / (F + G).
@@ -153,12 +198,14 @@ impl Ratios {
             domain: d,
             skills: t,
             solvers: l,
+            interface: _,
         } = lines;
         let own = g + d + t;
         let without_reader = f.saturating_sub(xml_reader);
         Ratios {
             component: ratio(components.table1, components.table1 + own),
             component_all: ratio(components.all, components.all + own),
+            component_module: ratio(components.table1_module, components.table1_module + own),
             headline: ratio(f, f + g + d + t),
             glue_only: ratio(f, f + g),
             solvers_as_task_code: ratio(f, f + g + d + t + l),
@@ -177,13 +224,17 @@ pub fn ratio(num: usize, den: usize) -> Option<f64> {
     (den > 0).then(|| num as f64 / den as f64)
 }
 
-/// New code per task.
+/// New code per task, in lines and in tokens.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
 pub struct NewCode {
     /// G.
     pub glue: usize,
     /// G + D.
     pub glue_and_domain: usize,
+    /// G in tokens.
+    pub glue_tokens: usize,
+    /// G + D in tokens.
+    pub glue_and_domain_tokens: usize,
 }
 
 /// Frakes-Terry measures.
@@ -210,8 +261,11 @@ pub struct ComponentReport {
     pub name: String,
     /// Instances the implementation creates.
     pub frequency: u32,
-    /// Reached framework lines that belong to the component.
+    /// C_k by the marginal rule: F less what the implementation reaches without the
+    /// component's instances.
     pub lines: usize,
+    /// By the module rule: the reached lines of the component's own items.
+    pub module_lines: usize,
 }
 
 /// Reached item paths per category.
@@ -254,15 +308,22 @@ mod tests {
             domain: 5,
             skills: 5,
             solvers: 50,
+            interface: 7,
         };
         let closure = ClosureLines {
             framework: 50,
             skills: 5,
             solvers: 50,
         };
-        let components = ComponentLines { table1: 4, all: 20 };
+        let components = ComponentLines {
+            table1: 4,
+            all: 20,
+            table1_module: 10,
+            all_module: 30,
+        };
         let r = Ratios::new(lines, closure, components, 10);
         assert_eq!(r.component, Some(4.0 / 24.0));
+        assert_eq!(r.component_module, Some(10.0 / 30.0));
         assert_eq!(r.component_all, Some(20.0 / 40.0));
         assert_eq!(r.headline_without_xml_reader, Some(20.0 / 40.0));
         assert_eq!(r.headline, Some(30.0 / 50.0));
