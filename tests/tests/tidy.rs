@@ -11,6 +11,9 @@
 //!   `tasks/sim/src/physics.rs`, whose interface to the rest of the crate names none of
 //!   its types.
 //! - Every source module is in ARCHITECTURE.md's code map.
+//! - Every file path that a document (the Markdown files, `reuse.toml`'s comments) or a
+//!   module comment (`//!`) names exists: nothing cites a file the repository does not
+//!   contain.
 
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
@@ -878,6 +881,159 @@ mod checker {
         assert_eq!(
             missing,
             ["solvers/mdp", "solvers/tour/error", "bridge/demo"]
+        );
+    }
+}
+
+/// The file paths a text names: words (split at spaces, backticks, quotes, brackets and
+/// sentence punctuation) that end in a file extension of the workspace, with a folder or a
+/// Markdown document name; placeholders (`tN_*`, `{..}`, a stem in capitals), URLs and git
+/// revisions are left out.
+fn named_paths(text: &str) -> Vec<String> {
+    const EXTENSIONS: [&str; 6] = [".rs", ".md", ".toml", ".xml", ".py", ".json"];
+    // a stem in capitals stands for any name (`tests/conformance/NAME.xml`)
+    let placeholder = |w: &str| {
+        let stem = w
+            .rsplit('/')
+            .next()
+            .unwrap_or(w)
+            .split('.')
+            .next()
+            .unwrap_or("");
+        !w.ends_with(".md") && stem.len() > 1 && stem.chars().all(|c| c.is_ascii_uppercase())
+    };
+    text.split(|c: char| c.is_whitespace() || "`'\"()[]<>,;|".contains(c))
+        .map(|w| {
+            w.trim_start_matches('*')
+                .trim_start_matches("./")
+                .trim_end_matches(['.', ':', '*'])
+        })
+        .filter(|w| EXTENSIONS.iter().any(|e| w.ends_with(e)))
+        .filter(|w| w.contains('/') || w.ends_with(".md"))
+        // placeholders (`tN_*`, `{..}`, `$x`), URLs and revisions (`abc123:path`)
+        .filter(|w| !w.contains(['{', '$', '*', '=', '#', ':']) && !placeholder(w))
+        .map(str::to_string)
+        .collect()
+}
+
+/// Every file and folder of the repository, by its path from the root (build output and
+/// hidden folders left out).
+fn repository_paths(root: &Path) -> Vec<String> {
+    fn walk(root: &Path, dir: &Path, out: &mut Vec<String>) {
+        for entry in std::fs::read_dir(dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display())) {
+            let path = entry.expect("a directory entry").path();
+            let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+            if name.starts_with('.') || name == "target" {
+                continue;
+            }
+            out.push(relative(root, &path));
+            if path.is_dir() {
+                walk(root, &path, out);
+            }
+        }
+    }
+    let mut out = Vec::new();
+    walk(root, root, &mut out);
+    out
+}
+
+/// The paths `text` names that the repository does not contain: no file or folder is at
+/// that path from the root, from the naming file's folder, or at the end of a longer path
+/// (a code map names a crate's files from the crate's folder).
+fn missing_paths(repository: &[String], file: &str, text: &str) -> Vec<String> {
+    let folder = file.rsplit_once('/').map_or("", |(dir, _)| dir);
+    named_paths(text)
+        .into_iter()
+        .filter(|p| {
+            let here = format!("{folder}/{p}");
+            let tail = format!("/{p}");
+            !repository
+                .iter()
+                .any(|r| r == p || *r == here || r.ends_with(&tail))
+        })
+        .collect()
+}
+
+/// The Markdown files of the workspace (build output and hidden folders left out).
+fn markdown_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    for entry in std::fs::read_dir(dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display())) {
+        let path = entry.expect("a directory entry").path();
+        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+        if path.is_dir() {
+            if !(name.starts_with('.') || name == "target" || name == "fixtures") {
+                markdown_files(&path, out);
+            }
+        } else if name.ends_with(".md") {
+            out.push(path);
+        }
+    }
+}
+
+#[test]
+fn every_file_a_document_or_module_comment_names_exists() {
+    let root = root();
+    let repository = repository_paths(&root);
+    let mut problems = Vec::new();
+    let mut documents = Vec::new();
+    markdown_files(&root, &mut documents);
+    documents.sort();
+    for doc in &documents {
+        let name = relative(&root, doc);
+        for path in missing_paths(&repository, &name, &read(doc)) {
+            problems.push(format!("{name} names {path}, which does not exist"));
+        }
+    }
+    let comments: String = read(&root.join("reuse.toml"))
+        .lines()
+        .filter_map(|l| l.trim_start().strip_prefix('#'))
+        .collect::<Vec<_>>()
+        .join("\n");
+    for path in missing_paths(&repository, "reuse.toml", &comments) {
+        problems.push(format!("reuse.toml names {path}, which does not exist"));
+    }
+    let mut sources = Vec::new();
+    rust_files(&root, &mut sources);
+    for file in &sources {
+        let module_comment: String = read(file)
+            .lines()
+            .filter_map(|l| l.trim_start().strip_prefix("//!"))
+            .collect::<Vec<_>>()
+            .join("\n");
+        let name = relative(&root, file);
+        for path in missing_paths(&repository, &name, &module_comment) {
+            problems.push(format!("{name} names {path}, which does not exist"));
+        }
+    }
+    report(problems);
+}
+
+#[cfg(test)]
+mod named_path_tests {
+    use super::*;
+
+    #[test]
+    fn paths_are_found_in_prose_and_placeholders_are_not() {
+        assert_eq!(
+            named_paths(
+                "See `docs/metrics.md` and (tasks/src/t1/mod.rs), **DESIGN.md**. Not tN_*/x.rs, \
+                 t/NAME.xml, https://x.org/a.md, abc:d/e.rs or a.rs."
+            ),
+            ["docs/metrics.md", "tasks/src/t1/mod.rs", "DESIGN.md"]
+        );
+    }
+
+    #[test]
+    fn a_missing_path_is_reported_and_an_existing_one_is_not() {
+        let repository: Vec<String> = ["docs", "docs/metrics.md", "a/src/controls/x.rs"]
+            .map(String::from)
+            .to_vec();
+        assert_eq!(
+            missing_paths(
+                &repository,
+                "a/README.md",
+                "`docs/metrics.md`, `src/controls/x.rs`, `controls/x.rs`, `docs/none.md`, DESIGN.md"
+            ),
+            ["docs/none.md", "DESIGN.md"]
         );
     }
 }

@@ -77,6 +77,64 @@ fn check_names_every_figure_that_moved() {
     assert!(message.starts_with("4 change(s)"), "{message}");
 }
 
+/// Copies `from` into `to`, folders included.
+fn copy_tree(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for entry in std::fs::read_dir(from).unwrap() {
+        let entry = entry.unwrap();
+        let target = to.join(entry.file_name());
+        if entry.file_type().unwrap().is_dir() {
+            copy_tree(&entry.path(), &target);
+        } else {
+            std::fs::copy(entry.path(), &target).unwrap();
+        }
+    }
+}
+
+#[test]
+fn seven_added_glue_lines_fail_the_check_naming_each_implementations_g() {
+    // a copy of the measured sources, the configuration and the baseline
+    let root = scratch_path("report_cli", "seven_lines");
+    let _ = std::fs::remove_dir_all(&root);
+    let config = analysis::reuse::Config::load(&workspace().join("reuse.toml")).unwrap();
+    for crate_root in config.crates.values() {
+        let src = crate_root.parent().unwrap();
+        copy_tree(&workspace().join(src), &root.join(src));
+    }
+    std::fs::copy(workspace().join("reuse.toml"), root.join("reuse.toml")).unwrap();
+    std::fs::create_dir_all(root.join("reports")).unwrap();
+    let baseline_path = workspace().join("reports/baseline.json");
+    std::fs::copy(&baseline_path, root.join("reports/baseline.json")).unwrap();
+    // seven lines of glue at the end of every implementation's first file
+    let glue = "\nfn added_glue() -> u32 {\n    let a = 1;\n    let b = 2;\n    let c = a + b;\n    \
+                let d = c * 2;\n    d + 1\n}\n";
+    for implementation in config.tasks.iter().flat_map(|t| &t.implementations) {
+        let file = root.join(&implementation.files[0]);
+        let mut text = std::fs::read_to_string(&file).unwrap();
+        text.push_str(glue);
+        std::fs::write(&file, text).unwrap();
+    }
+    let out = harness(&[
+        "check",
+        "--config",
+        root.join("reuse.toml").to_str().unwrap(),
+    ]);
+    assert!(!out.status.success(), "{}", stdout(&out));
+    let message = stderr(&out);
+    let baseline: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&baseline_path).unwrap()).unwrap();
+    let mut named = 0;
+    for (task, figures) in baseline["tasks"].as_object().unwrap() {
+        for (approach, implementation) in figures["implementations"].as_object().unwrap() {
+            let g = implementation["counts"]["G lines"].as_u64().unwrap();
+            let needle = format!("{task} {approach} G lines: {g} -> {}", g + 7);
+            assert!(message.contains(&needle), "{needle:?} not in:\n{message}");
+            named += 1;
+        }
+    }
+    assert_eq!(named, 12, "{message}");
+}
+
 #[test]
 fn two_regenerations_write_identical_data() {
     let dirs = ["first", "second"].map(|name| {

@@ -19,7 +19,7 @@ fn json_output_of_the_cli_has_a_schema_version() {
         .unwrap();
     assert!(output.status.success());
     let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
-    assert_eq!(json["schema_version"], 1);
+    assert_eq!(json["schema_version"], 2);
     let bt = &json["tasks"][0]["implementations"][0];
     assert_eq!(bt["approach"], "bt");
     assert_eq!(bt["lines"]["F"], 79);

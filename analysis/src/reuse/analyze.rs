@@ -1,9 +1,11 @@
 //! The analysis itself: loads the configured crates, classifies every module for each
-//! implementation (G, D, F, T, L or not counted), reads its tree XML, runs the reachability
-//! at function granularity and under the type closure, counts lines (with C, the named
-//! components' part of F), component instances and references, orders the approaches of
-//! each task under every rule, and raises the diagnostics and fairness flags. One
-//! implementation is measured in named steps ([`Analysis::implementation`]).
+//! implementation (G, D, F, T, L or not counted, I among G's items), reads its tree XML, runs
+//! the reachability at function granularity and under the type closure, counts lines and
+//! tokens, component instances and references, C by the marginal rule (the reachability run
+//! again without a component's instances) and by the module rule, the glue copied between
+//! tasks, orders the approaches of each task under every rule, and raises the diagnostics
+//! and fairness flags. One implementation is measured in named steps
+//! ([`Analysis::implementation`]).
 
 use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 use std::path::{Component as PathComponent, Path, PathBuf};

@@ -6,7 +6,8 @@
 //! entered from the domain file, excluded code never). The coarse [`Granularity::TypeClosure`]
 //! makes a reached type bring all its impl blocks. References inside a registration call
 //! are followed only from the implementation and the domain file, and only when the
-//! registered id is used.
+//! registered id is used. A marginal run leaves out the references and impl blocks of
+//! [`Removed`]: the instances of the components whose lines it measures.
 
 use std::collections::{BTreeSet, HashMap, HashSet};
 

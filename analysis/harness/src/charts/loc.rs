@@ -1,5 +1,5 @@
 //! The lines-of-code chart (the analogue of the paper's Figure 18): per task and approach
-//! one bar of the code lines the analysis counts, stacked by category (DESIGN section 6):
+//! one bar of the code lines the analysis counts, stacked by category (docs/metrics.md):
 //! the named components' code C and the rest of the framework code reached (F - C), glue G,
 //! task domain D, skills T and solvers L.
 
@@ -227,6 +227,7 @@ mod tests {
                 domain: 40,
                 skills: 120,
                 solvers: 300,
+                interface: 0,
             },
             components: c,
         }

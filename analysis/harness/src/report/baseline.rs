@@ -1,8 +1,11 @@
 //! The regression baseline (`reports/baseline.json`): the reuse figures CI compares against,
-//! per task and approach every rule's ratio and every component's reuse frequency, and per
-//! task the ordering of approaches under every rule. [`compare`] lists each change that
-//! matters: a ratio moving by more than [`RATIO_TOLERANCE`], a frequency changing, an
-//! ordering changing, or a task, approach, rule or component present on one side only.
+//! per task and approach every rule's ratio, the new code G, G + D and the interface
+//! definitions I in lines and in tokens, the glue copied from other tasks, every component's
+//! reuse frequency and marginal lines C_k, and per task the ordering of approaches under
+//! every rule. [`compare`] lists each change that matters: a ratio moving by more than
+//! [`RATIO_TOLERANCE`], a count, frequency or C_k changing at all, an ordering changing, or
+//! a task, approach, rule, count or component present on one side only. A baseline with an
+//! unknown or a duplicate key does not load.
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -13,36 +16,113 @@ use serde::{Deserialize, Serialize};
 use super::figures::ReuseFigures;
 
 /// Version of the baseline's format.
-pub const BASELINE_VERSION: u32 = 1;
+pub const BASELINE_VERSION: u32 = 2;
 
 /// How far a ratio may move before it counts as a change.
 pub const RATIO_TOLERANCE: f64 = 0.005;
 
 /// The baseline.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Baseline {
     /// [`BASELINE_VERSION`].
     pub version: u32,
     /// Per task id.
+    #[serde(deserialize_with = "unique_keys")]
     pub tasks: BTreeMap<String, BaselineTask>,
 }
 
 /// One task's figures.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct BaselineTask {
     /// Per approach id.
+    #[serde(deserialize_with = "unique_keys")]
     pub implementations: BTreeMap<String, BaselineImplementation>,
     /// Per rule, the approaches from the highest value down, ties grouped.
+    #[serde(deserialize_with = "unique_keys")]
     pub orderings: BTreeMap<String, Vec<Vec<String>>>,
 }
 
 /// One implementation's figures.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct BaselineImplementation {
     /// Per rule, its value (`null` without a denominator).
+    #[serde(deserialize_with = "unique_keys")]
     pub ratios: BTreeMap<String, Option<f64>>,
+    /// The counts compared exactly, by name ([`COUNTS`]).
+    #[serde(deserialize_with = "unique_keys")]
+    pub counts: BTreeMap<String, usize>,
     /// Per named component, the instances created.
+    #[serde(deserialize_with = "unique_keys")]
     pub frequencies: BTreeMap<String, u32>,
+    /// Per named component, C_k: the framework lines its instances bring (marginal rule).
+    #[serde(deserialize_with = "unique_keys")]
+    pub component_lines: BTreeMap<String, usize>,
+}
+
+/// The counts of an implementation the baseline holds exactly, by name.
+pub const COUNTS: [&str; 9] = [
+    "G lines",
+    "G tokens",
+    "G + D lines",
+    "G + D tokens",
+    "I lines",
+    "I tokens",
+    "G copied tokens",
+    "C (Table 1) lines",
+    "C (all) lines",
+];
+
+fn counts(i: &super::figures::ImplementationFigures) -> BTreeMap<String, usize> {
+    let values = [
+        i.new_code.glue,
+        i.new_code.glue_tokens,
+        i.new_code.glue_and_domain,
+        i.new_code.glue_and_domain_tokens,
+        i.lines.interface,
+        i.tokens.interface,
+        i.clones.tokens,
+        i.component_lines.table1,
+        i.component_lines.all,
+    ];
+    COUNTS
+        .iter()
+        .zip(values)
+        .map(|(name, value)| (name.to_string(), value))
+        .collect()
+}
+
+/// A map whose keys must be unique (serde's maps keep the last of duplicate keys).
+fn unique_keys<'de, D, V>(deserializer: D) -> Result<BTreeMap<String, V>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    V: Deserialize<'de>,
+{
+    struct Unique<V>(std::marker::PhantomData<V>);
+    impl<'de, V: Deserialize<'de>> serde::de::Visitor<'de> for Unique<V> {
+        type Value = BTreeMap<String, V>;
+
+        fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            f.write_str("a map with unique keys")
+        }
+
+        fn visit_map<A: serde::de::MapAccess<'de>>(
+            self,
+            mut map: A,
+        ) -> Result<Self::Value, A::Error> {
+            let mut out = BTreeMap::new();
+            while let Some((key, value)) = map.next_entry::<String, V>()? {
+                if out.contains_key(&key) {
+                    return Err(serde::de::Error::custom(format!("duplicate key `{key}`")));
+                }
+                out.insert(key, value);
+            }
+            Ok(out)
+        }
+    }
+    deserializer.deserialize_map(Unique(std::marker::PhantomData))
 }
 
 impl Baseline {
@@ -60,10 +140,16 @@ impl Baseline {
                             i.approach.clone(),
                             BaselineImplementation {
                                 ratios: i.rules.iter().map(|r| (r.rule.clone(), r.value)).collect(),
+                                counts: counts(i),
                                 frequencies: i
                                     .components
                                     .iter()
                                     .map(|c| (c.name.clone(), c.frequency))
+                                    .collect(),
+                                component_lines: i
+                                    .components
+                                    .iter()
+                                    .map(|c| (c.name.clone(), c.lines))
                                     .collect(),
                             },
                         )
@@ -182,14 +268,31 @@ pub fn compare(baseline: &Baseline, current: &Baseline) -> Vec<String> {
                     ));
                 }
             }
+            let show = |v: Option<String>| v.unwrap_or_else(|| "absent".to_string());
+            for (count, cb, ca) in sides(&b.counts, &a.counts) {
+                if cb != ca {
+                    out.push(format!(
+                        "{task} {approach} {count}: {} -> {}",
+                        show(cb.map(usize::to_string)),
+                        show(ca.map(usize::to_string))
+                    ));
+                }
+            }
             for (component, fb, fa) in sides(&b.frequencies, &a.frequencies) {
                 if fb != fa {
-                    let show =
-                        |v: Option<&u32>| v.map_or_else(|| "absent".to_string(), u32::to_string);
                     out.push(format!(
                         "{task} {approach} frequency of {component}: {} -> {}",
-                        show(fb),
-                        show(fa)
+                        show(fb.map(u32::to_string)),
+                        show(fa.map(u32::to_string))
+                    ));
+                }
+            }
+            for (component, cb, ca) in sides(&b.component_lines, &a.component_lines) {
+                if cb != ca {
+                    out.push(format!(
+                        "{task} {approach} C_k of {component} (lines): {} -> {}",
+                        show(cb.map(usize::to_string)),
+                        show(ca.map(usize::to_string))
                     ));
                 }
             }
@@ -217,7 +320,9 @@ mod tests {
     fn baseline(ratio: f64, frequency: u32, order: &[&str]) -> Baseline {
         let implementation = BaselineImplementation {
             ratios: BTreeMap::from([("component".to_string(), Some(ratio))]),
+            counts: BTreeMap::from([("G tokens".to_string(), 700)]),
             frequencies: BTreeMap::from([("Sequence".to_string(), frequency)]),
+            component_lines: BTreeMap::from([("Sequence".to_string(), 40)]),
         };
         Baseline {
             version: BASELINE_VERSION,
@@ -247,6 +352,52 @@ mod tests {
                 "t1 ordering under component: a > b -> b > a",
             ]
         );
+    }
+
+    #[test]
+    fn counts_and_component_lines_are_compared_exactly() {
+        let base = baseline(0.3, 2, &["a"]);
+        let mut current = base.clone();
+        let implementation = current
+            .tasks
+            .get_mut("t1")
+            .unwrap()
+            .implementations
+            .get_mut("classical-bt")
+            .unwrap();
+        *implementation.counts.get_mut("G tokens").unwrap() += 1;
+        *implementation.component_lines.get_mut("Sequence").unwrap() -= 1;
+        assert_eq!(
+            compare(&base, &current),
+            [
+                "t1 classical-bt G tokens: 700 -> 701",
+                "t1 classical-bt C_k of Sequence (lines): 40 -> 39",
+            ]
+        );
+    }
+
+    #[test]
+    fn unknown_and_duplicate_keys_do_not_load() {
+        let json = baseline(0.3, 2, &["a"]).to_json();
+        let path = std::env::temp_dir().join(format!("baseline-keys-{}.json", std::process::id()));
+        let load = |text: &str| {
+            std::fs::write(&path, text).unwrap();
+            Baseline::load(&path).map_err(|e| format!("{e:#}"))
+        };
+        assert!(load(&json).is_ok());
+        let unknown = json.replacen("\"counts\"", "\"extra\": 1,\n\"counts\"", 1);
+        assert!(
+            load(&unknown)
+                .unwrap_err()
+                .contains("unknown field `extra`")
+        );
+        let duplicate = json.replacen("\"Sequence\": 2", "\"Sequence\": 2,\n\"Sequence\": 3", 1);
+        assert!(
+            load(&duplicate)
+                .unwrap_err()
+                .contains("duplicate key `Sequence`")
+        );
+        let _ = std::fs::remove_file(&path);
     }
 
     #[test]

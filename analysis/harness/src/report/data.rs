@@ -71,7 +71,20 @@ pub fn files(results: &Results) -> Vec<(String, String)> {
     }
     out.push(("episodes.jsonl".to_string(), episodes));
 
-    let mut new_code = Csv::new(&["task", "approach", "G", "G+D", "D"]);
+    let mut new_code = Csv::new(&[
+        "task",
+        "approach",
+        "G",
+        "G+D",
+        "D",
+        "G_tokens",
+        "G+D_tokens",
+        "D_tokens",
+        "I",
+        "I_tokens",
+        "G_copied_tokens",
+        "G_copied_share",
+    ]);
     let mut loc = Csv::new(&[
         "task",
         "approach",
@@ -82,7 +95,10 @@ pub fn files(results: &Results) -> Vec<(String, String)> {
         "L",
         "C_table1",
         "C_all",
+        "C_table1_module",
+        "C_all_module",
         "F_xml_reader",
+        "I",
     ]);
     let mut frequency = Csv::new(&[
         "task",
@@ -91,6 +107,7 @@ pub fn files(results: &Results) -> Vec<(String, String)> {
         "table1",
         "frequency",
         "lines",
+        "module_lines",
     ]);
     let mut rules = Csv::new(&[
         "task",
@@ -100,7 +117,7 @@ pub fn files(results: &Results) -> Vec<(String, String)> {
         "denominator",
         "value",
     ]);
-    let mut orderings = Csv::new(&["task", "rule", "ordering"]);
+    let mut orderings = Csv::new(&["task", "rule", "ordering", "tie_rule_ordering"]);
     let mut table1 = Csv::new(&[
         "task",
         "approach",
@@ -123,6 +140,13 @@ pub fn files(results: &Results) -> Vec<(String, String)> {
                 i.new_code.glue.to_string(),
                 i.new_code.glue_and_domain.to_string(),
                 l.domain.to_string(),
+                i.new_code.glue_tokens.to_string(),
+                i.new_code.glue_and_domain_tokens.to_string(),
+                i.tokens.domain.to_string(),
+                l.interface.to_string(),
+                i.tokens.interface.to_string(),
+                i.clones.tokens.to_string(),
+                opt(i.clones.share),
             ]));
             loc.row(row(&[
                 l.framework.to_string(),
@@ -132,7 +156,10 @@ pub fn files(results: &Results) -> Vec<(String, String)> {
                 l.solvers.to_string(),
                 i.component_lines.table1.to_string(),
                 i.component_lines.all.to_string(),
+                i.component_lines.table1_module.to_string(),
+                i.component_lines.all_module.to_string(),
                 i.xml_reader_lines.to_string(),
+                l.interface.to_string(),
             ]));
             for c in &i.components {
                 frequency.row(row(&[
@@ -140,6 +167,7 @@ pub fn files(results: &Results) -> Vec<(String, String)> {
                     c.table1.to_string(),
                     c.frequency.to_string(),
                     c.lines.to_string(),
+                    c.module_lines.to_string(),
                 ]));
             }
             for r in &i.rules {
@@ -160,7 +188,12 @@ pub fn files(results: &Results) -> Vec<(String, String)> {
             ]));
         }
         for o in &t.orderings {
-            orderings.row([t.id.clone(), o.rule.clone(), o.text.clone()]);
+            orderings.row([
+                t.id.clone(),
+                o.rule.clone(),
+                o.text.clone(),
+                o.ties_text.clone(),
+            ]);
         }
     }
     for approach in figures.approaches() {

@@ -46,6 +46,10 @@ pub struct Ordering {
     pub order: Vec<Vec<String>>,
     /// `a > b = c`.
     pub text: String,
+    /// The same under the tie rule (within 10% of the smaller value is a tie).
+    pub ties: Vec<Vec<String>>,
+    /// `a > b ~ c`, `~` a tie under the tie rule.
+    pub ties_text: String,
 }
 
 /// One implementation.
@@ -53,9 +57,14 @@ pub struct Ordering {
 pub struct ImplementationFigures {
     /// Approach id.
     pub approach: String,
-    /// F, G, D, T, L.
+    /// F, G, D, T, L and I.
     pub lines: analysis::reuse::report::Lines,
-    /// C of the Table 1 components and of all named components.
+    /// G, D and I in tokens.
+    pub tokens: analysis::reuse::report::TokenCounts,
+    /// The part of G copied from another task's implementation under the approach.
+    pub clones: analysis::reuse::report::Clones,
+    /// C of the Table 1 components and of all named components, by the marginal and the
+    /// module rule.
     pub component_lines: analysis::reuse::report::ComponentLines,
     /// The XML reader's part of F.
     pub xml_reader_lines: usize,
@@ -87,8 +96,10 @@ pub struct Component {
     pub name: String,
     /// Instances the implementation creates (the paper's reuse frequency).
     pub frequency: u32,
-    /// Reached framework lines of the component.
+    /// C_k by the marginal rule: the framework lines its instances bring.
     pub lines: usize,
+    /// By the module rule: the reached lines of the component's own items.
+    pub module_lines: usize,
     /// Whether the paper's Table 1 counts it (C of the component rule).
     pub table1: bool,
 }
@@ -119,6 +130,8 @@ fn implementation(i: &ImplementationReport, config: &Config) -> ImplementationFi
     ImplementationFigures {
         approach: i.approach.clone(),
         lines: i.lines,
+        tokens: i.tokens,
+        clones: i.clones,
         component_lines: i.component_lines,
         xml_reader_lines: i.xml_reader_lines,
         new_code: i.new_code,
@@ -141,6 +154,7 @@ fn implementation(i: &ImplementationReport, config: &Config) -> ImplementationFi
                 name: c.name.clone(),
                 frequency: c.frequency,
                 lines: c.lines,
+                module_lines: c.module_lines,
                 table1: table1(&c.name),
             })
             .collect(),
@@ -163,6 +177,8 @@ fn task(t: &TaskReport, config: &Config) -> TaskFigures {
                 rule: o.rule.clone(),
                 order: o.order.clone(),
                 text: o.text(),
+                ties: o.ties.clone(),
+                ties_text: o.ties_text(),
             })
             .collect(),
         disagreements: t.disagreements.clone(),

@@ -23,6 +23,19 @@ fn percent(v: f64) -> String {
     format!("{:.1}%", v * 100.0)
 }
 
+/// Counts ordered from the smallest up under the tie rule: `a (3) < b (5) ~ c (5)`, where
+/// `<` is a difference of more than 10% of the smaller value and `~` a tie.
+fn ascending(mut counts: Vec<(String, usize)>) -> String {
+    counts.sort_by(|x, y| x.1.cmp(&y.1).then_with(|| x.0.cmp(&y.0)));
+    let fractions: Vec<(String, (usize, usize))> = counts
+        .iter()
+        .map(|(name, n)| (format!("{name} ({n})"), (*n, 1)))
+        .collect();
+    let groups = analysis::reuse::ordering::tie_groups(&fractions);
+    let ranks: Vec<String> = groups.iter().map(|g| g.join(" ~ ")).collect();
+    ranks.join(" < ")
+}
+
 /// A Markdown table: the header, an alignment per column (`l` left, `r` right), the rows.
 struct Table {
     text: String,
@@ -82,8 +95,11 @@ pub fn table1_components(i: &ImplementationFigures) -> String {
 /// What each rule of the analyzer is, in the report's words.
 fn rule_meaning(rule: &str) -> &'static str {
     match rule {
-        "component" => "C / (C + G + D + T), C of the Table 1 components (the paper's rule)",
-        "component_all" => "C / (C + G + D + T), C of all named components",
+        "component" => {
+            "C / (C + G + D + T), C of the paper's components by the marginal rule (Table 1)"
+        }
+        "component_all" => "C / (C + G + D + T), C of all named components, marginal rule",
+        "component_module" => "C / (C + G + D + T), C of the paper's components by the module rule",
         "headline" => "F / (F + G + D + T), every framework line reached",
         "glue_only" => "F / (F + G)",
         "solvers_as_task_code" => "F / (F + G + D + T + L)",
@@ -169,8 +185,20 @@ fn new_code(out: &mut String, results: &Results) {
          of a task share. It does not depend on how large a framework is.\n"
     );
     let mut table = Table::new(
-        &["task", "approach", "G (glue)", "D (domain)", "G + D"],
-        "llrrr",
+        &[
+            "task",
+            "approach",
+            "G lines",
+            "G tokens",
+            "D lines",
+            "D tokens",
+            "G + D lines",
+            "G + D tokens",
+            "I lines",
+            "I tokens",
+            "G copied (tokens)",
+        ],
+        "llrrrrrrrrr",
     );
     for t in &results.figures.tasks {
         for i in &t.implementations {
@@ -178,23 +206,56 @@ fn new_code(out: &mut String, results: &Results) {
                 t.id.clone(),
                 i.approach.clone(),
                 i.new_code.glue.to_string(),
+                i.new_code.glue_tokens.to_string(),
                 i.lines.domain.to_string(),
+                i.tokens.domain.to_string(),
                 i.new_code.glue_and_domain.to_string(),
+                i.new_code.glue_and_domain_tokens.to_string(),
+                i.lines.interface.to_string(),
+                i.tokens.interface.to_string(),
+                format!(
+                    "{} ({})",
+                    i.clones.tokens,
+                    i.clones.share.map_or_else(|| "-".to_string(), percent)
+                ),
             ]);
         }
     }
     table.write(out);
+    let _ = writeln!(
+        out,
+        "G counts lines and tokens: the implementation's Rust tokens (comments and tests left \
+         out; `::` or `=>` is one token, a bracket pair two) and its tree XML's elements and \
+         attributes, so that line breaking, a matter of style, does not decide it. I is the \
+         message, service and action type definitions (what ROS 2 keeps in .msg, .srv and \
+         .action files), shown beside G and not in it. G copied is reuse by copy: the part of \
+         G in tokens that is a clone (six or more lines with the same normalized tokens) of \
+         code in another task's implementation under the same approach, what the framework \
+         did not manage to package.\n"
+    );
+    let _ = writeln!(
+        out,
+        "Least glue first, under the tie rule ({}: an approach comes before another only when \
+         the difference exceeds 10% of the smaller value, `~` is a tie):\n",
+        "docs/metrics.md"
+    );
     for t in &results.figures.tasks {
-        let mut by_glue: Vec<&ImplementationFigures> = t.implementations.iter().collect();
-        by_glue.sort_by_key(|i| (i.new_code.glue, i.approach.clone()));
-        if let (Some(least), Some(most)) = (by_glue.first(), by_glue.last()) {
-            let _ = writeln!(
-                out,
-                "On {} the {} implementation needed the least glue ({} lines), the {} one the \
-                 most ({} lines).",
-                t.id, least.approach, least.new_code.glue, most.approach, most.new_code.glue
-            );
-        }
+        let by = |value: &dyn Fn(&ImplementationFigures) -> usize| {
+            ascending(
+                t.implementations
+                    .iter()
+                    .map(|i| (i.approach.clone(), value(i)))
+                    .collect(),
+            )
+        };
+        let _ = writeln!(
+            out,
+            "- {}: G in tokens {}; in lines {}; G + D in tokens {}.",
+            t.id,
+            by(&|i| i.new_code.glue_tokens),
+            by(&|i| i.new_code.glue),
+            by(&|i| i.new_code.glue_and_domain_tokens),
+        );
     }
     let _ = writeln!(out, "\nWhat each ratio measures:\n");
     let named: Vec<String> = results
@@ -220,9 +281,11 @@ fn new_code(out: &mut String, results: &Results) {
         .collect();
     let _ = writeln!(
         out,
-        "- **The component rule** (the paper's Table 1), C / (C + G + D + T): C is the lines \
-         of the named components' own items that the implementation reaches ({}). It depends \
-         on how large the named components' own code is, not on how much task code they save.",
+        "- **The component rule** (the paper's Table 1), C / (C + G + D + T): C is, by the \
+         marginal rule, the framework lines the implementation reaches only through its \
+         instances of the paper's components ({}): F less what it reaches once those \
+         instances are removed. Where a line sits in the framework does not change it; how \
+         much code the components bring does.",
         named.join("; ")
     );
     for t in &results.figures.tasks {
@@ -231,9 +294,10 @@ fn new_code(out: &mut String, results: &Results) {
             .iter()
             .map(|i| {
                 format!(
-                    "{} C = {} lines against G + D + T = {}",
+                    "{} C = {} lines (module rule {}) against G + D + T = {}",
                     i.approach,
                     i.component_lines.table1,
+                    i.component_lines.table1_module,
                     i.lines.glue + i.lines.domain + i.lines.skills
                 )
             })
@@ -279,8 +343,9 @@ fn how_to_read(out: &mut String) {
          wrote. Then the ratios, each read with what it counts (above).\n\
          - Ratios are fractions between 0 and 1, printed with three decimals as in the \
          paper's Table 1; `-` means the denominator is zero.\n\
-         - An ordering `a > b = c` ranks the approaches from the highest value down, ties \
-         grouped.\n\
+         - An ordering `a > b ~ c` ranks the approaches from the highest value down under the \
+         tie rule: `>` only where the difference exceeds 10% of the smaller value, `~` a \
+         tie. The exact orderings (every difference counts) are in `data/orderings.csv`.\n\
          - The success rates show whether the three implementations of a task do the same job; \
          each failing seed comes with the command that replays it.\n\
          - The paper's values come from its own C++/ROS implementations; ours from the Rust \
@@ -302,7 +367,11 @@ fn method(out: &mut String, results: &Results) {
          - **L**, solvers: what I and D reach in `planning::solvers` (treated like the \
          third-party planners of the paper, so outside the headline);\n\
          - **F**, framework reuse: what I reaches in P's framework crates;\n\
-         - **C**, the part of F that belongs to the named components.\n\n\
+         - **C**, the part of F that the named components bring: F less what I reaches \
+         once their instances are removed (the marginal rule);\n\
+         - **I**, interface definitions: the message, service and action types in I's \
+         files, beside G and not in it.\n\n\
+         G, D and I are also counted in tokens (`docs/metrics.md`).\n\n\
          Reachability works at function granularity: an item counts when a path names it, a \
          method when it is called by name on a reached type, a trait method's implementations \
          for the types that are constructed; registering a node builder reaches nothing until \
@@ -329,14 +398,65 @@ fn method(out: &mut String, results: &Results) {
     );
 }
 
+/// Per approach, the names of its Table 1 components, in the order they first appear.
+fn table1_sets(results: &Results) -> Vec<(String, Vec<String>)> {
+    results
+        .figures
+        .approaches()
+        .iter()
+        .map(|a| {
+            let mut names: Vec<String> = Vec::new();
+            for i in results
+                .figures
+                .tasks
+                .iter()
+                .filter_map(|t| t.implementation(a))
+            {
+                for c in i.components.iter().filter(|c| c.table1) {
+                    if !names.contains(&c.name) {
+                        names.push(c.name.clone());
+                    }
+                }
+            }
+            (a.clone(), names)
+        })
+        .collect()
+}
+
 fn table1(out: &mut String, results: &Results) {
     let figures = &results.figures;
     heading(out, "Table 1: the paper's rule beside the paper's values");
     let _ = writeln!(
         out,
         "The component rule C / (C + G + D + T) is the analogue of the paper's LOC reuse \
-         ratio; the headline reachability ratio is beside it for contrast. The paper's columns \
-         are its published values (ROS for topic-service).\n"
+         ratio, with C by the marginal rule (`docs/metrics.md`): the framework lines an \
+         implementation reaches only through its instances of the paper's components. The \
+         module rule, C as the reached lines of the modules configured as the components', is \
+         beside it, and the headline reachability ratio for contrast. The paper's columns are \
+         its published values (ROS for topic-service).\n"
+    );
+    let _ = writeln!(out, "The component sets, ours beside the paper's:\n");
+    let mut sets = Table::new(&["approach", "paper", "ours"], "lll");
+    for (approach, names) in table1_sets(results) {
+        let paper: Vec<&str> = (1..=4)
+            .filter_map(|k| paper::table1(&approach, &format!("t{k}")).map(|p| p.0))
+            .fold(Vec::new(), |mut v, p| {
+                if !v.contains(&p) {
+                    v.push(p);
+                }
+                v
+            });
+        sets.row([approach.clone(), paper.join(" or "), names.join(", ")]);
+    }
+    sets.write(out);
+    let _ = writeln!(
+        out,
+        "T/S is the paper's topics and services; timers and actions keep their own rows in \
+         the frequency table and count in the all-components variant. Seq and Fal are \
+         Sequence and Fallback. The paper's structures (section 5.3.1, definitions 12-14) \
+         include their sensing, planning and acting nodes, so ours count the S/P/A nodes with \
+         them. The paper names per task the components that task uses; ours is one set per \
+         approach, of which each task's instances are listed.\n"
     );
     let mut table = Table::new(
         &[
@@ -344,11 +464,12 @@ fn table1(out: &mut String, results: &Results) {
             "approach",
             "paper: components",
             "paper: ratio",
-            "ours: Table 1 components (instances)",
+            "ours: components (instances)",
             "ours: component rule",
+            "ours: module rule",
             "ours: headline",
         ],
-        "lllrlrr",
+        "lllrlrrr",
     );
     for t in &figures.tasks {
         for i in &t.implementations {
@@ -360,6 +481,7 @@ fn table1(out: &mut String, results: &Results) {
                 r3(paper.map(|p| p.1)),
                 table1_components(i),
                 r3(i.rule("component")),
+                r3(i.rule("component_module")),
                 r3(i.rule("headline")),
             ]);
         }
@@ -374,10 +496,12 @@ fn table1(out: &mut String, results: &Results) {
             r3(paper.map(|p| p.average)),
             format!("over {n} task(s)"),
             r3(figures.mean(&approach, "component")),
+            r3(figures.mean(&approach, "component_module")),
             r3(figures.mean(&approach, "headline")),
         ]);
     }
     table.write(out);
+    table1_explained(out, results);
     chart(
         out,
         "the Table 1 rule per task and approach, the paper's values marked",
@@ -387,6 +511,43 @@ fn table1(out: &mut String, results: &Results) {
         out,
         "the headline ratio per task and approach",
         plots::HEADLINE,
+    );
+}
+
+/// How the marginal rule's C differs from the module rule's, with the figures.
+fn table1_explained(out: &mut String, results: &Results) {
+    let _ = writeln!(
+        out,
+        "How the two rules' C differ (lines, marginal against module rule):\n"
+    );
+    for t in &results.figures.tasks {
+        let parts: Vec<String> = t
+            .implementations
+            .iter()
+            .map(|i| {
+                format!(
+                    "{} {} against {}",
+                    i.approach, i.component_lines.table1, i.component_lines.table1_module
+                )
+            })
+            .collect();
+        let _ = writeln!(out, "- {}: {}.", t.id, parts.join("; "));
+    }
+    let _ = writeln!(
+        out,
+        "\nThe module rule counts the reached lines of the modules configured as a \
+         component's, so moving code between modules moves C: Sequence and Fallback share \
+         their tick in `baselines/classical_bt/src/controls/in_order.rs`, outside the \
+         modules named for them, and it left their C. The marginal rule removes the instances (tree XML elements, \
+         constructor and creation calls, nodes built by a registered id) and reaches again: \
+         what is no longer reached is what the components brought, wherever it sits, \
+         including the engine code only they call (the shared tick, a structure's routing, the \
+         script engine a script node opens). It leaves out what the implementation reaches anyway: a \
+         type the implementation names keeps its methods called by name (a publisher's \
+         `publish` on a field of type `Publisher`), and the engine every tree uses stays in \
+         F. So the marginal C is larger than the module rule's where components pull engine \
+         code that only they use, and smaller where their modules hold code the \
+         implementation reaches by other paths.\n"
     );
 }
 
@@ -435,6 +596,27 @@ fn frequency(out: &mut String, results: &Results) {
             table.row(std::iter::once(format!("{name}{mark}")).chain(cells));
         }
         table.write(out);
+        let _ = writeln!(
+            out,
+            "C_k of each component, in lines: marginal rule (module rule)\n"
+        );
+        let mut lines = Table::new(&header, &format!("l{}", "r".repeat(header.len() - 1)));
+        for name in components.iter() {
+            let cells: Vec<String> = figures
+                .tasks
+                .iter()
+                .map(|t| {
+                    t.implementation(&approach)
+                        .and_then(|i| i.components.iter().find(|c| &c.name == name))
+                        .map_or_else(
+                            || "-".to_string(),
+                            |c| format!("{} ({})", c.lines, c.module_lines),
+                        )
+                })
+                .collect();
+            lines.row(std::iter::once(name.clone()).chain(cells));
+        }
+        lines.write(out);
     }
 }
 
@@ -447,13 +629,15 @@ fn loc(out: &mut String, results: &Results) {
             "F",
             "of which C (Table 1)",
             "of which C (all named)",
+            "C (Table 1, module rule)",
             "of which XML reader",
             "G",
+            "I",
             "D",
             "T",
             "L",
         ],
-        "llrrrrrrrr",
+        "llrrrrrrrrrr",
     );
     for t in &results.figures.tasks {
         for i in &t.implementations {
@@ -462,8 +646,10 @@ fn loc(out: &mut String, results: &Results) {
                 l.framework,
                 i.component_lines.table1,
                 i.component_lines.all,
+                i.component_lines.table1_module,
                 i.xml_reader_lines,
                 l.glue,
+                l.interface,
                 l.domain,
                 l.skills,
                 l.solvers,
@@ -491,8 +677,9 @@ fn sensitivity(out: &mut String, results: &Results) {
     heading(out, "Sensitivity: every rule and the ordering under it");
     let _ = writeln!(
         out,
-        "Each rule's value with its fraction, and the ordering of the approaches under it \
-         (the analyzer's ranking, compared exactly on the fractions).\n"
+        "Each rule's value with its fraction, and the ordering of the approaches under it by \
+         the tie rule (`~`: within 10% of the smaller value; the exact orderings are in \
+         `data/orderings.csv`).\n"
     );
     let approaches = results.figures.approaches();
     for t in &results.figures.tasks {
@@ -511,16 +698,20 @@ fn sensitivity(out: &mut String, results: &Results) {
                 [format!("`{}`", o.rule), rule_meaning(&o.rule).to_string()]
                     .into_iter()
                     .chain(cells)
-                    .chain([o.text.clone()]),
+                    .chain([o.ties_text.clone()]),
             );
         }
         table.write(out);
         if t.disagreements.is_empty() {
-            let _ = writeln!(out, "Every rule orders the approaches as Table 1 does.\n");
+            let _ = writeln!(
+                out,
+                "Under the tie rule every rule orders the approaches as Table 1 does.\n"
+            );
         } else {
             let _ = writeln!(
                 out,
-                "Where a rule orders the approaches otherwise than Table 1, and why:\n"
+                "Where a rule orders the approaches otherwise than Table 1 under the tie rule, \
+                 and why:\n"
             );
             for d in &t.disagreements {
                 let _ = writeln!(out, "- {d}");
@@ -713,11 +904,13 @@ fn differences(out: &mut String, results: &Results) {
          are in the LOC table's C column), which the paper's topic/service count did not \
          include.\n\
          - **Other counting.** The paper does not publish how it counted a component's code; \
-         we count the reached items of the named components at function granularity (C), \
-         and report the whole reached framework (F) and the variants beside it.\n\
-         - **Other components on the ROS side.** The paper's ROS column counts topics and \
-         services (T/S); ours counts topics, services, timers and actions (the components \
-         our Table 1 rule names for topic-service).\n\
+         we count what the components' instances bring at function granularity (C, the \
+         marginal rule), and report the module rule, the whole reached framework (F) and \
+         the variants beside it.\n\
+         - **The same components, one set per approach.** Our Table 1 rule counts the \
+         paper's sets (topics and services; Sequence and Fallback; the structures with their \
+         S/P/A nodes), one set per approach where the paper names per task the components \
+         each task uses; timers and actions count in the all-components variant.\n\
          - **Shared technical code.** Our three implementations of a task share their \
          technical algorithms (`planning::skills`, T) and solvers (`planning::solvers`, L) \
          through one crate, so the task code in the denominator is smaller and more alike \
@@ -761,7 +954,9 @@ fn threats(out: &mut String, results: &Results) {
          effect from above (sensitivity table), and the analyzer's diagnostics below list what \
          it could not resolve ({warnings} warning(s)).\n\
          - **Line counts** depend on formatting; all measured code is rustfmt-formatted with \
-         the committed configuration, and the analyzer flags code that is not.\n\
+         the committed configuration, and the analyzer flags code that is not. G is also \
+         counted in tokens, which line breaking does not change, and prose orderings name a \
+         winner only beyond a 10% difference.\n\
          - **Ratios depend on their denominator.** The paper's rule and the reachability rule \
          order the approaches differently where the sensitivity table says so; no single \
          ratio measures the effort saved. New code (G, G + D) is the figure least sensitive \
