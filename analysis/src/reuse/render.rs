@@ -81,7 +81,7 @@ pub fn text(report: &Report) -> String {
     let _ = writeln!(out);
     let _ = writeln!(
         out,
-        "Component rule (the paper's Table 1): C of its components, and of all named components"
+        "Component rule (the paper's Table 1): C of its components by the marginal rule, and of all named components"
     );
     let _ = writeln!(
         out,

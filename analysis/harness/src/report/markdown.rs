@@ -235,9 +235,8 @@ fn new_code(out: &mut String, results: &Results) {
     );
     let _ = writeln!(
         out,
-        "Least glue first, under the tie rule ({}: an approach comes before another only when \
-         the difference exceeds 10% of the smaller value, `~` is a tie):\n",
-        "docs/metrics.md"
+        "Least glue first, under the tie rule (docs/metrics.md: an approach comes before \
+         another only when the difference exceeds 10% of the smaller value, `~` is a tie):\n"
     );
     for t in &results.figures.tasks {
         let by = |value: &dyn Fn(&ImplementationFigures) -> usize| {
