@@ -66,6 +66,21 @@ pub fn check_build_root() -> anyhow::Result<()> {
     if root.is_dir() { check(&root) } else { Ok(()) }
 }
 
+/// [`check`] when `root` is the folder the binary was built in. `check` measures whatever
+/// tree its configuration names (a copy of the workspace with edits, for example), but
+/// on the workspace it was built from, the figures must describe the code it runs.
+pub fn check_if_built_here(root: &Path) -> anyhow::Result<()> {
+    let here = if root.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        root
+    };
+    match here.canonicalize() {
+        Ok(folder) if folder == build_root() => check(root),
+        _ => Ok(()),
+    }
+}
+
 /// What a record says about the binary that made it.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Stamp {

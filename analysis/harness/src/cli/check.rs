@@ -31,7 +31,7 @@ pub fn run(args: CheckArgs) -> anyhow::Result<ExitCode> {
             .join("reports/baseline.json")
     });
     let root = args.config.parent().map(PathBuf::from).unwrap_or_default();
-    crate::sources::check(&root)?;
+    crate::sources::check_if_built_here(&root)?;
     let expected = Baseline::load(&path)?;
     let current = Baseline::of(&crate::report::reuse_figures(&args.config)?);
     let changes = baseline::compare(&expected, &current);
