@@ -2,7 +2,9 @@
 //! implementations side by side, and the runner that plays an episode.
 //!
 //! - [`interface`]: the contract between the runner and an implementation (the only code
-//!   the implementations share besides each task's `domain.rs`, `planning` and `sim`).
+//!   the implementations share besides each task's `domain.rs`, [`common`], `planning` and
+//!   `sim`).
+//! - [`common`]: task code several tasks' domains and implementations share.
 //! - [`scenario`]: what the runner needs of a task's scenario.
 //! - [`runner`]: one episode of a task with one approach ([`runner::run`]).
 //! - `tN_*/`: one folder per task: `mod.rs` the scenario, `domain.rs` the models the three
@@ -18,6 +20,7 @@
 //! ```
 #![deny(missing_docs)]
 
+pub mod common;
 pub mod interface;
 pub mod runner;
 pub mod scenario;
@@ -29,7 +32,7 @@ pub mod t4_chasing;
 use std::fmt;
 use std::str::FromStr;
 
-use interface::{EventLog, Implementation, Knowledge, Launch, Robot};
+use interface::{EventLog, Launch, NodesImplementation, TreeImplementation, TreeSetup};
 use runner::RunError;
 use scenario::{Scenario, SetupError};
 
@@ -159,57 +162,31 @@ pub fn reference_metrics(task: Task, seed: u64) -> Result<serde_json::Value, Set
     })
 }
 
-/// Builds a behavior-tree implementation of `task` on the robot handle.
+/// Builds a behavior-tree implementation of `task` from `setup`.
 fn build_bt(
     task: Task,
     approach: Approach,
-    knowledge: &Knowledge,
-    robot: Robot,
-    log: EventLog,
-) -> Result<Box<dyn Implementation>, String> {
+    setup: &TreeSetup,
+) -> Result<TreeImplementation, String> {
     match (task, approach) {
-        (Task::T1, Approach::ClassicalBt) => Ok(Box::new(
-            t1_navigation::classical_bt::ClassicalBt::new(knowledge, robot, log)?,
-        )),
-        (Task::T1, Approach::StructuralBt) => Ok(Box::new(
-            t1_navigation::structural_bt::StructuralBt::new(knowledge, robot, log)?,
-        )),
-        (Task::T2, Approach::ClassicalBt) => Ok(Box::new(
-            t2_searching::classical_bt::ClassicalBt::new(knowledge, robot, log)?,
-        )),
-        (Task::T2, Approach::StructuralBt) => Ok(Box::new(
-            t2_searching::structural_bt::StructuralBt::new(knowledge, robot, log)?,
-        )),
-        (Task::T3, Approach::ClassicalBt) => Ok(Box::new(
-            t3_exploration::classical_bt::ClassicalBt::new(knowledge, robot, log)?,
-        )),
-        (Task::T3, Approach::StructuralBt) => Ok(Box::new(
-            t3_exploration::structural_bt::StructuralBt::new(knowledge, robot, log)?,
-        )),
-        (Task::T4, Approach::ClassicalBt) => Ok(Box::new(
-            t4_chasing::classical_bt::ClassicalBt::new(knowledge, robot, log)?,
-        )),
-        (Task::T4, Approach::StructuralBt) => Ok(Box::new(
-            t4_chasing::structural_bt::StructuralBt::new(knowledge, robot, log)?,
-        )),
+        (Task::T1, Approach::ClassicalBt) => t1_navigation::classical_bt::build(setup),
+        (Task::T1, Approach::StructuralBt) => t1_navigation::structural_bt::build(setup),
+        (Task::T2, Approach::ClassicalBt) => t2_searching::classical_bt::build(setup),
+        (Task::T2, Approach::StructuralBt) => t2_searching::structural_bt::build(setup),
+        (Task::T3, Approach::ClassicalBt) => t3_exploration::classical_bt::build(setup),
+        (Task::T3, Approach::StructuralBt) => t3_exploration::structural_bt::build(setup),
+        (Task::T4, Approach::ClassicalBt) => t4_chasing::classical_bt::build(setup),
+        (Task::T4, Approach::StructuralBt) => t4_chasing::structural_bt::build(setup),
         (_, Approach::TopicService) => Err(format!("{approach} is not a behavior-tree approach")),
     }
 }
 
-/// Builds a topic-service implementation of `task` in the launched executor.
-fn build_ros(task: Task, launch: Launch, log: EventLog) -> Result<Box<dyn Implementation>, String> {
+/// Launches the topic-service implementation of `task` in the launch's executor.
+fn build_ros(task: Task, launch: &Launch, log: EventLog) -> Result<NodesImplementation, String> {
     match task {
-        Task::T1 => Ok(Box::new(t1_navigation::topic_service::TopicService::new(
-            launch, log,
-        )?)),
-        Task::T2 => Ok(Box::new(t2_searching::topic_service::TopicService::new(
-            launch, log,
-        )?)),
-        Task::T3 => Ok(Box::new(t3_exploration::topic_service::TopicService::new(
-            launch, log,
-        )?)),
-        Task::T4 => Ok(Box::new(t4_chasing::topic_service::TopicService::new(
-            launch, log,
-        )?)),
+        Task::T1 => t1_navigation::topic_service::launch(launch, log),
+        Task::T2 => t2_searching::topic_service::launch(launch, log),
+        Task::T3 => t3_exploration::topic_service::launch(launch, log),
+        Task::T4 => t4_chasing::topic_service::launch(launch, log),
     }
 }

@@ -7,9 +7,16 @@
 //! then judges it: the implementation's failure or the time limit, else the scenario's
 //! judgement of the claimed outcome, and any collision, each a reason of failure.
 //!
-//! With recording on, the MCAP holds the simulator's channels, the commands, and the
-//! implementation's events (tree status changes on `/events/bt`, topic traffic on
-//! `/events/topics`). In-process runs are deterministic: the same task, approach and seed
+//! The runner owns the implementation's loop ([`Stepper`]): for a tree, it advances the
+//! factory's clock to the robot's time, ticks the tree once, and maps the status to
+//! progress (the claim on success, the failure reason on failure); for nodes, it spins the
+//! executor until no callback is ready and asks the nodes where they stand.
+//!
+//! Every episode keeps the implementation's decisions ([`Decision`]) with the simulated
+//! time of the control period that took them, in its result and, with recording on, on the
+//! MCAP channel `/events/decisions`. With recording on, the MCAP also holds the simulator's
+//! channels, the commands, and the implementation's other events (tree status changes on
+//! `/events/bt`, topic traffic on `/events/topics`). In-process runs are deterministic: the same task, approach and seed
 //! give the same result and the same recording, bit for bit. Over DDS the run is paced at
 //! real time and is not.
 
@@ -18,15 +25,24 @@ use std::io::Cursor;
 use std::rc::Rc;
 use std::time::{Duration, Instant};
 
+use classical_bt::{Clock, ManualClock, Status, Tree};
+use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 use sim::bridge::RosBridge;
 use sim::bridge::map_server::{MapServer, launch_parameters};
 use sim::{FaultPlan, Recorder, Sim, SimError, Trace, World};
 use topic_service::{Executor, Transport};
 
-use crate::interface::{Claim, EventLog, Implementation, Launch, Progress, Robot};
+use crate::interface::{
+    Claim, Decision, EventLog, FailureReason, Launch, NodesImplementation, Progress, Robot,
+    TreeImplementation, TreeSetup,
+};
 use crate::scenario::{Scenario, SetupError};
 use crate::{Approach, Task};
+
+/// The episode JSON lists the decisions when there are at most this many, else gives their
+/// count and digest.
+const LISTED_DECISIONS: usize = 100;
 
 /// How long DDS discovery may take before a run gives up.
 const DISCOVERY_TIMEOUT: Duration = Duration::from_secs(20);
@@ -99,6 +115,8 @@ pub struct RunResult {
     pub collisions: u32,
     /// The task's own figures (a JSON object).
     pub metrics: Value,
+    /// The implementation's decisions, in the order it took them.
+    pub decisions: Vec<TimedDecision>,
     /// The MCAP recording, when asked for.
     pub recording: Option<Vec<u8>>,
     /// The ground-truth trace, when asked for.
@@ -119,7 +137,105 @@ impl RunResult {
             "sim_time": self.sim_time,
             "collisions": self.collisions,
             "metrics": self.metrics,
+            "decisions": decisions_json(&self.decisions),
         })
+    }
+}
+
+/// A decision with the simulated time of the control period that took it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TimedDecision {
+    /// Simulated time, seconds.
+    pub time: f64,
+    /// The decision.
+    pub decision: Decision,
+}
+
+/// Where two decision sequences first part: `None` when they hold the same decisions in
+/// the same order, the `i`-th of each at most `lag(i)` seconds apart, else the time of the
+/// first decision that differs, comes too late or is missing in one of them (the earlier
+/// of the two times when both have one).
+pub fn divergence(
+    a: &[TimedDecision],
+    b: &[TimedDecision],
+    lag: impl Fn(usize) -> f64,
+) -> Option<f64> {
+    let parted =
+        a.iter().zip(b).enumerate().find(|(i, (x, y))| {
+            x.decision != y.decision || (x.time - y.time).abs() > lag(*i) + 1e-9
+        });
+    match parted {
+        Some((_, (x, y))) => Some(x.time.min(y.time)),
+        None if a.len() == b.len() => None,
+        None => a.get(b.len()).or_else(|| b.get(a.len())).map(|d| d.time),
+    }
+}
+
+/// The decisions as the episode JSON gives them: the list when it is short, else its
+/// count and the FNV-1a digest of its JSON text.
+pub fn decisions_json(decisions: &[TimedDecision]) -> Value {
+    if decisions.len() <= LISTED_DECISIONS {
+        return json!(decisions);
+    }
+    let text = serde_json::to_string(decisions).unwrap_or_default();
+    let digest = text.bytes().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    });
+    json!({ "count": decisions.len(), "digest": format!("{digest:016x}") })
+}
+
+/// The implementation's loop, owned by the runner.
+enum Stepper {
+    /// A tree, ticked on a clock that follows the robot's time.
+    Tree {
+        implementation: Box<TreeImplementation>,
+        clock: ManualClock,
+        robot: Robot,
+    },
+    /// Nodes in an executor, spun.
+    Nodes {
+        implementation: NodesImplementation,
+        executor: Executor,
+    },
+}
+
+impl Stepper {
+    /// One control period: tick the tree once or spin the executor until no callback is
+    /// ready, then where the implementation stands.
+    fn step(&mut self) -> Progress {
+        match self {
+            Stepper::Tree {
+                implementation,
+                clock,
+                robot,
+            } => {
+                let now = Duration::from_secs_f64(robot.borrow().time());
+                clock.advance(now.saturating_sub(clock.now()));
+                let tree: &mut Tree = &mut implementation.tree;
+                match tree.tick_once() {
+                    Ok(Status::Success) => match (implementation.claim)(tree) {
+                        Ok(claim) => Progress::Finished(claim),
+                        Err(reason) => Progress::Failed(reason),
+                    },
+                    Ok(Status::Failure) => Progress::Failed(
+                        match &implementation.failure {
+                            FailureReason::Entry(key) => tree.blackboard().get::<String>(key).ok(),
+                            FailureReason::Observed(reason) => reason.borrow().clone(),
+                        }
+                        .unwrap_or_else(|| "the tree failed".to_owned()),
+                    ),
+                    Ok(_) => Progress::Running,
+                    Err(e) => Progress::Failed(e.to_string()),
+                }
+            }
+            Stepper::Nodes {
+                implementation,
+                executor,
+            } => match executor.spin_some(usize::MAX) {
+                Ok(_) => (implementation.progress)(),
+                Err(e) => Progress::Failed(e.to_string()),
+            },
+        }
     }
 }
 
@@ -128,6 +244,7 @@ struct Observers {
     recorder: Option<Recorder<Cursor<Vec<u8>>>>,
     trace: Option<Trace>,
     log: EventLog,
+    decisions: Vec<TimedDecision>,
 }
 
 impl Observers {
@@ -143,6 +260,7 @@ impl Observers {
             } else {
                 EventLog::default()
             },
+            decisions: Vec::new(),
         })
     }
 
@@ -158,12 +276,22 @@ impl Observers {
 
     fn control_step(&mut self, sim: &Sim) -> Result<(), SimError> {
         let events = self.log.drain();
+        let taken = self.log.drain_decisions();
+        let time = sim.time();
         if let Some(recorder) = &mut self.recorder {
-            recorder.record_command(sim.time(), sim.last_command())?;
+            recorder.record_command(time, sim.last_command())?;
             for event in events {
-                recorder.event(event.stream, sim.time(), &event.data)?;
+                recorder.event(event.stream, time, &event.data)?;
+            }
+            for decision in &taken {
+                recorder.event("decisions", time, &json!(decision))?;
             }
         }
+        self.decisions.extend(
+            taken
+                .into_iter()
+                .map(|decision| TimedDecision { time, decision }),
+        );
         Ok(())
     }
 }
@@ -196,49 +324,65 @@ pub fn run(
     let build_error = |reason| RunError::Build { approach, reason };
 
     type Advance = Box<dyn FnMut(&mut Sim) -> Result<(), topic_service::Error>>;
-    let (mut implementation, mut advance, paced): (Box<dyn Implementation>, Advance, _) =
-        if approach == Approach::TopicService {
-            let executor = Executor::new(options.transport.clone());
-            let bridge = RosBridge::new(&executor)?;
-            let map_server = MapServer::new(&executor, &knowledge.map)?;
-            let paced = !executor.is_in_process();
-            let launch = Launch {
-                executor,
-                parameters: launch_parameters(&knowledge.params, knowledge.seed),
-            };
-            let implementation =
-                crate::build_ros(task, launch, observers.log.clone()).map_err(build_error)?;
-            if paced {
-                // The implementation's nodes have been discovered once one takes the map
-                // (which sensors they read is theirs to choose).
-                map_server.wait_for_subscribers(1, DISCOVERY_TIMEOUT)?;
-            }
-            bridge.publish_all(&sim.borrow())?;
-            let advance = move |sim: &mut Sim| {
-                let _serving = &map_server;
-                bridge.step(sim)
-            };
-            (implementation, Box::new(advance), paced.then(Instant::now))
-        } else {
-            let robot: Robot = sim.clone();
-            let implementation =
-                crate::build_bt(task, approach, &knowledge, robot, observers.log.clone())
-                    .map_err(build_error)?;
-            let advance = |sim: &mut Sim| {
-                sim.step();
-                Ok(())
-            };
-            (implementation, Box::new(advance), None)
+    let (mut stepper, mut advance, paced): (Stepper, Advance, _) = if approach
+        == Approach::TopicService
+    {
+        let executor = Executor::new(options.transport.clone());
+        let bridge = RosBridge::new(&executor)?;
+        let map_server = MapServer::new(&executor, &knowledge.map)?;
+        let paced = !executor.is_in_process();
+        let launch = Launch {
+            executor,
+            parameters: launch_parameters(&knowledge.params, knowledge.seed),
         };
+        let implementation =
+            crate::build_ros(task, &launch, observers.log.clone()).map_err(build_error)?;
+        observers.log.tap(&launch.executor);
+        if paced {
+            // The implementation's nodes have been discovered once one takes the map
+            // (which sensors they read is theirs to choose).
+            map_server.wait_for_subscribers(1, DISCOVERY_TIMEOUT)?;
+        }
+        bridge.publish_all(&sim.borrow())?;
+        let advance = move |sim: &mut Sim| {
+            let _serving = &map_server;
+            bridge.step(sim)
+        };
+        let stepper = Stepper::Nodes {
+            implementation,
+            executor: launch.executor,
+        };
+        (stepper, Box::new(advance), paced.then(Instant::now))
+    } else {
+        let robot: Robot = sim.clone();
+        let clock = ManualClock::new();
+        let setup = TreeSetup::new(
+            knowledge,
+            robot.clone(),
+            observers.log.clone(),
+            clock.clone(),
+        );
+        let mut implementation = crate::build_bt(task, approach, &setup).map_err(build_error)?;
+        observers.log.observe_tree(&mut implementation.tree);
+        let advance = |sim: &mut Sim| {
+            sim.step();
+            Ok(())
+        };
+        let stepper = Stepper::Tree {
+            implementation: Box::new(implementation),
+            clock,
+            robot,
+        };
+        (stepper, Box::new(advance), None)
+    };
     let end = play(
         &mut *scenario,
         &sim,
-        &mut *implementation,
+        &mut stepper,
         &mut observers,
         &mut *advance,
         paced,
     )?;
-
     let sim = sim.borrow();
     let collisions = sim.collisions();
     let judgement = scenario.judge(match &end {
@@ -270,6 +414,7 @@ pub fn run(
         sim_time: sim.time(),
         collisions,
         metrics: judgement.metrics,
+        decisions: observers.decisions,
         recording,
         trace: observers.trace,
         world: scenario.world().clone(),
@@ -282,14 +427,14 @@ pub fn run(
 fn play(
     scenario: &mut dyn Scenario,
     sim: &Rc<RefCell<Sim>>,
-    implementation: &mut dyn Implementation,
+    stepper: &mut Stepper,
     observers: &mut Observers,
     advance: &mut dyn FnMut(&mut Sim) -> Result<(), topic_service::Error>,
     paced_since: Option<Instant>,
 ) -> Result<End, RunError> {
     let steps = sim.borrow().params().steps_per_control();
     loop {
-        let progress = implementation.step();
+        let progress = stepper.step();
         observers.control_step(&sim.borrow())?;
         match progress {
             Progress::Running => {}

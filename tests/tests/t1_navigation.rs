@@ -1,13 +1,22 @@
-//! Task 1 end to end: the implementations agree seed by seed (same success, same visit
-//! order), an episode repeats bit for bit with its recording, and injected faults are
-//! survived or end the episode with a clear reason, never a panic.
+//! Task 1 end to end: the implementations take the same decisions seed by seed (the same
+//! tour, the same goals in the same order, at the same times within one control period),
+//! an episode repeats bit for bit with its recording, and injected faults are survived or
+//! end the episode with a clear reason, never a panic.
 
-use sim::{Fault, FaultKind, FaultPlan};
-use tasks::runner::{RunOptions, RunResult, run};
+use sim::{Fault, FaultKind, FaultPlan, SimConfig};
+use tasks::interface::Decision;
+use tasks::runner::{RunOptions, RunResult, divergence, run};
 use tasks::{Approach, Task};
 
 /// The seeds checked here (the full acceptance sweep is `harness eval --task t1`).
 const SEEDS: [u64; 2] = [3, 11];
+
+/// The seeds on which the three must take the same decisions.
+const EQUIVALENCE_SEEDS: std::ops::Range<u64> = 0..20;
+
+/// How far, seconds, the structural-bt implementation's decisions may lag the others'
+/// (its P-A/S structure takes one plan step per tick).
+const STRUCTURAL_LAG: f64 = 1.5;
 
 fn episode(approach: Approach, seed: u64, options: &RunOptions) -> RunResult {
     run(Task::T1, approach, seed, options).expect("the episode runs")
@@ -44,6 +53,47 @@ fn the_implementations_succeed_and_agree_on_the_visit_order() {
 }
 
 #[test]
+fn the_three_take_the_same_decisions() {
+    let period = 1.0 / SimConfig::with_seed(0).params.control_rate;
+    for seed in EQUIVALENCE_SEEDS {
+        let runs: Vec<RunResult> = Approach::ALL
+            .iter()
+            .map(|&a| episode(a, seed, &RunOptions::default()))
+            .collect();
+        for r in &runs {
+            assert!(r.success, "seed {seed} {}: {:?}", r.approach, r.reason);
+            let goals = r
+                .decisions
+                .iter()
+                .filter(|d| matches!(d.decision, Decision::Dispatch { .. }))
+                .count();
+            assert_eq!(goals, 5, "seed {seed} {}: one goal per target", r.approach);
+        }
+        let [topic, classical, structural] = &runs[..] else {
+            unreachable!("three approaches")
+        };
+        // The classical tree starts the next goal in the tick its predecessor arrives, as
+        // the dispatcher does in the spin its result comes in: the same times.
+        assert_eq!(
+            divergence(&classical.decisions, &topic.decisions, |_| period),
+            None,
+            "seed {seed}: classical-bt and topic-service part"
+        );
+        // A P-A/S structure executes one plan step per tick: it starts the next goal on the
+        // tick after the previous one succeeded, so the structural-bt robot starts each leg
+        // one control period later than the others and drives it a little differently. The
+        // lag this builds up is bounded (1.1 s at most on seeds 0..20, docs/results.md).
+        assert_eq!(
+            divergence(&classical.decisions, &structural.decisions, |_| {
+                STRUCTURAL_LAG
+            }),
+            None,
+            "seed {seed}: classical-bt and structural-bt part"
+        );
+    }
+}
+
+#[test]
 fn an_episode_repeats_bit_for_bit_with_its_recording() {
     let options = RunOptions {
         record: true,
@@ -60,7 +110,9 @@ fn an_episode_repeats_bit_for_bit_with_its_recording() {
         assert!(recording.len() > 100_000, "{} bytes", recording.len());
         let text = String::from_utf8_lossy(&recording);
         assert!(
-            text.contains(stream) && text.contains("/events/problem"),
+            text.contains(stream)
+                && text.contains("/events/problem")
+                && text.contains("/events/decisions"),
             "{approach}"
         );
         assert!(recording == b.recording.expect("a recording"), "{approach}");

@@ -1,11 +1,12 @@
 //! Task 3 end to end: the three implementations use the same model and policy graph and
-//! execute the same operators seed by seed, an episode repeats bit for bit with its
+//! execute the same operators seed by seed, taking the same decisions within one control
+//! period, an episode repeats bit for bit with its
 //! recording, and a camera dropout during a look repeats the look or, when the camera
 //! stays dark, ends the episode with a clear reason, never a panic.
 
 use serde_json::Value;
-use sim::{Fault, FaultKind, FaultPlan, Recording};
-use tasks::runner::{RunOptions, RunResult, run};
+use sim::{Fault, FaultKind, FaultPlan, Recording, SimConfig};
+use tasks::runner::{RunOptions, RunResult, divergence, run};
 use tasks::t3_exploration::domain::ContingentPlan;
 use tasks::{Approach, Task};
 
@@ -17,6 +18,10 @@ const SEEDS: [u64; 2] = [0, 1];
 /// that say `decoy` and `inconclusive` as well as `target`); the ignored pilot below checks
 /// any range.
 const EQUIVALENCE_SEEDS: std::ops::Range<u64> = 0..20;
+
+/// How far, seconds, the structural-bt implementation's decisions may lag the others'
+/// (its P-A/S structure takes one plan step per tick).
+const STRUCTURAL_LAG: f64 = 2.5;
 
 fn recorded(faults: FaultPlan) -> RunOptions {
     RunOptions {
@@ -70,6 +75,36 @@ fn the_implementations_share_the_plan_and_execute_the_same_operators() {
         }
         assert_eq!(sequences[0], sequences[1], "seed {seed}");
         assert_eq!(sequences[0], sequences[2], "seed {seed}");
+    }
+}
+
+#[test]
+fn the_three_take_the_same_decisions() {
+    let period = 1.0 / SimConfig::with_seed(0).params.control_rate;
+    for seed in EQUIVALENCE_SEEDS {
+        let runs: Vec<RunResult> = Approach::ALL
+            .iter()
+            .map(|&a| episode(a, seed, &RunOptions::default()))
+            .collect();
+        let [topic, classical, structural] = &runs[..] else {
+            unreachable!("three approaches")
+        };
+        assert_eq!(
+            divergence(&classical.decisions, &topic.decisions, |_| period),
+            None,
+            "seed {seed}: classical-bt and topic-service part"
+        );
+        // A P-A/S structure executes one plan step per tick: each stage starts on the tick
+        // after the previous one succeeded, and a look that starts later can miss its look
+        // period's first frame and wait for the next. The lag this builds up is bounded
+        // (2.2 s at most on seeds 0..20, docs/results.md).
+        assert_eq!(
+            divergence(&classical.decisions, &structural.decisions, |_| {
+                STRUCTURAL_LAG
+            }),
+            None,
+            "seed {seed}: classical-bt and structural-bt part"
+        );
     }
 }
 

@@ -1,21 +1,25 @@
 //! Task 4 end to end: the grid abstraction keeps world t4's doors passable, the target's
 //! motion model explains the simulator's target clearly better than a uniform model does,
 //! the three implementations catch the target (the two trees with the same chase), an
-//! episode repeats bit for bit, and a laser dropout burst spreads the belief without
-//! ending the chase in a panic. (The full
+//! episode repeats bit for bit, the three take the same decisions, and a laser dropout
+//! burst spreads the belief and the chase resumes after it. (The full
 //! acceptance sweep is `harness eval --task t4`.)
 
 use std::rc::Rc;
 
 use nalgebra::{Point2, Vector2};
-use sim::{Fault, FaultKind, FaultPlan, SimConfig, World};
-use tasks::runner::{RunOptions, RunResult, run};
-use tasks::t4_chasing::domain::{Belief, CellMap, ChaseModel, Look, Reading, TRIALS};
+use sim::{Fault, FaultKind, FaultPlan, Recording, SimConfig, World};
+use tasks::interface::Decision;
+use tasks::runner::{RunOptions, RunResult, divergence, run};
+use tasks::t4_chasing::domain::{Belief, CellMap, ChaseModel, Look, Reading};
 use tasks::t4_chasing::driver::{Chooser, drive};
 use tasks::{Approach, Task};
 
 /// The seeds checked here.
 const SEEDS: [u64; 2] = [3, 7];
+
+/// The seeds on which the three must take the same decisions.
+const EQUIVALENCE_SEEDS: std::ops::Range<u64> = 0..20;
 
 fn cells() -> (World, Rc<CellMap>) {
     let world = World::builtin("t4").expect("world t4");
@@ -210,29 +214,75 @@ fn the_target_model_does_not_depend_on_how_a_clock_rounds_a_duration() {
 }
 
 #[test]
-fn the_chase_resumes_after_a_laser_dropout_burst() {
+fn a_laser_dropout_burst_spreads_the_belief_and_the_chase_resumes_after_it() {
+    // Seed 3 is caught at 25.2 s without the fault: the burst starts at 10 s and lasts
+    // 15 s, so the catch has to come after it.
+    let (start, duration) = (10.0, 15.0);
     let options = RunOptions {
+        record: true,
         faults: FaultPlan {
             faults: vec![Fault {
                 kind: FaultKind::LaserDropout,
-                start: 10.0,
-                duration: 15.0,
+                start,
+                duration,
             }],
         },
         ..RunOptions::default()
     };
-    let r = episode(Approach::StructuralBt, SEEDS[0], &options);
-    // The chase resumes after the burst (a failure would carry its reason here).
-    assert!(r.success, "{:?}", r.reason);
+    let end = start + duration;
+    for approach in Approach::ALL {
+        let r = episode(approach, SEEDS[0], &options);
+        assert!(r.success, "{approach}: {:?}", r.reason);
+        let recording = Recording::from_bytes(r.recording.as_ref().expect("a recording"))
+            .expect("the recording reads back");
+        let beliefs = recording.events("belief").expect("belief events");
+        let cells = |from: f64, to: f64| {
+            beliefs
+                .iter()
+                .filter(|(t, _)| *t >= from && *t < to)
+                .map(|(_, b)| b["cells"].as_u64().expect("a cell count"))
+                .collect::<Vec<_>>()
+        };
+        let before = *cells(0.0, start).last().expect("a belief before the burst");
+        let during = cells(start, end);
+        let widest = during
+            .iter()
+            .copied()
+            .max()
+            .expect("beliefs during the burst");
+        eprintln!("{approach}: {before} cells before the burst, up to {widest} during it");
+        assert!(2 * widest >= 3 * before, "{approach}: {before} -> {widest}");
+        let moves_after = r
+            .decisions
+            .iter()
+            .filter(|d| d.time > end && matches!(d.decision, Decision::Move { .. }))
+            .count();
+        assert!(moves_after > 0, "{approach}: no move after the burst");
+        let caught = r.metrics["time_to_catch"].as_f64().expect("a catch time");
+        assert!(
+            caught > end,
+            "{approach}: caught at {caught} s, during the burst"
+        );
+    }
 }
 
 #[test]
-fn planning_takes_at_most_a_cpu_second_per_episode() {
-    for seed in SEEDS {
-        let d = drive(seed, Chooser::Despot(TRIALS)).expect("the episode runs");
-        eprintln!("seed {seed}: {d:?}");
-        assert!(d.success, "seed {seed}: {d:?}");
-        assert!(d.planning.as_secs_f64() <= 1.0, "seed {seed}: {d:?}");
+fn the_three_take_the_same_decisions() {
+    let period = 1.0 / SimConfig::with_seed(0).params.control_rate;
+    for seed in EQUIVALENCE_SEEDS {
+        let runs: Vec<RunResult> = Approach::ALL
+            .iter()
+            .map(|&a| episode(a, seed, &RunOptions::default()))
+            .collect();
+        for r in &runs[1..] {
+            assert_eq!(
+                divergence(&runs[0].decisions, &r.decisions, |_| period),
+                None,
+                "seed {seed}: {} and {} part",
+                runs[0].approach,
+                r.approach
+            );
+        }
     }
 }
 

@@ -60,7 +60,7 @@ fn analyze_here(config: &Config) -> Report {
     // Make sure every configured file is in the program.
     let mut wanted: Vec<PathBuf> = Vec::new();
     for task in &config.tasks {
-        wanted.push(normalize(&task.domain));
+        wanted.extend(task.domain_files().iter().map(|f| normalize(f)));
         for implementation in &task.implementations {
             wanted.extend(implementation.files.iter().map(|f| normalize(f)));
         }
@@ -554,7 +554,7 @@ impl Analysis<'_> {
         approach: &Approach,
     ) -> Table<ModId, Category> {
         let glue: HashSet<PathBuf> = implementation.files.iter().map(|f| normalize(f)).collect();
-        let domain = normalize(&task.domain);
+        let domain: HashSet<PathBuf> = task.domain_files().iter().map(|f| normalize(f)).collect();
         let frameworks: HashSet<&str> = approach
             .frameworks
             .iter()
@@ -576,7 +576,7 @@ impl Analysis<'_> {
                 let crate_name = m.path[0].as_str();
                 if glue.contains(file) {
                     Category::Glue
-                } else if *file == domain {
+                } else if domain.contains(file) {
                     Category::Domain
                 } else if modules.exclude.iter().any(|e| {
                     under(&path, e) || (e.ends_with(".rs") && normalize(Path::new(e)) == *file)
@@ -670,6 +670,11 @@ impl Analysis<'_> {
             used_ids: trees.used_ids.clone(),
         };
         roots.instantiated.extend(&registered.instantiated);
+        let runner_calls = &self.config.analysis.runner_calls;
+        roots.items.extend(self.program.items.ids().filter(|&i| {
+            let path = self.program.item_path(i);
+            runner_calls.iter().any(|p| under(&path, p))
+        }));
         for (items, _, open) in gates.with_paths(self.config, &trees) {
             if open {
                 roots.items.extend(items);
@@ -999,7 +1004,7 @@ impl Analysis<'_> {
         Lines {
             framework: self.category_lines(fine, categories, Category::Framework),
             glue: file_lines(&subject.implementation.files) + tree_lines,
-            domain: file_lines(std::slice::from_ref(&subject.task.domain)),
+            domain: file_lines(&subject.task.domain_files()),
             skills: self.category_lines(fine, categories, Category::Skill),
             solvers: self.category_lines(fine, categories, Category::Solver),
         }
@@ -1013,11 +1018,8 @@ impl Analysis<'_> {
         measured: &mut BTreeSet<FileId>,
     ) {
         let program = self.program;
-        let own = subject
-            .implementation
-            .files
-            .iter()
-            .chain(std::iter::once(&subject.task.domain));
+        let domain = subject.task.domain_files();
+        let own = subject.implementation.files.iter().chain(&domain);
         for f in own {
             if let Some(id) = program.file_by_display(&normalize(f)) {
                 measured.insert(id);
@@ -1095,11 +1097,12 @@ impl Analysis<'_> {
     /// file and the runner's interface.
     fn diagnose_references(&self, subject: &Subject<'_>, diagnostics: &mut Vec<Diagnostic>) {
         let program = self.program;
+        let domain = subject.task.domain_files();
         let allowed_task_files: HashSet<PathBuf> = subject
             .implementation
             .files
             .iter()
-            .chain(std::iter::once(&subject.task.domain))
+            .chain(&domain)
             .chain(&self.config.analysis.task_interface)
             .map(|f| normalize(f))
             .collect();

@@ -100,6 +100,13 @@ pub struct AnalysisOptions {
     /// types, traits, and the launch and recording helpers every implementation calls).
     #[serde(default)]
     pub task_interface: Vec<PathBuf>,
+    /// Items of the task crate that call a framework on every implementation's behalf (the
+    /// runner's tick and spin loop, as a framework's own loop would; the launch's node
+    /// creation): reached from every implementation, so what they reach of the
+    /// implementation's framework counts in its F; their own lines count nowhere, and
+    /// another approach's framework stays out as always.
+    #[serde(default)]
+    pub runner_calls: Vec<String>,
     /// Traits of tree nodes (`classical_bt::TreeNode`): the framework types implementing
     /// one that an implementation instantiates are reported as its node types.
     #[serde(default)]
@@ -119,6 +126,7 @@ impl Default for AnalysisOptions {
             script_elements: default_script_elements(),
             task_crate: None,
             task_interface: Vec::new(),
+            runner_calls: Vec::new(),
             node_traits: Vec::new(),
         }
     }
@@ -268,9 +276,27 @@ pub struct Task {
     pub name: String,
     /// The domain file shared by the task's implementations (D).
     pub domain: PathBuf,
+    /// Task code shared with other tasks that the task's implementations reach (for
+    /// example `tasks/src/common/grid.rs`): D of every implementation of the task, as its
+    /// domain file is, each file counted once.
+    #[serde(default)]
+    pub shared: Vec<PathBuf>,
     /// The implementations, one per approach.
     #[serde(default, rename = "implementation")]
     pub implementations: Vec<Implementation>,
+}
+
+impl Task {
+    /// The files of D: the domain file, then the shared task code, each once.
+    pub fn domain_files(&self) -> Vec<PathBuf> {
+        let mut files = vec![self.domain.clone()];
+        for file in &self.shared {
+            if !files.contains(file) {
+                files.push(file.clone());
+            }
+        }
+        files
+    }
 }
 
 /// One implementation of a task under one approach.

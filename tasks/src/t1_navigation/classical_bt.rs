@@ -5,11 +5,9 @@
 //! blackboard; a failing leaf leaves its reason in the entry `error`.
 
 use std::rc::Rc;
-use std::time::Duration;
 
 use classical_bt::{
-    BtError, Clock, Factory, ManualClock, StatefulAction, Status, TickCtx, Tree, inout_port,
-    input_port_of, output_port,
+    BtError, Factory, StatefulAction, Status, TickCtx, inout_port, input_port_of, output_port,
 };
 use planning::skills::path_following::{FollowStatus, PathFollower, PursuitParams};
 use planning::solvers::grid::OccupancyGrid;
@@ -20,7 +18,9 @@ use serde_json::json;
 use sim::Twist;
 
 use super::domain;
-use crate::interface::{Claim, EventLog, Implementation, Knowledge, Progress, Robot};
+use crate::common::grid;
+use crate::common::pursuit::pursuit;
+use crate::interface::{Claim, EventLog, FailureReason, Robot, TreeImplementation, TreeSetup};
 
 /// The tree, in BehaviorTree.CPP v4 XML.
 const TREE: &str = include_str!("classical_bt.xml");
@@ -36,6 +36,7 @@ fn fail(ctx: &mut TickCtx<'_>, reason: String) -> Result<Status, BtError> {
 /// target's name to `{visited}`.
 struct NavigateTo {
     robot: Robot,
+    log: EventLog,
     grid: Rc<OccupancyGrid>,
     pursuit: PursuitParams,
     goal: Option<(String, PathFollower)>,
@@ -66,8 +67,9 @@ impl NavigateTo {
 impl StatefulAction for NavigateTo {
     fn on_start(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
         let target: Waypoint = ctx.input("target")?;
+        self.log.decide(domain::goto(&target.name));
         let here = self.robot.borrow().pose().pose.position;
-        let follower = plan_path(&self.grid, here, target.position, domain::SNAP_RINGS)
+        let follower = plan_path(&self.grid, here, target.position, grid::SNAP_RINGS)
             .map_err(|e| e.to_string())
             .and_then(|path| PathFollower::new(path, self.pursuit).map_err(|e| e.to_string()));
         match follower {
@@ -86,139 +88,113 @@ impl StatefulAction for NavigateTo {
     }
 }
 
-/// The implementation: the tree, ticked once per control period on simulated time.
-pub struct ClassicalBt {
-    tree: Tree,
-    clock: ManualClock,
-    robot: Robot,
-}
+/// Registers the leaves and builds the tree.
+pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
+    let TreeSetup {
+        knowledge,
+        robot,
+        log,
+        ..
+    } = setup;
+    let grid = Rc::new(
+        grid::grid(&knowledge.map, knowledge.params.robot.radius).map_err(|e| e.to_string())?,
+    );
+    let targets = domain::targets(&knowledge.map);
+    let pursuit = pursuit(&knowledge.params);
+    let mut factory = Factory::new();
+    factory.set_clock(Rc::new(setup.clock.clone()));
 
-impl std::fmt::Debug for ClassicalBt {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("ClassicalBt")
-            .field("status", &self.tree.status())
-            .finish_non_exhaustive()
-    }
-}
-
-impl ClassicalBt {
-    /// Registers the leaves and builds the tree; its status changes go to `log`.
-    pub fn new(knowledge: &Knowledge, robot: Robot, log: EventLog) -> Result<Self, String> {
-        let grid = Rc::new(
-            domain::grid(&knowledge.map, knowledge.params.robot.radius)
-                .map_err(|e| e.to_string())?,
-        );
-        let targets = domain::targets(&knowledge.map);
-        let pursuit = domain::pursuit(&knowledge.params);
-        let clock = ManualClock::new();
-        let mut factory = Factory::new();
-        factory.set_clock(Rc::new(clock.clone()));
-
-        let (r, g, problem_log) = (robot.clone(), grid.clone(), log.clone());
-        factory.register_simple_action(
-            "GenerateTourProblem",
-            vec![output_port::<TourProblem>("problem")],
-            move |ctx| {
-                let here = r.borrow().pose().pose.position;
-                match domain::problem(&g, here, &targets) {
-                    Ok(problem) => {
-                        problem_log
-                            .push("problem", json!({ "pddl": domain::pddl_problem(&problem) }));
-                        ctx.set_output("problem", problem)?;
-                        Ok(Status::Success)
-                    }
-                    Err(e) => fail(ctx, e.to_string()),
+    let (r, g, problem_log) = (robot.clone(), grid.clone(), log.clone());
+    factory.register_simple_action(
+        "GenerateTourProblem",
+        vec![output_port::<TourProblem>("problem")],
+        move |ctx| {
+            let here = r.borrow().pose().pose.position;
+            match domain::problem(&g, here, &targets) {
+                Ok(problem) => {
+                    problem_log.push("problem", json!({ "pddl": domain::pddl_problem(&problem) }));
+                    ctx.set_output("problem", problem)?;
+                    Ok(Status::Success)
                 }
-            },
-        );
-        factory.register_simple_action(
-            "PlanTour",
-            vec![
-                input_port_of::<TourProblem>("problem"),
-                output_port::<Vec<Waypoint>>("tour"),
-                output_port::<i32>("length"),
-            ],
-            |ctx| {
-                let plan = ctx.with_input("problem", |problem: &TourProblem| {
-                    plan_tour(problem).map(|plan| {
-                        let tour: Vec<Waypoint> = plan
-                            .order
-                            .iter()
-                            .map(|&i| problem.waypoints()[i].clone())
-                            .collect();
-                        tour
-                    })
-                })?;
-                match plan {
-                    Ok(tour) => {
-                        ctx.set_output("length", tour.len() as i32)?;
-                        ctx.set_output("tour", tour)?;
-                        Ok(Status::Success)
-                    }
-                    Err(e) => fail(ctx, e.to_string()),
+                Err(e) => fail(ctx, e.to_string()),
+            }
+        },
+    );
+    let plan_log = log.clone();
+    factory.register_simple_action(
+        "PlanTour",
+        vec![
+            input_port_of::<TourProblem>("problem"),
+            output_port::<Vec<Waypoint>>("tour"),
+            output_port::<i32>("length"),
+        ],
+        move |ctx| {
+            let plan = ctx.with_input("problem", |problem: &TourProblem| {
+                plan_tour(problem).map(|plan| {
+                    let tour: Vec<Waypoint> = plan
+                        .order
+                        .iter()
+                        .map(|&i| problem.waypoints()[i].clone())
+                        .collect();
+                    tour
+                })
+            })?;
+            match plan {
+                Ok(tour) => {
+                    plan_log.decide(domain::tour_planned(tour.len()));
+                    ctx.set_output("length", tour.len() as i32)?;
+                    ctx.set_output("tour", tour)?;
+                    Ok(Status::Success)
                 }
-            },
-        );
-        factory.register_simple_action(
-            "NextTarget",
-            vec![
-                inout_port::<Vec<Waypoint>>("tour"),
-                output_port::<Waypoint>("target"),
-            ],
-            |ctx| {
-                let mut tour: Vec<Waypoint> = ctx.input("tour")?;
-                if tour.is_empty() {
-                    return fail(ctx, "the tour has no target left".to_owned());
-                }
-                let next = tour.remove(0);
-                ctx.set_output("tour", tour)?;
-                ctx.set_output("target", next)?;
-                Ok(Status::Success)
-            },
-        );
-        let r = robot.clone();
-        factory.register_stateful_action(
-            "NavigateTo",
-            vec![
-                input_port_of::<Waypoint>("target"),
-                inout_port::<Vec<String>>("visited"),
-            ],
-            move || NavigateTo {
-                robot: r.clone(),
-                grid: grid.clone(),
-                pursuit,
-                goal: None,
-            },
-        );
+                Err(e) => fail(ctx, e.to_string()),
+            }
+        },
+    );
+    factory.register_simple_action(
+        "NextTarget",
+        vec![
+            inout_port::<Vec<Waypoint>>("tour"),
+            output_port::<Waypoint>("target"),
+        ],
+        |ctx| {
+            let mut tour: Vec<Waypoint> = ctx.input("tour")?;
+            if tour.is_empty() {
+                return fail(ctx, "the tour has no target left".to_owned());
+            }
+            let next = tour.remove(0);
+            ctx.set_output("tour", tour)?;
+            ctx.set_output("target", next)?;
+            Ok(Status::Success)
+        },
+    );
+    let (r, l) = (robot.clone(), log.clone());
+    factory.register_stateful_action(
+        "NavigateTo",
+        vec![
+            input_port_of::<Waypoint>("target"),
+            inout_port::<Vec<String>>("visited"),
+        ],
+        move || NavigateTo {
+            robot: r.clone(),
+            log: l.clone(),
+            grid: grid.clone(),
+            pursuit,
+            goal: None,
+        },
+    );
 
-        let mut tree = factory
-            .build_from_xml(TREE, "t1_navigation/classical_bt.xml")
-            .map_err(|e| e.to_string())?;
-        tree.blackboard()
-            .set("visited", Vec::<String>::new())
-            .map_err(|e| e.to_string())?;
-        log.observe_tree(&mut tree);
-        Ok(ClassicalBt { tree, clock, robot })
-    }
-}
-
-impl Implementation for ClassicalBt {
-    fn step(&mut self) -> Progress {
-        let now = Duration::from_secs_f64(self.robot.borrow().time());
-        self.clock.advance(now.saturating_sub(self.clock.now()));
-        match self.tree.tick_once() {
-            Ok(Status::Success) => match self.tree.blackboard().get::<Vec<String>>("visited") {
-                Ok(visited) => Progress::Finished(Claim::VisitOrder(visited)),
-                Err(e) => Progress::Failed(e.to_string()),
-            },
-            Ok(Status::Failure) => Progress::Failed(
-                self.tree
-                    .blackboard()
-                    .get::<String>("error")
-                    .unwrap_or_else(|_| "the tree failed".to_owned()),
-            ),
-            Ok(_) => Progress::Running,
-            Err(e) => Progress::Failed(e.to_string()),
-        }
-    }
+    let mut tree = factory
+        .build_from_xml(TREE, "t1_navigation/classical_bt.xml")
+        .map_err(|e| e.to_string())?;
+    tree.blackboard()
+        .set("visited", Vec::<String>::new())
+        .map_err(|e| e.to_string())?;
+    Ok(TreeImplementation {
+        tree,
+        failure: FailureReason::Entry("error"),
+        claim: Box::new(|tree| {
+            let visited = tree.blackboard().get::<Vec<String>>("visited");
+            visited.map(Claim::VisitOrder).map_err(|e| e.to_string())
+        }),
+    })
 }

@@ -24,7 +24,6 @@ pub mod topic_service;
 
 use nalgebra::Point2;
 use planning::solvers::distances::distance_field;
-use planning::solvers::geometry::Segment;
 use planning::solvers::grid::OccupancyGrid;
 use planning::solvers::tour::generator::generate_problem;
 use planning::solvers::tour::held_karp::plan_tour;
@@ -76,7 +75,7 @@ impl Navigation {
     /// The episode of `seed`.
     pub fn new(seed: u64) -> Result<Navigation, SetupError> {
         let mut world = World::builtin("t1")?;
-        let walls: Vec<Segment> = world.walls.iter().map(|w| Segment::new(w.a, w.b)).collect();
+        let walls = crate::common::walls::segments(&world.walls);
         let grid = |resolution, inflation: f64| {
             OccupancyGrid::from_geometry(
                 Point2::origin(),

@@ -5,9 +5,8 @@
 
 use std::cell::RefCell;
 use std::rc::Rc;
-use std::time::Duration;
 
-use classical_bt::{Clock, Factory, ManualClock, NodeSpec, Status, Tree, TreeDocument};
+use classical_bt::{Factory, NodeSpec, TreeDocument};
 use planning::skills::path_following::{FollowStatus, PathFollower, PursuitParams};
 use planning::solvers::grid::OccupancyGrid;
 use planning::solvers::path_planner::plan_path;
@@ -20,7 +19,9 @@ use structural_bt::paradigms::hierarchical;
 use structural_bt::{Act, Actor, Framework, Operator, Planner, Sensor, SequentialPlan};
 
 use super::domain;
-use crate::interface::{Claim, EventLog, Implementation, Knowledge, Progress, Robot};
+use crate::common::grid;
+use crate::common::pursuit::pursuit;
+use crate::interface::{Claim, EventLog, FailureReason, Robot, TreeImplementation, TreeSetup};
 
 /// The plan's one operator: go to a target.
 #[derive(Clone, Debug)]
@@ -57,7 +58,9 @@ impl Sensor for ProblemGenerator {
 }
 
 /// Plans the visit order of least cost.
-struct TourPlanner;
+struct TourPlanner {
+    log: EventLog,
+}
 
 impl Planner for TourPlanner {
     type Problem = TourProblem;
@@ -65,6 +68,7 @@ impl Planner for TourPlanner {
 
     fn plan(&mut self, problem: &TourProblem) -> Result<Tour, String> {
         let tour = plan_tour(problem).map_err(|e| e.to_string())?;
+        self.log.decide(domain::tour_planned(tour.order.len()));
         let goals = tour
             .order
             .iter()
@@ -76,6 +80,7 @@ impl Planner for TourPlanner {
 /// Drives to a target: plans a grid path from the robot's pose and follows it.
 struct Navigator {
     robot: Robot,
+    log: EventLog,
     grid: Rc<OccupancyGrid>,
     pursuit: PursuitParams,
     follower: Option<PathFollower>,
@@ -86,8 +91,9 @@ impl Actor for Navigator {
     type Operator = Goto;
 
     fn start(&mut self, goto: &Goto) -> Act {
+        self.log.decide(domain::goto(&goto.0.name));
         let here = self.robot.borrow().pose().pose.position;
-        let path = plan_path(&self.grid, here, goto.0.position, domain::SNAP_RINGS);
+        let path = plan_path(&self.grid, here, goto.0.position, grid::SNAP_RINGS);
         match path
             .map_err(|e| e.to_string())
             .and_then(|path| PathFollower::new(path, self.pursuit).map_err(|e| e.to_string()))
@@ -121,101 +127,64 @@ impl Actor for Navigator {
     }
 }
 
-/// The implementation: the composed tree, ticked once per control period on simulated
-/// time.
-pub struct StructuralBt {
-    tree: Tree,
-    clock: ManualClock,
-    robot: Robot,
-    visited: Rc<RefCell<Vec<String>>>,
-    failure: Rc<RefCell<Option<String>>>,
-}
-
-impl std::fmt::Debug for StructuralBt {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("StructuralBt")
-            .field("visited", &self.visited)
-            .finish_non_exhaustive()
-    }
-}
-
-impl StructuralBt {
-    /// Registers the task's sensor, planner and actor, composes the hierarchical paradigm
-    /// and builds the tree; its status changes go to `log`.
-    pub fn new(knowledge: &Knowledge, robot: Robot, log: EventLog) -> Result<Self, String> {
-        let grid = Rc::new(
-            domain::grid(&knowledge.map, knowledge.params.robot.radius)
-                .map_err(|e| e.to_string())?,
-        );
-        let targets = domain::targets(&knowledge.map);
-        let pursuit = domain::pursuit(&knowledge.params);
-        let visited = Rc::new(RefCell::new(Vec::new()));
-        let failure = Rc::new(RefCell::new(None));
-        let clock = ManualClock::new();
-        let mut factory = Factory::new();
-        factory.set_clock(Rc::new(clock.clone()));
-        let mut framework = Framework::with_factory(factory);
-        let (r, g, l) = (robot.clone(), grid.clone(), log.clone());
-        let (r2, v, f) = (robot.clone(), visited.clone(), failure.clone());
-        framework
-            .sensor("GenerateTourProblem", move || ProblemGenerator {
-                robot: r.clone(),
-                grid: g.clone(),
-                targets: targets.clone(),
-                log: l.clone(),
-            })
-            .planner("PlanTour", || TourPlanner)
-            .actor("Navigate", move || Navigator {
-                robot: r2.clone(),
-                grid: grid.clone(),
-                pursuit,
-                follower: None,
-                visited: v.clone(),
-            })
-            .plan_act_sense::<Tour>("ExecuteTour")
-            .on_failure(move |failure| *f.borrow_mut() = Some(failure.to_string()));
-        let root = hierarchical(
-            sense_plan(
-                NodeSpec::new("GenerateTourProblem"),
-                NodeSpec::new("PlanTour"),
-                "tour",
-            ),
-            plan_act_sense(
-                "ExecuteTour",
-                "tour",
-                [handling(NodeSpec::new("Navigate"), &["goto"])],
-            ),
-        );
-        let mut tree = framework
-            .build(TreeDocument::single("Navigation", root))
-            .map_err(|e| e.to_string())?;
-        log.observe_tree(&mut tree);
-        Ok(StructuralBt {
-            tree,
-            clock,
-            robot,
-            visited,
-            failure,
+/// Registers the task's sensor, planner and actor, composes the hierarchical paradigm and
+/// builds the tree.
+pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
+    let TreeSetup {
+        knowledge,
+        robot,
+        log,
+        ..
+    } = setup;
+    let grid = Rc::new(
+        grid::grid(&knowledge.map, knowledge.params.robot.radius).map_err(|e| e.to_string())?,
+    );
+    let targets = domain::targets(&knowledge.map);
+    let pursuit = pursuit(&knowledge.params);
+    let visited = Rc::new(RefCell::new(Vec::new()));
+    let failure = Rc::new(RefCell::new(None));
+    let mut factory = Factory::new();
+    factory.set_clock(Rc::new(setup.clock.clone()));
+    let mut framework = Framework::with_factory(factory);
+    let (r, g, l) = (robot.clone(), grid.clone(), log.clone());
+    let (r2, v, f) = (robot.clone(), visited.clone(), failure.clone());
+    let (l2, l3) = (log.clone(), log.clone());
+    framework
+        .sensor("GenerateTourProblem", move || ProblemGenerator {
+            robot: r.clone(),
+            grid: g.clone(),
+            targets: targets.clone(),
+            log: l.clone(),
         })
-    }
-}
-
-impl Implementation for StructuralBt {
-    fn step(&mut self) -> Progress {
-        let now = Duration::from_secs_f64(self.robot.borrow().time());
-        self.clock.advance(now.saturating_sub(self.clock.now()));
-        match self.tree.tick_once() {
-            Ok(Status::Success) => {
-                Progress::Finished(Claim::VisitOrder(self.visited.borrow().clone()))
-            }
-            Ok(Status::Failure) => Progress::Failed(
-                self.failure
-                    .borrow()
-                    .clone()
-                    .unwrap_or_else(|| "the tree failed".to_owned()),
-            ),
-            Ok(_) => Progress::Running,
-            Err(e) => Progress::Failed(e.to_string()),
-        }
-    }
+        .planner("PlanTour", move || TourPlanner { log: l2.clone() })
+        .actor("Navigate", move || Navigator {
+            robot: r2.clone(),
+            log: l3.clone(),
+            grid: grid.clone(),
+            pursuit,
+            follower: None,
+            visited: v.clone(),
+        })
+        .plan_act_sense::<Tour>("ExecuteTour")
+        .on_failure(move |failure| *f.borrow_mut() = Some(failure.to_string()));
+    let root = hierarchical(
+        sense_plan(
+            NodeSpec::new("GenerateTourProblem"),
+            NodeSpec::new("PlanTour"),
+            "tour",
+        ),
+        plan_act_sense(
+            "ExecuteTour",
+            "tour",
+            [handling(NodeSpec::new("Navigate"), &["goto"])],
+        ),
+    );
+    let tree = framework
+        .build(TreeDocument::single("Navigation", root))
+        .map_err(|e| e.to_string())?;
+    Ok(TreeImplementation {
+        tree,
+        failure: FailureReason::Observed(failure),
+        claim: Box::new(move |_| Ok(Claim::VisitOrder(visited.borrow().clone()))),
+    })
 }

@@ -9,7 +9,8 @@
 //!   tour: one `navigate_to` goal per target, the next when the previous one succeeded; it
 //!   records the targets reached.
 //! - `navigation` is the `navigate_to` action server: it plans a grid path from the latest
-//!   pose to the goal and follows it on a 10 Hz timer, publishing `/cmd_vel` and the
+//!   pose to the goal and follows it, from the goal's acceptance on and then on a 10 Hz
+//!   timer, publishing `/cmd_vel` and the
 //!   distance left as feedback; it succeeds on arrival and aborts when there is no path.
 //!
 //! Every node reads its parameters (the robot's radius and speed limits) from the launch
@@ -34,12 +35,14 @@ use topic_service::action::{CancelResponse, GoalResponse, SendGoalOptions, Serve
 use topic_service::msg::geometry_msgs::{Point, PoseStamped, Twist as TwistMsg};
 use topic_service::msg::std_msgs::String as StringMsg;
 use topic_service::{
-    ActionClient, ActionServer, Client, Executor, GoalStatusCode, Node, Publisher, Qos, Service,
+    ActionClient, ActionServer, Client, GoalStatusCode, Node, Publisher, Qos, Service,
     Subscription, Timer, define_action, define_service, impl_message,
 };
 
 use super::domain;
-use crate::interface::{Claim, EventLog, Implementation, Launch, Progress};
+use crate::common::grid;
+use crate::common::pursuit::pursuit;
+use crate::interface::{Claim, EventLog, Launch, NodesImplementation, Progress};
 
 /// `t1_msgs/msg/TourStop`: a target of the tour (`string name`, `geometry_msgs/Point
 /// position`).
@@ -143,7 +146,7 @@ impl TourPlannerNode {
         let keep = state.clone();
         let map = node.create_subscription(MAP_TOPIC, Qos::latched(), move |m: &KnownMapMsg| {
             let map = m.to_map();
-            keep.borrow_mut().grid = domain::grid(&map, params.robot.radius)
+            keep.borrow_mut().grid = grid::grid(&map, params.robot.radius)
                 .ok()
                 .map(|grid| (grid, domain::targets(&map)));
         })?;
@@ -163,6 +166,7 @@ impl TourPlannerNode {
                 log.push("problem", json!({ "pddl": pddl }));
                 let _ = publish.publish(&StringMsg { data: pddl });
                 plan_tour(&problem).map(|plan| {
+                    log.decide(domain::tour_planned(plan.order.len()));
                     plan.order
                         .iter()
                         .map(|&i| {
@@ -231,6 +235,7 @@ struct DispatcherNode {
 fn dispatch_next(
     state: &Rc<RefCell<DispatchState>>,
     navigation: &Rc<ActionClient<NavigateTo>>,
+    log: &EventLog,
     tour: Vec<TourStop>,
     next: usize,
 ) {
@@ -242,12 +247,13 @@ fn dispatch_next(
         tour: tour.clone(),
         next,
     };
-    let (done, client) = (state.clone(), navigation.clone());
+    let (done, client, logged) = (state.clone(), navigation.clone(), log.clone());
     let name = stop.name.clone();
+    log.decide(domain::goto(&name));
     let options = SendGoalOptions::<NavigateTo>::new().result(move |outcome| match outcome {
         Ok(wrapped) if wrapped.code == GoalStatusCode::Succeeded => {
             done.borrow_mut().visited.push(name);
-            dispatch_next(&done, &client, tour, next + 1);
+            dispatch_next(&done, &client, &logged, tour, next + 1);
         }
         Ok(wrapped) => {
             done.borrow_mut().dispatch = Dispatch::Failed(format!(
@@ -266,7 +272,11 @@ fn dispatch_next(
 }
 
 impl DispatcherNode {
-    fn new(node: &Node, state: Rc<RefCell<DispatchState>>) -> Result<Self, topic_service::Error> {
+    fn new(
+        node: &Node,
+        state: Rc<RefCell<DispatchState>>,
+        log: EventLog,
+    ) -> Result<Self, topic_service::Error> {
         let planner = Rc::new(node.create_client::<PlanTour>("/plan_tour")?);
         let navigation = Rc::new(node.create_action_client::<NavigateTo>("navigate_to")?);
         let (client, actions) = (planner.clone(), navigation.clone());
@@ -276,12 +286,12 @@ impl DispatcherNode {
                     return;
                 }
                 state.borrow_mut().dispatch = Dispatch::Planning;
-                let (planned, navigation) = (state.clone(), actions.clone());
+                let (planned, navigation, log) = (state.clone(), actions.clone(), log.clone());
                 let sent = client.async_send_request_with_callback(
                     &PlanTourRequest { start: m.clone() },
                     move |response: &PlanTourResponse| {
                         if response.success {
-                            dispatch_next(&planned, &navigation, response.tour.clone(), 0);
+                            dispatch_next(&planned, &navigation, &log, response.tour.clone(), 0);
                         } else {
                             planned.borrow_mut().dispatch =
                                 Dispatch::Failed(format!("planning failed: {}", response.message));
@@ -309,6 +319,38 @@ struct NavigationState {
     goal: Option<(ServerGoalHandle<NavigateTo>, PathFollower)>,
 }
 
+impl NavigationState {
+    /// One control step of the goal being driven to, on the latest pose: the command and
+    /// the distance left as feedback, or on arrival a stop and the goal's success.
+    fn drive(&mut self, cmd_vel: &Publisher<TwistMsg>) {
+        let Some(pose) = self.pose else { return };
+        let Some((handle, follower)) = &mut self.goal else {
+            return;
+        };
+        let status = follower.step(&pose.isometry());
+        let left = nalgebra::distance(&pose.position, &planar(&handle.goal().target.position));
+        let command = match status {
+            FollowStatus::Driving(cmd) => TwistMsg::planar(cmd.linear, cmd.angular),
+            FollowStatus::Arrived => TwistMsg::default(),
+        };
+        let _ = cmd_vel.publish(&command);
+        match status {
+            FollowStatus::Driving(_) => {
+                let _ = handle.publish_feedback(&NavigateToFeedback {
+                    distance_left: left,
+                });
+            }
+            FollowStatus::Arrived => {
+                let _ = handle.succeed(NavigateToResult {
+                    success: true,
+                    message: String::new(),
+                });
+                self.goal = None;
+            }
+        }
+    }
+}
+
 /// `navigation`: the `navigate_to` action server following grid paths.
 struct NavigationNode {
     _map: Subscription<KnownMapMsg>,
@@ -320,18 +362,20 @@ struct NavigationNode {
 impl NavigationNode {
     fn new(node: &Node) -> Result<Self, topic_service::Error> {
         let params = robot_params(node)?;
-        let pursuit = domain::pursuit(&params);
+        let pursuit = pursuit(&params);
         let state = Rc::new(RefCell::new(NavigationState::default()));
         let keep = state.clone();
         let map = node.create_subscription(MAP_TOPIC, Qos::latched(), move |m: &KnownMapMsg| {
-            keep.borrow_mut().grid = domain::grid(&m.to_map(), params.robot.radius).ok();
+            keep.borrow_mut().grid = grid::grid(&m.to_map(), params.robot.radius).ok();
         })?;
         let keep = state.clone();
         let pose =
             node.create_subscription("/pose", Qos::keep_last(10), move |m: &PoseStamped| {
                 keep.borrow_mut().pose = Some(convert::planar(&m.pose));
             })?;
-        let accepted = state.clone();
+        let cmd_vel: Rc<Publisher<TwistMsg>> =
+            Rc::new(node.create_publisher("/cmd_vel", Qos::keep_last(10))?);
+        let (accepted, publish) = (state.clone(), cmd_vel.clone());
         let server = node.create_action_server::<NavigateTo>(
             "navigate_to",
             |_, _| GoalResponse::AcceptAndExecute,
@@ -341,13 +385,16 @@ impl NavigationNode {
                 let target = planar(&handle.goal().target.position);
                 let path = match (&state.grid, &state.pose) {
                     (Some(grid), Some(pose)) => {
-                        plan_path(grid, pose.position, target, domain::SNAP_RINGS)
+                        plan_path(grid, pose.position, target, grid::SNAP_RINGS)
                             .map_err(|e| e.to_string())
                     }
                     _ => Err("no map or pose yet".to_owned()),
                 };
                 match path.and_then(|p| PathFollower::new(p, pursuit).map_err(|e| e.to_string())) {
-                    Ok(follower) => state.goal = Some((handle, follower)),
+                    Ok(follower) => {
+                        state.goal = Some((handle, follower));
+                        state.drive(&publish);
+                    }
                     Err(message) => {
                         let _ = handle.abort(NavigateToResult {
                             success: false,
@@ -357,34 +404,8 @@ impl NavigationNode {
                 }
             },
         )?;
-        let cmd_vel: Publisher<TwistMsg> = node.create_publisher("/cmd_vel", Qos::keep_last(10))?;
         let timer = node.create_timer(CONTROL_PERIOD, move || {
-            let mut state = state.borrow_mut();
-            let Some(pose) = state.pose else { return };
-            let Some((handle, follower)) = &mut state.goal else {
-                return;
-            };
-            let status = follower.step(&pose.isometry());
-            let left = nalgebra::distance(&pose.position, &planar(&handle.goal().target.position));
-            let command = match status {
-                FollowStatus::Driving(cmd) => TwistMsg::planar(cmd.linear, cmd.angular),
-                FollowStatus::Arrived => TwistMsg::default(),
-            };
-            let _ = cmd_vel.publish(&command);
-            match status {
-                FollowStatus::Driving(_) => {
-                    let _ = handle.publish_feedback(&NavigateToFeedback {
-                        distance_left: left,
-                    });
-                }
-                FollowStatus::Arrived => {
-                    let _ = handle.succeed(NavigateToResult {
-                        success: true,
-                        message: String::new(),
-                    });
-                    state.goal = None;
-                }
-            }
+            state.borrow_mut().drive(&cmd_vel);
         })?;
         Ok(NavigationNode {
             _map: map,
@@ -395,71 +416,33 @@ impl NavigationNode {
     }
 }
 
-/// The implementation: the three nodes in the launched executor, spun once per control
-/// period.
-pub struct TopicService {
-    executor: Executor,
-    _nodes: Vec<Node>,
-    state: Rc<RefCell<DispatchState>>,
-    _planner: TourPlannerNode,
-    _dispatcher: DispatcherNode,
-    _navigation: NavigationNode,
-}
-
-impl std::fmt::Debug for TopicService {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("TopicService")
-            .field("dispatch", &self.state.borrow().dispatch)
-            .finish_non_exhaustive()
-    }
-}
-
-impl TopicService {
-    /// Launches the nodes with the launch parameters; their topic traffic goes to `log`.
-    pub fn new(launch: Launch, log: EventLog) -> Result<Self, String> {
-        let node = |name: &str| {
-            let options = launch.node_options();
-            launch
-                .executor
-                .create_node_with_options(name, options)
-                .map_err(|e| e.to_string())
-        };
-        let state = Rc::new(RefCell::new(DispatchState {
-            dispatch: Dispatch::Idle,
-            visited: Vec::new(),
-        }));
-        let nodes = vec![
-            node("tour_planner")?,
-            node("plan_dispatcher")?,
-            node("navigation")?,
-        ];
-        let planner = TourPlannerNode::new(&nodes[0], log.clone()).map_err(|e| e.to_string())?;
-        let dispatcher =
-            DispatcherNode::new(&nodes[1], state.clone()).map_err(|e| e.to_string())?;
-        let navigation = NavigationNode::new(&nodes[2]).map_err(|e| e.to_string())?;
-        let executor = launch.executor;
-        log.tap(&executor);
-        Ok(TopicService {
-            executor,
-            _nodes: nodes,
-            state,
-            _planner: planner,
-            _dispatcher: dispatcher,
-            _navigation: navigation,
-        })
-    }
-}
-
-impl Implementation for TopicService {
-    fn step(&mut self) -> Progress {
-        if let Err(e) = self.executor.spin_some(usize::MAX) {
-            return Progress::Failed(e.to_string());
-        }
-        let state = self.state.borrow();
-        match &state.dispatch {
-            Dispatch::Done => Progress::Finished(Claim::VisitOrder(state.visited.clone())),
-            Dispatch::Failed(reason) => Progress::Failed(reason.clone()),
-            _ => Progress::Running,
-        }
-    }
+/// Launches the three nodes with the launch parameters; they report the dispatcher's state.
+pub fn launch(launch: &Launch, log: EventLog) -> Result<NodesImplementation, String> {
+    let state = Rc::new(RefCell::new(DispatchState {
+        dispatch: Dispatch::Idle,
+        visited: Vec::new(),
+    }));
+    let (planner, dispatcher, navigation) = (
+        launch.node("tour_planner")?,
+        launch.node("plan_dispatcher")?,
+        launch.node("navigation")?,
+    );
+    let error = |e: topic_service::Error| e.to_string();
+    let nodes = (
+        TourPlannerNode::new(&planner, log.clone()).map_err(error)?,
+        DispatcherNode::new(&dispatcher, state.clone(), log).map_err(error)?,
+        NavigationNode::new(&navigation).map_err(error)?,
+        [planner, dispatcher, navigation],
+    );
+    Ok(NodesImplementation {
+        nodes: Box::new(nodes),
+        progress: Box::new(move || {
+            let state = state.borrow();
+            match &state.dispatch {
+                Dispatch::Done => Progress::Finished(Claim::VisitOrder(state.visited.clone())),
+                Dispatch::Failed(reason) => Progress::Failed(reason.clone()),
+                _ => Progress::Running,
+            }
+        }),
+    })
 }

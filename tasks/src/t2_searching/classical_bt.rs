@@ -8,12 +8,8 @@
 
 use std::cell::RefCell;
 use std::rc::Rc;
-use std::time::Duration;
 
-use classical_bt::{
-    BtError, Clock, Factory, ManualClock, StatefulAction, Status, TickCtx, Tree, input_port_of,
-    output_port,
-};
+use classical_bt::{BtError, Factory, StatefulAction, Status, TickCtx, input_port_of, output_port};
 use nalgebra::Point2;
 use planning::skills::command::VelocityCommand;
 use planning::skills::coverage::Coverage;
@@ -23,7 +19,8 @@ use planning::solvers::grid::OccupancyGrid;
 use sim::Twist;
 
 use super::domain;
-use crate::interface::{Claim, EventLog, Implementation, Knowledge, Progress, Robot};
+use crate::common::scan::scan;
+use crate::interface::{Claim, EventLog, FailureReason, Robot, TreeImplementation, TreeSetup};
 
 /// The tree, in BehaviorTree.CPP v4 XML.
 const TREE: &str = include_str!("classical_bt.xml");
@@ -37,12 +34,14 @@ fn drive(robot: &Robot, cmd: VelocityCommand) {
 /// `Evade`: drives away from `{hazard}` (stands still while blind); runs until halted.
 struct Evade {
     robot: Robot,
+    log: EventLog,
 }
 
 impl Evade {
     fn react(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
+        self.log.rule_holds(domain::EVADE);
         let hazard: Hazard = ctx.input("hazard")?;
-        let scan = domain::scan(self.robot.borrow().scan());
+        let scan = scan(self.robot.borrow().scan());
         drive(&self.robot, domain::avoid(&hazard, &scan));
         Ok(Status::Running)
     }
@@ -61,12 +60,14 @@ impl StatefulAction for Evade {
 /// `Approach`: drives to `{target}`, the target's estimated position; succeeds there.
 struct Approach {
     robot: Robot,
+    log: EventLog,
     grid: Rc<OccupancyGrid>,
     seeker: GoalSeeker,
 }
 
 impl Approach {
     fn go(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
+        self.log.rule_holds(domain::APPROACH);
         let target: Point2<f64> = ctx.input("target")?;
         let pose = self.robot.borrow().pose().pose.isometry();
         match self.seeker.step(&self.grid, &pose, target) {
@@ -105,6 +106,7 @@ impl StatefulAction for Approach {
 /// reach; runs until halted.
 struct Search {
     robot: Robot,
+    log: EventLog,
     grid: Rc<OccupancyGrid>,
     coverage: Rc<RefCell<Coverage>>,
     seeker: GoalSeeker,
@@ -112,6 +114,7 @@ struct Search {
 
 impl Search {
     fn go(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
+        self.log.rule_holds(domain::SEARCH);
         let goal: Point2<f64> = ctx.input("goal")?;
         let pose = self.robot.borrow().pose().pose.isometry();
         match self.seeker.step(&self.grid, &pose, goal) {
@@ -140,136 +143,114 @@ impl StatefulAction for Search {
     }
 }
 
-/// The implementation: the tree, ticked once per control period on simulated time.
-pub struct ClassicalBt {
-    tree: Tree,
-    clock: ManualClock,
-    robot: Robot,
-}
+/// Registers the leaves and builds the tree.
+pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
+    let TreeSetup {
+        knowledge,
+        robot,
+        log,
+        ..
+    } = setup;
+    let (map, params) = (&knowledge.map, &knowledge.params);
+    let grid = Rc::new(domain::grid(map, params.robot.radius).map_err(|e| e.to_string())?);
+    let coverage = Rc::new(RefCell::new(
+        domain::coverage(map, &grid, params, knowledge.seed).map_err(|e| e.to_string())?,
+    ));
+    let detector = Rc::new(RefCell::new(domain::hazard_detector(map, params)));
+    let sighting = Rc::new(RefCell::new(domain::sighting(params)));
+    let (approach, search) = (
+        domain::approach_seeker(params),
+        domain::search_seeker(params),
+    );
+    let mut factory = Factory::new();
+    factory.set_clock(Rc::new(setup.clock.clone()));
 
-impl std::fmt::Debug for ClassicalBt {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("ClassicalBt")
-            .field("status", &self.tree.status())
-            .finish_non_exhaustive()
-    }
-}
+    let r = robot.clone();
+    factory.register_simple_condition(
+        "ObstacleNear",
+        vec![output_port::<Hazard>("hazard")],
+        move |ctx| {
+            let robot = r.borrow();
+            let scan = scan(robot.scan());
+            let found = detector
+                .borrow_mut()
+                .detect(&scan, &robot.pose().pose.isometry());
+            match found {
+                Some(hazard) => ctx.set_output("hazard", hazard).map(|()| true),
+                None => Ok(false),
+            }
+        },
+    );
+    let (r, l) = (robot.clone(), log.clone());
+    factory.register_stateful_action(
+        "Evade",
+        vec![input_port_of::<Hazard>("hazard")],
+        move || Evade {
+            robot: r.clone(),
+            log: l.clone(),
+        },
+    );
+    let r = robot.clone();
+    factory.register_simple_condition(
+        "TargetSeen",
+        vec![output_port::<Point2<f64>>("target")],
+        move |ctx| {
+            let robot = r.borrow();
+            let seen = domain::target_detections(robot.detections());
+            let pose = robot.pose().pose.isometry();
+            let mut sighting = sighting.borrow_mut();
+            sighting.update(robot.time(), &pose, &seen);
+            match sighting.confirmed() {
+                Some(target) => ctx.set_output("target", target).map(|()| true),
+                None => Ok(false),
+            }
+        },
+    );
+    let (r, g, l) = (robot.clone(), grid.clone(), log.clone());
+    factory.register_stateful_action(
+        "Approach",
+        vec![input_port_of::<Point2<f64>>("target")],
+        move || Approach {
+            robot: r.clone(),
+            log: l.clone(),
+            grid: g.clone(),
+            seeker: approach.clone(),
+        },
+    );
+    let (r, g, c) = (robot.clone(), grid.clone(), coverage.clone());
+    factory.register_simple_condition(
+        "SearchGoal",
+        vec![output_port::<Point2<f64>>("goal")],
+        move |ctx| {
+            let robot = r.borrow();
+            let pose = robot.pose().pose.isometry();
+            let mut coverage = c.borrow_mut();
+            coverage.observe(&pose);
+            match coverage.goal(&g, &pose, robot.time()) {
+                Some(goal) => ctx.set_output("goal", goal).map(|()| true),
+                None => Ok(false),
+            }
+        },
+    );
+    let (r, l) = (robot.clone(), log.clone());
+    factory.register_stateful_action(
+        "Search",
+        vec![input_port_of::<Point2<f64>>("goal")],
+        move || Search {
+            robot: r.clone(),
+            log: l.clone(),
+            grid: grid.clone(),
+            coverage: coverage.clone(),
+            seeker: search.clone(),
+        },
+    );
 
-impl ClassicalBt {
-    /// Registers the leaves and builds the tree; its status changes go to `log`.
-    pub fn new(knowledge: &Knowledge, robot: Robot, log: EventLog) -> Result<Self, String> {
-        let (map, params) = (&knowledge.map, &knowledge.params);
-        let grid = Rc::new(domain::grid(map, params.robot.radius).map_err(|e| e.to_string())?);
-        let coverage = Rc::new(RefCell::new(
-            domain::coverage(map, &grid, params, knowledge.seed).map_err(|e| e.to_string())?,
-        ));
-        let detector = Rc::new(RefCell::new(domain::hazard_detector(map, params)));
-        let sighting = Rc::new(RefCell::new(domain::sighting(params)));
-        let (approach, search) = (
-            domain::approach_seeker(params),
-            domain::search_seeker(params),
-        );
-        let clock = ManualClock::new();
-        let mut factory = Factory::new();
-        factory.set_clock(Rc::new(clock.clone()));
-
-        let r = robot.clone();
-        factory.register_simple_condition(
-            "ObstacleNear",
-            vec![output_port::<Hazard>("hazard")],
-            move |ctx| {
-                let robot = r.borrow();
-                let scan = domain::scan(robot.scan());
-                let found = detector
-                    .borrow_mut()
-                    .detect(&scan, &robot.pose().pose.isometry());
-                match found {
-                    Some(hazard) => ctx.set_output("hazard", hazard).map(|()| true),
-                    None => Ok(false),
-                }
-            },
-        );
-        let r = robot.clone();
-        factory.register_stateful_action(
-            "Evade",
-            vec![input_port_of::<Hazard>("hazard")],
-            move || Evade { robot: r.clone() },
-        );
-        let r = robot.clone();
-        factory.register_simple_condition(
-            "TargetSeen",
-            vec![output_port::<Point2<f64>>("target")],
-            move |ctx| {
-                let robot = r.borrow();
-                let seen = domain::target_detections(robot.detections());
-                let pose = robot.pose().pose.isometry();
-                let mut sighting = sighting.borrow_mut();
-                sighting.update(robot.time(), &pose, &seen);
-                match sighting.confirmed() {
-                    Some(target) => ctx.set_output("target", target).map(|()| true),
-                    None => Ok(false),
-                }
-            },
-        );
-        let (r, g) = (robot.clone(), grid.clone());
-        factory.register_stateful_action(
-            "Approach",
-            vec![input_port_of::<Point2<f64>>("target")],
-            move || Approach {
-                robot: r.clone(),
-                grid: g.clone(),
-                seeker: approach.clone(),
-            },
-        );
-        let (r, g, c) = (robot.clone(), grid.clone(), coverage.clone());
-        factory.register_simple_condition(
-            "SearchGoal",
-            vec![output_port::<Point2<f64>>("goal")],
-            move |ctx| {
-                let robot = r.borrow();
-                let pose = robot.pose().pose.isometry();
-                let mut coverage = c.borrow_mut();
-                coverage.observe(&pose);
-                match coverage.goal(&g, &pose, robot.time()) {
-                    Some(goal) => ctx.set_output("goal", goal).map(|()| true),
-                    None => Ok(false),
-                }
-            },
-        );
-        let r = robot.clone();
-        factory.register_stateful_action(
-            "Search",
-            vec![input_port_of::<Point2<f64>>("goal")],
-            move || Search {
-                robot: r.clone(),
-                grid: grid.clone(),
-                coverage: coverage.clone(),
-                seeker: search.clone(),
-            },
-        );
-
-        let mut tree = factory
-            .build_from_xml(TREE, "t2_searching/classical_bt.xml")
-            .map_err(|e| e.to_string())?;
-        log.observe_tree(&mut tree);
-        Ok(ClassicalBt { tree, clock, robot })
-    }
-}
-
-impl Implementation for ClassicalBt {
-    fn step(&mut self) -> Progress {
-        let now = Duration::from_secs_f64(self.robot.borrow().time());
-        self.clock.advance(now.saturating_sub(self.clock.now()));
-        match self.tree.tick_once() {
-            Ok(Status::Success) => Progress::Finished(Claim::Done),
-            Ok(Status::Failure) => Progress::Failed(
-                self.tree
-                    .blackboard()
-                    .get::<String>("error")
-                    .unwrap_or_else(|_| "the tree failed".to_owned()),
-            ),
-            Ok(_) => Progress::Running,
-            Err(e) => Progress::Failed(e.to_string()),
-        }
-    }
+    let tree = factory
+        .build_from_xml(TREE, "t2_searching/classical_bt.xml")
+        .map_err(|e| e.to_string())?;
+    Ok(TreeImplementation {
+        tree,
+        failure: FailureReason::Entry("error"),
+        claim: Box::new(|_| Ok(Claim::Done)),
+    })
 }

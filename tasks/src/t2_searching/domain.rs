@@ -14,9 +14,12 @@
 //! 3. search: the seeded [`Coverage`] wander picks goals among the places not yet seen
 //!    and a [`GoalSeeker`] drives to them ([`search_seeker`]).
 
-use nalgebra::Point2;
+//!
+//! The decision trace names the behaviour that holds the robot: [`EVADE`], [`APPROACH`],
+//! [`SEARCH`].
+
 use planning::skills::approach::Detection;
-use planning::skills::command::{SpeedLimits, VelocityCommand};
+use planning::skills::command::VelocityCommand;
 use planning::skills::coverage::{Coverage, CoverageParams};
 use planning::skills::evasion::{EvasionParams, evade};
 use planning::skills::free_direction::Corridor;
@@ -26,19 +29,25 @@ use planning::skills::path_following::PursuitParams;
 use planning::skills::scan::LaserScan;
 use planning::skills::sighting::{SightingParams, TargetSighting};
 use planning::skills::tracking::{SensorNoise, Tracker, TrackerParams};
-use planning::solvers::geometry::Segment;
 use planning::solvers::grid::{GridError, OccupancyGrid};
 use planning::solvers::raycast::WallMap;
 use sim::{Detections, KnownMap, ModelParams};
 
+use crate::common;
+use crate::common::grid::{SNAP_RINGS, inflated_grid};
+use crate::common::walls::segments;
+
+/// The rule that avoids an unexplained obstacle, as the decision trace names it.
+pub const EVADE: &str = "evade";
+/// The rule that approaches the recognized target.
+pub const APPROACH: &str = "approach";
+/// The rule that searches the floor.
+pub const SEARCH: &str = "search";
+
 /// The label the camera's detector gives the target.
 pub const TARGET_LABEL: &str = "target";
-/// Cell size of the planning grid, metres.
-pub const RESOLUTION: f64 = 0.05;
 /// Clearance kept from walls beyond the robot's radius and half the wall thickness, metres.
 pub const MARGIN: f64 = 0.15;
-/// How many rings of cells a point in an inflated cell is snapped over to a free one.
-pub const SNAP_RINGS: usize = 6;
 /// The avoidance trigger: an unexplained object nearer than 0.8 m to the scanner (0.6 m
 /// from the robot's rim), held until it is 1.1 m away; blind below half the beams.
 pub const HAZARD: HazardParams = HazardParams {
@@ -68,26 +77,15 @@ pub const LOOKAHEAD: f64 = 0.35;
 /// A goal that moved this far is planned for again, metres.
 pub const REPLAN_DISTANCE: f64 = 0.25;
 
-/// The known map's walls as segments.
-fn segments(map: &KnownMap) -> Vec<Segment> {
-    map.walls.iter().map(|w| Segment::new(w.a, w.b)).collect()
-}
-
-/// The known map's walls rasterized and inflated for a robot of `robot_radius`.
+/// The known map's walls rasterized and inflated for a robot of `robot_radius`, with
+/// [`MARGIN`]'s wider clearance (obstacles push the robot towards walls).
 pub fn grid(map: &KnownMap, robot_radius: f64) -> Result<OccupancyGrid, GridError> {
-    OccupancyGrid::from_geometry(
-        Point2::origin(),
-        Point2::new(map.width, map.height),
-        RESOLUTION,
-        &segments(map),
-        &[],
-        robot_radius + map.wall_thickness / 2.0 + MARGIN,
-    )
+    inflated_grid(map, robot_radius, MARGIN)
 }
 
 /// The known map's walls for ray casting (their true thickness).
 pub fn walls(map: &KnownMap) -> WallMap {
-    WallMap::new(&segments(map), map.wall_thickness)
+    WallMap::new(&segments(&map.walls), map.wall_thickness)
 }
 
 /// The obstacle detector: scans compared with the known walls, tolerances from the
@@ -131,13 +129,9 @@ pub fn coverage(
 /// Pure pursuit within the robot's speed limits, stopping `tolerance` from the goal.
 fn pursuit(params: &ModelParams, tolerance: f64) -> PursuitParams {
     PursuitParams {
-        limits: SpeedLimits {
-            max_linear: params.robot.max_speed,
-            max_angular: params.robot.max_turn_rate,
-        },
         goal_tolerance: tolerance,
         lookahead: LOOKAHEAD,
-        ..PursuitParams::default()
+        ..common::pursuit::pursuit(params)
     }
 }
 
@@ -164,17 +158,6 @@ pub fn avoid(hazard: &Hazard, scan: &LaserScan) -> VelocityCommand {
     match hazard {
         Hazard::Blind => VelocityCommand::STOP,
         Hazard::Obstacle { bearing, .. } => evade(*bearing, scan, &EVASION),
-    }
-}
-
-/// The simulator's scan as the skills' scan.
-pub fn scan(scan: &sim::LaserScan) -> LaserScan {
-    LaserScan {
-        angle_min: scan.angle_min,
-        angle_increment: scan.angle_increment,
-        range_min: scan.range_min,
-        range_max: scan.range_max,
-        ranges: scan.ranges.clone(),
     }
 }
 

@@ -94,7 +94,7 @@ impl Searching {
         for name in &names {
             world.set_obstacle_phase(name, rng.random_range(0.0..1.0))?;
         }
-        let walls: Vec<Segment> = world.walls.iter().map(|w| Segment::new(w.a, w.b)).collect();
+        let walls = crate::common::walls::segments(&world.walls);
         let clear = OccupancyGrid::from_geometry(
             Point2::origin(),
             Point2::new(world.width, world.height),

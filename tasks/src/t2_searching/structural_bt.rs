@@ -5,9 +5,8 @@
 
 use std::cell::RefCell;
 use std::rc::Rc;
-use std::time::Duration;
 
-use classical_bt::{Clock, Factory, ManualClock, NodeSpec, Status, Tree, TreeDocument};
+use classical_bt::{Factory, NodeSpec, TreeDocument};
 use nalgebra::Point2;
 use planning::skills::command::VelocityCommand;
 use planning::skills::coverage::Coverage;
@@ -21,7 +20,8 @@ use structural_bt::paradigms::reactive;
 use structural_bt::{Act, Actor, Framework, Sensor};
 
 use super::domain;
-use crate::interface::{Claim, EventLog, Implementation, Knowledge, Progress, Robot};
+use crate::common::scan::scan;
+use crate::interface::{Claim, EventLog, FailureReason, Robot, TreeImplementation, TreeSetup};
 
 fn drive(robot: &Robot, cmd: VelocityCommand) {
     robot
@@ -41,7 +41,7 @@ impl Sensor for ObstacleNear {
 
     fn sense(&mut self, _: &()) -> Result<Option<Hazard>, String> {
         let robot = self.robot.borrow();
-        let scan = domain::scan(robot.scan());
+        let scan = scan(robot.scan());
         Ok(self.detector.detect(&scan, &robot.pose().pose.isometry()))
     }
 }
@@ -49,13 +49,15 @@ impl Sensor for ObstacleNear {
 /// `Evade`: drives away from the hazard (stands still while blind); runs until preempted.
 struct Evade {
     robot: Robot,
+    log: EventLog,
 }
 
 impl Actor for Evade {
     type Operator = Hazard;
 
     fn resume(&mut self, hazard: &Hazard) -> Act {
-        let scan = domain::scan(self.robot.borrow().scan());
+        self.log.rule_holds(domain::EVADE);
+        let scan = scan(self.robot.borrow().scan());
         drive(&self.robot, domain::avoid(hazard, &scan));
         Act::Running
     }
@@ -83,6 +85,7 @@ impl Sensor for TargetSeen {
 /// `Approach`: drives to the target's estimated position; succeeds there.
 struct Approach {
     robot: Robot,
+    log: EventLog,
     grid: Rc<OccupancyGrid>,
     seeker: GoalSeeker,
 }
@@ -91,6 +94,7 @@ impl Actor for Approach {
     type Operator = Point2<f64>;
 
     fn resume(&mut self, target: &Point2<f64>) -> Act {
+        self.log.rule_holds(domain::APPROACH);
         let pose = self.robot.borrow().pose().pose.isometry();
         match self.seeker.step(&self.grid, &pose, *target) {
             SeekStatus::Driving(cmd) => {
@@ -134,6 +138,7 @@ impl Sensor for SearchGoal {
 /// preempted.
 struct Search {
     robot: Robot,
+    log: EventLog,
     grid: Rc<OccupancyGrid>,
     coverage: Rc<RefCell<Coverage>>,
     seeker: GoalSeeker,
@@ -143,6 +148,7 @@ impl Actor for Search {
     type Operator = Point2<f64>;
 
     fn resume(&mut self, goal: &Point2<f64>) -> Act {
+        self.log.rule_holds(domain::SEARCH);
         let pose = self.robot.borrow().pose().pose.isometry();
         match self.seeker.step(&self.grid, &pose, *goal) {
             SeekStatus::Driving(cmd) => drive(&self.robot, cmd),
@@ -160,112 +166,84 @@ impl Actor for Search {
     }
 }
 
-/// The implementation: the composed tree, ticked once per control period on simulated
-/// time.
-pub struct StructuralBt {
-    tree: Tree,
-    clock: ManualClock,
-    robot: Robot,
-    failure: Rc<RefCell<Option<String>>>,
-}
-
-impl std::fmt::Debug for StructuralBt {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("StructuralBt")
-            .field("status", &self.tree.status())
-            .finish_non_exhaustive()
-    }
-}
-
-impl StructuralBt {
-    /// Registers the task's sensing conditions and actors, composes the reactive paradigm
-    /// and builds the tree; its status changes go to `log`.
-    pub fn new(knowledge: &Knowledge, robot: Robot, log: EventLog) -> Result<Self, String> {
-        let (map, params) = (&knowledge.map, &knowledge.params);
-        let grid = Rc::new(domain::grid(map, params.robot.radius).map_err(|e| e.to_string())?);
-        let coverage = Rc::new(RefCell::new(
-            domain::coverage(map, &grid, params, knowledge.seed).map_err(|e| e.to_string())?,
-        ));
-        let detector = domain::hazard_detector(map, params);
-        let (sighting, approach, search) = (
-            domain::sighting(params),
-            domain::approach_seeker(params),
-            domain::search_seeker(params),
-        );
-        let failure = Rc::new(RefCell::new(None));
-        let clock = ManualClock::new();
-        let mut factory = Factory::new();
-        factory.set_clock(Rc::new(clock.clone()));
-        let mut framework = Framework::with_factory(factory);
-        let (r1, r2, r3, r4, r5, r6) = (
-            robot.clone(),
-            robot.clone(),
-            robot.clone(),
-            robot.clone(),
-            robot.clone(),
-            robot.clone(),
-        );
-        let (g1, g2, c1, g3, c2) = (grid.clone(), grid.clone(), coverage.clone(), grid, coverage);
-        let f = failure.clone();
-        framework
-            .condition("ObstacleNear", move || ObstacleNear {
-                robot: r1.clone(),
-                detector: detector.clone(),
-            })
-            .actor("Evade", move || Evade { robot: r2.clone() })
-            .condition("TargetSeen", move || TargetSeen {
-                robot: r3.clone(),
-                sighting: sighting.clone(),
-            })
-            .actor("Approach", move || Approach {
-                robot: r4.clone(),
-                grid: g1.clone(),
-                seeker: approach.clone(),
-            })
-            .condition("SearchGoal", move || SearchGoal {
-                robot: r5.clone(),
-                grid: g2.clone(),
-                coverage: c1.clone(),
-            })
-            .actor("Search", move || Search {
-                robot: r6.clone(),
-                grid: g3.clone(),
-                coverage: c2.clone(),
-                seeker: search.clone(),
-            })
-            .on_failure(move |failure| *f.borrow_mut() = Some(failure.to_string()));
-        let root = reactive([
-            sense_act(NodeSpec::new("ObstacleNear"), NodeSpec::new("Evade")),
-            sense_act(NodeSpec::new("TargetSeen"), NodeSpec::new("Approach")),
-            sense_act(NodeSpec::new("SearchGoal"), NodeSpec::new("Search")),
-        ]);
-        let mut tree = framework
-            .build(TreeDocument::single("Searching", root))
-            .map_err(|e| e.to_string())?;
-        log.observe_tree(&mut tree);
-        Ok(StructuralBt {
-            tree,
-            clock,
-            robot,
-            failure,
+/// Registers the task's sensing conditions and actors, composes the reactive paradigm
+/// and builds the tree.
+pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
+    let TreeSetup {
+        knowledge,
+        robot,
+        log,
+        ..
+    } = setup;
+    let (map, params) = (&knowledge.map, &knowledge.params);
+    let grid = Rc::new(domain::grid(map, params.robot.radius).map_err(|e| e.to_string())?);
+    let coverage = Rc::new(RefCell::new(
+        domain::coverage(map, &grid, params, knowledge.seed).map_err(|e| e.to_string())?,
+    ));
+    let detector = domain::hazard_detector(map, params);
+    let (sighting, approach, search) = (
+        domain::sighting(params),
+        domain::approach_seeker(params),
+        domain::search_seeker(params),
+    );
+    let failure = Rc::new(RefCell::new(None));
+    let mut factory = Factory::new();
+    factory.set_clock(Rc::new(setup.clock.clone()));
+    let mut framework = Framework::with_factory(factory);
+    let (r1, r2, r3, r4, r5, r6) = (
+        robot.clone(),
+        robot.clone(),
+        robot.clone(),
+        robot.clone(),
+        robot.clone(),
+        robot.clone(),
+    );
+    let (g1, g2, c1, g3, c2) = (grid.clone(), grid.clone(), coverage.clone(), grid, coverage);
+    let f = failure.clone();
+    let (l1, l2, l3) = (log.clone(), log.clone(), log.clone());
+    framework
+        .condition("ObstacleNear", move || ObstacleNear {
+            robot: r1.clone(),
+            detector: detector.clone(),
         })
-    }
-}
-
-impl Implementation for StructuralBt {
-    fn step(&mut self) -> Progress {
-        let now = Duration::from_secs_f64(self.robot.borrow().time());
-        self.clock.advance(now.saturating_sub(self.clock.now()));
-        match self.tree.tick_once() {
-            Ok(Status::Success) => Progress::Finished(Claim::Done),
-            Ok(Status::Failure) => Progress::Failed(
-                self.failure
-                    .borrow()
-                    .clone()
-                    .unwrap_or_else(|| "the tree failed".to_owned()),
-            ),
-            Ok(_) => Progress::Running,
-            Err(e) => Progress::Failed(e.to_string()),
-        }
-    }
+        .actor("Evade", move || Evade {
+            robot: r2.clone(),
+            log: l1.clone(),
+        })
+        .condition("TargetSeen", move || TargetSeen {
+            robot: r3.clone(),
+            sighting: sighting.clone(),
+        })
+        .actor("Approach", move || Approach {
+            robot: r4.clone(),
+            log: l2.clone(),
+            grid: g1.clone(),
+            seeker: approach.clone(),
+        })
+        .condition("SearchGoal", move || SearchGoal {
+            robot: r5.clone(),
+            grid: g2.clone(),
+            coverage: c1.clone(),
+        })
+        .actor("Search", move || Search {
+            robot: r6.clone(),
+            log: l3.clone(),
+            grid: g3.clone(),
+            coverage: c2.clone(),
+            seeker: search.clone(),
+        })
+        .on_failure(move |failure| *f.borrow_mut() = Some(failure.to_string()));
+    let root = reactive([
+        sense_act(NodeSpec::new("ObstacleNear"), NodeSpec::new("Evade")),
+        sense_act(NodeSpec::new("TargetSeen"), NodeSpec::new("Approach")),
+        sense_act(NodeSpec::new("SearchGoal"), NodeSpec::new("Search")),
+    ]);
+    let tree = framework
+        .build(TreeDocument::single("Searching", root))
+        .map_err(|e| e.to_string())?;
+    Ok(TreeImplementation {
+        tree,
+        failure: FailureReason::Observed(failure),
+        claim: Box::new(|_| Ok(Claim::Done)),
+    })
 }

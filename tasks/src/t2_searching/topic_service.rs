@@ -1,22 +1,23 @@
-//! Task 2 in the topic-service framework: three ROS nodes on the simulator's bridge
+//! Task 2 in the topic-service framework: two ROS nodes on the simulator's bridge
 //! (`/scan`, `/pose`, `/camera/detections`, `/cmd_vel`) and the latched `/map`.
 //!
 //! - `obstacle_monitor` compares every scan on `/scan` with the map's walls and publishes
 //!   on `/obstacle` whether an object the map does not explain is near (its bearing and
 //!   range), or the laser is blind.
-//! - `target_detector` recognizes the target in the frames on `/camera/detections` and
-//!   publishes its estimated position on `/target` once confirmed.
-//! - `behaviour_arbiter` owns `/cmd_vel` and holds the priorities as its own logic: on a
-//!   10 Hz timer it avoids the obstacle if one is near, else approaches the target if it
-//!   is confirmed (the task is done when it arrives there), else searches the floor with
-//!   the seeded search wander; a behaviour that loses the arbitration forgets its path.
+//! - `behaviour_arbiter` owns `/cmd_vel` and holds the priorities as its own logic: once per
+//!   instant, when that instant's obstacle report and camera frame are both in (an
+//!   exact-time synchronizer), it avoids the obstacle if one is near, else looks for the
+//!   target in the frame and approaches it once confirmed (the task is done when it
+//!   arrives there), else searches the floor with the seeded search wander; a behaviour
+//!   that loses the arbitration forgets its path. The target's confirmation sees only the
+//!   frames of the instants at which no obstacle was near, as a condition of a lower
+//!   priority does in a reactive fallback.
 //!
 //! Every node reads its parameters (robot, laser, camera and pose noise, the seed) from the
 //! launch parameters, and runs on simulated time (`/clock`).
 
 use std::cell::RefCell;
 use std::rc::Rc;
-use std::time::Duration;
 
 use nalgebra::Point2;
 use planning::skills::command::VelocityCommand;
@@ -29,15 +30,16 @@ use planning::solvers::grid::OccupancyGrid;
 use serde::{Deserialize, Serialize};
 use sim::bridge::convert;
 use sim::bridge::map_server::{KnownMapMsg, MAP_TOPIC, SEED_PARAMETER};
-use sim::{ModelParams, Pose2};
+use sim::{Detections, ModelParams, Pose2};
 use topic_service::msg::geometry_msgs::{Point, PoseStamped, Twist as TwistMsg};
 use topic_service::msg::robot_msgs::DetectionArray;
 use topic_service::msg::sensor_msgs::LaserScan as LaserScanMsg;
 use topic_service::msg::std_msgs::Header;
-use topic_service::{Executor, Node, Publisher, Qos, Subscription, Timer, impl_message};
+use topic_service::{Node, Publisher, Qos, Subscription, impl_message};
 
 use super::domain;
-use crate::interface::{Claim, EventLog, Implementation, Launch, Progress};
+use crate::common::scan::scan;
+use crate::interface::{Claim, EventLog, Launch, NodesImplementation, Progress};
 
 /// `t2_msgs/msg/Obstacle`: `std_msgs/Header header`, `bool blind`, `bool near`,
 /// `float64 bearing`, `float64 range`, `geometry_msgs/Point position`.
@@ -57,25 +59,7 @@ pub struct ObstacleMsg {
     pub position: Point,
 }
 
-/// `t2_msgs/msg/TargetEstimate`: `std_msgs/Header header`, `bool confirmed`,
-/// `geometry_msgs/Point position`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct TargetEstimateMsg {
-    /// The frame's time.
-    pub header: Header,
-    /// The target is recognized.
-    pub confirmed: bool,
-    /// Its estimated position, in the map frame.
-    pub position: Point,
-}
-
-impl_message!(
-    ObstacleMsg => "t2_msgs/msg/Obstacle",
-    TargetEstimateMsg => "t2_msgs/msg/TargetEstimate",
-);
-
-/// The control period of the arbiter, node (simulated) time.
-const CONTROL_PERIOD: Duration = Duration::from_millis(100);
+impl_message!(ObstacleMsg => "t2_msgs/msg/Obstacle");
 
 /// The model parameters the nodes need, read from the launch parameters.
 fn model_params(node: &Node) -> Result<ModelParams, topic_service::Error> {
@@ -134,7 +118,7 @@ impl ObstacleMonitorNode {
                 let (Some(detector), Some(pose)) = (detector.as_mut(), pose.as_ref()) else {
                     return;
                 };
-                let scan = domain::scan(&convert::scan(m));
+                let scan = scan(&convert::scan(m));
                 let mut msg = ObstacleMsg {
                     header: m.header.clone(),
                     ..ObstacleMsg::default()
@@ -163,47 +147,6 @@ impl ObstacleMonitorNode {
     }
 }
 
-/// `target_detector`: target recognition on `/camera/detections`.
-struct TargetDetectorNode {
-    _pose: Subscription<PoseStamped>,
-    _detections: Subscription<DetectionArray>,
-}
-
-impl TargetDetectorNode {
-    fn new(node: &Node) -> Result<Self, topic_service::Error> {
-        let params = model_params(node)?;
-        let mut sighting: TargetSighting = domain::sighting(&params);
-        let pose: Rc<RefCell<Option<Pose2>>> = Rc::default();
-        let keep = pose.clone();
-        let pose_sub =
-            node.create_subscription("/pose", Qos::keep_last(10), move |m: &PoseStamped| {
-                *keep.borrow_mut() = Some(convert::planar(&m.pose));
-            })?;
-        let target: Publisher<TargetEstimateMsg> =
-            node.create_publisher("/target", Qos::keep_last(10))?;
-        let detections = node.create_subscription(
-            "/camera/detections",
-            Qos::keep_last(10),
-            move |m: &DetectionArray| {
-                let Some(pose) = *pose.borrow() else { return };
-                let frame = convert::detections_from(m);
-                let seen = domain::target_detections(&frame);
-                sighting.update(frame.stamp, &pose.isometry(), &seen);
-                let confirmed = sighting.confirmed();
-                let _ = target.publish(&TargetEstimateMsg {
-                    header: m.header.clone(),
-                    confirmed: confirmed.is_some(),
-                    position: confirmed.map(|p| point(&p)).unwrap_or_default(),
-                });
-            },
-        )?;
-        Ok(TargetDetectorNode {
-            _pose: pose_sub,
-            _detections: detections,
-        })
-    }
-}
-
 /// The behaviour that drove in the last control period.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Behaviour {
@@ -228,25 +171,52 @@ struct ArbiterState {
     map: Option<(Rc<OccupancyGrid>, Coverage)>,
     pose: Option<(f64, Pose2)>,
     scan: Option<LaserScan>,
-    obstacle: Option<Hazard>,
-    target: Option<Point2<f64>>,
+    /// The latest obstacle report and its scan's time.
+    obstacle: (f64, Option<Hazard>),
+    /// The latest camera frame.
+    frame: Option<Detections>,
+    /// The target's confirmation from the frames the arbitration looked at.
+    sighting: TargetSighting,
+    /// The time of the reports the arbiter last acted on.
+    acted: Option<f64>,
     approach: GoalSeeker,
     search: GoalSeeker,
     active: Behaviour,
     outcome: Outcome,
+    log: EventLog,
 }
 
 impl ArbiterState {
+    /// Acts once per instant, when the obstacle report and the camera frame of the same
+    /// instant are both in (an exact-time synchronizer, as ROS's `message_filters` has): the
+    /// arbitration then sees the sensors of its own instant, as a tree ticked after the
+    /// step does.
+    fn control(&mut self, cmd_vel: &Publisher<TwistMsg>) {
+        let instant = self.obstacle.0;
+        let framed = self.frame.as_ref().is_some_and(|f| f.stamp == instant);
+        if self.outcome != Outcome::Searching || !framed || self.acted == Some(instant) {
+            return;
+        }
+        self.acted = Some(instant);
+        if let Some(cmd) = self.arbitrate() {
+            let _ = cmd_vel.publish(&TwistMsg::planar(cmd.linear, cmd.angular));
+        }
+    }
+
     /// One control period: the first behaviour whose condition holds drives.
     fn arbitrate(&mut self) -> Option<VelocityCommand> {
         let (now, pose) = self.pose?;
         let pose = pose.isometry();
         let (grid, coverage) = self.map.as_mut()?;
         let (command, behaviour) = 'chosen: {
-            if let (Some(hazard), Some(scan)) = (&self.obstacle, &self.scan) {
+            if let (Some(hazard), Some(scan)) = (&self.obstacle.1, &self.scan) {
                 break 'chosen (domain::avoid(hazard, scan), Behaviour::Avoid);
             }
-            if let Some(target) = self.target {
+            if let Some(frame) = &self.frame {
+                let seen = domain::target_detections(frame);
+                self.sighting.update(frame.stamp, &pose, &seen);
+            }
+            if let Some(target) = self.sighting.confirmed() {
                 match self.approach.step(grid, &pose, target) {
                     SeekStatus::Driving(cmd) => break 'chosen (cmd, Behaviour::Approach),
                     SeekStatus::Arrived => {
@@ -270,6 +240,12 @@ impl ArbiterState {
                 }
             }
         };
+        match behaviour {
+            Behaviour::Avoid => self.log.rule_holds(domain::EVADE),
+            Behaviour::Approach => self.log.rule_holds(domain::APPROACH),
+            Behaviour::Search => self.log.rule_holds(domain::SEARCH),
+            Behaviour::Idle => {}
+        }
         if behaviour != self.active {
             match self.active {
                 Behaviour::Approach => self.approach.reset(),
@@ -288,8 +264,7 @@ struct ArbiterNode {
     _pose: Subscription<PoseStamped>,
     _scan: Subscription<LaserScanMsg>,
     _obstacle: Subscription<ObstacleMsg>,
-    _target: Subscription<TargetEstimateMsg>,
-    _timer: Timer,
+    _camera: Subscription<DetectionArray>,
 }
 
 impl ArbiterNode {
@@ -316,12 +291,14 @@ impl ArbiterNode {
         let keep = state.clone();
         let scan =
             node.create_subscription("/scan", Qos::keep_last(10), move |m: &LaserScanMsg| {
-                keep.borrow_mut().scan = Some(domain::scan(&convert::scan(m)));
+                keep.borrow_mut().scan = Some(scan(&convert::scan(m)));
             })?;
-        let keep = state.clone();
+        let cmd_vel: Rc<Publisher<TwistMsg>> =
+            Rc::new(node.create_publisher("/cmd_vel", Qos::keep_last(10))?);
+        let (keep, publish) = (state.clone(), cmd_vel.clone());
         let obstacle =
             node.create_subscription("/obstacle", Qos::keep_last(10), move |m: &ObstacleMsg| {
-                keep.borrow_mut().obstacle = if m.blind {
+                let hazard = if m.blind {
                     Some(Hazard::Blind)
                 } else if m.near {
                     Some(Hazard::Obstacle {
@@ -332,114 +309,68 @@ impl ArbiterNode {
                 } else {
                     None
                 };
+                let mut state = keep.borrow_mut();
+                state.obstacle = (convert::seconds(&m.header.stamp), hazard);
+                state.control(&publish);
             })?;
         let keep = state.clone();
-        let target = node.create_subscription(
-            "/target",
+        let camera = node.create_subscription(
+            "/camera/detections",
             Qos::keep_last(10),
-            move |m: &TargetEstimateMsg| {
-                keep.borrow_mut().target =
-                    m.confirmed.then(|| Point2::new(m.position.x, m.position.y));
+            move |m: &DetectionArray| {
+                let mut state = keep.borrow_mut();
+                state.frame = Some(convert::detections_from(m));
+                state.control(&cmd_vel);
             },
         )?;
-        let cmd_vel: Publisher<TwistMsg> = node.create_publisher("/cmd_vel", Qos::keep_last(10))?;
-        let timer = node.create_timer(CONTROL_PERIOD, move || {
-            let mut state = state.borrow_mut();
-            if state.outcome != Outcome::Searching {
-                return;
-            }
-            if let Some(cmd) = state.arbitrate() {
-                let _ = cmd_vel.publish(&TwistMsg::planar(cmd.linear, cmd.angular));
-            }
-        })?;
         Ok(ArbiterNode {
             _map: map,
             _pose: pose,
             _scan: scan,
             _obstacle: obstacle,
-            _target: target,
-            _timer: timer,
+            _camera: camera,
         })
     }
 }
 
-/// The implementation: the three nodes in the launched executor, spun once per control
-/// period.
-pub struct TopicService {
-    executor: Executor,
-    _nodes: Vec<Node>,
-    state: Rc<RefCell<ArbiterState>>,
-    _monitor: ObstacleMonitorNode,
-    _detector: TargetDetectorNode,
-    _arbiter: ArbiterNode,
-}
-
-impl std::fmt::Debug for TopicService {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("TopicService")
-            .field("outcome", &self.state.borrow().outcome)
-            .finish_non_exhaustive()
-    }
-}
-
-impl TopicService {
-    /// Launches the nodes with the launch parameters; their topic traffic goes to `log`.
-    pub fn new(launch: Launch, log: EventLog) -> Result<Self, String> {
-        let node = |name: &str| {
-            let options = launch.node_options();
-            launch
-                .executor
-                .create_node_with_options(name, options)
-                .map_err(|e| e.to_string())
-        };
-        let nodes = vec![
-            node("obstacle_monitor")?,
-            node("target_detector")?,
-            node("behaviour_arbiter")?,
-        ];
-        let monitor = ObstacleMonitorNode::new(&nodes[0]).map_err(|e| e.to_string())?;
-        let detector = TargetDetectorNode::new(&nodes[1]).map_err(|e| e.to_string())?;
-        let arbiter_node = &nodes[2];
-        let params = model_params(arbiter_node).map_err(|e| e.to_string())?;
-        let seed: i64 = arbiter_node
-            .declare_parameter(SEED_PARAMETER, 0)
-            .map_err(|e| e.to_string())?;
-        let state = Rc::new(RefCell::new(ArbiterState {
-            approach: domain::approach_seeker(&params),
-            search: domain::search_seeker(&params),
-            params,
-            seed: seed as u64,
-            map: None,
-            pose: None,
-            scan: None,
-            obstacle: None,
-            target: None,
-            active: Behaviour::Idle,
-            outcome: Outcome::Searching,
-        }));
-        let arbiter = ArbiterNode::new(arbiter_node, state.clone()).map_err(|e| e.to_string())?;
-        let executor = launch.executor;
-        log.tap(&executor);
-        Ok(TopicService {
-            executor,
-            _nodes: nodes,
-            state,
-            _monitor: monitor,
-            _detector: detector,
-            _arbiter: arbiter,
-        })
-    }
-}
-
-impl Implementation for TopicService {
-    fn step(&mut self) -> Progress {
-        if let Err(e) = self.executor.spin_some(usize::MAX) {
-            return Progress::Failed(e.to_string());
-        }
-        match &self.state.borrow().outcome {
+/// Launches the two nodes with the launch parameters; they report the arbiter's outcome.
+pub fn launch(launch: &Launch, log: EventLog) -> Result<NodesImplementation, String> {
+    let (monitor, arbiter) = (
+        launch.node("obstacle_monitor")?,
+        launch.node("behaviour_arbiter")?,
+    );
+    let error = |e: topic_service::Error| e.to_string();
+    let params = model_params(&arbiter).map_err(error)?;
+    let seed: i64 = arbiter
+        .declare_parameter(SEED_PARAMETER, 0)
+        .map_err(error)?;
+    let state = Rc::new(RefCell::new(ArbiterState {
+        approach: domain::approach_seeker(&params),
+        search: domain::search_seeker(&params),
+        sighting: domain::sighting(&params),
+        params,
+        seed: seed as u64,
+        map: None,
+        pose: None,
+        scan: None,
+        obstacle: (f64::NAN, None),
+        frame: None,
+        acted: None,
+        active: Behaviour::Idle,
+        outcome: Outcome::Searching,
+        log,
+    }));
+    let nodes = (
+        ObstacleMonitorNode::new(&monitor).map_err(error)?,
+        ArbiterNode::new(&arbiter, state.clone()).map_err(error)?,
+        [monitor, arbiter],
+    );
+    Ok(NodesImplementation {
+        nodes: Box::new(nodes),
+        progress: Box::new(move || match &state.borrow().outcome {
             Outcome::Reached => Progress::Finished(Claim::Done),
             Outcome::Failed(reason) => Progress::Failed(reason.clone()),
             Outcome::Searching => Progress::Running,
-        }
-    }
+        }),
+    })
 }

@@ -8,18 +8,18 @@
 
 use std::cell::RefCell;
 use std::rc::Rc;
-use std::time::Duration;
 
 use classical_bt::{
-    BtError, Clock, Factory, ManualClock, StatefulAction, Status, TickCtx, Tree, input_port,
-    input_port_of, output_port,
+    BtError, Factory, StatefulAction, Status, TickCtx, input_port, input_port_of, output_port,
 };
 use planning::skills::path_following::PursuitParams;
 use planning::solvers::grid::OccupancyGrid;
 use sim::{KnownMap, ModelParams, Twist};
 
 use super::domain::{self, ContingentPlan, Drive, DriveStatus, Look, LookStatus, Operator};
-use crate::interface::{Claim, EventLog, Implementation, Knowledge, Progress, Robot};
+use crate::common::grid;
+use crate::common::pursuit::pursuit;
+use crate::interface::{Claim, FailureReason, Robot, TreeImplementation, TreeSetup};
 
 /// The tree, in BehaviorTree.CPP v4 XML.
 const TREE: &str = include_str!("classical_bt.xml");
@@ -176,148 +176,121 @@ impl StatefulAction for LookLeaf {
     fn on_halted(&mut self, _: &mut TickCtx<'_>) {}
 }
 
-/// The implementation: the tree, ticked once per control period on simulated time.
-pub struct ClassicalBt {
-    tree: Tree,
-    clock: ManualClock,
-    robot: Robot,
-}
+/// Registers the leaves and builds the tree.
+pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
+    let TreeSetup {
+        knowledge,
+        robot,
+        log,
+        ..
+    } = setup;
+    let grid = Rc::new(
+        grid::grid(&knowledge.map, knowledge.params.robot.radius).map_err(|e| e.to_string())?,
+    );
+    let pursuit = pursuit(&knowledge.params);
+    let shared = Rc::new(RefCell::new(Shared::default()));
+    let mut factory = Factory::new();
+    factory.set_clock(Rc::new(setup.clock.clone()));
+    let entering = || {
+        vec![
+            output_port::<usize>("node"),
+            output_port::<String>("operator"),
+            output_port::<String>("location"),
+        ]
+    };
 
-impl std::fmt::Debug for ClassicalBt {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("ClassicalBt")
-            .field("status", &self.tree.status())
-            .finish_non_exhaustive()
-    }
-}
-
-impl ClassicalBt {
-    /// Registers the leaves and builds the tree; its status changes go to `log`.
-    pub fn new(knowledge: &Knowledge, robot: Robot, log: EventLog) -> Result<Self, String> {
-        let grid = Rc::new(
-            domain::grid(&knowledge.map, knowledge.params.robot.radius)
-                .map_err(|e| e.to_string())?,
-        );
-        let pursuit = domain::pursuit(&knowledge.params);
-        let shared = Rc::new(RefCell::new(Shared::default()));
-        let clock = ManualClock::new();
-        let mut factory = Factory::new();
-        factory.set_clock(Rc::new(clock.clone()));
-        let entering = || {
-            vec![
-                output_port::<usize>("node"),
-                output_port::<String>("operator"),
-                output_port::<String>("location"),
-            ]
+    let (s, l) = (shared.clone(), log.clone());
+    let (map, params) = (knowledge.map.clone(), knowledge.params.clone());
+    factory.register_simple_action(
+        "SolvePolicy",
+        entering(),
+        move |ctx| match ContingentPlan::solve(&map, &params.camera) {
+            Ok(plan) => {
+                plan.announce(&l);
+                enter(ctx, &plan, plan.graph.start())?;
+                s.borrow_mut().plan = Some(plan);
+                Ok(Status::Success)
+            }
+            Err(e) => fail(ctx, e.to_string()),
+        },
+    );
+    let (s, l) = (shared.clone(), log.clone());
+    let mut ports = entering();
+    ports.push(input_port_of::<usize>("node"));
+    ports.push(input_port_of::<String>("observation"));
+    factory.register_simple_action("NextOperator", ports, move |ctx| {
+        let node: usize = ctx.input("node")?;
+        let shared = s.borrow();
+        let Some(plan) = &shared.plan else {
+            return fail(ctx, "no plan yet".to_owned());
         };
-
-        let (s, l) = (shared.clone(), log.clone());
-        let (map, params) = (knowledge.map.clone(), knowledge.params.clone());
-        factory.register_simple_action("SolvePolicy", entering(), move |ctx| {
-            match ContingentPlan::solve(&map, &params.camera) {
-                Ok(plan) => {
-                    l.push("plan", plan.plan_event());
-                    enter(ctx, &plan, plan.graph.start())?;
-                    s.borrow_mut().plan = Some(plan);
-                    Ok(Status::Success)
-                }
-                Err(e) => fail(ctx, e.to_string()),
-            }
-        });
-        let (s, l) = (shared.clone(), log.clone());
-        let mut ports = entering();
-        ports.push(input_port_of::<usize>("node"));
-        ports.push(input_port_of::<String>("observation"));
-        factory.register_simple_action("NextOperator", ports, move |ctx| {
-            let node: usize = ctx.input("node")?;
-            let shared = s.borrow();
-            let Some(plan) = &shared.plan else {
-                return fail(ctx, "no plan yet".to_owned());
-            };
-            let operator = plan.operator(node);
-            let observation = match operator {
-                Operator::Look => Some(ctx.input::<String>("observation")?),
-                _ => None,
-            };
-            l.push(
-                "operator",
-                domain::operator_event(node, operator, observation.as_deref()),
-            );
-            if let Operator::Declare(_) = operator {
-                ctx.set_output("operator", DONE.to_owned())?;
-                return Ok(Status::Success);
-            }
-            let z = observation.as_deref().unwrap_or(domain::OBSERVATIONS[0]);
-            match plan.next(node, z) {
-                Some(next) => {
-                    enter(ctx, plan, next)?;
-                    Ok(Status::Success)
-                }
-                None => fail(
-                    ctx,
-                    format!("the plan has no branch after {} on {z}", operator.name()),
-                ),
-            }
-        });
-        for (id, approach) in [("DriveTo", false), ("Approach", true)] {
-            let mut ports = vec![input_port::<String>("area")];
-            if approach {
-                ports.push(output_port::<String>("declared"));
-            }
-            let (r, g, s) = (robot.clone(), grid.clone(), shared.clone());
-            factory.register_stateful_action(id, ports, move || DriveLeaf {
-                robot: r.clone(),
-                grid: g.clone(),
-                pursuit,
-                shared: s.clone(),
-                approach,
-                drive: None,
-            });
+        let operator = plan.operator(node);
+        let observation = match operator {
+            Operator::Look => Some(ctx.input::<String>("observation")?),
+            _ => None,
+        };
+        domain::operator_done(&l, node, operator, observation.as_deref());
+        if let Operator::Declare(_) = operator {
+            ctx.set_output("operator", DONE.to_owned())?;
+            return Ok(Status::Success);
         }
-        for (id, frames) in [
-            ("LookInto", domain::LOOK_FRAMES),
-            ("PlaceObject", domain::PLACE_FRAMES),
-        ] {
-            let mut ports = vec![input_port::<String>("area")];
-            if frames == domain::LOOK_FRAMES {
-                ports.push(output_port::<String>("observation"));
+        let z = observation.as_deref().unwrap_or(domain::OBSERVATIONS[0]);
+        match plan.next(node, z) {
+            Some(next) => {
+                enter(ctx, plan, next)?;
+                Ok(Status::Success)
             }
-            let (r, s) = (robot.clone(), shared.clone());
-            let (map, params) = (knowledge.map.clone(), knowledge.params.clone());
-            factory.register_stateful_action(id, ports, move || LookLeaf {
-                frames,
-                robot: r.clone(),
-                map: map.clone(),
-                params: params.clone(),
-                shared: s.clone(),
-            });
-        }
-
-        let mut tree = factory
-            .build_from_xml(TREE, "t3_exploration/classical_bt.xml")
-            .map_err(|e| e.to_string())?;
-        log.observe_tree(&mut tree);
-        Ok(ClassicalBt { tree, clock, robot })
-    }
-}
-
-impl Implementation for ClassicalBt {
-    fn step(&mut self) -> Progress {
-        let now = Duration::from_secs_f64(self.robot.borrow().time());
-        self.clock.advance(now.saturating_sub(self.clock.now()));
-        match self.tree.tick_once() {
-            Ok(Status::Success) => match self.tree.blackboard().get::<String>("declared") {
-                Ok(area) => Progress::Finished(Claim::Area(area)),
-                Err(e) => Progress::Failed(format!("the plan ended without a declaration: {e}")),
-            },
-            Ok(Status::Failure) => Progress::Failed(
-                self.tree
-                    .blackboard()
-                    .get::<String>("error")
-                    .unwrap_or_else(|_| "the tree failed".to_owned()),
+            None => fail(
+                ctx,
+                format!("the plan has no branch after {} on {z}", operator.name()),
             ),
-            Ok(_) => Progress::Running,
-            Err(e) => Progress::Failed(e.to_string()),
         }
+    });
+    for (id, approach) in [("DriveTo", false), ("Approach", true)] {
+        let mut ports = vec![input_port::<String>("area")];
+        if approach {
+            ports.push(output_port::<String>("declared"));
+        }
+        let (r, g, s) = (robot.clone(), grid.clone(), shared.clone());
+        factory.register_stateful_action(id, ports, move || DriveLeaf {
+            robot: r.clone(),
+            grid: g.clone(),
+            pursuit,
+            shared: s.clone(),
+            approach,
+            drive: None,
+        });
     }
+    for (id, frames) in [
+        ("LookInto", domain::LOOK_FRAMES),
+        ("PlaceObject", domain::PLACE_FRAMES),
+    ] {
+        let mut ports = vec![input_port::<String>("area")];
+        if frames == domain::LOOK_FRAMES {
+            ports.push(output_port::<String>("observation"));
+        }
+        let (r, s) = (robot.clone(), shared.clone());
+        let (map, params) = (knowledge.map.clone(), knowledge.params.clone());
+        factory.register_stateful_action(id, ports, move || LookLeaf {
+            frames,
+            robot: r.clone(),
+            map: map.clone(),
+            params: params.clone(),
+            shared: s.clone(),
+        });
+    }
+
+    let tree = factory
+        .build_from_xml(TREE, "t3_exploration/classical_bt.xml")
+        .map_err(|e| e.to_string())?;
+    Ok(TreeImplementation {
+        tree,
+        failure: FailureReason::Entry("error"),
+        claim: Box::new(|tree| {
+            let declared = tree.blackboard().get::<String>("declared");
+            declared
+                .map(Claim::Area)
+                .map_err(|e| format!("the plan ended without a declaration: {e}"))
+        }),
+    })
 }

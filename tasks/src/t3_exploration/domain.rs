@@ -36,50 +36,19 @@
 
 use nalgebra::Point2;
 use planning::skills::angles::wrap_angle;
-use planning::skills::command::SpeedLimits;
 use planning::skills::command::VelocityCommand;
 use planning::skills::path_following::{FollowStatus, PathFollower, PursuitParams};
-use planning::solvers::geometry::Segment;
-use planning::solvers::grid::{GridError, OccupancyGrid};
+use planning::solvers::grid::OccupancyGrid;
 use planning::solvers::path_planner::plan_path;
 use planning::solvers::pomdp::parse::{ParseError, parse_pomdp};
 use planning::solvers::pomdp::point_based::{NotConverged, SolverConfig, solve};
 use planning::solvers::pomdp::policy_graph::{GraphConfig, PolicyGraph};
 use planning::solvers::pomdp::table::{Labels, ModelError, TableModel, TableParts};
 use planning::solvers::pomdp::write::write_pomdp;
-use sim::{CameraParams, Detections, KnownMap, ModelParams, Pose2};
+use sim::{CameraParams, Detections, KnownMap, Pose2};
 
-/// Cell size of the planning grid the moves are planned on, metres.
-pub const RESOLUTION: f64 = 0.05;
-/// Clearance kept from walls beyond the robot's radius and half the wall thickness, metres.
-pub const MARGIN: f64 = 0.1;
-/// How many rings of cells a point in an inflated cell is snapped over to a free one.
-pub const SNAP_RINGS: usize = 6;
-
-/// The known map's walls rasterized and inflated for a robot of `robot_radius`: the grid
-/// the moves between the start and the vantage points are planned on.
-pub fn grid(map: &KnownMap, robot_radius: f64) -> Result<OccupancyGrid, GridError> {
-    let walls: Vec<Segment> = map.walls.iter().map(|w| Segment::new(w.a, w.b)).collect();
-    OccupancyGrid::from_geometry(
-        Point2::origin(),
-        Point2::new(map.width, map.height),
-        RESOLUTION,
-        &walls,
-        &[],
-        robot_radius + map.wall_thickness / 2.0 + MARGIN,
-    )
-}
-
-/// Pure-pursuit parameters within the robot's exported speed limits.
-pub fn pursuit(params: &ModelParams) -> PursuitParams {
-    PursuitParams {
-        limits: SpeedLimits {
-            max_linear: params.robot.max_speed,
-            max_angular: params.robot.max_turn_rate,
-        },
-        ..PursuitParams::default()
-    }
-}
+use crate::common::grid::SNAP_RINGS;
+use crate::interface::{Decision, EventLog};
 
 /// The two areas to explore, in the model's order.
 pub const AREAS: [&str; 2] = ["explore_a", "explore_b"];
@@ -558,6 +527,16 @@ impl ContingentPlan {
     pub fn plan_event(&self) -> serde_json::Value {
         serde_json::json!({ "model_value": self.value, "policy_graph": self.graph.to_dot() })
     }
+
+    /// Logs that the implementation has the plan: [`ContingentPlan::plan_event`] and the
+    /// decision (the policy graph's node count as its size).
+    pub fn announce(&self, log: &EventLog) {
+        log.push("plan", self.plan_event());
+        log.decide(Decision::Plan {
+            planner: "policy".to_owned(),
+            size: self.graph.nodes().len(),
+        });
+    }
 }
 
 /// One stage of executing an operator (a plan whose look has no area in view is refused
@@ -586,14 +565,24 @@ impl Stage {
     }
 }
 
-/// The event an implementation logs (stream `operator`) when an operator of the plan ends:
-/// the node, the operator and, after a look, the observation.
-pub fn operator_event(
-    node: usize,
-    operator: &Operator,
-    observation: Option<&str>,
-) -> serde_json::Value {
-    serde_json::json!({ "node": node, "operator": operator.name(), "observation": observation })
+/// What an implementation logs when an operator of the plan ends: the event (stream
+/// `operator`: the node, the operator and, after a look, the observation) and the decision
+/// (a look's outcome, or the end of a move or declaration).
+pub fn operator_done(log: &EventLog, node: usize, operator: &Operator, observation: Option<&str>) {
+    log.push(
+        "operator",
+        serde_json::json!({ "node": node, "operator": operator.name(), "observation": observation }),
+    );
+    log.decide(match observation {
+        Some(outcome) => Decision::LookFinished {
+            look: operator.name().to_owned(),
+            outcome: outcome.to_owned(),
+        },
+        None => Decision::Finished {
+            operator: operator.name().to_owned(),
+            args: serde_json::json!({ "node": node }),
+        },
+    });
 }
 
 /// What one step of a [`Drive`] asks for.

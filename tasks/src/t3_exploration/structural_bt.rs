@@ -8,9 +8,8 @@
 
 use std::cell::RefCell;
 use std::rc::Rc;
-use std::time::Duration;
 
-use classical_bt::{Clock, Factory, ManualClock, NodeSpec, Status, Tree, TreeDocument};
+use classical_bt::{Factory, NodeSpec, TreeDocument};
 use planning::skills::path_following::PursuitParams;
 use planning::solvers::grid::OccupancyGrid;
 use sim::{KnownMap, ModelParams, Twist};
@@ -21,7 +20,9 @@ use structural_bt::{Act, Actor, Framework, Next, Plan, Planner, Sensor};
 use super::domain::{
     self, ContingentPlan, Drive, DriveStatus, ExplorationModel, Look, LookStatus, Operator, Stage,
 };
-use crate::interface::{Claim, EventLog, Implementation, Knowledge, Progress, Robot};
+use crate::common::grid;
+use crate::common::pursuit::pursuit;
+use crate::interface::{Claim, EventLog, FailureReason, Robot, TreeImplementation, TreeSetup};
 
 /// One operator of the executed plan: a stage of the policy graph's node `node`, or the
 /// summary of its look (`summary`); `ends` is the graph's operator this one completes.
@@ -140,7 +141,7 @@ impl Planner for OfflinePlanner {
 
     fn plan(&mut self, model: &ExplorationModel) -> Result<Policy, String> {
         let plan = ContingentPlan::of(model.clone()).map_err(|e| e.to_string())?;
-        self.log.push("plan", plan.plan_event());
+        plan.announce(&self.log);
         Ok(Policy::new(plan))
     }
 }
@@ -209,8 +210,7 @@ impl Actor for Navigator {
             DriveStatus::Arrived => {
                 robot.command(Twist::default());
                 if let Some(ended) = &op.ends {
-                    self.log
-                        .push("operator", domain::operator_event(op.node, ended, None));
+                    domain::operator_done(&self.log, op.node, ended, None);
                 }
                 if let (Stage::Approach(area), Some(_)) = (&op.stage, &op.ends) {
                     self.shared.borrow_mut().claim = Some(area.clone());
@@ -283,128 +283,92 @@ impl Sensor for LookSummary {
             .and_then(Look::observation)
             .ok_or("no complete look to summarize")?;
         if let Some(ended) = &op.ends {
-            self.log
-                .push("operator", domain::operator_event(op.node, ended, Some(z)));
+            domain::operator_done(&self.log, op.node, ended, Some(z));
         }
         Ok(z.to_owned())
     }
 }
 
-/// The implementation: the composed tree, ticked once per control period on simulated
-/// time.
-pub struct StructuralBt {
-    tree: Tree,
-    clock: ManualClock,
-    robot: Robot,
-    shared: Rc<RefCell<Shared>>,
-    failure: Rc<RefCell<Option<String>>>,
-}
-
-impl std::fmt::Debug for StructuralBt {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("StructuralBt")
-            .field("claim", &self.shared.borrow().claim)
-            .finish_non_exhaustive()
-    }
-}
-
-impl StructuralBt {
-    /// Registers the task's sensors, planner and actors, composes the offline probabilistic
-    /// paradigm and builds the tree; its status changes go to `log`.
-    pub fn new(knowledge: &Knowledge, robot: Robot, log: EventLog) -> Result<Self, String> {
-        let grid = Rc::new(
-            domain::grid(&knowledge.map, knowledge.params.robot.radius)
-                .map_err(|e| e.to_string())?,
-        );
-        let vantages = ExplorationModel::build(&knowledge.map, &knowledge.params.camera)
-            .map_err(|e| e.to_string())?
-            .vantages;
-        let pursuit = domain::pursuit(&knowledge.params);
-        let shared = Rc::new(RefCell::new(Shared::default()));
-        let failure = Rc::new(RefCell::new(None));
-        let clock = ManualClock::new();
-        let mut factory = Factory::new();
-        factory.set_clock(Rc::new(clock.clone()));
-        let mut framework = Framework::with_factory(factory);
-        let (map, params) = (knowledge.map.clone(), knowledge.params.clone());
-        let (m, p, l) = (map.clone(), params.clone(), log.clone());
-        let (r, s, l2) = (robot.clone(), shared.clone(), log.clone());
-        let (r2, s2) = (robot.clone(), shared.clone());
-        let (s3, l3, f) = (shared.clone(), log.clone(), failure.clone());
-        framework
-            .sensor("GenerateExplorationModel", move || ModelGenerator {
-                map: m.clone(),
-                params: p.clone(),
-            })
-            .planner("SolvePolicy", move || OfflinePlanner { log: l.clone() })
-            .actor("Navigate", move || Navigator {
-                robot: r.clone(),
-                grid: grid.clone(),
-                pursuit,
-                vantages: vantages.clone(),
-                shared: s.clone(),
-                log: l2.clone(),
-                drive: None,
-            })
-            .actor("CaptureFrames", move || FrameCapture {
-                robot: r2.clone(),
-                map: map.clone(),
-                params: params.clone(),
-                shared: s2.clone(),
-            })
-            .sensor("SummarizeLook", move || LookSummary {
-                shared: s3.clone(),
-                log: l3.clone(),
-            })
-            .plan_act_sense::<Policy>("ExecutePolicy")
-            .on_failure(move |failure| *f.borrow_mut() = Some(failure.to_string()));
-        let root = offline_probabilistic(
-            sense_plan(
-                NodeSpec::new("GenerateExplorationModel"),
-                NodeSpec::new("SolvePolicy"),
-                "policy",
-            ),
-            plan_act_sense(
-                "ExecutePolicy",
-                "policy",
-                [
-                    handling(NodeSpec::new("Navigate"), &["drive", "approach"]),
-                    handling(NodeSpec::new("CaptureFrames"), &["capture"]),
-                    handling(NodeSpec::new("SummarizeLook"), &["look"]),
-                ],
-            ),
-        );
-        let mut tree = framework
-            .build(TreeDocument::single("Exploration", root))
-            .map_err(|e| e.to_string())?;
-        log.observe_tree(&mut tree);
-        Ok(StructuralBt {
-            tree,
-            clock,
-            robot,
-            shared,
-            failure,
+/// Registers the task's sensors, planner and actors, composes the offline probabilistic
+/// paradigm and builds the tree.
+pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
+    let TreeSetup {
+        knowledge,
+        robot,
+        log,
+        ..
+    } = setup;
+    let grid = Rc::new(
+        grid::grid(&knowledge.map, knowledge.params.robot.radius).map_err(|e| e.to_string())?,
+    );
+    let vantages = ExplorationModel::build(&knowledge.map, &knowledge.params.camera)
+        .map_err(|e| e.to_string())?
+        .vantages;
+    let pursuit = pursuit(&knowledge.params);
+    let shared = Rc::new(RefCell::new(Shared::default()));
+    let failure = Rc::new(RefCell::new(None));
+    let mut factory = Factory::new();
+    factory.set_clock(Rc::new(setup.clock.clone()));
+    let mut framework = Framework::with_factory(factory);
+    let (map, params) = (knowledge.map.clone(), knowledge.params.clone());
+    let (m, p, l) = (map.clone(), params.clone(), log.clone());
+    let (r, s, l2) = (robot.clone(), shared.clone(), log.clone());
+    let (r2, s2) = (robot.clone(), shared.clone());
+    let (s3, l3, f) = (shared.clone(), log.clone(), failure.clone());
+    framework
+        .sensor("GenerateExplorationModel", move || ModelGenerator {
+            map: m.clone(),
+            params: p.clone(),
         })
-    }
-}
-
-impl Implementation for StructuralBt {
-    fn step(&mut self) -> Progress {
-        let now = Duration::from_secs_f64(self.robot.borrow().time());
-        self.clock.advance(now.saturating_sub(self.clock.now()));
-        match self.tree.tick_once() {
-            Ok(Status::Success) => match self.shared.borrow().claim.clone() {
-                Some(area) => Progress::Finished(Claim::Area(area)),
-                None => Progress::Failed("the plan ended without a declaration".to_owned()),
-            },
-            Ok(Status::Failure) => Progress::Failed(
-                self.failure
-                    .borrow()
-                    .clone()
-                    .unwrap_or_else(|| "the tree failed".to_owned()),
-            ),
-            Ok(_) => Progress::Running,
-            Err(e) => Progress::Failed(e.to_string()),
-        }
-    }
+        .planner("SolvePolicy", move || OfflinePlanner { log: l.clone() })
+        .actor("Navigate", move || Navigator {
+            robot: r.clone(),
+            grid: grid.clone(),
+            pursuit,
+            vantages: vantages.clone(),
+            shared: s.clone(),
+            log: l2.clone(),
+            drive: None,
+        })
+        .actor("CaptureFrames", move || FrameCapture {
+            robot: r2.clone(),
+            map: map.clone(),
+            params: params.clone(),
+            shared: s2.clone(),
+        })
+        .sensor("SummarizeLook", move || LookSummary {
+            shared: s3.clone(),
+            log: l3.clone(),
+        })
+        .plan_act_sense::<Policy>("ExecutePolicy")
+        .on_failure(move |failure| *f.borrow_mut() = Some(failure.to_string()));
+    let root = offline_probabilistic(
+        sense_plan(
+            NodeSpec::new("GenerateExplorationModel"),
+            NodeSpec::new("SolvePolicy"),
+            "policy",
+        ),
+        plan_act_sense(
+            "ExecutePolicy",
+            "policy",
+            [
+                handling(NodeSpec::new("Navigate"), &["drive", "approach"]),
+                handling(NodeSpec::new("CaptureFrames"), &["capture"]),
+                handling(NodeSpec::new("SummarizeLook"), &["look"]),
+            ],
+        ),
+    );
+    let tree = framework
+        .build(TreeDocument::single("Exploration", root))
+        .map_err(|e| e.to_string())?;
+    Ok(TreeImplementation {
+        tree,
+        failure: FailureReason::Observed(failure),
+        claim: Box::new(move |_| {
+            let claim = shared.borrow().claim.clone();
+            claim
+                .map(Claim::Area)
+                .ok_or_else(|| "the plan ended without a declaration".to_owned())
+        }),
+    })
 }

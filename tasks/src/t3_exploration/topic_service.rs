@@ -36,12 +36,14 @@ use topic_service::msg::geometry_msgs::{Point, PoseStamped, Twist as TwistMsg};
 use topic_service::msg::robot_msgs::DetectionArray;
 use topic_service::msg::std_msgs::String as StringMsg;
 use topic_service::{
-    ActionClient, ActionServer, Executor, GoalStatusCode, Node, Publisher, Qos, Subscription,
-    Timer, define_action,
+    ActionClient, ActionServer, GoalStatusCode, Node, Publisher, Qos, Subscription, Timer,
+    define_action,
 };
 
 use super::domain::{self, ContingentPlan, Drive, DriveStatus, Look, LookStatus, Operator, Stage};
-use crate::interface::{Claim, EventLog, Implementation, Launch, Progress};
+use crate::common::grid;
+use crate::common::pursuit::pursuit;
+use crate::interface::{Claim, EventLog, Launch, NodesImplementation, Progress};
 
 /// `t3_msgs/action/Look` goal: `string area`, `uint32 frames`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -287,10 +289,7 @@ impl Clients {
             Operator::Look => observation,
             _ => None,
         };
-        self.log.push(
-            "operator",
-            domain::operator_event(node, &operator, z.as_deref()),
-        );
+        domain::operator_done(&self.log, node, &operator, z.as_deref());
         let next = match &operator {
             Operator::Declare(area) => {
                 drop(state);
@@ -326,7 +325,7 @@ impl ExecutorNode {
                 }
                 match ContingentPlan::solve(&m.to_map(), &params.camera) {
                     Ok(plan) => {
-                        clients.log.push("plan", plan.plan_event());
+                        plan.announce(&clients.log);
                         let _ = publish.publish(&StringMsg {
                             data: plan.graph.to_dot(),
                         });
@@ -529,7 +528,7 @@ struct NavigationNode {
 impl NavigationNode {
     fn new(node: &Node) -> Result<Self, String> {
         let params = model_params(node)?;
-        let pursuit = domain::pursuit(&params);
+        let pursuit = pursuit(&params);
         let e = |e: topic_service::Error| e.to_string();
         let state = Rc::new(RefCell::new(NavigationState {
             grid: None,
@@ -542,7 +541,7 @@ impl NavigationNode {
         let keep = state.clone();
         let map = node
             .create_subscription(MAP_TOPIC, Qos::latched(), move |m: &KnownMapMsg| {
-                keep.borrow_mut().grid = domain::grid(&m.to_map(), params.robot.radius).ok();
+                keep.borrow_mut().grid = grid::grid(&m.to_map(), params.robot.radius).ok();
             })
             .map_err(e)?;
         let keep = state.clone();
@@ -596,77 +595,38 @@ impl NavigationNode {
     }
 }
 
-/// The implementation: the three nodes in the launched executor, spun once per control
-/// period.
-pub struct TopicService {
-    executor: Executor,
-    _nodes: Vec<Node>,
-    state: Rc<RefCell<ExecutorState>>,
-    _executor_node: ExecutorNode,
-    _perception: PerceptionNode,
-    _navigation: NavigationNode,
-}
-
-impl std::fmt::Debug for TopicService {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("TopicService")
-            .field("execution", &self.state.borrow().execution)
-            .finish_non_exhaustive()
-    }
-}
-
-impl TopicService {
-    /// Launches the nodes with the launch parameters; their topic traffic goes to `log`.
-    pub fn new(launch: Launch, log: EventLog) -> Result<Self, String> {
-        let node = |name: &str| {
-            let options = launch.node_options();
-            launch
-                .executor
-                .create_node_with_options(name, options)
-                .map_err(|e| e.to_string())
-        };
-        let state = Rc::new(RefCell::new(ExecutorState {
-            execution: Execution::Idle,
-            plan: None,
-            object: None,
-        }));
-        let nodes = vec![
-            node("plan_executor")?,
-            node("perception")?,
-            node("navigation")?,
-        ];
-        let e = |e: topic_service::Error| e.to_string();
-        let clients = Clients {
-            state: state.clone(),
-            look: Rc::new(nodes[0].create_action_client("look").map_err(e)?),
-            navigation: Rc::new(nodes[0].create_action_client("navigate_to").map_err(e)?),
-            log: log.clone(),
-        };
-        let executor_node = ExecutorNode::new(&nodes[0], clients)?;
-        let perception = PerceptionNode::new(&nodes[1])?;
-        let navigation = NavigationNode::new(&nodes[2])?;
-        let executor = launch.executor;
-        log.tap(&executor);
-        Ok(TopicService {
-            executor,
-            _nodes: nodes,
-            state,
-            _executor_node: executor_node,
-            _perception: perception,
-            _navigation: navigation,
-        })
-    }
-}
-
-impl Implementation for TopicService {
-    fn step(&mut self) -> Progress {
-        if let Err(e) = self.executor.spin_some(usize::MAX) {
-            return Progress::Failed(e.to_string());
-        }
-        match &self.state.borrow().execution {
+/// Launches the three nodes with the launch parameters; they report the plan executor's
+/// state.
+pub fn launch(launch: &Launch, log: EventLog) -> Result<NodesImplementation, String> {
+    let state = Rc::new(RefCell::new(ExecutorState {
+        execution: Execution::Idle,
+        plan: None,
+        object: None,
+    }));
+    let (executor, perception, navigation) = (
+        launch.node("plan_executor")?,
+        launch.node("perception")?,
+        launch.node("navigation")?,
+    );
+    let e = |e: topic_service::Error| e.to_string();
+    let clients = Clients {
+        state: state.clone(),
+        look: Rc::new(executor.create_action_client("look").map_err(e)?),
+        navigation: Rc::new(executor.create_action_client("navigate_to").map_err(e)?),
+        log,
+    };
+    let nodes = (
+        ExecutorNode::new(&executor, clients)?,
+        PerceptionNode::new(&perception)?,
+        NavigationNode::new(&navigation)?,
+        [executor, perception, navigation],
+    );
+    Ok(NodesImplementation {
+        nodes: Box::new(nodes),
+        progress: Box::new(move || match &state.borrow().execution {
             Execution::Done(area) => Progress::Finished(Claim::Area(area.clone())),
             Execution::Failed(reason) => Progress::Failed(reason.clone()),
             _ => Progress::Running,
-        }
-    }
+        }),
+    })
 }

@@ -8,18 +8,16 @@
 
 use std::cell::RefCell;
 use std::rc::Rc;
-use std::time::Duration;
 
-use classical_bt::{
-    BtError, Clock, Factory, ManualClock, StatefulAction, Status, TickCtx, Tree, input_port_of,
-    output_port,
-};
+use classical_bt::{BtError, Factory, StatefulAction, Status, TickCtx, input_port_of, output_port};
 use planning::skills::path_following::{FollowStatus, PathFollower, PursuitParams};
 use serde_json::json;
 use sim::Twist;
 
 use super::domain::{self, Belief, CellMap, ChaseModel, ChasePlanner, Look, Reading, Sensing};
-use crate::interface::{Claim, EventLog, Implementation, Knowledge, Progress, Robot};
+use crate::common::pursuit::pursuit;
+use crate::common::scan::scan;
+use crate::interface::{Claim, FailureReason, Robot, TreeImplementation, TreeSetup};
 
 /// The tree, in BehaviorTree.CPP v4 XML.
 const TREE: &str = include_str!("classical_bt.xml");
@@ -44,7 +42,7 @@ fn fail(ctx: &mut TickCtx<'_>, reason: String) -> Result<Status, BtError> {
 fn look(robot: &Robot, sensing: &mut Sensing) -> Option<Look> {
     let robot = robot.borrow();
     let pose = robot.pose().pose.isometry();
-    sensing.look(&domain::planning_scan(robot.scan()), &pose)
+    sensing.look(&scan(robot.scan()), &pose)
 }
 
 /// Why a look failed.
@@ -102,138 +100,113 @@ impl StatefulAction for ExecuteMove {
     }
 }
 
-/// The implementation: the tree, ticked once per control period on simulated time.
-pub struct ClassicalBt {
-    tree: Tree,
-    clock: ManualClock,
-    robot: Robot,
-}
+/// Registers the leaves and builds the tree.
+pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
+    let TreeSetup {
+        knowledge,
+        robot,
+        log,
+        ..
+    } = setup;
+    let params = &knowledge.params;
+    let map = &knowledge.map;
+    let cells = Rc::new(CellMap::new(
+        map,
+        params.robot.radius,
+        params.laser.range_max,
+    ));
+    let model = Rc::new(ChaseModel::new(cells.clone(), params));
+    let pursuit = pursuit(params);
+    let mut factory = Factory::new();
+    factory.set_clock(Rc::new(setup.clock.clone()));
 
-impl std::fmt::Debug for ClassicalBt {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("ClassicalBt")
-            .field("status", &self.tree.status())
-            .finish_non_exhaustive()
-    }
-}
-
-impl ClassicalBt {
-    /// Registers the leaves and builds the tree; its status changes go to `log`.
-    pub fn new(knowledge: &Knowledge, robot: Robot, log: EventLog) -> Result<Self, String> {
-        let params = &knowledge.params;
-        let map = &knowledge.map;
-        let cells = Rc::new(CellMap::new(
-            map,
-            params.robot.radius,
-            params.laser.range_max,
-        ));
-        let model = Rc::new(ChaseModel::new(cells.clone(), params));
-        let pursuit = domain::pursuit(params);
-        let clock = ManualClock::new();
-        let mut factory = Factory::new();
-        factory.set_clock(Rc::new(clock.clone()));
-
-        let (r, sensing) = (
-            robot.clone(),
-            Rc::new(RefCell::new(Sensing::new(map, cells.clone(), params))),
-        );
-        factory.register_simple_condition("TargetCaught", vec![], move |_| {
-            Ok(look(&r, &mut sensing.borrow_mut()).is_some_and(|l| l.caught))
-        });
-        let (r, m, belief_log) = (robot.clone(), model.clone(), log.clone());
-        let sensing = Rc::new(RefCell::new(Sensing::new(map, cells.clone(), params)));
-        let belief = Rc::new(RefCell::new(Belief::new(&model, knowledge.seed)));
-        factory.register_simple_action(
-            "UpdateBelief",
-            vec![output_port::<Belief>("belief"), output_port::<Look>("look")],
-            move |ctx| {
-                let Some(now) = look(&r, &mut sensing.borrow_mut()) else {
-                    return fail(ctx, OFF_THE_MAP.to_owned());
-                };
-                let time = r.borrow().time();
-                let mut belief = belief.borrow_mut();
-                if let Err(e) = belief.update(&m, &now, time) {
-                    return fail(ctx, e.to_string());
-                }
-                if belief_log.is_recording() {
-                    belief_log.push(
-                        "belief",
-                        json!({ "cells": belief.support(), "reading": format!("{:?}", now.reading) }),
-                    );
-                }
-                ctx.set_output("belief", belief.clone())?;
-                ctx.set_output("look", now)?;
-                Ok(Status::Success)
-            },
-        );
-        let m = model.clone();
-        let planner = Rc::new(RefCell::new(ChasePlanner::new(
-            &model,
-            knowledge.seed,
-            domain::TRIALS,
-        )));
-        factory.register_simple_action(
-            "PlanMove",
-            vec![
-                input_port_of::<Belief>("belief"),
-                input_port_of::<Look>("look"),
-                output_port::<Move>("move"),
-            ],
-            move |ctx| {
-                let direction = ctx.with_input("belief", |b: &Belief| {
-                    planner.borrow_mut().plan(&m, b.particles())
-                })?;
-                let now: Look = ctx.input("look")?;
-                ctx.set_output(
-                    "move",
-                    Move {
-                        direction,
-                        from: now.robot,
-                        reading: now.reading,
-                    },
-                )?;
-                Ok(Status::Success)
-            },
-        );
-        let r = robot.clone();
-        let (map, params) = (map.clone(), params.clone());
-        factory.register_stateful_action(
-            "ExecuteMove",
-            vec![input_port_of::<Move>("move")],
-            move || ExecuteMove {
-                robot: r.clone(),
-                sensing: Sensing::new(&map, cells.clone(), &params),
-                cells: cells.clone(),
-                pursuit,
-                current: None,
-            },
-        );
-
-        let mut tree = factory
-            .build_from_xml(TREE, "t4_chasing/classical_bt.xml")
-            .map_err(|e| e.to_string())?;
-        log.observe_tree(&mut tree);
-        Ok(ClassicalBt { tree, clock, robot })
-    }
-}
-
-impl Implementation for ClassicalBt {
-    fn step(&mut self) -> Progress {
-        let now = Duration::from_secs_f64(self.robot.borrow().time());
-        self.clock.advance(now.saturating_sub(self.clock.now()));
-        match self.tree.tick_once() {
-            Ok(Status::Success) => {
-                self.robot.borrow_mut().command(Twist::default());
-                Progress::Finished(Claim::Done)
+    let (r, sensing) = (
+        robot.clone(),
+        Rc::new(RefCell::new(Sensing::new(map, cells.clone(), params))),
+    );
+    factory.register_simple_condition("TargetCaught", vec![], move |_| {
+        Ok(look(&r, &mut sensing.borrow_mut()).is_some_and(|l| l.caught))
+    });
+    let (r, m, belief_log) = (robot.clone(), model.clone(), log.clone());
+    let sensing = Rc::new(RefCell::new(Sensing::new(map, cells.clone(), params)));
+    let belief = Rc::new(RefCell::new(Belief::new(&model, knowledge.seed)));
+    factory.register_simple_action(
+        "UpdateBelief",
+        vec![output_port::<Belief>("belief"), output_port::<Look>("look")],
+        move |ctx| {
+            let Some(now) = look(&r, &mut sensing.borrow_mut()) else {
+                return fail(ctx, OFF_THE_MAP.to_owned());
+            };
+            let time = r.borrow().time();
+            let mut belief = belief.borrow_mut();
+            if let Err(e) = belief.update(&m, &now, time) {
+                return fail(ctx, e.to_string());
             }
-            Ok(Status::Failure) => Progress::Failed(
-                self.tree
-                    .blackboard()
-                    .get::<String>("error")
-                    .unwrap_or_else(|_| "the tree failed".to_owned()),
-            ),
-            Ok(_) => Progress::Running,
-            Err(e) => Progress::Failed(e.to_string()),
-        }
-    }
+            if belief_log.is_recording() {
+                belief_log.push(
+                    "belief",
+                    json!({ "cells": belief.support(), "reading": format!("{:?}", now.reading) }),
+                );
+            }
+            ctx.set_output("belief", belief.clone())?;
+            ctx.set_output("look", now)?;
+            Ok(Status::Success)
+        },
+    );
+    let (m, plan_log) = (model.clone(), log.clone());
+    let planner = Rc::new(RefCell::new(ChasePlanner::new(
+        &model,
+        knowledge.seed,
+        domain::TRIALS,
+    )));
+    factory.register_simple_action(
+        "PlanMove",
+        vec![
+            input_port_of::<Belief>("belief"),
+            input_port_of::<Look>("look"),
+            output_port::<Move>("move"),
+        ],
+        move |ctx| {
+            let direction = ctx.with_input("belief", |b: &Belief| {
+                planner.borrow_mut().plan(&m, b.particles())
+            })?;
+            let now: Look = ctx.input("look")?;
+            plan_log.decide(domain::move_chosen(direction, &now));
+            ctx.set_output(
+                "move",
+                Move {
+                    direction,
+                    from: now.robot,
+                    reading: now.reading,
+                },
+            )?;
+            Ok(Status::Success)
+        },
+    );
+    let r = robot.clone();
+    let (map, params) = (map.clone(), params.clone());
+    factory.register_stateful_action(
+        "ExecuteMove",
+        vec![input_port_of::<Move>("move")],
+        move || ExecuteMove {
+            robot: r.clone(),
+            sensing: Sensing::new(&map, cells.clone(), &params),
+            cells: cells.clone(),
+            pursuit,
+            current: None,
+        },
+    );
+
+    let tree = factory
+        .build_from_xml(TREE, "t4_chasing/classical_bt.xml")
+        .map_err(|e| e.to_string())?;
+    let stop = robot.clone();
+    Ok(TreeImplementation {
+        tree,
+        failure: FailureReason::Entry("error"),
+        claim: Box::new(move |_| {
+            stop.borrow_mut().command(Twist::default());
+            Ok(Claim::Done)
+        }),
+    })
 }

@@ -33,11 +33,8 @@ use std::rc::Rc;
 
 use nalgebra::{Isometry2, Point2, Vector2};
 use planning::skills::chase::{most_likely_cell, nearest_cell, step_towards};
-use planning::skills::command::SpeedLimits;
-use planning::skills::path_following::PursuitParams;
 use planning::skills::scan::LaserScan;
 use planning::skills::tracking::{SensorNoise, Tracker, TrackerParams};
-use planning::solvers::geometry::Segment;
 use planning::solvers::pomdp::bounds::{DefaultPolicy, Particle, UpperBound};
 use planning::solvers::pomdp::despot::{Despot, DespotConfig, SearchBudget};
 use planning::solvers::pomdp::model::{GenerativeModel, ObservationLikelihood, Step};
@@ -46,6 +43,9 @@ use planning::solvers::raycast::WallMap;
 use rand::{Rng, RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use sim::{KnownMap, ModelParams, TargetParams};
+
+use crate::common::walls::segments;
+use crate::interface::Decision;
 
 /// Cell size of the grid abstraction, metres.
 pub const CELL: f64 = 0.5;
@@ -158,7 +158,7 @@ pub struct CellMap {
 impl CellMap {
     /// The cells of `map` for a robot of `robot_radius` whose laser reaches `laser_range`.
     pub fn new(map: &KnownMap, robot_radius: f64, laser_range: f64) -> CellMap {
-        let walls: Vec<Segment> = map.walls.iter().map(|w| Segment::new(w.a, w.b)).collect();
+        let walls = segments(&map.walls);
         let surfaces = WallMap::new(&walls, map.wall_thickness);
         let cols = (map.width / CELL).floor() as usize + 1;
         let rows = (map.height / CELL).floor() as usize + 1;
@@ -951,7 +951,7 @@ pub struct Sensing {
 impl Sensing {
     /// Sensing on `map` for a robot with the exported parameters.
     pub fn new(map: &KnownMap, cells: Rc<CellMap>, params: &ModelParams) -> Sensing {
-        let walls: Vec<Segment> = map.walls.iter().map(|w| Segment::new(w.a, w.b)).collect();
+        let walls = segments(&map.walls);
         let noise = SensorNoise {
             range_sigma: params.laser.noise_sigma,
             position_sigma: params.localization.position_sigma,
@@ -1005,6 +1005,17 @@ impl Sensing {
     }
 }
 
+/// The decision of the move `direction` planned on `look` (its cell and reading).
+pub fn move_chosen(direction: usize, look: &Look) -> Decision {
+    Decision::Move {
+        args: serde_json::json!({
+            "direction": direction,
+            "from": look.robot,
+            "reading": format!("{:?}", look.reading),
+        }),
+    }
+}
+
 /// The path the robot follows for move `k` from `cell`: from the cell's centre to the next
 /// cell's and on to the one after it in the same direction when that move is open, so that
 /// the robot is still under way when it enters the next cell and replans. The robot pursues
@@ -1019,26 +1030,4 @@ pub fn move_path(cells: &CellMap, cell: u32, k: usize) -> Vec<Point2<f64>> {
         }
     }
     path
-}
-
-/// Pure-pursuit parameters within the robot's exported speed limits.
-pub fn pursuit(params: &ModelParams) -> PursuitParams {
-    PursuitParams {
-        limits: SpeedLimits {
-            max_linear: params.robot.max_speed,
-            max_angular: params.robot.max_turn_rate,
-        },
-        ..PursuitParams::default()
-    }
-}
-
-/// `planning`'s scan type of a simulator scan.
-pub fn planning_scan(scan: &sim::LaserScan) -> LaserScan {
-    LaserScan {
-        angle_min: scan.angle_min,
-        angle_increment: scan.angle_increment,
-        range_min: scan.range_min,
-        range_max: scan.range_max,
-        ranges: scan.ranges.clone(),
-    }
 }

@@ -15,6 +15,8 @@ use sim::{RobotInterface, Sim, Twist};
 
 use super::domain::{self, Belief, CellMap, ChaseModel, ChasePlanner, Reading, Sensing};
 use super::{Chasing, TIME_LIMIT};
+use crate::common::pursuit::pursuit;
+use crate::common::scan::scan;
 use crate::interface::Claim;
 use crate::scenario::{Scenario, SetupError};
 
@@ -82,12 +84,12 @@ pub fn drive(seed: u64, chooser: Chooser) -> Result<Drive, SetupError> {
         Chooser::Despot(trials) => Some(ChasePlanner::new(&model, seed, trials)),
         Chooser::Greedy => None,
     };
-    let pursuit = domain::pursuit(params);
+    let pursuit = pursuit(params);
     let mut current: Option<(u32, Option<Reading>, PathFollower)> = None;
     let (mut plans, mut planning, mut claimed) = (0, Duration::ZERO, false);
     while sim.time() < TIME_LIMIT {
         let pose = sim.pose().pose.isometry();
-        let Some(look) = sensing.look(&domain::planning_scan(sim.scan()), &pose) else {
+        let Some(look) = sensing.look(&scan(sim.scan()), &pose) else {
             break;
         };
         if look.caught {

@@ -25,7 +25,6 @@ pub mod structural_bt;
 pub mod topic_service;
 
 use nalgebra::Point2;
-use planning::solvers::geometry::Segment;
 use planning::solvers::grid::OccupancyGrid;
 use rand::RngExt;
 use serde_json::json;
@@ -65,7 +64,7 @@ impl Chasing {
     /// The episode of `seed`.
     pub fn new(seed: u64) -> Result<Chasing, SetupError> {
         let mut world = World::builtin("t4")?;
-        let walls: Vec<Segment> = world.walls.iter().map(|w| Segment::new(w.a, w.b)).collect();
+        let walls = crate::common::walls::segments(&world.walls);
         let clear = OccupancyGrid::from_geometry(
             Point2::origin(),
             Point2::new(world.width, world.height),

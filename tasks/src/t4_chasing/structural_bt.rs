@@ -7,9 +7,8 @@
 
 use std::cell::RefCell;
 use std::rc::Rc;
-use std::time::Duration;
 
-use classical_bt::{Clock, Factory, ManualClock, NodeSpec, Status, Tree, TreeDocument};
+use classical_bt::{Factory, NodeSpec, TreeDocument};
 use planning::skills::path_following::{FollowStatus, PathFollower, PursuitParams};
 use serde_json::json;
 use sim::Twist;
@@ -18,7 +17,9 @@ use structural_bt::paradigms::online_probabilistic;
 use structural_bt::{Act, Actor, Framework, NextOperator, Operator, Planner, Sensor};
 
 use super::domain::{self, Belief, CellMap, ChaseModel, ChasePlanner, Look, Reading, Sensing};
-use crate::interface::{Claim, EventLog, Implementation, Knowledge, Progress, Robot};
+use crate::common::pursuit::pursuit;
+use crate::common::scan::scan;
+use crate::interface::{Claim, EventLog, FailureReason, Robot, TreeImplementation, TreeSetup};
 
 /// The plan's one operator: a move from a cell, planned on a reading.
 #[derive(Clone, Debug)]
@@ -39,7 +40,7 @@ fn look(robot: &Robot, sensing: &mut Sensing) -> Result<Look, String> {
     let robot = robot.borrow();
     let pose = robot.pose().pose.isometry();
     sensing
-        .look(&domain::planning_scan(robot.scan()), &pose)
+        .look(&scan(robot.scan()), &pose)
         .ok_or_else(|| "the pose estimate lies on no cell of the map".to_owned())
 }
 
@@ -100,6 +101,7 @@ impl Sensor for Caught {
 struct PlanMove {
     model: Rc<ChaseModel>,
     planner: ChasePlanner,
+    log: EventLog,
 }
 
 impl Planner for PlanMove {
@@ -107,8 +109,11 @@ impl Planner for PlanMove {
     type Plan = NextOperator<Move>;
 
     fn plan(&mut self, problem: &Problem) -> Result<NextOperator<Move>, String> {
+        let direction = self.planner.plan(&self.model, problem.belief.particles());
+        self.log
+            .decide(domain::move_chosen(direction, &problem.look));
         Ok(NextOperator(Move {
-            direction: self.planner.plan(&self.model, problem.belief.particles()),
+            direction,
             from: problem.look.robot,
             reading: problem.look.reading,
         }))
@@ -162,122 +167,82 @@ impl Actor for Drive {
     }
 }
 
-/// The implementation: the composed tree, ticked once per control period on simulated
-/// time.
-pub struct StructuralBt {
-    tree: Tree,
-    clock: ManualClock,
-    robot: Robot,
-    failure: Rc<RefCell<Option<String>>>,
-}
-
-impl std::fmt::Debug for StructuralBt {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("StructuralBt").finish_non_exhaustive()
-    }
-}
-
-impl StructuralBt {
-    /// Registers the task's sensors, planner and actor, composes the online probabilistic
-    /// paradigm and builds the tree; its status changes go to `log`.
-    pub fn new(knowledge: &Knowledge, robot: Robot, log: EventLog) -> Result<Self, String> {
-        Self::with_trials(knowledge, robot, log, domain::TRIALS)
-    }
-
-    /// [`Self::new`] with `trials` DESPOT trials per plan (for the trial-count pilot).
-    pub fn with_trials(
-        knowledge: &Knowledge,
-        robot: Robot,
-        log: EventLog,
-        trials: usize,
-    ) -> Result<Self, String> {
-        let params = &knowledge.params;
-        let map = &knowledge.map;
-        let cells = Rc::new(CellMap::new(
-            map,
-            params.robot.radius,
-            params.laser.range_max,
-        ));
-        let model = Rc::new(ChaseModel::new(cells.clone(), params));
-        let failure = Rc::new(RefCell::new(None));
-        let clock = ManualClock::new();
-        let mut factory = Factory::new();
-        factory.set_clock(Rc::new(clock.clone()));
-        let mut framework = Framework::with_factory(factory);
-        let seed = knowledge.seed;
-        let pursuit = domain::pursuit(params);
-        let (f, l) = (failure.clone(), log.clone());
-        let [s1, s2, s3] = std::array::from_fn(|_| Sensing::new(map, cells.clone(), params));
-        let (r1, r2, r3) = (robot.clone(), robot.clone(), robot.clone());
-        let (m1, m2, c) = (model.clone(), model.clone(), cells.clone());
-        framework
-            .sensor("TrackTarget", move || TrackTarget {
-                robot: r1.clone(),
-                sensing: s1.clone(),
-                model: m1.clone(),
-                belief: Belief::new(&m1, seed),
-                log: l.clone(),
-            })
-            .condition("Caught", move || Caught {
-                robot: r2.clone(),
-                sensing: s2.clone(),
-            })
-            .planner("PlanMove", move || PlanMove {
-                model: m2.clone(),
-                planner: ChasePlanner::new(&m2, seed, trials),
-            })
-            .actor("Move", move || Drive {
-                robot: r3.clone(),
-                sensing: s3.clone(),
-                cells: c.clone(),
-                pursuit,
-                follower: None,
-            })
-            .plan_act_sense::<NextOperator<Move>>("ExecuteMove")
-            .on_failure(move |failure| *f.borrow_mut() = Some(failure.to_string()));
-        let root = online_probabilistic(
-            NodeSpec::new("Caught"),
-            sense_plan(
-                NodeSpec::new("TrackTarget"),
-                NodeSpec::new("PlanMove"),
-                "move",
-            ),
-            plan_act_sense(
-                "ExecuteMove",
-                "move",
-                [handling(NodeSpec::new("Move"), &["move"])],
-            ),
-        );
-        let mut tree = framework
-            .build(TreeDocument::single("Chasing", root))
-            .map_err(|e| e.to_string())?;
-        log.observe_tree(&mut tree);
-        Ok(StructuralBt {
-            tree,
-            clock,
-            robot,
-            failure,
+/// Registers the task's sensors, planner and actor, composes the online probabilistic
+/// paradigm and builds the tree.
+pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
+    let TreeSetup {
+        knowledge,
+        robot,
+        log,
+        ..
+    } = setup;
+    let params = &knowledge.params;
+    let map = &knowledge.map;
+    let cells = Rc::new(CellMap::new(
+        map,
+        params.robot.radius,
+        params.laser.range_max,
+    ));
+    let model = Rc::new(ChaseModel::new(cells.clone(), params));
+    let failure = Rc::new(RefCell::new(None));
+    let mut factory = Factory::new();
+    factory.set_clock(Rc::new(setup.clock.clone()));
+    let mut framework = Framework::with_factory(factory);
+    let seed = knowledge.seed;
+    let pursuit = pursuit(params);
+    let (f, l, l2) = (failure.clone(), log.clone(), log.clone());
+    let [s1, s2, s3] = std::array::from_fn(|_| Sensing::new(map, cells.clone(), params));
+    let (r1, r2, r3) = (robot.clone(), robot.clone(), robot.clone());
+    let (m1, m2, c) = (model.clone(), model.clone(), cells.clone());
+    framework
+        .sensor("TrackTarget", move || TrackTarget {
+            robot: r1.clone(),
+            sensing: s1.clone(),
+            model: m1.clone(),
+            belief: Belief::new(&m1, seed),
+            log: l.clone(),
         })
-    }
-}
-
-impl Implementation for StructuralBt {
-    fn step(&mut self) -> Progress {
-        let now = Duration::from_secs_f64(self.robot.borrow().time());
-        self.clock.advance(now.saturating_sub(self.clock.now()));
-        match self.tree.tick_once() {
-            Ok(Status::Success) => {
-                self.robot.borrow_mut().command(Twist::default());
-                Progress::Finished(Claim::Done)
-            }
-            Ok(Status::Failure) => Progress::Failed(
-                self.failure
-                    .borrow()
-                    .clone()
-                    .unwrap_or_else(|| "the tree failed".to_owned()),
-            ),
-            Ok(_) => Progress::Running,
-            Err(e) => Progress::Failed(e.to_string()),
-        }
-    }
+        .condition("Caught", move || Caught {
+            robot: r2.clone(),
+            sensing: s2.clone(),
+        })
+        .planner("PlanMove", move || PlanMove {
+            model: m2.clone(),
+            log: l2.clone(),
+            planner: ChasePlanner::new(&m2, seed, domain::TRIALS),
+        })
+        .actor("Move", move || Drive {
+            robot: r3.clone(),
+            sensing: s3.clone(),
+            cells: c.clone(),
+            pursuit,
+            follower: None,
+        })
+        .plan_act_sense::<NextOperator<Move>>("ExecuteMove")
+        .on_failure(move |failure| *f.borrow_mut() = Some(failure.to_string()));
+    let root = online_probabilistic(
+        NodeSpec::new("Caught"),
+        sense_plan(
+            NodeSpec::new("TrackTarget"),
+            NodeSpec::new("PlanMove"),
+            "move",
+        ),
+        plan_act_sense(
+            "ExecuteMove",
+            "move",
+            [handling(NodeSpec::new("Move"), &["move"])],
+        ),
+    );
+    let tree = framework
+        .build(TreeDocument::single("Chasing", root))
+        .map_err(|e| e.to_string())?;
+    let stop = robot.clone();
+    Ok(TreeImplementation {
+        tree,
+        failure: FailureReason::Observed(failure),
+        claim: Box::new(move |_| {
+            stop.borrow_mut().command(Twist::default());
+            Ok(Claim::Done)
+        }),
+    })
 }

@@ -7,8 +7,11 @@
 //!   its particles.
 //! - `chase_planner` runs the chase: it asks `/update_belief` for the belief, plans the next
 //!   move with DESPOT and sends it to `move_cell` as a goal; when the goal finishes it asks
-//!   again, and it stops (cancelling the goal) once a look says the target is caught.
-//! - `motion` is the `move_cell` action server: it follows the move's path on a 10 Hz timer,
+//!   again on the next look, and it stops (cancelling the goal) once a look says the target
+//!   is caught.
+//! - `motion` is the `move_cell` action server: it starts a move as soon as it is accepted
+//!   and follows the move's path on every look (so it acts on the step's own scan and pose,
+//!   as the trees do, not on a timer that runs before the step's look is published),
 //!   publishing `/cmd_vel`, and succeeds when a look puts the robot in another cell or
 //!   changes the reading.
 //!
@@ -17,7 +20,6 @@
 
 use std::cell::RefCell;
 use std::rc::Rc;
-use std::time::Duration;
 
 use planning::skills::path_following::{FollowStatus, PathFollower};
 use planning::solvers::pomdp::particles::ParticleBelief;
@@ -30,12 +32,14 @@ use topic_service::action::{CancelResponse, GoalResponse, SendGoalOptions, Serve
 use topic_service::msg::geometry_msgs::{PoseStamped, Twist as TwistMsg};
 use topic_service::msg::sensor_msgs::LaserScan as ScanMsg;
 use topic_service::{
-    ActionClient, ActionServer, Client, Executor, GoalStatusCode, Node, Publisher, Qos, Service,
-    Subscription, Timer, define_action, define_service, impl_message,
+    ActionClient, ActionServer, Client, GoalStatusCode, Node, Publisher, Qos, Service,
+    Subscription, define_action, define_service, impl_message,
 };
 
 use super::domain::{self, Belief, CellMap, ChaseModel, ChasePlanner, ChaseState, Look, Reading};
-use crate::interface::{Claim, EventLog, Implementation, Launch, Progress};
+use crate::common::pursuit::pursuit;
+use crate::common::scan::scan;
+use crate::interface::{Claim, EventLog, Launch, NodesImplementation, Progress};
 
 /// `t4_msgs/msg/TargetLook`: `uint32 robot_cell`, `bool blind`, `bool seen`, `uint8 sector`,
 /// `uint8 band`, `bool caught`.
@@ -142,8 +146,6 @@ define_action! {
     }
 }
 
-/// The control period of the motion node, node (simulated) time.
-const CONTROL_PERIOD: Duration = Duration::from_millis(100);
 /// The look topic.
 const LOOK_TOPIC: &str = "/target_look";
 
@@ -221,7 +223,7 @@ impl TrackerNode {
             let (Some(tracking), Some(pose)) = (&mut *keep.borrow_mut(), *pose.borrow()) else {
                 return;
             };
-            let scan = domain::planning_scan(&convert::scan(m));
+            let scan = scan(&convert::scan(m));
             if let Some(look) = tracking.sensing.look(&scan, &pose.isometry()) {
                 tracking.look = Some((look, convert::seconds(&m.header.stamp)));
                 let _ = looks.publish(&TargetLook::from_look(&look));
@@ -291,6 +293,9 @@ enum Chase {
 struct Planning {
     model: Option<(ChaseModel, ChasePlanner)>,
     chase: Chase,
+    /// The last move ended: plan the next one on the next look.
+    replan: bool,
+    log: EventLog,
 }
 
 /// `chase_planner`: belief, plan, move, again, until the target is caught.
@@ -307,7 +312,7 @@ fn chase_step(
     belief: &Rc<Client<UpdateBelief>>,
     motion: &Rc<ActionClient<MoveCell>>,
 ) {
-    let (planned, client, actions) = (state.clone(), belief.clone(), motion.clone());
+    let (planned, actions) = (state.clone(), motion.clone());
     let sent = belief.async_send_request_with_callback(
         &UpdateBeliefRequest {},
         move |response: &UpdateBeliefResponse| {
@@ -331,16 +336,25 @@ fn chase_step(
                     caught: false,
                 });
                 let belief = ParticleBelief::from_particles(particles.collect());
-                planner.plan(model, &belief)
+                let direction = planner.plan(model, &belief);
+                let planned_on = Look {
+                    robot,
+                    reading: response.look.reading(),
+                    caught: response.look.caught,
+                };
+                state
+                    .log
+                    .decide(domain::move_chosen(direction, &planned_on));
+                direction
             };
             let goal = MoveCellGoal {
                 direction: direction as u8,
                 planned_on: response.look.clone(),
             };
-            let (done, again, motion) = (planned.clone(), client.clone(), actions.clone());
+            let done = planned.clone();
             let options = SendGoalOptions::<MoveCell>::new().result(move |outcome| match outcome {
                 Ok(wrapped) if wrapped.code == GoalStatusCode::Succeeded => {
-                    chase_step(&done, &again, &motion)
+                    done.borrow_mut().replan = true
                 }
                 Ok(wrapped) if wrapped.code == GoalStatusCode::Canceled => {}
                 Ok(wrapped) => {
@@ -387,6 +401,10 @@ impl PlannerNode {
                         state.borrow_mut().chase = Chase::Chasing;
                         chase_step(&state, &client, &actions);
                     }
+                    Chase::Chasing if state.borrow().replan => {
+                        state.borrow_mut().replan = false;
+                        chase_step(&state, &client, &actions);
+                    }
                     _ => {}
                 }
             })?;
@@ -408,20 +426,60 @@ struct MotionState {
     goal: Option<(ServerGoalHandle<MoveCell>, PathFollower)>,
 }
 
-/// `motion`: the `move_cell` action server.
+impl MotionState {
+    /// One control step of the move being driven, on the latest pose: the command, or the
+    /// move's end when `look` puts the robot in another cell or changes the reading (the
+    /// look the move was planned on does not), when its path ends, or when it is cancelled.
+    fn drive(&mut self, look: Option<&TargetLook>, cmd_vel: &Publisher<TwistMsg>) {
+        let Some(pose) = self.pose else { return };
+        let Some((handle, follower)) = &mut self.goal else {
+            return;
+        };
+        if handle.is_canceling() {
+            let _ = cmd_vel.publish(&TwistMsg::default());
+            let _ = handle.canceled(MoveCellResult::default());
+            self.goal = None;
+            return;
+        }
+        let planned = &handle.goal().planned_on;
+        let moved = look.is_some_and(|look| {
+            look.robot_cell != planned.robot_cell || look.reading() != planned.reading()
+        });
+        let command = match follower.step(&pose.isometry()) {
+            FollowStatus::Driving(cmd) if !moved => TwistMsg::planar(cmd.linear, cmd.angular),
+            _ => {
+                let _ = handle.succeed(MoveCellResult {
+                    success: true,
+                    message: String::new(),
+                });
+                self.goal = None;
+                return;
+            }
+        };
+        let _ = cmd_vel.publish(&command);
+        let _ = handle.publish_feedback(&MoveCellFeedback {
+            robot_cell: planned.robot_cell,
+        });
+    }
+}
+
+/// `motion`: the `move_cell` action server. It drives on every look (the tracker's result
+/// of the step's own scan and pose), and starts a move as soon as it is accepted, on the
+/// look it was planned on.
 struct MotionNode {
     _map: Subscription<KnownMapMsg>,
     _pose: Subscription<PoseStamped>,
     _look: Subscription<TargetLook>,
     _server: ActionServer<MoveCell>,
-    _timer: Timer,
 }
 
 impl MotionNode {
     fn new(node: &Node) -> Result<Self, topic_service::Error> {
         let (params, _) = model_params(node)?;
-        let pursuit = domain::pursuit(&params);
+        let pursuit = pursuit(&params);
         let state = Rc::new(RefCell::new(MotionState::default()));
+        let cmd_vel: Rc<Publisher<TwistMsg>> =
+            Rc::new(node.create_publisher("/cmd_vel", Qos::keep_last(10))?);
         let keep = state.clone();
         let map = node.create_subscription(MAP_TOPIC, Qos::latched(), move |m: &KnownMapMsg| {
             keep.borrow_mut().cells = Some(model_of(&m.to_map(), &params).0);
@@ -431,10 +489,12 @@ impl MotionNode {
             node.create_subscription("/pose", Qos::keep_last(10), move |m: &PoseStamped| {
                 keep.borrow_mut().pose = Some(convert::planar(&m.pose));
             })?;
-        let keep = state.clone();
+        let (keep, publish) = (state.clone(), cmd_vel.clone());
         let look =
             node.create_subscription(LOOK_TOPIC, Qos::keep_last(10), move |m: &TargetLook| {
-                keep.borrow_mut().look = Some(m.clone());
+                let mut state = keep.borrow_mut();
+                state.look = Some(m.clone());
+                state.drive(Some(m), &publish);
             })?;
         let accepted = state.clone();
         let server = node.create_action_server::<MoveCell>(
@@ -457,7 +517,10 @@ impl MotionNode {
                     usize::from(goal.direction),
                 );
                 match PathFollower::new(path, pursuit) {
-                    Ok(follower) => state.goal = Some((handle, follower)),
+                    Ok(follower) => {
+                        state.goal = Some((handle, follower));
+                        state.drive(None, &cmd_vel);
+                    }
                     Err(e) => {
                         let _ = handle.abort(MoveCellResult {
                             success: false,
@@ -467,109 +530,42 @@ impl MotionNode {
                 }
             },
         )?;
-        let cmd_vel: Publisher<TwistMsg> = node.create_publisher("/cmd_vel", Qos::keep_last(10))?;
-        let timer = node.create_timer(CONTROL_PERIOD, move || {
-            let mut state = state.borrow_mut();
-            let (Some(pose), Some(look)) = (state.pose, state.look.clone()) else {
-                return;
-            };
-            let Some((handle, follower)) = &mut state.goal else {
-                return;
-            };
-            let planned = &handle.goal().planned_on;
-            let moved =
-                look.robot_cell != planned.robot_cell || look.reading() != planned.reading();
-            if handle.is_canceling() {
-                let _ = cmd_vel.publish(&TwistMsg::default());
-                let _ = handle.canceled(MoveCellResult::default());
-                state.goal = None;
-                return;
-            }
-            let command = match follower.step(&pose.isometry()) {
-                FollowStatus::Driving(cmd) if !moved => TwistMsg::planar(cmd.linear, cmd.angular),
-                _ => {
-                    let _ = handle.succeed(MoveCellResult {
-                        success: true,
-                        message: String::new(),
-                    });
-                    state.goal = None;
-                    return;
-                }
-            };
-            let _ = cmd_vel.publish(&command);
-            let _ = handle.publish_feedback(&MoveCellFeedback {
-                robot_cell: look.robot_cell,
-            });
-        })?;
         Ok(MotionNode {
             _map: map,
             _pose: pose,
             _look: look,
             _server: server,
-            _timer: timer,
         })
     }
 }
 
-/// The implementation: the three nodes in the launched executor, spun once per control
-/// period.
-pub struct TopicService {
-    executor: Executor,
-    _nodes: Vec<Node>,
-    state: Rc<RefCell<Planning>>,
-    _tracker: TrackerNode,
-    _planner: PlannerNode,
-    _motion: MotionNode,
-}
-
-impl std::fmt::Debug for TopicService {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("TopicService")
-            .field("chase", &self.state.borrow().chase)
-            .finish_non_exhaustive()
-    }
-}
-
-impl TopicService {
-    /// Launches the nodes with the launch parameters; their topic traffic goes to `log`.
-    pub fn new(launch: Launch, log: EventLog) -> Result<Self, String> {
-        let node = |name: &str| {
-            let options = launch.node_options();
-            launch
-                .executor
-                .create_node_with_options(name, options)
-                .map_err(|e| e.to_string())
-        };
-        let state = Rc::new(RefCell::new(Planning {
-            model: None,
-            chase: Chase::Idle,
-        }));
-        let nodes = vec![node("tracker")?, node("chase_planner")?, node("motion")?];
-        let tracker = TrackerNode::new(&nodes[0], log.clone()).map_err(|e| e.to_string())?;
-        let planner = PlannerNode::new(&nodes[1], state.clone()).map_err(|e| e.to_string())?;
-        let motion = MotionNode::new(&nodes[2]).map_err(|e| e.to_string())?;
-        let executor = launch.executor;
-        log.tap(&executor);
-        Ok(TopicService {
-            executor,
-            _nodes: nodes,
-            state,
-            _tracker: tracker,
-            _planner: planner,
-            _motion: motion,
-        })
-    }
-}
-
-impl Implementation for TopicService {
-    fn step(&mut self) -> Progress {
-        if let Err(e) = self.executor.spin_some(usize::MAX) {
-            return Progress::Failed(e.to_string());
-        }
-        match &self.state.borrow().chase {
+/// Launches the three nodes with the launch parameters; they report the chase planner's
+/// state.
+pub fn launch(launch: &Launch, log: EventLog) -> Result<NodesImplementation, String> {
+    let state = Rc::new(RefCell::new(Planning {
+        model: None,
+        chase: Chase::Idle,
+        replan: false,
+        log: log.clone(),
+    }));
+    let (tracker, planner, motion) = (
+        launch.node("tracker")?,
+        launch.node("chase_planner")?,
+        launch.node("motion")?,
+    );
+    let error = |e: topic_service::Error| e.to_string();
+    let nodes = (
+        TrackerNode::new(&tracker, log).map_err(error)?,
+        PlannerNode::new(&planner, state.clone()).map_err(error)?,
+        MotionNode::new(&motion).map_err(error)?,
+        [tracker, planner, motion],
+    );
+    Ok(NodesImplementation {
+        nodes: Box::new(nodes),
+        progress: Box::new(move || match &state.borrow().chase {
             Chase::Caught => Progress::Finished(Claim::Done),
             Chase::Failed(reason) => Progress::Failed(reason.clone()),
             _ => Progress::Running,
-        }
-    }
+        }),
+    })
 }
