@@ -8,13 +8,13 @@
 use nalgebra::Point2;
 use planning::skills::command::SpeedLimits;
 use planning::skills::path_following::{FollowStatus, PathFollower, PursuitParams};
-use planning::skills::scan::LaserScan;
 use planning::skills::tracking::{SensorNoise, Tracker, TrackerParams};
 use planning::solvers::geometry::Segment;
 use planning::solvers::grid::OccupancyGrid;
 use planning::solvers::path_planner::plan_path;
 use planning::solvers::raycast::WallMap;
 use sim::{RobotInterface, Sim, SimConfig, Twist, World};
+use tasks::common::scan::scan;
 
 /// Clearance kept from walls beyond the robot radius and half the wall thickness, m.
 const MARGIN: f64 = 0.1;
@@ -22,16 +22,6 @@ const MARGIN: f64 = 0.1;
 const RESOLUTION: f64 = 0.1;
 /// Seconds between two plans to the target's current position.
 const REPLAN: f64 = 2.0;
-
-fn planning_scan(scan: &sim::LaserScan) -> LaserScan {
-    LaserScan {
-        angle_min: scan.angle_min,
-        angle_increment: scan.angle_increment,
-        range_min: scan.range_min,
-        range_max: scan.range_max,
-        ranges: scan.ranges.clone(),
-    }
-}
 
 /// Per seed: (frames with the target in sight, frames where a candidate matched it, other
 /// candidates no wider than a target).
@@ -96,7 +86,7 @@ fn chase(seed: u64) -> (usize, usize, usize) {
         if d < params.target.catch_distance {
             break;
         }
-        let scan = planning_scan(sim.scan());
+        let scan = scan(sim.scan());
         let found = tracker.update(&scan, &sim.pose().pose.isometry());
         let bearing = (target - truth.position)
             .y
