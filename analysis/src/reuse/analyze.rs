@@ -66,7 +66,7 @@ fn analyze_here(config: &Config) -> Report {
     // Make sure every configured file is in the program.
     let mut wanted: Vec<PathBuf> = Vec::new();
     for task in &config.tasks {
-        wanted.push(normalize(&task.domain));
+        wanted.extend(task.domain_files().iter().map(|f| normalize(f)));
         for implementation in &task.implementations {
             wanted.extend(implementation.files.iter().map(|f| normalize(f)));
         }
@@ -99,11 +99,12 @@ fn analyze_here(config: &Config) -> Report {
     let config_text = std::fs::read_to_string(&config.file).unwrap_or_default();
     let mut tokens = HashMap::new();
     for task in &config.tasks {
+        let domain = task.domain_files();
         let files = task
             .implementations
             .iter()
             .flat_map(|i| &i.files)
-            .chain(std::iter::once(&task.domain));
+            .chain(&domain);
         for f in files {
             if let Some(file) = program.file_by_display(&normalize(f))
                 && let Some(found) = tokens::rust(program.files[file].lines.text())
@@ -712,7 +713,7 @@ impl Analysis<'_> {
         approach: &Approach,
     ) -> Table<ModId, Category> {
         let glue: HashSet<PathBuf> = implementation.files.iter().map(|f| normalize(f)).collect();
-        let domain = normalize(&task.domain);
+        let domain: HashSet<PathBuf> = task.domain_files().iter().map(|f| normalize(f)).collect();
         let frameworks: HashSet<&str> = approach
             .frameworks
             .iter()
@@ -734,7 +735,7 @@ impl Analysis<'_> {
                 let crate_name = m.path[0].as_str();
                 if glue.contains(file) {
                     Category::Glue
-                } else if *file == domain {
+                } else if domain.contains(file) {
                     Category::Domain
                 } else if modules.exclude.iter().any(|e| {
                     under(&path, e) || (e.ends_with(".rs") && normalize(Path::new(e)) == *file)
@@ -946,6 +947,11 @@ impl Analysis<'_> {
             removed: without.removed.clone(),
         };
         roots.instantiated.extend(&registered.instantiated);
+        let runner_calls = &self.config.analysis.runner_calls;
+        roots.items.extend(self.program.items.ids().filter(|&i| {
+            let path = self.program.item_path(i);
+            runner_calls.iter().any(|p| under(&path, p))
+        }));
         roots.items.extend(open_items);
         let fine = self.reach_measured(&subject, builders, &roots, Granularity::Function);
         Measured {
@@ -1278,7 +1284,7 @@ impl Analysis<'_> {
             framework: self.category_lines(fine, categories, Category::Framework),
             glue: (file_lines(&subject.implementation.files) + tree_lines)
                 .saturating_sub(interface),
-            domain: file_lines(std::slice::from_ref(&subject.task.domain)),
+            domain: file_lines(&subject.task.domain_files()),
             skills: self.category_lines(fine, categories, Category::Skill),
             solvers: self.category_lines(fine, categories, Category::Solver),
             interface,
@@ -1328,7 +1334,7 @@ impl Analysis<'_> {
             }
             code.push(lines);
         }
-        for f in std::slice::from_ref(&subject.task.domain) {
+        for f in &subject.task.domain_files() {
             if let Some(file) = program.file_by_display(&normalize(f))
                 && let Some(tokens) = self.tokens.get(&file)
             {
@@ -1346,11 +1352,8 @@ impl Analysis<'_> {
         measured: &mut BTreeSet<FileId>,
     ) {
         let program = self.program;
-        let own = subject
-            .implementation
-            .files
-            .iter()
-            .chain(std::iter::once(&subject.task.domain));
+        let domain = subject.task.domain_files();
+        let own = subject.implementation.files.iter().chain(&domain);
         for f in own {
             if let Some(id) = program.file_by_display(&normalize(f)) {
                 measured.insert(id);
@@ -1428,11 +1431,12 @@ impl Analysis<'_> {
     /// file and the runner's interface.
     fn diagnose_references(&self, subject: &Subject<'_>, diagnostics: &mut Vec<Diagnostic>) {
         let program = self.program;
+        let domain = subject.task.domain_files();
         let allowed_task_files: HashSet<PathBuf> = subject
             .implementation
             .files
             .iter()
-            .chain(std::iter::once(&subject.task.domain))
+            .chain(&domain)
             .chain(&self.config.analysis.task_interface)
             .map(|f| normalize(f))
             .collect();
