@@ -199,7 +199,7 @@ mod node;
 mod nodes_model;
 mod observer;
 mod ports;
-mod project;
+pub mod project;
 mod script;
 pub mod scripted;
 mod status;

@@ -114,6 +114,20 @@ fn includes_of(
     Ok(())
 }
 
+/// The `*.xml` files of folder `dir` (not of its subfolders), sorted by name.
+pub fn tree_files(dir: &Path) -> Result<Vec<PathBuf>, LoadError> {
+    let source = dir.display().to_string();
+    let mut files = Vec::new();
+    for entry in std::fs::read_dir(dir).map_err(|e| io_error(&source, &e))? {
+        let path = entry.map_err(|e| io_error(&source, &e))?.path();
+        if path.extension().is_some_and(|e| e == "xml") && path.is_file() {
+            files.push(path);
+        }
+    }
+    files.sort();
+    Ok(files)
+}
+
 impl Factory {
     /// Registers the trees of BehaviorTree.CPP v4 XML text, and of the files it includes
     /// (relative to the current directory), for [`Factory::build_tree`]; `source` names
@@ -140,22 +154,13 @@ impl Factory {
     }
 
     /// Registers every `*.xml` file of folder `dir` (not its subfolders), in the order of
-    /// their names. Returns the IDs of the trees they define.
+    /// their names ([`tree_files`]). Returns the IDs of the trees they define.
     pub fn register_behavior_trees_from_dir(
         &mut self,
         dir: &Path,
     ) -> Result<Vec<String>, LoadError> {
-        let source = dir.display().to_string();
-        let mut files = Vec::new();
-        for entry in std::fs::read_dir(dir).map_err(|e| io_error(&source, &e))? {
-            let path = entry.map_err(|e| io_error(&source, &e))?.path();
-            if path.extension().is_some_and(|e| e == "xml") && path.is_file() {
-                files.push(path);
-            }
-        }
-        files.sort();
         let mut ids = Vec::new();
-        for file in files {
+        for file in tree_files(dir)? {
             ids.extend(self.register_behavior_tree_from_file(&file)?);
         }
         Ok(ids)

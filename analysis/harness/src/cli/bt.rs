@@ -9,6 +9,7 @@ use std::time::{Duration, Instant};
 use anyhow::{Context, bail};
 use clap::{Args, Subcommand};
 use classical_bt::check::check_files;
+use classical_bt::project::tree_files;
 use classical_bt::scripted::{
     ScriptLog, duplicate_scripted_name, entries_suffix, register_scripted_leaves, trace_line,
     traced_entries,
@@ -113,23 +114,11 @@ pub fn run(command: BtCommand) -> anyhow::Result<ExitCode> {
 fn expand(paths: &[PathBuf]) -> anyhow::Result<Vec<PathBuf>> {
     let mut files = Vec::new();
     for path in paths {
-        if !path.is_dir() {
+        if path.is_dir() {
+            files.extend(tree_files(path)?);
+        } else {
             files.push(path.clone());
-            continue;
         }
-        let mut found = Vec::new();
-        for entry in
-            std::fs::read_dir(path).with_context(|| format!("reading {}", path.display()))?
-        {
-            let file = entry
-                .with_context(|| format!("reading {}", path.display()))?
-                .path();
-            if file.extension().is_some_and(|e| e == "xml") && file.is_file() {
-                found.push(file);
-            }
-        }
-        found.sort();
-        files.extend(found);
     }
     Ok(files)
 }
