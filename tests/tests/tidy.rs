@@ -937,6 +937,21 @@ fn repository_paths(root: &Path) -> Vec<String> {
     out
 }
 
+/// `path` with its `..` segments applied (`a/b/../c.md` is `a/c.md`).
+fn resolve(path: &str) -> String {
+    let mut parts: Vec<&str> = Vec::new();
+    for part in path.split('/') {
+        match part {
+            ".." => {
+                parts.pop();
+            }
+            "." | "" => {}
+            _ => parts.push(part),
+        }
+    }
+    parts.join("/")
+}
+
 /// The paths `text` names that the repository does not contain: no file or folder is at
 /// that path from the root, from the naming file's folder, or at the end of a longer path
 /// (a code map names a crate's files from the crate's folder).
@@ -945,7 +960,7 @@ fn missing_paths(repository: &[String], file: &str, text: &str) -> Vec<String> {
     named_paths(text)
         .into_iter()
         .filter(|p| {
-            let here = format!("{folder}/{p}");
+            let here = resolve(&format!("{folder}/{p}"));
             let tail = format!("/{p}");
             !repository
                 .iter()
@@ -1010,6 +1025,18 @@ fn every_file_a_document_or_module_comment_names_exists() {
 #[cfg(test)]
 mod named_path_tests {
     use super::*;
+
+    #[test]
+    fn a_path_relative_to_its_document_resolves_from_its_folder() {
+        let repository = ["a/conformance/README.md".to_string()];
+        assert!(
+            missing_paths(&repository, "a/wild/README.md", "../conformance/README.md").is_empty()
+        );
+        assert_eq!(
+            missing_paths(&repository, "a/wild/README.md", "../other/README.md"),
+            ["../other/README.md"]
+        );
+    }
 
     #[test]
     fn paths_are_found_in_prose_and_placeholders_are_not() {
