@@ -1042,10 +1042,10 @@ mod named_path_tests {
     fn paths_are_found_in_prose_and_placeholders_are_not() {
         assert_eq!(
             named_paths(
-                "See `docs/metrics.md` and (tasks/src/t1/mod.rs), **DESIGN.md**. Not tN_*/x.rs, \
+                "See `docs/metrics.md` and (tasks/src/t1/mod.rs), **PLAN.md**. Not tN_*/x.rs, \
                  t/NAME.xml, https://x.org/a.md, abc:d/e.rs or a.rs."
             ),
-            ["docs/metrics.md", "tasks/src/t1/mod.rs", "DESIGN.md"]
+            ["docs/metrics.md", "tasks/src/t1/mod.rs", "PLAN.md"]
         );
     }
 
@@ -1058,9 +1058,9 @@ mod named_path_tests {
             missing_paths(
                 &repository,
                 "a/README.md",
-                "`docs/metrics.md`, `src/controls/x.rs`, `controls/x.rs`, `docs/none.md`, DESIGN.md"
+                "`docs/metrics.md`, `src/controls/x.rs`, `controls/x.rs`, `docs/none.md`, PLAN.md"
             ),
-            ["docs/none.md", "DESIGN.md"]
+            ["docs/none.md", "PLAN.md"]
         );
     }
 }
