@@ -4,6 +4,7 @@
 mod charts;
 mod cli;
 mod interval;
+mod output_file;
 mod report;
 mod sources;
 

@@ -19,7 +19,7 @@ use anyhow::bail;
 use clap::{Args, Subcommand};
 use tasks::{Approach, Task};
 
-use super::output_file;
+use crate::output_file;
 use crate::report::episodes::{self, Episode, Plan, Shard};
 use crate::report::success;
 use crate::sources::{self, Stamp};

@@ -8,7 +8,6 @@ use clap::{Parser, Subcommand};
 mod bt;
 mod check;
 mod eval;
-mod output_file;
 mod pomdp;
 mod report;
 mod reuse;

@@ -20,7 +20,7 @@ use anyhow::Context;
 use clap::Args;
 
 use super::eval::Seeds;
-use super::output_file;
+use crate::output_file;
 use crate::report::episodes::{self, Shard};
 use crate::report::output::ReportDir;
 use crate::report::{self, baseline::Baseline};

@@ -13,8 +13,8 @@ use tasks::runner::{RunOptions, run as run_episode};
 use tasks::{Approach, Task};
 use topic_service::{DdsOptions, Transport};
 
-use super::output_file::{OutputFile, distinct};
 use super::ros::TransportArg;
+use crate::output_file::{OutputFile, distinct};
 
 /// Arguments of `harness run`.
 #[derive(Debug, Args)]

@@ -7,7 +7,7 @@ use std::process::ExitCode;
 use anyhow::Context;
 use clap::{Args, Subcommand};
 
-use super::output_file::{OutputFile, distinct};
+use crate::output_file::{OutputFile, distinct};
 use sim::bench::{self, command_pattern};
 use sim::{ModelParams, Recorder, RobotInterface, Sim, SimConfig, Trace, World};
 

@@ -20,6 +20,7 @@ use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use tasks::runner::{RunOptions, RunResult, run as run_episode};
 
+use crate::output_file::OutputFile;
 use crate::sources::{Stamp, hex};
 use tasks::{Approach, Task};
 
@@ -346,13 +347,7 @@ pub fn write_records(
         text.push_str(&serde_json::to_string(&line)?);
         text.push('\n');
     }
-    let name = path
-        .file_name()
-        .with_context(|| format!("{} is not a file name", path.display()))?;
-    let partial = path.with_file_name(format!(".partial-{}", name.to_string_lossy()));
-    std::fs::write(&partial, text)
-        .and_then(|()| std::fs::rename(&partial, path))
-        .with_context(|| format!("cannot write {}", path.display()))
+    OutputFile::new(path)?.write(text.as_bytes())
 }
 
 /// Reads records files written by shards of one plan and returns the plan and all its
