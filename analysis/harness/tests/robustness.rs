@@ -363,24 +363,27 @@ fn a_report_killed_while_it_writes_leaves_its_folder_as_it_was() {
         "the killed report changed its folder"
     );
 
-    // A second report while one runs is refused; a report after it completes.
-    let mut first = spawn_report(&out, &records);
-    while !staging.is_dir() && first.try_wait().unwrap().is_none() {
-        std::thread::sleep(Duration::from_millis(5));
-    }
-    if first.try_wait().unwrap().is_none() {
-        let message = refused(&[
-            "report",
-            "--config",
-            &config,
-            "--out",
-            out.to_str().unwrap(),
-            "--from-records",
-            records.to_str().unwrap(),
-        ]);
-        assert_says(&message, "another report is writing");
-    }
-    assert!(first.wait().unwrap().success());
+    // While another report holds the folder's lock, a report is refused; once it is
+    // released, a report completes (and clears the staging folder the killed one left).
+    let holder = std::fs::File::open(&out).unwrap();
+    holder.try_lock().unwrap();
+    let message = refused(&[
+        "report",
+        "--config",
+        &config,
+        "--out",
+        out.to_str().unwrap(),
+        "--from-records",
+        records.to_str().unwrap(),
+    ]);
+    assert_says(&message, "another report is writing");
+    assert_eq!(
+        snapshot(&out),
+        before,
+        "a refused report changed its folder"
+    );
+    drop(holder);
+    assert!(spawn_report(&out, &records).wait().unwrap().success());
     let after = snapshot(&out);
     assert_eq!(
         after.get(Path::new("notes.txt")),
