@@ -132,6 +132,8 @@ pub struct Tracker {
     map: WallMap,
     params: TrackerParams,
     predicted: Vec<f64>,
+    /// Scratch space of the predicted scan's ray directions.
+    directions: Vec<Vector2<f64>>,
     marks: Vec<Mark>,
     candidates: Vec<Candidate>,
 }
@@ -143,6 +145,7 @@ impl Tracker {
             map,
             params,
             predicted: Vec::new(),
+            directions: Vec::new(),
             marks: Vec::new(),
             candidates: Vec::new(),
         }
@@ -167,6 +170,7 @@ impl Tracker {
             n,
             scan.range_max,
             &mut self.predicted,
+            &mut self.directions,
         );
         let full = n > 0 && n as f64 * inc.abs() >= std::f64::consts::TAU - 1e-9;
         let window = if inc == 0.0 {

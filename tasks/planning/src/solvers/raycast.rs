@@ -52,12 +52,31 @@ pub fn ray_circle(
     Some(b - disc.sqrt())
 }
 
+/// Rounding slack of the culling tests, metres: a wall surface is passed over only when
+/// it is farther than this from where a ray could meet it. Float errors in the hit tests
+/// are some 1e-14 m on a map of tens of metres, so culling never drops a surface the full
+/// test would hit, and a cast gives the bits the test of every surface gives.
+const SLACK: f64 = 1e-6;
+
+/// Angular slack of the fan's culling, rad (far above the rounding of `atan2`).
+const ANGLE_SLACK: f64 = 1e-6;
+
+/// A surface this close to a fan's origin may meet any of its rays.
+const NEAR: f64 = 1e-3;
+
 /// A map of walls for ray casting. A wall of thickness `t` is the rectangle around its
 /// centre line that extends `t / 2` to either side and beyond either end (the shape the
 /// simulator gives its walls); thickness zero keeps the bare segments.
+///
+/// Every query tests the surfaces in their order and keeps the nearest hit, as a test of
+/// every surface would; it only skips, with slack, the surfaces whose bounding box is out
+/// of the ray's reach (or, for a fan, out of a ray's angular span), so the answers are
+/// those of the full test bit for bit.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WallMap {
     edges: Vec<Segment>,
+    /// Each edge's bounding box, (min, max).
+    boxes: Vec<(Point2<f64>, Point2<f64>)>,
 }
 
 impl WallMap {
@@ -82,7 +101,8 @@ impl WallMap {
                 edges.push(Segment::new(corners[i], corners[(i + 1) % 4]));
             }
         }
-        Self { edges }
+        let boxes = edges.iter().map(Segment::bounds).collect();
+        Self { edges, boxes }
     }
 
     /// The wall surfaces: the bare segments or the edges of the walls' rectangles.
@@ -94,19 +114,39 @@ impl WallMap {
     /// surface, if one is within `max`.
     pub fn cast(&self, origin: &Point2<f64>, angle: f64, max: f64) -> Option<f64> {
         let dir = Vector2::new(angle.cos(), angle.sin());
-        self.edges
-            .iter()
-            .filter_map(|e| ray_segment(origin, &dir, e))
-            .fold(None, |best: Option<f64>, t| {
-                Some(best.map_or(t, |b| b.min(t)))
-            })
-            .filter(|&t| t <= max)
+        let mut best: Option<f64> = None;
+        if max.is_finite() {
+            let end = origin + dir * max;
+            let (lo, hi) = (origin.inf(&end), origin.sup(&end));
+            for (e, (min, max)) in self.edges.iter().zip(&self.boxes) {
+                let apart = min.x > hi.x + SLACK
+                    || min.y > hi.y + SLACK
+                    || max.x < lo.x - SLACK
+                    || max.y < lo.y - SLACK;
+                if !apart && let Some(t) = ray_segment(origin, &dir, e) {
+                    best = Some(best.map_or(t, |b| b.min(t)));
+                }
+            }
+        } else {
+            for e in &self.edges {
+                if let Some(t) = ray_segment(origin, &dir, e) {
+                    best = Some(best.map_or(t, |b| b.min(t)));
+                }
+            }
+        }
+        best.filter(|&t| t <= max)
     }
 
     /// Casts `beams` rays from `origin`, the first at `first` rad and each next one
     /// `increment` rad further counter-clockwise, into `out` (cleared first): one distance
-    /// per ray, `f64::INFINITY` where no wall is within `max`. Reusing `out` across calls
-    /// makes this allocation-free.
+    /// per ray, `f64::INFINITY` where no wall is within `max`. `directions` is scratch
+    /// space for the rays' directions; reusing both across calls makes this
+    /// allocation-free.
+    ///
+    /// Surface by surface, only the rays within the surface's angular span from `origin`
+    /// (widened by a ray on either side) are tested, which gives each ray the distance
+    /// [`WallMap::cast`] gives it.
+    #[allow(clippy::too_many_arguments)]
     pub fn cast_fan(
         &self,
         origin: &Point2<f64>,
@@ -115,21 +155,103 @@ impl WallMap {
         beams: usize,
         max: f64,
         out: &mut Vec<f64>,
+        directions: &mut Vec<Vector2<f64>>,
     ) {
         out.clear();
-        out.extend(
-            (0..beams)
-                .map(|i| self.cast(origin, first + increment * i as f64, max))
-                .map(|hit| hit.unwrap_or(f64::INFINITY)),
-        );
+        directions.clear();
+        directions.extend((0..beams).map(|i| {
+            let angle = first + increment * i as f64;
+            Vector2::new(angle.cos(), angle.sin())
+        }));
+        out.resize(beams, f64::INFINITY);
+        let ordinary = increment > 0.0
+            && first.is_finite()
+            && increment.is_finite()
+            && origin.x.is_finite()
+            && origin.y.is_finite();
+        let tau = std::f64::consts::TAU;
+        for e in &self.edges {
+            let distance = e.distance_to(origin);
+            if distance > max + SLACK {
+                continue;
+            }
+            if !ordinary || distance < NEAR {
+                hit_rays(origin, e, directions, out, 0..beams);
+                continue;
+            }
+            let (a, b) = (e.a - origin, e.b - origin);
+            let (ta, tb) = (a.y.atan2(a.x), b.y.atan2(b.x));
+            let sweep = (tb - ta + std::f64::consts::PI).rem_euclid(tau) - std::f64::consts::PI;
+            let lo = ta.min(ta + sweep) - ANGLE_SLACK;
+            let width = sweep.abs() + 2.0 * ANGLE_SLACK;
+            // Ray i points at first + increment * i, which is within the span when it is
+            // lo + 2 pi k + [0, width] for some integer k.
+            let start = (lo - first).rem_euclid(tau) / increment;
+            let (period, span) = (tau / increment, width / increment);
+            let mut k = -1.0;
+            loop {
+                let from = start + k * period;
+                if from - 1.0 >= beams as f64 {
+                    break;
+                }
+                let to = from + span;
+                if to + 1.0 >= 0.0 {
+                    let i0 = (from.ceil() - 1.0).max(0.0) as usize;
+                    let i1 = ((to.floor() + 2.0).max(0.0) as usize).min(beams);
+                    hit_rays(origin, e, directions, out, i0..i1);
+                }
+                k += 1.0;
+            }
+        }
+        for d in out.iter_mut() {
+            if *d > max {
+                *d = f64::INFINITY;
+            }
+        }
     }
 
     /// Distance from `p` to the nearest wall surface (infinite for an empty map).
     pub fn distance_to(&self, p: &Point2<f64>) -> f64 {
-        self.edges
+        // The nearest box first, then every surface whose box may be nearer than the best
+        // distance so far (distances are never negative, so the order of the minimum does
+        // not change its bits).
+        let box_distance2 = |(min, max): &(Point2<f64>, Point2<f64>)| {
+            let dx = (min.x - p.x).max(p.x - max.x).max(0.0);
+            let dy = (min.y - p.y).max(p.y - max.y).max(0.0);
+            dx * dx + dy * dy
+        };
+        let Some((nearest, _)) = self
+            .boxes
             .iter()
-            .map(|e| e.distance_to(p))
-            .fold(f64::INFINITY, f64::min)
+            .map(box_distance2)
+            .enumerate()
+            .min_by(|(_, a), (_, b)| a.total_cmp(b))
+        else {
+            return f64::INFINITY;
+        };
+        let mut best = self.edges[nearest].distance_to(p);
+        for (e, b) in self.edges.iter().zip(&self.boxes) {
+            let reach = best + SLACK;
+            if box_distance2(b) <= reach * reach {
+                best = best.min(e.distance_to(p));
+            }
+        }
+        best
+    }
+}
+
+/// Folds the hits of rays `rays` on `edge` into their nearest distances so far.
+fn hit_rays(
+    origin: &Point2<f64>,
+    edge: &Segment,
+    directions: &[Vector2<f64>],
+    out: &mut [f64],
+    rays: std::ops::Range<usize>,
+) {
+    for (dir, best) in directions[rays.clone()].iter().zip(&mut out[rays]) {
+        if let Some(t) = ray_segment(origin, dir, edge) {
+            *best = best.min(t);
+        }
     }
 }
 
@@ -195,6 +317,97 @@ mod tests {
         assert!((bare.cast(&o, FRAC_PI_2, 8.0).unwrap() - 2.0).abs() < 1e-12);
     }
 
+    /// The full tests the culled queries must equal: every surface, nearest hit kept.
+    fn cast_every(map: &WallMap, origin: &Point2<f64>, angle: f64, max: f64) -> Option<f64> {
+        let dir = Vector2::new(angle.cos(), angle.sin());
+        map.edges()
+            .iter()
+            .filter_map(|e| ray_segment(origin, &dir, e))
+            .fold(None, |best: Option<f64>, t| {
+                Some(best.map_or(t, |b| b.min(t)))
+            })
+            .filter(|&t| t <= max)
+    }
+
+    fn distance_every(map: &WallMap, p: &Point2<f64>) -> f64 {
+        map.edges()
+            .iter()
+            .map(|e| e.distance_to(p))
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    fn bits(d: Option<f64>) -> Option<u64> {
+        d.map(f64::to_bits)
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+
+        /// Random rooms of thick walls, rays aimed anywhere and right at the surfaces'
+        /// corners: the culled queries give the full tests' bits.
+        #[test]
+        fn culled_queries_equal_the_full_tests(
+            walls in proptest::collection::vec((0.0..20.0f64, 0.0..15.0f64, 0.0..20.0f64, 0.0..15.0f64), 1..30),
+            thickness in proptest::prop_oneof![proptest::strategy::Just(0.0), 0.05..0.3f64],
+            origin in (0.0..20.0f64, 0.0..15.0f64),
+            first in -7.0..7.0f64,
+            beams in 1usize..400,
+            increment in 0.001..0.1f64,
+            max in proptest::prop_oneof![proptest::strategy::Just(f64::INFINITY), 0.5..12.0f64],
+        ) {
+            let walls: Vec<Segment> = walls
+                .iter()
+                .map(|&(ax, ay, bx, by)| Segment::new(p(ax, ay), p(bx, by)))
+                .collect();
+            let map = WallMap::new(&walls, thickness);
+            let o = p(origin.0, origin.1);
+            let (mut out, mut directions) = (Vec::new(), Vec::new());
+            map.cast_fan(&o, first, increment, beams, max, &mut out, &mut directions);
+            for (i, got) in out.iter().enumerate() {
+                let want = cast_every(&map, &o, first + increment * i as f64, max);
+                proptest::prop_assert_eq!(got.to_bits(), want.unwrap_or(f64::INFINITY).to_bits(), "beam {}", i);
+            }
+            let corners = map.edges().iter().flat_map(|e| [e.a, e.b]);
+            for target in corners.take(40) {
+                let d = target - o;
+                let angle = d.y.atan2(d.x);
+                for a in [angle, angle + 1e-12, angle - 1e-12, first] {
+                    proptest::prop_assert_eq!(bits(map.cast(&o, a, max)), bits(cast_every(&map, &o, a, max)));
+                    proptest::prop_assert_eq!(bits(map.cast(&o, a, d.norm())), bits(cast_every(&map, &o, a, d.norm())));
+                }
+                let on = target + (o - target) * 1e-9;
+                proptest::prop_assert_eq!(map.distance_to(&on).to_bits(), distance_every(&map, &on).to_bits());
+            }
+            proptest::prop_assert_eq!(map.distance_to(&o).to_bits(), distance_every(&map, &o).to_bits());
+        }
+    }
+
+    #[test]
+    fn fan_from_on_a_wall_and_across_the_seam() {
+        let walls = [
+            Segment::new(p(0.0, 0.0), p(4.0, 0.0)),
+            Segment::new(p(4.0, 0.0), p(4.0, 4.0)),
+            Segment::new(p(4.0, 4.0), p(0.0, 4.0)),
+            Segment::new(p(0.0, 4.0), p(0.0, 0.0)),
+        ];
+        let map = WallMap::new(&walls, 0.1);
+        let (mut out, mut directions) = (Vec::new(), Vec::new());
+        for origin in [p(2.0, 0.05), p(3.95, 2.0), p(0.0, 0.0), p(2.0, 2.0)] {
+            for first in [-PI, PI - 0.01, 0.0, 3.0 * PI] {
+                map.cast_fan(&origin, first, 0.0175, 360, 8.0, &mut out, &mut directions);
+                for (i, got) in out.iter().enumerate() {
+                    let want = cast_every(&map, &origin, first + 0.0175 * i as f64, 8.0);
+                    assert_eq!(got.to_bits(), want.unwrap_or(f64::INFINITY).to_bits());
+                }
+            }
+        }
+        map.cast_fan(&p(2.0, 2.0), 0.0, -0.1, 10, 8.0, &mut out, &mut directions);
+        for (i, got) in out.iter().enumerate() {
+            let want = cast_every(&map, &p(2.0, 2.0), -0.1 * i as f64, 8.0);
+            assert_eq!(got.to_bits(), want.unwrap_or(f64::INFINITY).to_bits());
+        }
+    }
+
     #[test]
     fn fan_from_inside_a_square_room() {
         let walls = [
@@ -204,14 +417,22 @@ mod tests {
             Segment::new(p(0.0, 4.0), p(0.0, 0.0)),
         ];
         let map = WallMap::new(&walls, 0.0);
-        let mut out = vec![7.0; 3];
-        map.cast_fan(&p(1.0, 2.0), -PI, FRAC_PI_2, 4, 8.0, &mut out);
+        let (mut out, mut directions) = (vec![7.0; 3], Vec::new());
+        map.cast_fan(
+            &p(1.0, 2.0),
+            -PI,
+            FRAC_PI_2,
+            4,
+            8.0,
+            &mut out,
+            &mut directions,
+        );
         let want = [1.0, 2.0, 3.0, 2.0];
         assert_eq!(out.len(), 4);
         for (got, want) in out.iter().zip(want) {
             assert!((got - want).abs() < 1e-12, "{out:?}");
         }
-        map.cast_fan(&p(1.0, 2.0), 0.0, 0.0, 1, 2.5, &mut out);
+        map.cast_fan(&p(1.0, 2.0), 0.0, 0.0, 1, 2.5, &mut out, &mut directions);
         assert_eq!(out, vec![f64::INFINITY]);
     }
 }
