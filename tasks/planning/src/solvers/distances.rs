@@ -1,11 +1,8 @@
 //! Grid distances between many places: one Dijkstra per source over the same 8-connected
 //! move model as A*, collected into a distance matrix.
 
-use std::collections::BinaryHeap;
-
 use nalgebra::DMatrix;
 
-use super::frontier::Frontier;
 use super::grid::{Cell, OccupancyGrid};
 
 /// Shortest 8-connected path lengths (metres) from one source cell to every cell.
@@ -29,33 +26,48 @@ impl DistanceField {
 }
 
 /// Dijkstra from `source` over the whole grid (a blocked source reaches nothing).
+///
+/// The cells wait in buckets of half a straight move's cost. Every move costs at least a
+/// straight move, so a cell cannot improve another of its own bucket, and the cells of a
+/// bucket are final when it is reached. Each distance is the least, over the paths to the
+/// cell, of the path's move costs summed from the source in floating point (rounding is
+/// monotone), so it does not depend on the order in which a bucket's cells are settled.
 pub fn distance_field(grid: &OccupancyGrid, source: Cell) -> DistanceField {
+    /// Buckets in use at once: a move reaches at most `2 * sqrt(2) + 1` buckets ahead.
+    const RING: usize = 8;
     let mut distances = vec![f64::INFINITY; grid.len()];
     if grid.is_free(source) {
-        let mut open = BinaryHeap::new();
+        let width = grid.resolution() / 2.0;
+        let mut buckets: [Vec<usize>; RING] = Default::default();
+        let mut settled = vec![false; grid.len()];
         let s = grid.index(source);
         distances[s] = 0.0;
-        open.push(Frontier {
-            key: 0.0,
-            depth: 0.0,
-            index: s,
-        });
-        while let Some(Frontier { key, index, .. }) = open.pop() {
-            if key > distances[index] {
-                continue;
-            }
-            for (next, step) in grid.neighbours(grid.cell_at(index)) {
-                let j = grid.index(next);
-                let candidate = key + step;
-                if candidate < distances[j] {
-                    distances[j] = candidate;
-                    open.push(Frontier {
-                        key: candidate,
-                        depth: candidate,
-                        index: j,
-                    });
+        buckets[0].push(s);
+        let mut waiting = 1;
+        let mut k = 0;
+        while waiting > 0 {
+            let mut bucket = std::mem::take(&mut buckets[k % RING]);
+            waiting -= bucket.len();
+            for &index in &bucket {
+                if std::mem::replace(&mut settled[index], true) {
+                    continue;
+                }
+                let key = distances[index];
+                for (next, step) in grid.neighbours(grid.cell_at(index)) {
+                    let j = grid.index(next);
+                    let candidate = key + step;
+                    if candidate < distances[j] {
+                        distances[j] = candidate;
+                        let b = (candidate / width) as usize;
+                        debug_assert!(b > k && b < k + RING, "a move of {step} m");
+                        buckets[b % RING].push(j);
+                        waiting += 1;
+                    }
                 }
             }
+            bucket.clear();
+            buckets[k % RING] = bucket;
+            k += 1;
         }
     }
     DistanceField {
@@ -115,6 +127,66 @@ mod tests {
         }
         assert!(m[(0, 3)].is_infinite(), "cell (10, 8) is walled in");
         assert!(m[(0, 1)].is_finite());
+    }
+
+    /// Dijkstra with a binary heap, the field the buckets must give bit for bit.
+    fn heap_field(grid: &OccupancyGrid, source: Cell) -> Vec<f64> {
+        use crate::solvers::frontier::Frontier;
+        let mut distances = vec![f64::INFINITY; grid.len()];
+        let mut open = std::collections::BinaryHeap::new();
+        distances[grid.index(source)] = 0.0;
+        open.push(Frontier {
+            key: 0.0,
+            depth: 0.0,
+            index: grid.index(source),
+        });
+        while let Some(Frontier { key, index, .. }) = open.pop() {
+            if key > distances[index] {
+                continue;
+            }
+            for (next, step) in grid.neighbours(grid.cell_at(index)) {
+                let j = grid.index(next);
+                if key + step < distances[j] {
+                    distances[j] = key + step;
+                    open.push(Frontier {
+                        key: key + step,
+                        depth: key + step,
+                        index: j,
+                    });
+                }
+            }
+        }
+        distances
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(48))]
+
+        /// On random grids of several resolutions the bucketed field is the heap's.
+        #[test]
+        fn buckets_give_the_heap_field(
+            resolution in proptest::prop_oneof![
+                proptest::strategy::Just(0.05), proptest::strategy::Just(0.1), 0.01..1.0f64
+            ],
+            blocked in proptest::collection::vec((0usize..40, 0usize..30), 0..300),
+            source in (0usize..40, 0usize..30),
+        ) {
+            let max = Point2::new(40.0 * resolution, 30.0 * resolution);
+            let mut g = OccupancyGrid::free(Point2::origin(), max, resolution).unwrap();
+            for &(x, y) in &blocked {
+                if g.contains(Cell::new(x, y)) {
+                    g.set_blocked(Cell::new(x, y), true);
+                }
+            }
+            let source = Cell::new(source.0.min(g.width() - 1), source.1.min(g.height() - 1));
+            proptest::prop_assume!(g.is_free(source));
+            let field = distance_field(&g, source);
+            let want = heap_field(&g, source);
+            for (i, w) in want.iter().enumerate() {
+                let got = field.distance(g.cell_at(i));
+                proptest::prop_assert_eq!(got.to_bits(), w.to_bits(), "cell {}", i);
+            }
+        }
     }
 
     #[test]

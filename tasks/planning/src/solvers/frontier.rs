@@ -1,4 +1,5 @@
-//! The priority queue entry that A* and Dijkstra share: a cost key ordered as a min-heap.
+//! The priority queue entry of A* (and of the reference Dijkstra in the distances' tests):
+//! a cost key ordered as a min-heap.
 
 use std::cmp::Ordering;
 
