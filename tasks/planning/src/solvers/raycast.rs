@@ -77,6 +77,97 @@ pub struct WallMap {
     edges: Vec<Segment>,
     /// Each edge's bounding box, (min, max).
     boxes: Vec<(Point2<f64>, Point2<f64>)>,
+    /// The surfaces that may be nearest to a point, per cell of a grid over the map.
+    nearest: NearestIndex,
+}
+
+/// Cells at most in the [`NearestIndex`] (the cells grow on larger maps).
+const MAX_CELLS: f64 = 65536.0;
+
+/// A grid over the surfaces' extent listing, per cell, every surface that can be the
+/// nearest one to a point of the cell: those whose bounding box is within `U` of the
+/// cell, where `U` bounds the nearest distance from anywhere in the cell (the nearest
+/// distance from its centre plus half its diagonal, distances being 1-Lipschitz).
+#[derive(Debug, Clone, PartialEq)]
+struct NearestIndex {
+    origin: Point2<f64>,
+    cell: f64,
+    cols: usize,
+    rows: usize,
+    /// Where each cell's surfaces start in `ids` (one more entry than cells).
+    starts: Vec<usize>,
+    ids: Vec<u32>,
+}
+
+/// Distance between two axis-aligned boxes, (min, max) each.
+fn box_gap(a: &(Point2<f64>, Point2<f64>), b: &(Point2<f64>, Point2<f64>)) -> f64 {
+    let dx = (a.0.x - b.1.x).max(b.0.x - a.1.x).max(0.0);
+    let dy = (a.0.y - b.1.y).max(b.0.y - a.1.y).max(0.0);
+    (dx * dx + dy * dy).sqrt()
+}
+
+impl NearestIndex {
+    fn new(edges: &[Segment], boxes: &[(Point2<f64>, Point2<f64>)]) -> Self {
+        let mut index = NearestIndex {
+            origin: Point2::origin(),
+            cell: 1.0,
+            cols: 0,
+            rows: 0,
+            starts: vec![0],
+            ids: Vec::new(),
+        };
+        let Some(lo) = boxes.iter().map(|b| b.0).reduce(|a, b| a.inf(&b)) else {
+            return index;
+        };
+        let hi = boxes.iter().map(|b| b.1).fold(lo, |a, b| a.sup(&b));
+        let (w, h) = (hi.x - lo.x, hi.y - lo.y);
+        if !(w.is_finite() && h.is_finite()) {
+            return index;
+        }
+        let cell = 0.5_f64.max(((w + 1.0) * (h + 1.0) / MAX_CELLS).sqrt());
+        index.origin = lo - Vector2::new(cell, cell);
+        index.cell = cell;
+        index.cols = ((w / cell).ceil() as usize) + 2;
+        index.rows = ((h / cell).ceil() as usize) + 2;
+        let reach = cell * std::f64::consts::FRAC_1_SQRT_2;
+        for r in 0..index.rows {
+            for c in 0..index.cols {
+                let min = index.origin + Vector2::new(c as f64, r as f64) * cell;
+                let rect = (min, min + Vector2::new(cell, cell));
+                let centre = min + Vector2::new(cell, cell) / 2.0;
+                let bound = edges
+                    .iter()
+                    .map(|e| e.distance_to(&centre))
+                    .fold(f64::INFINITY, f64::min)
+                    + reach
+                    + SLACK;
+                index.ids.extend(
+                    (0..edges.len())
+                        .filter(|&i| box_gap(&boxes[i], &rect) <= bound)
+                        .map(|i| i as u32),
+                );
+                index.starts.push(index.ids.len());
+            }
+        }
+        index
+    }
+
+    /// The surfaces that may be nearest to `p`, `None` outside the grid.
+    fn candidates(&self, p: &Point2<f64>) -> Option<&[u32]> {
+        let (x, y) = (
+            (p.x - self.origin.x) / self.cell,
+            (p.y - self.origin.y) / self.cell,
+        );
+        if !(x >= 0.0 && y >= 0.0) {
+            return None;
+        }
+        let (c, r) = (x as usize, y as usize);
+        if c >= self.cols || r >= self.rows {
+            return None;
+        }
+        let k = r * self.cols + c;
+        Some(&self.ids[self.starts[k]..self.starts[k + 1]])
+    }
 }
 
 impl WallMap {
@@ -101,8 +192,13 @@ impl WallMap {
                 edges.push(Segment::new(corners[i], corners[(i + 1) % 4]));
             }
         }
-        let boxes = edges.iter().map(Segment::bounds).collect();
-        Self { edges, boxes }
+        let boxes: Vec<_> = edges.iter().map(Segment::bounds).collect();
+        let nearest = NearestIndex::new(&edges, &boxes);
+        Self {
+            edges,
+            boxes,
+            nearest,
+        }
     }
 
     /// The wall surfaces: the bare segments or the edges of the walls' rectangles.
@@ -212,6 +308,15 @@ impl WallMap {
 
     /// Distance from `p` to the nearest wall surface (infinite for an empty map).
     pub fn distance_to(&self, p: &Point2<f64>) -> f64 {
+        // Any surface whose computed distance could be the least is among the candidates
+        // (the slack is far above the rounding), and the least of non-negative distances
+        // has the same bits in any order.
+        if let Some(ids) = self.nearest.candidates(p) {
+            return ids
+                .iter()
+                .map(|&i| self.edges[i as usize].distance_to(p))
+                .fold(f64::INFINITY, f64::min);
+        }
         // The nearest box first, then every surface whose box may be nearer than the best
         // distance so far (distances are never negative, so the order of the minimum does
         // not change its bits).
@@ -354,6 +459,7 @@ mod tests {
             beams in 1usize..400,
             increment in 0.001..0.1f64,
             max in proptest::prop_oneof![proptest::strategy::Just(f64::INFINITY), 0.5..12.0f64],
+            probes in proptest::collection::vec((-5.0..25.0f64, -5.0..20.0f64), 32),
         ) {
             let walls: Vec<Segment> = walls
                 .iter()
@@ -361,12 +467,7 @@ mod tests {
                 .collect();
             let map = WallMap::new(&walls, thickness);
             let o = p(origin.0, origin.1);
-            let (mut out, mut directions) = (Vec::new(), Vec::new());
-            map.cast_fan(&o, first, increment, beams, max, &mut out, &mut directions);
-            for (i, got) in out.iter().enumerate() {
-                let want = cast_every(&map, &o, first + increment * i as f64, max);
-                proptest::prop_assert_eq!(got.to_bits(), want.unwrap_or(f64::INFINITY).to_bits(), "beam {}", i);
-            }
+            proptest::prop_assert_eq!(fan_mismatch(&map, &o, first, increment, beams, max), None);
             let corners = map.edges().iter().flat_map(|e| [e.a, e.b]);
             for target in corners.take(40) {
                 let d = target - o;
@@ -378,44 +479,63 @@ mod tests {
                 let on = target + (o - target) * 1e-9;
                 proptest::prop_assert_eq!(map.distance_to(&on).to_bits(), distance_every(&map, &on).to_bits());
             }
-            proptest::prop_assert_eq!(map.distance_to(&o).to_bits(), distance_every(&map, &o).to_bits());
+            for q in probes.iter().map(|&(x, y)| p(x, y)).chain([o]) {
+                proptest::prop_assert_eq!(map.distance_to(&q).to_bits(), distance_every(&map, &q).to_bits());
+            }
         }
+    }
+
+    /// The walls around the 4 m square room from the origin.
+    fn square_room() -> [Segment; 4] {
+        [
+            Segment::new(p(0.0, 0.0), p(4.0, 0.0)),
+            Segment::new(p(4.0, 0.0), p(4.0, 4.0)),
+            Segment::new(p(4.0, 4.0), p(0.0, 4.0)),
+            Segment::new(p(0.0, 4.0), p(0.0, 0.0)),
+        ]
+    }
+
+    /// The first ray of the fan whose distance differs in any bit from the full test's.
+    fn fan_mismatch(
+        map: &WallMap,
+        origin: &Point2<f64>,
+        first: f64,
+        increment: f64,
+        beams: usize,
+        max: f64,
+    ) -> Option<usize> {
+        let (mut out, mut directions) = (Vec::new(), Vec::new());
+        map.cast_fan(
+            origin,
+            first,
+            increment,
+            beams,
+            max,
+            &mut out,
+            &mut directions,
+        );
+        assert_eq!(out.len(), beams);
+        out.iter().enumerate().position(|(i, got)| {
+            let want = cast_every(map, origin, first + increment * i as f64, max);
+            got.to_bits() != want.unwrap_or(f64::INFINITY).to_bits()
+        })
     }
 
     #[test]
     fn fan_from_on_a_wall_and_across_the_seam() {
-        let walls = [
-            Segment::new(p(0.0, 0.0), p(4.0, 0.0)),
-            Segment::new(p(4.0, 0.0), p(4.0, 4.0)),
-            Segment::new(p(4.0, 4.0), p(0.0, 4.0)),
-            Segment::new(p(0.0, 4.0), p(0.0, 0.0)),
-        ];
+        let walls = square_room();
         let map = WallMap::new(&walls, 0.1);
-        let (mut out, mut directions) = (Vec::new(), Vec::new());
         for origin in [p(2.0, 0.05), p(3.95, 2.0), p(0.0, 0.0), p(2.0, 2.0)] {
             for first in [-PI, PI - 0.01, 0.0, 3.0 * PI] {
-                map.cast_fan(&origin, first, 0.0175, 360, 8.0, &mut out, &mut directions);
-                for (i, got) in out.iter().enumerate() {
-                    let want = cast_every(&map, &origin, first + 0.0175 * i as f64, 8.0);
-                    assert_eq!(got.to_bits(), want.unwrap_or(f64::INFINITY).to_bits());
-                }
+                assert_eq!(fan_mismatch(&map, &origin, first, 0.0175, 360, 8.0), None);
             }
         }
-        map.cast_fan(&p(2.0, 2.0), 0.0, -0.1, 10, 8.0, &mut out, &mut directions);
-        for (i, got) in out.iter().enumerate() {
-            let want = cast_every(&map, &p(2.0, 2.0), -0.1 * i as f64, 8.0);
-            assert_eq!(got.to_bits(), want.unwrap_or(f64::INFINITY).to_bits());
-        }
+        assert_eq!(fan_mismatch(&map, &p(2.0, 2.0), 0.0, -0.1, 10, 8.0), None);
     }
 
     #[test]
     fn fan_from_inside_a_square_room() {
-        let walls = [
-            Segment::new(p(0.0, 0.0), p(4.0, 0.0)),
-            Segment::new(p(4.0, 0.0), p(4.0, 4.0)),
-            Segment::new(p(4.0, 4.0), p(0.0, 4.0)),
-            Segment::new(p(0.0, 4.0), p(0.0, 0.0)),
-        ];
+        let walls = square_room();
         let map = WallMap::new(&walls, 0.0);
         let (mut out, mut directions) = (vec![7.0; 3], Vec::new());
         map.cast_fan(
