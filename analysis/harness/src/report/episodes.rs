@@ -237,7 +237,8 @@ impl Episode {
 /// Runs `episodes` on `jobs` threads (all CPUs when `None`) with a progress bar on standard
 /// error; the records come back in the order of `episodes`, whatever the job count, each
 /// with the reference figures of its task and seed ([`tasks::reference_metrics`]) added to
-/// its metrics.
+/// its metrics. The references are worked out beside the episodes, on the same threads, so
+/// that neither waits for the other to finish.
 pub fn run_all(episodes: &[EpisodeId], jobs: Option<usize>) -> anyhow::Result<Vec<Episode>> {
     let jobs = job_count(jobs)?;
     let pool = rayon::ThreadPoolBuilder::new()
@@ -248,28 +249,34 @@ pub fn run_all(episodes: &[EpisodeId], jobs: Option<usize>) -> anyhow::Result<Ve
         ProgressStyle::with_template("{bar:40} {pos}/{len} episodes, {elapsed} ({eta} left)")
             .context("progress bar template")?,
     );
-    let records = pool.install(|| {
-        episodes
-            .par_iter()
-            .map(|&id| {
-                let result = run_episode(id.task, id.approach, id.seed, &RunOptions::default())
-                    .with_context(|| format!("run {id}"))?;
-                bar.inc(1);
-                Ok(Episode::from_result(&result))
-            })
-            .collect::<anyhow::Result<Vec<Episode>>>()
-    })?;
-    bar.finish_and_clear();
     let runs: BTreeSet<(Task, u64)> = episodes.iter().map(|id| (id.task, id.seed)).collect();
-    let references = pool.install(|| {
-        runs.par_iter()
-            .map(|&(task, seed)| {
-                let reference = tasks::reference_metrics(task, seed)
-                    .with_context(|| format!("reference figures of {task} seed {seed}"))?;
-                Ok(((task.to_string(), seed), reference))
-            })
-            .collect::<anyhow::Result<BTreeMap<(String, u64), serde_json::Value>>>()
-    })?;
+    let (records, references) = pool.install(|| {
+        rayon::join(
+            || {
+                episodes
+                    .par_iter()
+                    .map(|&id| {
+                        let result =
+                            run_episode(id.task, id.approach, id.seed, &RunOptions::default())
+                                .with_context(|| format!("run {id}"))?;
+                        bar.inc(1);
+                        Ok(Episode::from_result(&result))
+                    })
+                    .collect::<anyhow::Result<Vec<Episode>>>()
+            },
+            || {
+                runs.par_iter()
+                    .map(|&(task, seed)| {
+                        let reference = tasks::reference_metrics(task, seed)
+                            .with_context(|| format!("reference figures of {task} seed {seed}"))?;
+                        Ok(((task.to_string(), seed), reference))
+                    })
+                    .collect::<anyhow::Result<BTreeMap<(String, u64), serde_json::Value>>>()
+            },
+        )
+    });
+    let (records, references) = (records?, references?);
+    bar.finish_and_clear();
     Ok(records
         .into_iter()
         .map(|mut record| {
