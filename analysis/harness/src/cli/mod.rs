@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod bench;
 mod bt;
 mod check;
 mod eval;
@@ -28,6 +29,9 @@ pub struct Cli {
 /// The subcommand groups of the harness.
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Benchmarks: the sweep's episodes per CPU-second per task and the report's wall time.
+    #[command(subcommand)]
+    Bench(bench::BenchCommand),
     /// Behavior-tree tools: reference traces, tick benchmark, DOT export.
     #[command(subcommand)]
     Bt(bt::BtCommand),
@@ -65,6 +69,7 @@ impl Command {
     /// Runs the subcommand; its exit code on success, an error to print otherwise.
     pub fn run(self) -> anyhow::Result<ExitCode> {
         match self {
+            Command::Bench(command) => bench::run(command),
             Command::Bt(command) => bt::run(command),
             Command::Check(args) => check::run(args),
             Command::Eval(args) => eval::run(args),
