@@ -7,14 +7,14 @@
 #
 # Usage, from the workspace root after `cargo build --release`:
 #   scripts/slurm-sweep.sh [SEEDS] [SHARDS] [OUT]
-#     SEEDS   the half-open seed range (default 0..20, the committed report's)
+#     SEEDS   the half-open seed range (default 0..50, the committed report's)
 #     SHARDS  array tasks (default 16)
 #     OUT     folder for the records and, under OUT/report, the report (default sweep)
 # Extra sbatch options (partition, account, time) go in SBATCH_OPTIONS, for example
 #   SBATCH_OPTIONS="--partition=short --time=00:30:00" scripts/slurm-sweep.sh 0..200 32
 set -euo pipefail
 
-seeds=${1:-0..20}
+seeds=${1:-0..50}
 shards=${2:-16}
 out=${3:-sweep}
 harness=${HARNESS:-target/release/harness}

@@ -31,7 +31,7 @@ const RECORDS: &str = "target/harness/report-records.jsonl";
 
 /// The seeds of the committed report (`cargo run --release`); a report over other seeds
 /// must name its own `--out`, so it never replaces the committed one.
-pub const DEFAULT_SEEDS: std::ops::Range<u64> = 0..20;
+pub const DEFAULT_SEEDS: std::ops::Range<u64> = 0..50;
 
 /// Arguments of `harness report`.
 #[derive(Debug, Args)]
