@@ -27,7 +27,9 @@ pub trait Actor {
     /// Continues executing `operator` (every later tick while Running).
     fn resume(&mut self, operator: &Self::Operator) -> Act;
 
-    /// Stops the execution (for example stops the robot); called once when the acting node
-    /// is halted while Running.
+    /// Ends the execution (forgets the goal, cancels what it started); called once when the
+    /// acting node is halted while Running. In the tick a reaction preempts it, this runs
+    /// after the reaction's first command, so it must not command an actuator the reaction
+    /// also commands (see the crate docs, "Halts and reactions").
     fn halt(&mut self) {}
 }

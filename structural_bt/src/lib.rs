@@ -9,7 +9,8 @@
 //! - the sensing, planning and acting action nodes wrapping them ([`nodes`]), registered
 //!   by name with a [`Framework`] so they can be used as XML elements;
 //! - the structures ([`structures`]): **S-P** (`SensePlan`), **P-A/S** (a sequence with
-//!   iteration, registered per plan type), **S-A** (`SenseAct`);
+//!   iteration, registered per plan type, which restarts its plan after a halt or, with
+//!   `on_halt="resume"`, resumes at the interrupted operator), **S-A** (`SenseAct`);
 //! - plans ([`plan`]): sequential, single next operator, contingent (policy graph, cycles
 //!   allowed), and the [`Plan`] trait through which a planner's own plan type is executed;
 //! - the five paradigms as compositions ([`paradigms`]) and builders that wire the
@@ -59,6 +60,31 @@
 //! assert_eq!(tree.tick_once().unwrap(), Status::Running); // first step done
 //! assert_eq!(tree.tick_once().unwrap(), Status::Success); // second step, plan complete
 //! ```
+//!
+//! # Halts and reactions
+//!
+//! A reaction preempts the plan, or a lower-priority reaction, through a ReactiveFallback
+//! (the reactive layer, the hybrid paradigm's execution), which follows BehaviorTree.CPP's
+//! order within one tick:
+//!
+//! - **A reaction starts.** The children are ticked in priority order; the S-A structure
+//!   whose condition holds ticks its actor ([`Actor::start`]), which returns Running; only
+//!   then are the other children halted, so the preempted actor's [`Actor::halt`] runs
+//!   *after* the reaction's first command, in the same tick.
+//! - **A reaction ends because its condition no longer holds.** Its S-A structure halts its
+//!   own actor first and fails; the fallback goes on to the next child in the same tick, so
+//!   the resumed operator's [`Actor::start`] runs after the reaction's halt.
+//! - **A reaction's actor succeeds.** Nothing is halted (the actor is no longer running);
+//!   under [`paradigms::hybrid`] the tick ends there and the plan resumes on the next tick.
+//!
+//! The race: an actor whose `halt` commands an actuator that the reaction also commands
+//! (for example a stop of the robot's base) overwrites, in the tick a reaction starts, the
+//! reaction's first command. The pattern that avoids it: **a halt releases, it does not
+//! command**. An actor's `halt` forgets its goal, cancels what it started and resets its
+//! controller; whoever runs next commands the shared actuator (in the cases above, someone
+//! runs next in the same tick), and the loop that owns the tree stops the robot when the
+//! tree finishes or is halted from outside. A halt may still command an actuator that no
+//! other branch uses. The order is tested in `tests/structural/paradigms.rs`.
 #![deny(missing_docs)]
 
 mod actor;

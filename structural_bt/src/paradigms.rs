@@ -31,23 +31,30 @@ pub fn reactive(pipelines: impl IntoIterator<Item = NodeSpec>) -> NodeSpec {
         .children(pipelines)
 }
 
-/// Hybrid (Algorithm 3): the plan executes while the S-A layer watches; when an S-A
-/// pipeline triggers, plan execution is halted (Terminate), the reaction runs, and then
-/// S-P plans again from the current state and execution continues with the new plan. The
-/// tree succeeds when a plan has been executed completely. In the tick a reaction starts,
-/// it is ticked first and the plan's running actor is halted right after it (the
-/// ReactiveFallback order of BehaviorTree.CPP), so an actor's halt must not undo the
-/// reaction's first command.
+/// Hybrid (Algorithm 3): sense and plan once (lines 1-4), then execute the plan (line 5)
+/// while the prioritized S-A pipelines watch (lines 6-8). When one triggers, only the
+/// running action is terminated (line 10): the P-A/S structure is halted in its resume mode
+/// (`on_halt="resume"` is set on `plan_act`, which must be a P-A/S structure), the reaction
+/// runs (line 11), and then execution resumes at the interrupted operator, which starts
+/// anew; the plan is kept and not made again. The tree succeeds when the plan has been
+/// executed completely.
 ///
 /// ```text
-/// ReactiveFallback "Hybrid"
-/// ├── KeepRunningUntilFailure     (a finished reaction keeps the tree running)
-/// │   └── ReactiveFallback "ReactiveLayer"
-/// │       └── S-A 0 .. S-A n
-/// └── Sequence "Deliberative"     (halted while a reaction runs, restarted after it)
-///     ├── S-P
-///     └── P-A
+/// Sequence "Hybrid"
+/// ├── S-P                               (senses and plans once)
+/// └── ReactiveFallback "Execution"
+///     ├── KeepRunningUntilFailure       (a finished reaction keeps the execution running)
+///     │   └── ReactiveFallback "ReactiveLayer"
+///     │       └── S-A 0 .. S-A n
+///     └── P-A/S  on_halt="resume"       (halted while a reaction runs, resumed after it)
 /// ```
+///
+/// The order within a tick (see also the crate docs, "Halts and reactions"): the reactive
+/// layer is ticked first; in the tick a reaction starts, its condition and its actor's
+/// [`Actor::start`](crate::Actor::start) run before the plan's running actor is halted
+/// ([`Actor::halt`](crate::Actor::halt)), as BehaviorTree.CPP's ReactiveFallback halts the
+/// other children after the one that returned Running. The first tick after the reaction
+/// ends (its condition no longer holds) restarts the interrupted operator's actor.
 pub fn hybrid(
     pipelines: impl IntoIterator<Item = NodeSpec>,
     sense_plan: NodeSpec,
@@ -56,14 +63,14 @@ pub fn hybrid(
     let layer = NodeSpec::new("ReactiveFallback")
         .named("ReactiveLayer")
         .children(pipelines);
-    let deliberative = NodeSpec::new("Sequence")
-        .named("Deliberative")
-        .child(sense_plan)
-        .child(plan_act);
-    NodeSpec::new("ReactiveFallback")
-        .named("Hybrid")
+    let execution = NodeSpec::new("ReactiveFallback")
+        .named("Execution")
         .child(NodeSpec::new("KeepRunningUntilFailure").child(layer))
-        .child(deliberative)
+        .child(plan_act.attr("on_halt", "resume"));
+    NodeSpec::new("Sequence")
+        .named("Hybrid")
+        .child(sense_plan)
+        .child(execution)
 }
 
 /// Offline probabilistic (Algorithm 4): sense and plan a contingent plan once, then

@@ -6,7 +6,7 @@ mod routes;
 mod sense_act;
 mod sense_plan;
 
-pub use plan_act_sense::PlanActSense;
+pub use plan_act_sense::{OnHalt, PlanActSense};
 pub use routes::Route;
 pub use sense_act::SenseAct;
 pub use sense_plan::{Replan, SensePlan};

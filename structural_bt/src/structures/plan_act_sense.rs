@@ -4,17 +4,43 @@
 use std::rc::Rc;
 
 use classical_bt::{
-    BtError, BtErrorKind, PortDecl, Status, TickCtx, TreeNode, input_port, input_port_of,
-    output_port,
+    BtError, BtErrorKind, FromPortStr, PortDecl, Status, TickCtx, TreeNode, input_port,
+    input_port_of, output_port,
 };
 
 use super::routes::Route;
 use crate::failure::{Failure, FailureReason, Reporter};
 use crate::plan::{Next, Plan};
 
+/// What a P-A/S structure does with its plan when it is halted while Running (port
+/// `on_halt`, read when a plan starts).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OnHalt {
+    /// `restart` (the default): halting forgets the position in the plan; the next tick
+    /// starts over from the plan's first step (running the planning child again, if any).
+    Restart,
+    /// `resume`: halting halts the running operator and keeps the plan and the step it was
+    /// at; the next tick dispatches that step's operator again (its actor starts anew) and
+    /// execution goes on from there, without planning again. The paper's Terminate of the
+    /// hybrid paradigm (Algorithm 3): a reaction ends only the running action. If the S-P
+    /// structure made a new plan meanwhile (`plan_id` changed), the new plan starts instead.
+    Resume,
+}
+
+impl FromPortStr for OnHalt {
+    fn from_port_str(text: &str) -> Result<Self, String> {
+        match text.trim() {
+            "restart" => Ok(OnHalt::Restart),
+            "resume" => Ok(OnHalt::Resume),
+            other => Err(format!("expected `restart` or `resume`, found `{other}`")),
+        }
+    }
+}
+
 /// ```text
 /// PlanActSense  (plan <- {plan}, plan_id <- {..}, operator -> {operator},
-/// │              observation <- {observation}, last_error -> {..})
+/// │              observation <- {observation}, on_halt = restart | resume,
+/// │              last_error -> {..})
 /// ├── [planning node   plan -> {plan}]      optional; without it the plan comes from an S-P
 /// ├── acting node      handles="goto;turn"  operator <- {operator}
 /// └── sensing node     handles="look"       input <- {operator}, output -> {observation}
@@ -31,8 +57,9 @@ use crate::plan::{Next, Plan};
 ///
 /// It fails, with the reason on `last_error` and to the failure observer, on an operator
 /// no child handles, an observation without branch, a step without operator, a failed
-/// action or sensing, or a planning failure. Halting it halts the running child once and
-/// restarts it from the plan's start (reading the plan again).
+/// action or sensing, or a planning failure. Halting it halts the running child once;
+/// then, as `on_halt` says ([`OnHalt`]), the next tick restarts from the plan's start
+/// (reading the plan again; the default) or resumes at the interrupted step.
 ///
 /// Routing is filled in by [`crate::Framework::build`] from the children's `handles`. When
 /// `plan_id` is connected to a periodic S-P structure's `plan_id`, a new plan made while
@@ -44,6 +71,8 @@ pub struct PlanActSense<P: Plan> {
     step: Option<P::Step>,
     dispatched: Option<(usize, String)>,
     plan_id: Option<u64>,
+    on_halt: OnHalt,
+    interrupted: Option<P::Step>,
 }
 
 impl<P: Plan> std::fmt::Debug for PlanActSense<P> {
@@ -63,6 +92,8 @@ impl<P: Plan> PlanActSense<P> {
             step: None,
             dispatched: None,
             plan_id: None,
+            on_halt: OnHalt::Restart,
+            interrupted: None,
         }
     }
 
@@ -79,6 +110,9 @@ impl<P: Plan> PlanActSense<P> {
             input_port::<u64>("plan_id")
                 .with_default("0")
                 .described("the S-P structure's plan count: a new plan is taken after the step"),
+            input_port::<OnHalt>("on_halt")
+                .with_default("restart")
+                .described("`restart` the plan or `resume` the interrupted step after a halt"),
         ]
     }
 
@@ -118,9 +152,19 @@ impl<P: Plan> PlanActSense<P> {
             }
         }
         self.plan_id = Self::current_plan_id(ctx)?;
+        self.on_halt = ctx.input::<OnHalt>("on_halt")?;
         match ctx.with_input("plan", |plan: &P| plan.start())? {
             Some(step) => Ok(Ok(step)),
             None => self.finish(ctx, Status::Success).map(Err),
+        }
+    }
+
+    /// The step a halt interrupted (in resume mode), if the plan is still the one it belongs
+    /// to.
+    fn interrupted(&mut self, ctx: &mut TickCtx<'_>) -> Result<Option<P::Step>, BtError> {
+        match self.interrupted.take() {
+            Some(step) if Self::current_plan_id(ctx)? == self.plan_id => Ok(Some(step)),
+            _ => Ok(None),
         }
     }
 
@@ -185,16 +229,21 @@ impl<P: Plan> PlanActSense<P> {
 
 impl<P: Plan> TreeNode for PlanActSense<P> {
     fn tick(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
-        // (1)-(2) the plan, from the planning child or the `plan` port
+        // (1)-(2) the plan, from the planning child or the `plan` port; or, after a halt in
+        // resume mode, the interrupted step
         let step = match self.step.clone() {
             Some(step) => step,
-            None => match self.start(ctx)? {
-                Ok(step) => {
-                    self.step = Some(step.clone());
-                    step
-                }
-                Err(status) => return Ok(status),
-            },
+            None => {
+                let step = match self.interrupted(ctx)? {
+                    Some(step) => step,
+                    None => match self.start(ctx)? {
+                        Ok(step) => step,
+                        Err(status) => return Ok(status),
+                    },
+                };
+                self.step = Some(step.clone());
+                step
+            }
         };
         // (3)/(5) select the step's operator and dispatch it
         let (child, name) = match self.dispatched.take() {
@@ -226,8 +275,13 @@ impl<P: Plan> TreeNode for PlanActSense<P> {
         self.advance(ctx, &step, child, name)
     }
 
+    /// The engine has halted the running child; restart mode forgets the step, resume
+    /// mode keeps it for the next tick.
     fn halt(&mut self, _: &mut TickCtx<'_>) {
-        self.step = None;
+        let step = self.step.take();
         self.dispatched = None;
+        if self.on_halt == OnHalt::Resume {
+            self.interrupted = step;
+        }
     }
 }

@@ -188,22 +188,27 @@ fn plan_act_sense_dispatches_each_operator_and_follows_the_observation() {
     }
 }
 
-#[test]
-fn plan_act_sense_runs_its_own_planning_child_first() {
-    let log = log();
-    let mut fw = pas_framework(&log, vec![Ok(true)]);
-    let l = log.clone();
-    fw.planner("Plan", move || ListPlanner { log: l.clone() });
-    let root = plan_act_sense(
+/// A sequential P-A/S structure whose own planning child plans `operators` from `{goal}`.
+fn planning_pas(operators: &[&str]) -> NodeSpec {
+    plan_act_sense(
         "ExecuteSeq",
         "plan",
         [
             NodeSpec::new("Plan")
                 .attr("problem", "{goal}")
                 .attr("plan", "{plan}"),
-            handling(NodeSpec::new("Act"), &["a", "b"]),
+            handling(NodeSpec::new("Act"), operators),
         ],
-    );
+    )
+}
+
+#[test]
+fn plan_act_sense_runs_its_own_planning_child_first() {
+    let log = log();
+    let mut fw = pas_framework(&log, vec![Ok(true)]);
+    let l = log.clone();
+    fw.planner("Plan", move || ListPlanner { log: l.clone() });
+    let root = planning_pas(&["a", "b"]);
     let mut tree = fw.build(doc(root)).unwrap();
     tree.blackboard().set("goal", names(&["a", "b"])).unwrap();
     let statuses: Vec<Status> = (0..4).map(|_| tree.tick_once().unwrap()).collect();
@@ -235,6 +240,84 @@ fn halting_plan_act_sense_halts_the_running_actor_once_and_restarts_the_plan() {
     assert_eq!(entries(&log), ["start a", "resume a", "start b", "halt"]);
     assert_eq!(tree.tick_once().unwrap(), Status::Running);
     assert_eq!(entries(&log).last().unwrap(), "start a");
+}
+
+#[test]
+fn in_resume_mode_a_halted_plan_act_sense_resumes_at_the_interrupted_operator() {
+    let log = log();
+    let mut fw = pas_framework(&log, vec![Ok(true)]);
+    let l = log.clone();
+    fw.planner("Plan", move || ListPlanner { log: l.clone() });
+    let root = planning_pas(&["a", "b", "c"]).attr("on_halt", "resume");
+    let mut tree = fw.build(doc(root)).unwrap();
+    tree.blackboard()
+        .set("goal", names(&["a", "b", "c"]))
+        .unwrap();
+    for _ in 0..3 {
+        tree.tick_once().unwrap(); // a, then b started
+    }
+    tree.halt();
+    // the running operator is halted, the plan kept: b starts anew, without planning again
+    let statuses: Vec<Status> = (0..4).map(|_| tree.tick_once().unwrap()).collect();
+    use Status::{Running, Success};
+    assert_eq!(statuses, [Running, Running, Running, Success]);
+    assert_eq!(
+        entries(&log),
+        [
+            "plan", "start a", "resume a", "start b", "halt", "start b", "resume b", "start c",
+            "resume c",
+        ]
+    );
+    // halted between two steps, it resumes at the step that was next
+    tree.tick_once().unwrap();
+    tree.tick_once().unwrap(); // a done, b next
+    tree.halt();
+    tree.tick_once().unwrap();
+    assert_eq!(
+        entries(&log)[9..],
+        ["plan", "start a", "resume a", "start b"]
+    );
+}
+
+#[test]
+fn in_resume_mode_a_new_plan_made_while_halted_starts_from_its_first_step() {
+    let log = log();
+    let fw = pas_framework(&log, vec![Ok(true)]);
+    let root = plan_act_sense(
+        "ExecuteSeq",
+        "plan",
+        [handling(NodeSpec::new("Act"), &["a", "b", "x"])],
+    )
+    .attr("on_halt", "resume");
+    let mut tree = fw.build(doc(root)).unwrap();
+    tree.blackboard()
+        .set("plan", SequentialPlan::new(names(&["a", "b"])))
+        .unwrap();
+    tree.blackboard().set("plan.id", 1_u64).unwrap();
+    tree.tick_once().unwrap();
+    tree.halt();
+    tree.blackboard()
+        .set("plan", SequentialPlan::new(names(&["x"])))
+        .unwrap();
+    tree.blackboard().set("plan.id", 2_u64).unwrap();
+    tree.tick_once().unwrap();
+    assert_eq!(entries(&log), ["start a", "halt", "start x"]);
+}
+
+#[test]
+fn on_halt_is_restart_or_resume() {
+    let fw = pas_framework(&log(), vec![Ok(true)]);
+    let root = plan_act_sense(
+        "ExecuteSeq",
+        "plan",
+        [handling(NodeSpec::new("Act"), &["a"])],
+    )
+    .attr("on_halt", "pause");
+    let err = fw.build(doc(root)).unwrap_err().to_string();
+    assert!(
+        err.contains("on_halt") && err.contains("`restart` or `resume`"),
+        "{err}"
+    );
 }
 
 #[test]

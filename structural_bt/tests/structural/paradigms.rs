@@ -13,7 +13,7 @@ use structural_bt::{
     Act, Actor, ContingentPlan, Framework, NextOperator, Operator, Planner, Sensor, SequentialPlan,
 };
 
-use crate::toy::{Log, entries, log};
+use crate::toy::{ListPlanner, Log, entries, log};
 
 type Cell = (i32, i32);
 
@@ -179,7 +179,7 @@ fn hierarchical_plans_once_around_the_wall_and_follows_the_path() {
 }
 
 #[test]
-fn hybrid_reaction_preempts_the_plan_then_replans_from_the_current_state() {
+fn hybrid_reaction_terminates_only_the_running_step_and_the_plan_resumes() {
     let (world, log) = (walled_world(), log());
     let mut fw = grid_framework(&world, &log);
     let (w1, w2, l1) = (world.clone(), world.clone(), log.clone());
@@ -203,20 +203,139 @@ fn hybrid_reaction_preempts_the_plan_then_replans_from_the_current_state() {
     });
     assert_eq!(status, Status::Success);
     assert_eq!(world.borrow().robot, (2, 0));
+    // planned once (Algorithm 3): no sensing and planning again after the reaction
     assert_eq!(
         entries(&log),
-        [
-            "plan from (0, 0)",
-            "wait",
-            "halt step",
-            "wait",
-            "wait",
-            "plan from (0, 2)",
-        ]
+        ["plan from (0, 0)", "wait", "halt step", "wait", "wait"]
     );
-    // 5 ticks, 3 of waiting, then the new plan's 8 steps of 2 ticks (the first one starts
-    // in the tick the person is seen gone)
+    // 5 ticks, 3 of waiting, then the interrupted third step and the 7 after it, each of
+    // 2 ticks (the third starts anew in the tick the person is seen gone)
     assert_eq!(ticks, 5 + 3 + 16);
+}
+
+/// What the order test's actors did, and the last command on the shared actuator.
+#[derive(Debug, Default)]
+struct Base {
+    events: Vec<String>,
+    command: String,
+}
+
+type Shared = Rc<RefCell<Base>>;
+
+/// Commands `name` on every tick; its halt commands `stop` if `stops_on_halt` (the race),
+/// else only logs (the pattern: a halt releases, it does not command).
+struct Commanding {
+    base: Shared,
+    name: &'static str,
+    stops_on_halt: bool,
+}
+
+impl Actor for Commanding {
+    type Operator = String;
+
+    fn start(&mut self, _: &String) -> Act {
+        let mut base = self.base.borrow_mut();
+        base.events.push(format!("{} start", self.name));
+        base.command = self.name.to_owned();
+        Act::Running
+    }
+
+    fn resume(&mut self, _: &String) -> Act {
+        self.base.borrow_mut().command = self.name.to_owned();
+        Act::Running
+    }
+
+    fn halt(&mut self) {
+        let mut base = self.base.borrow_mut();
+        base.events.push(format!("{} halt", self.name));
+        if self.stops_on_halt {
+            base.command = "stop".to_owned();
+        }
+    }
+}
+
+struct Obstacle(Rc<RefCell<bool>>);
+
+impl Sensor for Obstacle {
+    type Input = ();
+    type Output = Option<String>;
+
+    fn sense(&mut self, _: &()) -> Result<Option<String>, String> {
+        Ok(self.0.borrow().then(|| "evade".to_owned()))
+    }
+}
+
+struct OneStep;
+
+impl Sensor for OneStep {
+    type Input = ();
+    type Output = Vec<String>;
+
+    fn sense(&mut self, _: &()) -> Result<Vec<String>, String> {
+        Ok(vec!["drive".to_owned()])
+    }
+}
+
+/// A hybrid tree whose plan drives and whose one reaction evades an obstacle.
+fn drive_and_evade(stops_on_halt: bool) -> (Tree, Shared, Rc<RefCell<bool>>) {
+    let base = Shared::default();
+    let obstacle = Rc::new(RefCell::new(false));
+    let mut fw = Framework::new();
+    let (b1, b2, o) = (base.clone(), base.clone(), obstacle.clone());
+    fw.sensor("Goal", || OneStep)
+        .planner("Plan", || ListPlanner { log: log() })
+        .condition("ObstacleNear", move || Obstacle(o.clone()))
+        .actor("Evade", move || Commanding {
+            base: b1.clone(),
+            name: "evade",
+            stops_on_halt,
+        })
+        .actor("Drive", move || Commanding {
+            base: b2.clone(),
+            name: "drive",
+            stops_on_halt,
+        })
+        .plan_act_sense::<SequentialPlan<String>>("Execute");
+    let sp = sense_plan(NodeSpec::new("Goal"), NodeSpec::new("Plan"), "plan");
+    let pa = plan_act_sense(
+        "Execute",
+        "plan",
+        [handling(NodeSpec::new("Drive"), &["drive"])],
+    );
+    let layer = [sense_act(
+        NodeSpec::new("ObstacleNear"),
+        NodeSpec::new("Evade"),
+    )];
+    let tree = fw
+        .build(TreeDocument::single("T", hybrid(layer, sp, pa)))
+        .unwrap();
+    (tree, base, obstacle)
+}
+
+#[test]
+fn in_the_tick_a_reaction_starts_the_preempted_actor_is_halted_after_its_first_command() {
+    for stops_on_halt in [true, false] {
+        let (mut tree, base, obstacle) = drive_and_evade(stops_on_halt);
+        tree.tick_once().unwrap();
+        *obstacle.borrow_mut() = true;
+        tree.tick_once().unwrap();
+        assert_eq!(
+            base.borrow().events,
+            ["drive start", "evade start", "drive halt"]
+        );
+        // a halt that commands undoes the reaction's first command; one that releases
+        // leaves it
+        let last = if stops_on_halt { "stop" } else { "evade" };
+        assert_eq!(base.borrow().command, last);
+        tree.tick_once().unwrap();
+        assert_eq!(base.borrow().command, "evade");
+        // the condition no longer holds: the reaction is halted first, then the
+        // interrupted operator starts anew, in the same tick
+        *obstacle.borrow_mut() = false;
+        tree.tick_once().unwrap();
+        assert_eq!(base.borrow().events[3..], ["evade halt", "drive start"]);
+        assert_eq!(base.borrow().command, "drive");
+    }
 }
 
 struct PersonNear(World);
