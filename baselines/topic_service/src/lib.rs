@@ -7,7 +7,8 @@
 //! like rclcpp_action, [`Timer`]s on node time, and typed parameters. Node time is simulated
 //! by default: each node follows the `/clock` topic, as a ROS 2 node with `use_sim_time`
 //! does. [`msg`] holds the standard messages supported (a subset of ROS 2's, listed there)
-//! and the macros that define new messages, services and actions.
+//! and the macros that define new messages, services and actions. [`TwistMux`] is ROS 2's
+//! `twist_mux`, the velocity-command multiplexer, as a reusable node.
 //!
 //! Not supported: multi-threaded executors, callback groups, lifecycle nodes, remote
 //! parameter services, QoS deadlines, lifespans and liveliness, content-filtered topics,
@@ -63,6 +64,7 @@ mod subscription;
 mod tap;
 mod timer;
 mod transport;
+mod twist_mux;
 
 pub use action::{ActionClient, ActionServer, ActionType, ActionTypeNames, GoalStatusCode};
 pub use client::{Client, ResponseFuture};
@@ -78,3 +80,4 @@ pub use subscription::Subscription;
 pub use tap::{Tap, TapRecord};
 pub use timer::Timer;
 pub use transport::{DdsOptions, Networks, Transport};
+pub use twist_mux::TwistMux;

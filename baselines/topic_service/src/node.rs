@@ -349,6 +349,12 @@ impl Node {
         Ok(())
     }
 
+    /// The names of the parameter overrides the node was created with, sorted (what
+    /// rclcpp's `automatically_declare_parameters_from_overrides` would declare).
+    pub(crate) fn override_names(&self) -> Vec<String> {
+        self.inner.overrides.keys().cloned().collect()
+    }
+
     /// The names of the declared parameters, sorted.
     pub fn list_parameters(&self) -> Vec<String> {
         self.inner.parameters.borrow().keys().cloned().collect()

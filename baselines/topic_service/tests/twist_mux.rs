@@ -1,0 +1,206 @@
+//! The velocity-command multiplexer in process: priorities, timeouts, locks, its
+//! parameters, and a decision that does not depend on the order of the callbacks.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use topic_service::msg::builtin_interfaces::Time;
+use topic_service::msg::geometry_msgs::Twist;
+use topic_service::msg::rosgraph_msgs::Clock;
+use topic_service::msg::std_msgs::Bool;
+use topic_service::{
+    Executor, NodeOptions, ParameterValue, Publisher, Qos, Subscription, Transport, TwistMux,
+};
+
+/// twist_mux's example configuration, cut down: navigation below the joystick, and a pause
+/// lock at the joystick's priority; the output ticks at 10 Hz.
+fn parameters() -> Vec<(&'static str, ParameterValue)> {
+    vec![
+        ("topics.navigation.topic", "nav_vel".into()),
+        ("topics.navigation.timeout", 0.5.into()),
+        ("topics.navigation.priority", 10_i64.into()),
+        ("topics.joystick.topic", "joy_vel".into()),
+        ("topics.joystick.timeout", 0.5.into()),
+        ("topics.joystick.priority", 100_i64.into()),
+        ("locks.pause.topic", "pause_navigation".into()),
+        ("locks.pause.timeout", 0.0.into()),
+        ("locks.pause.priority", 100_i64.into()),
+        ("publish_rate", 10.0.into()),
+    ]
+}
+
+/// The mux with publishers on its inputs, its output recorded, and simulated time.
+struct Bench {
+    executor: Executor,
+    clock: Publisher<Clock>,
+    nav: Publisher<Twist>,
+    joy: Publisher<Twist>,
+    pause: Publisher<Bool>,
+    out: Rc<RefCell<Vec<f64>>>,
+    mux: TwistMux,
+    now_ms: i64,
+    _out: Subscription<Twist>,
+}
+
+fn bench(parameters: Vec<(&str, ParameterValue)>) -> Result<Bench, topic_service::Error> {
+    let executor = Executor::new(Transport::InProcess);
+    let options = parameters
+        .into_iter()
+        .fold(NodeOptions::new(), |o, (k, v)| o.parameter_override(k, v));
+    let mux = TwistMux::new(&executor.create_node_with_options("twist_mux", options)?)?;
+    let sim = executor.create_node_with_options("sim", NodeOptions::new().use_sim_time(false))?;
+    let drivers = executor.create_node("drivers")?;
+    let out = Rc::new(RefCell::new(Vec::new()));
+    let sink = out.clone();
+    let out_sub =
+        drivers.create_subscription("cmd_vel_out", Qos::default(), move |m: &Twist| {
+            sink.borrow_mut().push(m.linear.x)
+        })?;
+    Ok(Bench {
+        clock: sim.create_publisher("/clock", Qos::clock())?,
+        nav: drivers.create_publisher("nav_vel", Qos::default())?,
+        joy: drivers.create_publisher("joy_vel", Qos::default())?,
+        pause: drivers.create_publisher("pause_navigation", Qos::default())?,
+        executor,
+        out,
+        mux,
+        now_ms: 0,
+        _out: out_sub,
+    })
+}
+
+impl Bench {
+    /// Lets `ms` of simulated time pass in steps of 10 ms.
+    fn advance(&mut self, ms: i64) {
+        for _ in 0..ms / 10 {
+            self.now_ms += 10;
+            let clock = Time::from_nanos(self.now_ms * 1_000_000);
+            self.clock.publish(&Clock { clock }).unwrap();
+            self.executor.spin_some(100).unwrap();
+        }
+    }
+
+    fn drive(&self, publisher: &Publisher<Twist>, v: f64) {
+        publisher.publish(&Twist::planar(v, 0.0)).unwrap();
+        self.executor.spin_some(100).unwrap();
+    }
+
+    fn outputs(&self) -> Vec<f64> {
+        std::mem::take(&mut self.out.borrow_mut())
+    }
+}
+
+#[test]
+fn the_freshest_input_of_highest_priority_wins_until_it_times_out() {
+    let mut b = bench(parameters()).unwrap();
+    b.advance(100);
+    // nothing heard yet: a zero twist
+    assert_eq!((b.outputs(), b.mux.selected()), (vec![0.0], None));
+    b.drive(&b.nav, 1.0);
+    b.advance(100);
+    assert_eq!(b.mux.selected().as_deref(), Some("navigation"));
+    b.drive(&b.joy, 0.3);
+    for _ in 0..6 {
+        b.drive(&b.nav, 1.0);
+        b.advance(100);
+    }
+    // the joystick, heard at 200 ms, wins at 300..700 ms; at 800 ms it is older than 0.5 s
+    assert_eq!(b.outputs(), [1.0, 0.3, 0.3, 0.3, 0.3, 0.3, 1.0]);
+    b.advance(600);
+    // navigation, last heard at 700 ms, has expired too from 1300 ms
+    assert_eq!(b.outputs(), [1.0, 1.0, 1.0, 1.0, 0.0, 0.0]);
+}
+
+#[test]
+fn a_lock_masks_the_inputs_below_its_priority() {
+    let mut b = bench(parameters()).unwrap();
+    b.pause.publish(&Bool { data: true }).unwrap();
+    b.drive(&b.nav, 1.0);
+    b.advance(100);
+    assert_eq!((b.outputs(), b.mux.selected()), (vec![0.0], None));
+    // the joystick has the lock's priority: it is not masked
+    b.drive(&b.joy, 0.3);
+    b.advance(100);
+    assert_eq!(b.mux.selected().as_deref(), Some("joystick"));
+    b.advance(500);
+    b.pause.publish(&Bool { data: false }).unwrap();
+    b.drive(&b.nav, 1.0);
+    b.advance(100);
+    assert_eq!(b.outputs(), [0.3, 0.3, 0.3, 0.3, 0.3, 0.0, 1.0]);
+}
+
+#[test]
+fn a_lock_with_a_timeout_engages_when_its_publisher_falls_silent() {
+    let mut parameters = parameters();
+    parameters.retain(|(k, _)| *k != "locks.pause.timeout");
+    parameters.push(("locks.pause.timeout", 0.3.into()));
+    let mut b = bench(parameters).unwrap();
+    b.drive(&b.nav, 1.0);
+    b.advance(100);
+    // not heard yet: engaged
+    assert_eq!(b.mux.selected(), None);
+    for _ in 0..3 {
+        b.pause.publish(&Bool { data: false }).unwrap();
+        b.drive(&b.nav, 1.0);
+        b.advance(100);
+    }
+    assert_eq!(b.mux.selected().as_deref(), Some("navigation"));
+    for _ in 0..4 {
+        b.drive(&b.nav, 1.0);
+        b.advance(100);
+    }
+    // last heard at 300 ms: engaged again from 700 ms
+    assert_eq!(b.outputs(), [0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0]);
+}
+
+#[test]
+fn the_output_does_not_depend_on_the_order_of_the_callbacks() {
+    let mut runs = Vec::new();
+    for joystick_first in [true, false] {
+        let mut b = bench(parameters()).unwrap();
+        for k in 0..5 {
+            let (first, second) = match joystick_first {
+                true => ((&b.joy, 0.3), (&b.nav, 1.0)),
+                false => ((&b.nav, 1.0), (&b.joy, 0.3)),
+            };
+            b.drive(first.0, first.1);
+            if k < 3 {
+                b.drive(second.0, second.1);
+            }
+            b.advance(100);
+        }
+        runs.push(b.outputs());
+    }
+    // one command per output tick, the joystick's, whichever callback ran first (a mux
+    // forwarding from its callbacks would send navigation's first when it came first)
+    assert_eq!(runs[0], [0.3, 0.3, 0.3, 0.3, 0.3]);
+    assert_eq!(runs[1], runs[0]);
+}
+
+#[test]
+fn bad_parameters_are_errors_naming_the_parameter() {
+    let mut missing = parameters();
+    missing.retain(|(k, _)| *k != "topics.joystick.priority");
+    let negative = [("topics.joystick.timeout", ParameterValue::from(-1.0))];
+    let mut negative_timeout = parameters();
+    negative_timeout.retain(|(k, _)| *k != "topics.joystick.timeout");
+    negative_timeout.extend(negative);
+    let mut wrong_type = parameters();
+    wrong_type.retain(|(k, _)| *k != "topics.joystick.priority");
+    wrong_type.push(("topics.joystick.priority", "high".into()));
+    let mut no_rate = parameters();
+    no_rate.retain(|(k, _)| *k != "publish_rate");
+    no_rate.push(("publish_rate", 0.0.into()));
+    for (parameters, named) in [
+        (missing, "topics.joystick.priority is missing"),
+        (
+            negative_timeout,
+            "topics.joystick.timeout must be at least 0 s",
+        ),
+        (wrong_type, "topics.joystick.priority has type integer"),
+        (no_rate, "publish_rate must be above 0 Hz"),
+    ] {
+        let err = bench(parameters).err().expect("an error").to_string();
+        assert!(err.contains(named), "{err}");
+    }
+}
