@@ -1,6 +1,6 @@
 //! The DDS transport, inside a private network namespace: two processes exchanging a topic
-//! and a service call over loopback, the same node code giving the same outcome over both
-//! transports, and the velocity multiplexer over DDS.
+//! and a service call over loopback, and the same node code giving the same outcome over
+//! both transports.
 
 mod common;
 
@@ -11,9 +11,7 @@ use std::time::Duration;
 use topic_service::msg::example_interfaces::{AddTwoInts, AddTwoIntsRequest, AddTwoIntsResponse};
 use topic_service::msg::geometry_msgs::Twist;
 use topic_service::msg::std_msgs::String as RosString;
-use topic_service::{
-    Client, DdsOptions, Executor, NodeOptions, Publisher, Qos, Subscription, Transport, TwistMux,
-};
+use topic_service::{Client, DdsOptions, Executor, Publisher, Qos, Subscription, Transport};
 
 /// Generous bound on discovery and delivery on loopback.
 const WAIT: Duration = Duration::from_secs(30);
@@ -195,64 +193,4 @@ fn the_same_nodes_give_the_same_outcome_on_both_transports() {
 
     let dds = Executor::new(Transport::Dds(DdsOptions::loopback(22)));
     assert_eq!(Pipeline::build(&dds).run(&dds), expected);
-}
-
-#[test]
-fn the_twist_mux_selects_by_priority_over_dds() {
-    if !common::in_private_network("the_twist_mux_selects_by_priority_over_dds") {
-        return;
-    }
-    let executor = Executor::new(Transport::Dds(DdsOptions::loopback(45)));
-    let wall = || NodeOptions::new().use_sim_time(false);
-    let options = [
-        ("topics.navigation.topic", "nav_vel".into()),
-        ("topics.navigation.timeout", 0.5.into()),
-        ("topics.navigation.priority", 10_i64.into()),
-        ("topics.joystick.topic", "joy_vel".into()),
-        ("topics.joystick.timeout", 0.5.into()),
-        ("topics.joystick.priority", 100_i64.into()),
-    ]
-    .into_iter()
-    .fold(
-        wall(),
-        |o, (k, v): (&str, topic_service::ParameterValue)| o.parameter_override(k, v),
-    );
-    let mux = TwistMux::new(
-        &executor
-            .create_node_with_options("twist_mux", options)
-            .unwrap(),
-    )
-    .unwrap();
-    let drivers = executor
-        .create_node_with_options("drivers", wall())
-        .unwrap();
-    let nav = drivers
-        .create_publisher::<Twist>("nav_vel", Qos::default())
-        .unwrap();
-    let joy = drivers
-        .create_publisher::<Twist>("joy_vel", Qos::default())
-        .unwrap();
-    let last = Rc::new(RefCell::new(None));
-    let sink = Rc::clone(&last);
-    let out = drivers
-        .create_subscription("cmd_vel_out", Qos::default(), move |m: &Twist| {
-            *sink.borrow_mut() = Some(m.linear.x)
-        })
-        .unwrap();
-    nav.wait_for_subscriptions(1, WAIT).unwrap();
-    joy.wait_for_subscriptions(1, WAIT).unwrap();
-    out.wait_for_publishers(WAIT).unwrap();
-    // navigation alone goes out; with the joystick talking too, the joystick's command
-    let both = vec![(&nav, 1.0), (&joy, 0.3)];
-    for (publishers, expected) in [(vec![(&nav, 1.0)], 1.0), (both, 0.3)] {
-        let deadline = std::time::Instant::now() + WAIT;
-        while *last.borrow() != Some(expected) && std::time::Instant::now() < deadline {
-            for (publisher, v) in &publishers {
-                publisher.publish(&Twist::planar(*v, 0.0)).unwrap();
-            }
-            executor.spin_for(Duration::from_millis(20)).unwrap();
-        }
-        assert_eq!(*last.borrow(), Some(expected));
-    }
-    assert_eq!(mux.selected().as_deref(), Some("joystick"));
 }

@@ -1,16 +1,24 @@
-//! The velocity-command multiplexer in process: priorities, timeouts, locks, its
-//! parameters, and a decision that does not depend on the order of the callbacks.
+//! The velocity-command multiplexer: in process, priorities, timeouts, locks, its
+//! parameters, and a decision that does not depend on the order of the callbacks; over DDS,
+//! on loopback inside a private network namespace, the same selection.
+
+mod common;
 
 use std::cell::RefCell;
 use std::rc::Rc;
+use std::time::Duration;
 
 use topic_service::msg::builtin_interfaces::Time;
 use topic_service::msg::geometry_msgs::Twist;
 use topic_service::msg::rosgraph_msgs::Clock;
 use topic_service::msg::std_msgs::Bool;
 use topic_service::{
-    Executor, NodeOptions, ParameterValue, Publisher, Qos, Subscription, Transport, TwistMux,
+    DdsOptions, Executor, NodeOptions, ParameterValue, Publisher, Qos, Subscription, Transport,
+    TwistMux,
 };
+
+/// Generous bound on discovery and delivery on loopback.
+const WAIT: Duration = Duration::from_secs(30);
 
 /// twist_mux's example configuration, cut down: navigation below the joystick, and a pause
 /// lock at the joystick's priority; the output ticks at 10 Hz.
@@ -203,4 +211,54 @@ fn bad_parameters_are_errors_naming_the_parameter() {
         let err = bench(parameters).err().expect("an error").to_string();
         assert!(err.contains(named), "{err}");
     }
+}
+
+#[test]
+fn the_twist_mux_selects_by_priority_over_dds() {
+    if !common::in_private_network("the_twist_mux_selects_by_priority_over_dds") {
+        return;
+    }
+    let executor = Executor::new(Transport::Dds(DdsOptions::loopback(45)));
+    let wall = || NodeOptions::new().use_sim_time(false);
+    let options = parameters()
+        .into_iter()
+        .fold(wall(), |o, (k, v)| o.parameter_override(k, v));
+    let mux = TwistMux::new(
+        &executor
+            .create_node_with_options("twist_mux", options)
+            .unwrap(),
+    )
+    .unwrap();
+    let drivers = executor
+        .create_node_with_options("drivers", wall())
+        .unwrap();
+    let nav = drivers
+        .create_publisher::<Twist>("nav_vel", Qos::default())
+        .unwrap();
+    let joy = drivers
+        .create_publisher::<Twist>("joy_vel", Qos::default())
+        .unwrap();
+    let last = Rc::new(RefCell::new(None));
+    let sink = Rc::clone(&last);
+    let out = drivers
+        .create_subscription("cmd_vel_out", Qos::default(), move |m: &Twist| {
+            *sink.borrow_mut() = Some(m.linear.x)
+        })
+        .unwrap();
+    nav.wait_for_subscriptions(1, WAIT).unwrap();
+    joy.wait_for_subscriptions(1, WAIT).unwrap();
+    out.wait_for_publishers(WAIT).unwrap();
+    // navigation alone goes out; with the joystick talking too, the joystick's command
+    let both = vec![(&nav, 1.0), (&joy, 0.3)];
+    for (publishers, expected) in [(vec![(&nav, 1.0)], 1.0), (both, 0.3)] {
+        let deadline = std::time::Instant::now() + WAIT;
+        while *last.borrow() != Some(expected) && std::time::Instant::now() < deadline {
+            for (publisher, v) in &publishers {
+                publisher.publish(&Twist::planar(*v, 0.0)).unwrap();
+            }
+            executor.spin_for(Duration::from_millis(20)).unwrap();
+        }
+        assert_eq!(*last.borrow(), Some(expected));
+    }
+    assert_eq!(mux.selected().as_deref(), Some("joystick"));
 }
