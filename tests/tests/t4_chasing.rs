@@ -11,7 +11,7 @@ use nalgebra::{Point2, Vector2};
 use sim::{Fault, FaultKind, FaultPlan, Recording, SimConfig, World};
 use tasks::interface::Decision;
 use tasks::runner::{RunOptions, RunResult, divergence, run};
-use tasks::t4_chasing::domain::{Belief, CellMap, ChaseModel, Look, Reading};
+use tasks::t4_chasing::domain::{Belief, CellMap, ChaseModel, Observation, Reading};
 use tasks::t4_chasing::driver::{Chooser, drive};
 use tasks::{Approach, Task};
 
@@ -163,7 +163,7 @@ fn a_dropped_scan_spreads_the_belief_and_a_reading_gathers_it_again() {
     let model = ChaseModel::new(cells.clone(), &SimConfig::with_seed(0).params);
     let mut belief = Belief::new(&model, 1);
     let robot = cells.cell_of(&Point2::new(1.5, 7.5)).unwrap();
-    let seen = Look {
+    let seen = Observation {
         robot,
         reading: Some(Reading::Seen { sector: 0, band: 1 }),
         caught: false,
@@ -172,7 +172,7 @@ fn a_dropped_scan_spreads_the_belief_and_a_reading_gathers_it_again() {
         belief.update(&model, &seen, f64::from(t)).unwrap();
     }
     let gathered = belief.support();
-    let blind = Look {
+    let blind = Observation {
         reading: None,
         ..seen
     };

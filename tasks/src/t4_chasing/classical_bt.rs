@@ -3,7 +3,7 @@
 //! over a KeepRunningUntilFailure loop of "update the belief, plan one move, execute it")
 //! with task-written leaves. `ExecuteMove` finishes when the robot enters another cell or
 //! the reading changes, so the loop replans while the robot is under way. Leaves exchange
-//! the belief, the look and the move on the blackboard; a failing leaf leaves its reason
+//! the belief, the observation and the move on the blackboard; a failing leaf leaves its reason
 //! in the entry `error`.
 
 use std::cell::RefCell;
@@ -14,7 +14,9 @@ use planning::skills::path_following::{FollowStatus, PathFollower, PursuitParams
 use serde_json::json;
 use sim::Twist;
 
-use super::domain::{self, Belief, CellMap, ChaseModel, ChasePlanner, Look, Reading, Sensing};
+use super::domain::{
+    self, Belief, CellMap, ChaseModel, ChasePlanner, Observation, Reading, Sensing,
+};
 use crate::common::pursuit::pursuit;
 use crate::common::scan::scan;
 use crate::interface::{Claim, FailureReason, Robot, TreeImplementation, TreeSetup};
@@ -38,14 +40,14 @@ fn fail(ctx: &mut TickCtx<'_>, reason: String) -> Result<Status, BtError> {
     Ok(Status::Failure)
 }
 
-/// The look of the robot's latest scan at its pose estimate.
-fn look(robot: &Robot, sensing: &mut Sensing) -> Option<Look> {
+/// The observation of the robot's latest scan at its pose estimate.
+fn observe(robot: &Robot, sensing: &mut Sensing) -> Option<Observation> {
     let robot = robot.borrow();
     let pose = robot.pose().pose.isometry();
-    sensing.look(&scan(robot.scan()), &pose)
+    sensing.observe(&scan(robot.scan()), &pose)
 }
 
-/// Why a look failed.
+/// Why an observation failed.
 const OFF_THE_MAP: &str = "the pose estimate lies on no cell of the map";
 
 /// `ExecuteMove`: drives `{move}` until the robot enters another cell or the reading
@@ -60,13 +62,13 @@ struct ExecuteMove {
 
 impl ExecuteMove {
     fn drive(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
-        let Some(now) = look(&self.robot, &mut self.sensing) else {
+        let Some(observation) = observe(&self.robot, &mut self.sensing) else {
             return fail(ctx, OFF_THE_MAP.to_owned());
         };
         let Some((step, follower)) = &mut self.current else {
             return fail(ctx, "no move to execute".to_owned());
         };
-        if now.robot != step.from || now.reading != step.reading {
+        if observation.robot != step.from || observation.reading != step.reading {
             return Ok(Status::Success);
         }
         let mut robot = self.robot.borrow_mut();
@@ -125,31 +127,37 @@ pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
         Rc::new(RefCell::new(Sensing::new(map, cells.clone(), params))),
     );
     factory.register_simple_condition("TargetCaught", vec![], move |_| {
-        Ok(look(&r, &mut sensing.borrow_mut()).is_some_and(|l| l.caught))
+        Ok(observe(&r, &mut sensing.borrow_mut()).is_some_and(|l| l.caught))
     });
     let (r, m, belief_log) = (robot.clone(), model.clone(), log.clone());
     let sensing = Rc::new(RefCell::new(Sensing::new(map, cells.clone(), params)));
     let belief = Rc::new(RefCell::new(Belief::new(&model, knowledge.seed)));
     factory.register_simple_action(
         "UpdateBelief",
-        vec![output_port::<Belief>("belief"), output_port::<Look>("look")],
+        vec![
+            output_port::<Belief>("belief"),
+            output_port::<Observation>("observation"),
+        ],
         move |ctx| {
-            let Some(now) = look(&r, &mut sensing.borrow_mut()) else {
+            let Some(observation) = observe(&r, &mut sensing.borrow_mut()) else {
                 return fail(ctx, OFF_THE_MAP.to_owned());
             };
             let time = r.borrow().time();
             let mut belief = belief.borrow_mut();
-            if let Err(e) = belief.update(&m, &now, time) {
+            if let Err(e) = belief.update(&m, &observation, time) {
                 return fail(ctx, e.to_string());
             }
             if belief_log.is_recording() {
                 belief_log.push(
                     "belief",
-                    json!({ "cells": belief.support(), "reading": format!("{:?}", now.reading) }),
+                    json!({
+                        "cells": belief.support(),
+                        "reading": format!("{:?}", observation.reading),
+                    }),
                 );
             }
             ctx.set_output("belief", belief.clone())?;
-            ctx.set_output("look", now)?;
+            ctx.set_output("observation", observation)?;
             Ok(Status::Success)
         },
     );
@@ -163,21 +171,21 @@ pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
         "PlanMove",
         vec![
             input_port_of::<Belief>("belief"),
-            input_port_of::<Look>("look"),
+            input_port_of::<Observation>("observation"),
             output_port::<Move>("move"),
         ],
         move |ctx| {
             let direction = ctx.with_input("belief", |b: &Belief| {
                 planner.borrow_mut().plan(&m, b.particles())
             })?;
-            let now: Look = ctx.input("look")?;
-            plan_log.decide(domain::move_chosen(direction, &now));
+            let observation: Observation = ctx.input("observation")?;
+            plan_log.decide(domain::move_chosen(direction, &observation));
             ctx.set_output(
                 "move",
                 Move {
                     direction,
-                    from: now.robot,
-                    reading: now.reading,
+                    from: observation.robot,
+                    reading: observation.reading,
                 },
             )?;
             Ok(Status::Success)

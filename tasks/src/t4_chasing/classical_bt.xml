@@ -4,8 +4,8 @@
       <TargetCaught/>
       <KeepRunningUntilFailure>
         <Sequence>
-          <UpdateBelief belief="{belief}" look="{look}"/>
-          <PlanMove belief="{belief}" look="{look}" move="{move}"/>
+          <UpdateBelief belief="{belief}" observation="{observation}"/>
+          <PlanMove belief="{belief}" observation="{observation}" move="{move}"/>
           <ExecuteMove move="{move}"/>
         </Sequence>
       </KeepRunningUntilFailure>

@@ -21,7 +21,7 @@
 //!   (caught) when the cells' centres are within the catch distance. The observation is a
 //!   [`Reading`]: the target's world bearing sector and range band from the robot, or none.
 //! - [`Belief`]: particles over the target's cell, updated by `planning`'s particle filter
-//!   from each [`Look`] (a dropped scan only predicts).
+//!   from each [`Observation`] (a dropped scan only predicts).
 //! - [`ChasePlanner`]: DESPOT with a fixed number of trials ([`TRIALS`]), the greedy chase
 //!   rule of `planning::skills::chase` as its default policy and the closing-speed bound
 //!   [`ChaseModel::upper_value`] as its upper bound.
@@ -753,8 +753,8 @@ impl UpperBound<ChaseModel> for ChaseBounds {
     }
 }
 
-/// The belief's transition between two looks: the robot went from one cell to another in
-/// a given time; the target moved by the model meanwhile. Its observation is the look's
+/// The belief's transition between two observations: the robot went from one cell to
+/// another in a given time; the target moved by the model meanwhile. Its observation is the
 /// reading, `None` for a dropped scan (which weighs every particle alike).
 struct Transit<'a> {
     model: &'a ChaseModel,
@@ -817,7 +817,7 @@ impl ObservationLikelihood for Transit<'_> {
 }
 
 /// The particle belief over the target's cell, with the robot's cell and the time of the
-/// last look.
+/// last observation.
 #[derive(Debug, Clone)]
 pub struct Belief {
     particles: ParticleBelief<ChaseState>,
@@ -827,8 +827,8 @@ pub struct Belief {
 }
 
 impl Belief {
-    /// The belief before the first look: the target on any cell alike. Its random numbers
-    /// come from the episode's `seed`.
+    /// The belief before the first observation: the target on any cell alike. Its random
+    /// numbers come from the episode's `seed`.
     pub fn new(model: &ChaseModel, seed: u64) -> Belief {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         rng.set_stream(BELIEF_STREAM);
@@ -844,31 +844,35 @@ impl Belief {
         }
     }
 
-    /// The particles (all on the robot's cell of the last look).
+    /// The particles (all on the robot's cell of the last observation).
     pub fn particles(&self) -> &ParticleBelief<ChaseState> {
         &self.particles
     }
 
-    /// The belief after `look` at `time`: the target moved meanwhile as the model says, the
-    /// robot is on the look's cell, and the reading weighs the particles (a dropped scan
-    /// weighs none). Fails only if no particle explains the reading, which the filter's
-    /// fresh draws from the whole map make all but impossible.
+    /// The belief after `observation` at `time`: the target moved meanwhile as the model
+    /// says, the robot is on the observation's cell, and the reading weighs the particles (a
+    /// dropped scan weighs none). Fails only if no particle explains the reading, which the
+    /// filter's fresh draws from the whole map make all but impossible.
     pub fn update(
         &mut self,
         model: &ChaseModel,
-        look: &Look,
+        observation: &Observation,
         time: f64,
     ) -> Result<(), DepletionError> {
         let duration = self.time.map_or(0.0, |t| (time - t).max(0.0));
         self.time = Some(time);
         let transit = Transit {
             model,
-            robot: look.robot,
+            robot: observation.robot,
             duration,
         };
-        self.particles =
-            self.particles
-                .update(&transit, &(), &look.reading, &self.config, &mut self.rng)?;
+        self.particles = self.particles.update(
+            &transit,
+            &(),
+            &observation.reading,
+            &self.config,
+            &mut self.rng,
+        )?;
         Ok(())
     }
 
@@ -930,7 +934,7 @@ impl ChasePlanner {
 /// What one scan says: the robot's cell, the reading (`None` when the scan was dropped) and
 /// whether the target is within the catch distance.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Look {
+pub struct Observation {
     /// The robot's cell (from its pose estimate).
     pub robot: u32,
     /// The reading, `None` when no beam returned anything usable.
@@ -967,13 +971,13 @@ impl Sensing {
         }
     }
 
-    /// The look of `scan` taken at `pose` (the pose estimate), or `None` when the pose
-    /// lies on no cell.
-    pub fn look(&mut self, scan: &LaserScan, pose: &Isometry2<f64>) -> Option<Look> {
+    /// The observation of `scan` taken at `pose` (the pose estimate), or `None` when the
+    /// pose lies on no cell.
+    pub fn observe(&mut self, scan: &LaserScan, pose: &Isometry2<f64>) -> Option<Observation> {
         let here = Point2::from(pose.translation.vector);
         let robot = self.cells.cell_of(&here)?;
         if !scan.ranges.iter().any(|r| r.is_finite()) {
-            return Some(Look {
+            return Some(Observation {
                 robot,
                 reading: None,
                 caught: false,
@@ -997,7 +1001,7 @@ impl Sensing {
                 (reading, centre <= self.catch_distance - CAUGHT_MARGIN)
             }
         };
-        Some(Look {
+        Some(Observation {
             robot,
             reading: Some(reading),
             caught,
@@ -1005,13 +1009,13 @@ impl Sensing {
     }
 }
 
-/// The decision of the move `direction` planned on `look` (its cell and reading).
-pub fn move_chosen(direction: usize, look: &Look) -> Decision {
+/// The decision of the move `direction` planned on `observation` (its cell and reading).
+pub fn move_chosen(direction: usize, observation: &Observation) -> Decision {
     Decision::Move {
         args: serde_json::json!({
             "direction": direction,
-            "from": look.robot,
-            "reading": format!("{:?}", look.reading),
+            "from": observation.robot,
+            "reading": format!("{:?}", observation.reading),
         }),
     }
 }

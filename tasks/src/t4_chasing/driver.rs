@@ -89,31 +89,31 @@ pub fn drive(seed: u64, chooser: Chooser) -> Result<Drive, SetupError> {
     let (mut plans, mut planning, mut claimed) = (0, Duration::ZERO, false);
     while sim.time() < TIME_LIMIT {
         let pose = sim.pose().pose.isometry();
-        let Some(look) = sensing.look(&scan(sim.scan()), &pose) else {
+        let Some(observation) = sensing.observe(&scan(sim.scan()), &pose) else {
             break;
         };
-        if look.caught {
+        if observation.caught {
             claimed = true;
             break;
         }
-        let stale = current
-            .as_ref()
-            .is_none_or(|(from, reading, _)| look.robot != *from || look.reading != *reading);
+        let stale = current.as_ref().is_none_or(|(from, reading, _)| {
+            observation.robot != *from || observation.reading != *reading
+        });
         if stale {
-            if belief.update(&model, &look, sim.time()).is_err() {
+            if belief.update(&model, &observation, sim.time()).is_err() {
                 break;
             }
             let started = thread_cpu_time();
             let k = match &mut planner {
                 Some(p) => p.plan(&model, belief.particles()),
-                None => greedy(&cells, &belief, look.robot),
+                None => greedy(&cells, &belief, observation.robot),
             };
             planning += thread_cpu_time().saturating_sub(started);
             plans += 1;
-            let path = domain::move_path(&cells, look.robot, k);
+            let path = domain::move_path(&cells, observation.robot, k);
             current = PathFollower::new(path, pursuit)
                 .ok()
-                .map(|f| (look.robot, look.reading, f));
+                .map(|f| (observation.robot, observation.reading, f));
         }
         let command = match current.as_mut().map(|c| c.2.step(&pose)) {
             Some(FollowStatus::Driving(cmd)) => Twist::new(cmd.linear, cmd.angular),

@@ -1,5 +1,5 @@
 //! Task 4 in Structural-BT: the online probabilistic paradigm. Until the `Caught` goal
-//! condition holds, an S-P structure senses (the tracker's look updates the particle
+//! condition holds, an S-P structure senses (the tracker's observation updates the particle
 //! belief) and plans the next operator (DESPOT's move), and a P-A structure executes it with
 //! the `Move` actor, which drives towards the next cell and finishes when the robot enters
 //! another cell or the reading changes, so the next step replans while the robot is still
@@ -16,7 +16,9 @@ use structural_bt::compose::{handling, plan_act_sense, sense_plan};
 use structural_bt::paradigms::online_probabilistic;
 use structural_bt::{Act, Actor, Framework, NextOperator, Operator, Planner, Sensor};
 
-use super::domain::{self, Belief, CellMap, ChaseModel, ChasePlanner, Look, Reading, Sensing};
+use super::domain::{
+    self, Belief, CellMap, ChaseModel, ChasePlanner, Observation, Reading, Sensing,
+};
 use crate::common::pursuit::pursuit;
 use crate::common::scan::scan;
 use crate::interface::{Claim, EventLog, FailureReason, Robot, TreeImplementation, TreeSetup};
@@ -35,19 +37,20 @@ impl Operator for Move {
     }
 }
 
-/// The look of the robot's latest scan at its pose estimate.
-fn look(robot: &Robot, sensing: &mut Sensing) -> Result<Look, String> {
+/// The observation of the robot's latest scan at its pose estimate.
+fn observe(robot: &Robot, sensing: &mut Sensing) -> Result<Observation, String> {
     let robot = robot.borrow();
     let pose = robot.pose().pose.isometry();
     sensing
-        .look(&scan(robot.scan()), &pose)
+        .observe(&scan(robot.scan()), &pose)
         .ok_or_else(|| "the pose estimate lies on no cell of the map".to_owned())
 }
 
-/// What the planner plans from: the belief after the latest look, and that look.
+/// What the planner plans from: the belief after the latest observation, and that
+/// observation.
 struct Problem {
     belief: Belief,
-    look: Look,
+    observation: Observation,
 }
 
 /// Looks at the scan and updates the belief.
@@ -64,20 +67,23 @@ impl Sensor for TrackTarget {
     type Output = Problem;
 
     fn sense(&mut self, _: &()) -> Result<Problem, String> {
-        let look = look(&self.robot, &mut self.sensing)?;
-        let now = self.robot.borrow().time();
+        let observation = observe(&self.robot, &mut self.sensing)?;
+        let time = self.robot.borrow().time();
         self.belief
-            .update(&self.model, &look, now)
+            .update(&self.model, &observation, time)
             .map_err(|e| e.to_string())?;
         if self.log.is_recording() {
             self.log.push(
                 "belief",
-                json!({ "cells": self.belief.support(), "reading": format!("{:?}", look.reading) }),
+                json!({
+                    "cells": self.belief.support(),
+                    "reading": format!("{:?}", observation.reading),
+                }),
             );
         }
         Ok(Problem {
             belief: self.belief.clone(),
-            look,
+            observation,
         })
     }
 }
@@ -93,7 +99,9 @@ impl Sensor for Caught {
     type Output = Option<()>;
 
     fn sense(&mut self, _: &()) -> Result<Option<()>, String> {
-        Ok(look(&self.robot, &mut self.sensing)?.caught.then_some(()))
+        Ok(observe(&self.robot, &mut self.sensing)?
+            .caught
+            .then_some(()))
     }
 }
 
@@ -111,11 +119,11 @@ impl Planner for PlanMove {
     fn plan(&mut self, problem: &Problem) -> Result<NextOperator<Move>, String> {
         let direction = self.planner.plan(&self.model, problem.belief.particles());
         self.log
-            .decide(domain::move_chosen(direction, &problem.look));
+            .decide(domain::move_chosen(direction, &problem.observation));
         Ok(NextOperator(Move {
             direction,
-            from: problem.look.robot,
-            reading: problem.look.reading,
+            from: problem.observation.robot,
+            reading: problem.observation.reading,
         }))
     }
 }
@@ -142,11 +150,11 @@ impl Actor for Drive {
     }
 
     fn resume(&mut self, step: &Move) -> Act {
-        let now = match look(&self.robot, &mut self.sensing) {
-            Ok(now) => now,
+        let observation = match observe(&self.robot, &mut self.sensing) {
+            Ok(observation) => observation,
             Err(reason) => return Act::Failure(reason),
         };
-        if now.robot != step.from || now.reading != step.reading {
+        if observation.robot != step.from || observation.reading != step.reading {
             return Act::Success;
         }
         let Some(follower) = &mut self.follower else {

@@ -2,18 +2,18 @@
 //! (`/scan`, `/pose`, `/cmd_vel`) and the latched `/map`.
 //!
 //! - `tracker` keeps the belief: it reads every `/scan` at the latest `/pose`, publishes the
-//!   look on `/target_look` (the robot's cell, the reading, whether the target is caught),
-//!   and serves `/update_belief`, which updates the belief with the latest look and answers
-//!   its particles.
+//!   observation on `/target_observation` (the robot's cell, the reading, whether the target
+//!   is caught), and serves `/update_belief`, which updates the belief with the latest
+//!   observation and answers its particles.
 //! - `chase_planner` runs the chase: it asks `/update_belief` for the belief, plans the next
 //!   move with DESPOT and sends it to `move_cell` as a goal; when the goal finishes it asks
-//!   again on the next look, and it stops (cancelling the goal) once a look says the target
-//!   is caught.
+//!   again on the next observation, and it stops (cancelling the goal) once an observation
+//!   says the target is caught.
 //! - `motion` is the `move_cell` action server: it starts a move as soon as it is accepted
-//!   and follows the move's path on every look (so it acts on the step's own scan and pose,
-//!   as the trees do, not on a timer that runs before the step's look is published),
-//!   publishing `/cmd_vel`, and succeeds when a look puts the robot in another cell or
-//!   changes the reading.
+//!   and follows the move's path on every observation (so it acts on the step's own scan and
+//!   pose, as the trees do, not on a timer that runs before the step's observation is
+//!   published), publishing `/cmd_vel`, and succeeds when an observation puts the robot in
+//!   another cell or changes the reading.
 //!
 //! Every node reads the model parameters and the seed from the launch parameters, and runs
 //! on simulated time (`/clock`).
@@ -36,15 +36,17 @@ use topic_service::{
     Subscription, define_action, define_service, impl_message,
 };
 
-use super::domain::{self, Belief, CellMap, ChaseModel, ChasePlanner, ChaseState, Look, Reading};
+use super::domain::{
+    self, Belief, CellMap, ChaseModel, ChasePlanner, ChaseState, Observation, Reading,
+};
 use crate::common::pursuit::pursuit;
 use crate::common::scan::scan;
 use crate::interface::{Claim, EventLog, Launch, NodesImplementation, Progress};
 
-/// `t4_msgs/msg/TargetLook`: `uint32 robot_cell`, `bool blind`, `bool seen`, `uint8 sector`,
+/// `t4_msgs/msg/TargetObservation`: `uint32 robot_cell`, `bool blind`, `bool seen`, `uint8 sector`,
 /// `uint8 band`, `bool caught`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct TargetLook {
+pub struct TargetObservation {
     /// The robot's cell.
     pub robot_cell: u32,
     /// The scan returned nothing usable.
@@ -59,19 +61,19 @@ pub struct TargetLook {
     pub caught: bool,
 }
 
-impl TargetLook {
-    fn from_look(look: &Look) -> Self {
-        let (seen, sector, band) = match look.reading {
+impl TargetObservation {
+    fn from_observation(observation: &Observation) -> Self {
+        let (seen, sector, band) = match observation.reading {
             Some(Reading::Seen { sector, band }) => (true, sector, band),
             _ => (false, 0, 0),
         };
-        TargetLook {
-            robot_cell: look.robot,
-            blind: look.reading.is_none(),
+        TargetObservation {
+            robot_cell: observation.robot,
+            blind: observation.reading.is_none(),
             seen,
             sector,
             band,
-            caught: look.caught,
+            caught: observation.caught,
         }
     }
 
@@ -91,27 +93,27 @@ impl TargetLook {
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct UpdateBeliefRequest {}
 
-/// `t4_msgs/srv/UpdateBelief` response: `bool success`, `string message`, `TargetLook look`,
-/// `uint32[] target_cells` (one per particle).
+/// `t4_msgs/srv/UpdateBelief` response: `bool success`, `string message`,
+/// `TargetObservation observation`, `uint32[] target_cells` (one per particle).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct UpdateBeliefResponse {
     /// Whether the belief was updated.
     pub success: bool,
     /// Why not, on failure.
     pub message: String,
-    /// The look it was updated with.
-    pub look: TargetLook,
+    /// The observation it was updated with.
+    pub observation: TargetObservation,
     /// The particles' target cells.
     pub target_cells: Vec<u32>,
 }
 
-/// `t4_msgs/action/MoveCell` goal: `uint8 direction`, `TargetLook planned_on`.
+/// `t4_msgs/action/MoveCell` goal: `uint8 direction`, `TargetObservation planned_on`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct MoveCellGoal {
     /// The move, counter-clockwise from east in 45-degree steps.
     pub direction: u8,
-    /// The look the move was planned on (its cell and reading).
-    pub planned_on: TargetLook,
+    /// The observation the move was planned on (its cell and reading).
+    pub planned_on: TargetObservation,
 }
 
 /// `t4_msgs/action/MoveCell` result: `bool success`, `string message`.
@@ -130,10 +132,10 @@ pub struct MoveCellFeedback {
     pub robot_cell: u32,
 }
 
-impl_message!(TargetLook => "t4_msgs/msg/TargetLook");
+impl_message!(TargetObservation => "t4_msgs/msg/TargetObservation");
 
 define_service! {
-    /// `t4_msgs/srv/UpdateBelief`: update the belief with the latest look and return it.
+    /// `t4_msgs/srv/UpdateBelief`: update the belief with the latest observation and return it.
     pub UpdateBelief: "t4_msgs/srv/UpdateBelief" {
         request: UpdateBeliefRequest, response: UpdateBeliefResponse
     }
@@ -146,8 +148,8 @@ define_action! {
     }
 }
 
-/// The look topic.
-const LOOK_TOPIC: &str = "/target_look";
+/// The observation topic.
+const OBSERVATION_TOPIC: &str = "/target_observation";
 
 /// The model parameters the nodes need, read from the launch parameters.
 fn model_params(node: &Node) -> Result<(ModelParams, u64), topic_service::Error> {
@@ -185,10 +187,10 @@ struct Tracking {
     model: ChaseModel,
     sensing: domain::Sensing,
     belief: Belief,
-    look: Option<(Look, f64)>,
+    observation: Option<(Observation, f64)>,
 }
 
-/// `tracker`: reads the scans, publishes the looks and keeps the belief.
+/// `tracker`: reads the scans, publishes the observations and keeps the belief.
 struct TrackerNode {
     _map: Subscription<KnownMapMsg>,
     _pose: Subscription<PoseStamped>,
@@ -209,7 +211,7 @@ impl TrackerNode {
                 sensing: domain::Sensing::new(&map, cells, &params),
                 belief: Belief::new(&model, seed),
                 model,
-                look: None,
+                observation: None,
             });
         })?;
         let latest = pose.clone();
@@ -217,16 +219,17 @@ impl TrackerNode {
             node.create_subscription("/pose", Qos::keep_last(10), move |m: &PoseStamped| {
                 *latest.borrow_mut() = Some(convert::planar(&m.pose));
             })?;
-        let looks: Publisher<TargetLook> = node.create_publisher(LOOK_TOPIC, Qos::keep_last(10))?;
+        let observations: Publisher<TargetObservation> =
+            node.create_publisher(OBSERVATION_TOPIC, Qos::keep_last(10))?;
         let keep = state.clone();
         let scan = node.create_subscription("/scan", Qos::keep_last(10), move |m: &ScanMsg| {
             let (Some(tracking), Some(pose)) = (&mut *keep.borrow_mut(), *pose.borrow()) else {
                 return;
             };
             let scan = scan(&convert::scan(m));
-            if let Some(look) = tracking.sensing.look(&scan, &pose.isometry()) {
-                tracking.look = Some((look, convert::seconds(&m.header.stamp)));
-                let _ = looks.publish(&TargetLook::from_look(&look));
+            if let Some(observation) = tracking.sensing.observe(&scan, &pose.isometry()) {
+                tracking.observation = Some((observation, convert::seconds(&m.header.stamp)));
+                let _ = observations.publish(&TargetObservation::from_observation(&observation));
             }
         })?;
         let service = node.create_service::<UpdateBelief>("/update_belief", move |_| {
@@ -234,7 +237,7 @@ impl TrackerNode {
             let Some(Tracking {
                 model,
                 belief,
-                look: Some((look, time)),
+                observation: Some((observation, time)),
                 ..
             }) = &mut *state
             else {
@@ -243,7 +246,7 @@ impl TrackerNode {
                     ..UpdateBeliefResponse::default()
                 };
             };
-            if let Err(e) = belief.update(model, look, *time) {
+            if let Err(e) = belief.update(model, observation, *time) {
                 return UpdateBeliefResponse {
                     message: e.to_string(),
                     ..UpdateBeliefResponse::default()
@@ -252,13 +255,16 @@ impl TrackerNode {
             if log.is_recording() {
                 log.push(
                     "belief",
-                    json!({ "cells": belief.support(), "reading": format!("{:?}", look.reading) }),
+                    json!({
+                        "cells": belief.support(),
+                        "reading": format!("{:?}", observation.reading),
+                    }),
                 );
             }
             UpdateBeliefResponse {
                 success: true,
                 message: String::new(),
-                look: TargetLook::from_look(look),
+                observation: TargetObservation::from_observation(observation),
                 target_cells: belief
                     .particles()
                     .particles()
@@ -279,7 +285,7 @@ impl TrackerNode {
 /// Where the chase stands.
 #[derive(Debug, Clone, PartialEq)]
 enum Chase {
-    /// Waiting for the first look.
+    /// Waiting for the first observation.
     Idle,
     /// Asked for the belief, or driving a move.
     Chasing,
@@ -293,7 +299,7 @@ enum Chase {
 struct Planning {
     model: Option<(ChaseModel, ChasePlanner)>,
     chase: Chase,
-    /// The last move ended: plan the next one on the next look.
+    /// The last move ended: plan the next one on the next observation.
     replan: bool,
     log: EventLog,
 }
@@ -301,7 +307,7 @@ struct Planning {
 /// `chase_planner`: belief, plan, move, again, until the target is caught.
 struct PlannerNode {
     _map: Subscription<KnownMapMsg>,
-    _look: Subscription<TargetLook>,
+    _observation: Subscription<TargetObservation>,
     _belief: Rc<Client<UpdateBelief>>,
     _motion: Rc<ActionClient<MoveCell>>,
 }
@@ -329,7 +335,7 @@ fn chase_step(
                 let Some((model, planner)) = &mut state.model else {
                     return;
                 };
-                let robot = response.look.robot_cell;
+                let robot = response.observation.robot_cell;
                 let particles = response.target_cells.iter().map(|&target| ChaseState {
                     robot,
                     target,
@@ -337,10 +343,10 @@ fn chase_step(
                 });
                 let belief = ParticleBelief::from_particles(particles.collect());
                 let direction = planner.plan(model, &belief);
-                let planned_on = Look {
+                let planned_on = Observation {
                     robot,
-                    reading: response.look.reading(),
-                    caught: response.look.caught,
+                    reading: response.observation.reading(),
+                    caught: response.observation.caught,
                 };
                 state
                     .log
@@ -349,7 +355,7 @@ fn chase_step(
             };
             let goal = MoveCellGoal {
                 direction: direction as u8,
-                planned_on: response.look.clone(),
+                planned_on: response.observation.clone(),
             };
             let done = planned.clone();
             let options = SendGoalOptions::<MoveCell>::new().result(move |outcome| match outcome {
@@ -388,8 +394,10 @@ impl PlannerNode {
         let belief = Rc::new(node.create_client::<UpdateBelief>("/update_belief")?);
         let motion = Rc::new(node.create_action_client::<MoveCell>("move_cell")?);
         let (client, actions) = (belief.clone(), motion.clone());
-        let look =
-            node.create_subscription(LOOK_TOPIC, Qos::keep_last(10), move |m: &TargetLook| {
+        let observation = node.create_subscription(
+            OBSERVATION_TOPIC,
+            Qos::keep_last(10),
+            move |m: &TargetObservation| {
                 let chase = state.borrow().chase.clone();
                 match chase {
                     Chase::Chasing if m.caught => {
@@ -407,30 +415,31 @@ impl PlannerNode {
                     }
                     _ => {}
                 }
-            })?;
+            },
+        )?;
         Ok(PlannerNode {
             _map: map,
-            _look: look,
+            _observation: observation,
             _belief: belief,
             _motion: motion,
         })
     }
 }
 
-/// The motion node's state: the cells, the latest pose and look, the move being driven.
+/// The motion node's state: the cells, the latest pose and observation, the move being driven.
 #[derive(Default)]
 struct MotionState {
     cells: Option<Rc<CellMap>>,
     pose: Option<Pose2>,
-    look: Option<TargetLook>,
+    observation: Option<TargetObservation>,
     goal: Option<(ServerGoalHandle<MoveCell>, PathFollower)>,
 }
 
 impl MotionState {
     /// One control step of the move being driven, on the latest pose: the command, or the
-    /// move's end when `look` puts the robot in another cell or changes the reading (the
-    /// look the move was planned on does not), when its path ends, or when it is cancelled.
-    fn drive(&mut self, look: Option<&TargetLook>, cmd_vel: &Publisher<TwistMsg>) {
+    /// move's end when `observation` puts the robot in another cell or changes the reading (the
+    /// observation the move was planned on does not), when its path ends, or when it is cancelled.
+    fn drive(&mut self, observation: Option<&TargetObservation>, cmd_vel: &Publisher<TwistMsg>) {
         let Some(pose) = self.pose else { return };
         let Some((handle, follower)) = &mut self.goal else {
             return;
@@ -442,8 +451,9 @@ impl MotionState {
             return;
         }
         let planned = &handle.goal().planned_on;
-        let moved = look.is_some_and(|look| {
-            look.robot_cell != planned.robot_cell || look.reading() != planned.reading()
+        let moved = observation.is_some_and(|observation| {
+            observation.robot_cell != planned.robot_cell
+                || observation.reading() != planned.reading()
         });
         let command = match follower.step(&pose.isometry()) {
             FollowStatus::Driving(cmd) if !moved => TwistMsg::planar(cmd.linear, cmd.angular),
@@ -463,13 +473,13 @@ impl MotionState {
     }
 }
 
-/// `motion`: the `move_cell` action server. It drives on every look (the tracker's result
+/// `motion`: the `move_cell` action server. It drives on every observation (the tracker's result
 /// of the step's own scan and pose), and starts a move as soon as it is accepted, on the
-/// look it was planned on.
+/// observation it was planned on.
 struct MotionNode {
     _map: Subscription<KnownMapMsg>,
     _pose: Subscription<PoseStamped>,
-    _look: Subscription<TargetLook>,
+    _observation: Subscription<TargetObservation>,
     _server: ActionServer<MoveCell>,
 }
 
@@ -490,12 +500,15 @@ impl MotionNode {
                 keep.borrow_mut().pose = Some(convert::planar(&m.pose));
             })?;
         let (keep, publish) = (state.clone(), cmd_vel.clone());
-        let look =
-            node.create_subscription(LOOK_TOPIC, Qos::keep_last(10), move |m: &TargetLook| {
+        let observation = node.create_subscription(
+            OBSERVATION_TOPIC,
+            Qos::keep_last(10),
+            move |m: &TargetObservation| {
                 let mut state = keep.borrow_mut();
-                state.look = Some(m.clone());
+                state.observation = Some(m.clone());
                 state.drive(Some(m), &publish);
-            })?;
+            },
+        )?;
         let accepted = state.clone();
         let server = node.create_action_server::<MoveCell>(
             "move_cell",
@@ -533,7 +546,7 @@ impl MotionNode {
         Ok(MotionNode {
             _map: map,
             _pose: pose,
-            _look: look,
+            _observation: observation,
             _server: server,
         })
     }
