@@ -421,6 +421,25 @@ pub fn run(
     })
 }
 
+/// The tree of the behavior-tree implementation of `task` with `approach`, built as for the
+/// episode of `seed` and not yet ticked (to draw it, for example with
+/// `classical_bt::xml::to_xml` of its document).
+pub fn built_tree(task: Task, approach: Approach, seed: u64) -> Result<Tree, RunError> {
+    let scenario = crate::scenario(task, seed)?;
+    let sim = Sim::new(scenario.world().clone(), scenario.config())?;
+    let robot: Robot = Rc::new(RefCell::new(sim));
+    let setup = TreeSetup::new(
+        scenario.knowledge(),
+        robot,
+        EventLog::default(),
+        ManualClock::new(),
+    );
+    let implementation = crate::build_bt(task, approach, &setup);
+    implementation
+        .map(|implementation| implementation.tree)
+        .map_err(|reason| RunError::Build { approach, reason })
+}
+
 /// The episode loop: step the implementation, record, stop on its end or the time limit,
 /// else advance the simulator one control period with `advance` (one physics step per
 /// call). With `paced_since`, each control period waits for its real-time deadline.

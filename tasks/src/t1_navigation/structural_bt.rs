@@ -36,14 +36,14 @@ impl Operator for Goto {
 type Tour = SequentialPlan<Goto>;
 
 /// Generates the tour problem from the map, the targets and the robot's pose estimate.
-struct ProblemGenerator {
+struct GenerateTourProblem {
     robot: Robot,
     grid: Rc<OccupancyGrid>,
     targets: Vec<Waypoint>,
     log: EventLog,
 }
 
-impl Sensor for ProblemGenerator {
+impl Sensor for GenerateTourProblem {
     type Input = ();
     type Output = TourProblem;
 
@@ -58,11 +58,11 @@ impl Sensor for ProblemGenerator {
 }
 
 /// Plans the visit order of least cost.
-struct TourPlanner {
+struct PlanTour {
     log: EventLog,
 }
 
-impl Planner for TourPlanner {
+impl Planner for PlanTour {
     type Problem = TourProblem;
     type Plan = Tour;
 
@@ -78,7 +78,7 @@ impl Planner for TourPlanner {
 }
 
 /// Drives to a target: plans a grid path from the robot's pose and follows it.
-struct Navigator {
+struct NavigateTo {
     robot: Robot,
     log: EventLog,
     grid: Rc<OccupancyGrid>,
@@ -87,7 +87,7 @@ struct Navigator {
     visited: Rc<RefCell<Vec<String>>>,
 }
 
-impl Actor for Navigator {
+impl Actor for NavigateTo {
     type Operator = Goto;
 
     fn start(&mut self, goto: &Goto) -> Act {
@@ -150,14 +150,14 @@ pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
     let (r2, v, f) = (robot.clone(), visited.clone(), failure.clone());
     let (l2, l3) = (log.clone(), log.clone());
     framework
-        .sensor("GenerateTourProblem", move || ProblemGenerator {
+        .sensor("GenerateTourProblem", move || GenerateTourProblem {
             robot: r.clone(),
             grid: g.clone(),
             targets: targets.clone(),
             log: l.clone(),
         })
-        .planner("PlanTour", move || TourPlanner { log: l2.clone() })
-        .actor("Navigate", move || Navigator {
+        .planner("PlanTour", move || PlanTour { log: l2.clone() })
+        .actor("NavigateTo", move || NavigateTo {
             robot: r2.clone(),
             log: l3.clone(),
             grid: grid.clone(),
@@ -176,7 +176,7 @@ pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
         plan_act_sense(
             "ExecuteTour",
             "tour",
-            [handling(NodeSpec::new("Navigate"), &["goto"])],
+            [handling(NodeSpec::new("NavigateTo"), &["goto"])],
         ),
     );
     let tree = framework

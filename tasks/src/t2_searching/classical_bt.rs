@@ -1,6 +1,6 @@
 //! Task 2 in the classical behavior-tree framework: one tree of stock nodes
 //! (`classical_bt.xml`: a ReactiveFallback over three ReactiveSequences, each a condition
-//! and an action, in priority order: avoid an obstacle the map does not explain, approach
+//! and an action, in priority order: evade an obstacle the map does not explain, approach
 //! the recognized target, search the floor) with task-written leaves. The conditions hand
 //! what they found to their actions on the blackboard (`{hazard}`, `{target}`, `{goal}`);
 //! the tree succeeds only when `Approach` reaches the target (the other actions keep
@@ -42,7 +42,7 @@ impl Evade {
         self.log.rule_holds(domain::EVADE);
         let hazard: Hazard = ctx.input("hazard")?;
         let scan = scan(self.robot.borrow().scan());
-        drive(&self.robot, domain::avoid(&hazard, &scan));
+        drive(&self.robot, domain::evade(&hazard, &scan));
         Ok(Status::Running)
     }
 }

@@ -1,12 +1,12 @@
 //! Task 2's models, shared by its three implementations: the known map as a planning grid
 //! and as walls to compare scans with and to see through, the parameters of the three
-//! prioritized behaviours (avoid an unexplained obstacle, approach a recognized target,
+//! prioritized behaviours (evade an unexplained obstacle, approach a recognized target,
 //! otherwise search the floor), and the conversions from the robot's sensor data to the
 //! skills' types.
 //!
 //! The behaviours, in priority order, each a sensing check and an action:
-//! 1. avoid: [`HazardDetector`] finds an object the map does not explain within
-//!    [`HAZARD`]'s trigger distance, from any side (or a blind scan); [`avoid`] drives away
+//! 1. evade: [`HazardDetector`] finds an object the map does not explain within
+//!    [`HAZARD`]'s trigger distance, from any side (or a blind scan); [`evade`] drives away
 //!    from it ([`EVASION`]), or stops while the laser is blind;
 //! 2. approach: [`TargetSighting`] confirms the target from the camera's detections; a
 //!    [`GoalSeeker`] drives to its estimated position through doors ([`approach_seeker`])
@@ -21,7 +21,7 @@
 use planning::skills::approach::Detection;
 use planning::skills::command::VelocityCommand;
 use planning::skills::coverage::{Coverage, CoverageParams};
-use planning::skills::evasion::{EvasionParams, evade};
+use planning::skills::evasion::{self, EvasionParams};
 use planning::skills::free_direction::Corridor;
 use planning::skills::goal_seeking::{GoalSeeker, SeekParams};
 use planning::skills::hazard::{Hazard, HazardDetector, HazardParams};
@@ -37,7 +37,7 @@ use crate::common;
 use crate::common::grid::{SNAP_RINGS, inflated_grid};
 use crate::common::walls::segments;
 
-/// The rule that avoids an unexplained obstacle, as the decision trace names it.
+/// The rule that evades an unexplained obstacle, as the decision trace names it.
 pub const EVADE: &str = "evade";
 /// The rule that approaches the recognized target.
 pub const APPROACH: &str = "approach";
@@ -153,11 +153,11 @@ pub fn approach_seeker(params: &ModelParams) -> GoalSeeker {
     })
 }
 
-/// The avoidance command for a hazard: stand still while blind, else evade.
-pub fn avoid(hazard: &Hazard, scan: &LaserScan) -> VelocityCommand {
+/// The evasion command for a hazard: stand still while blind, else evade it.
+pub fn evade(hazard: &Hazard, scan: &LaserScan) -> VelocityCommand {
     match hazard {
         Hazard::Blind => VelocityCommand::STOP,
-        Hazard::Obstacle { bearing, .. } => evade(*bearing, scan, &EVASION),
+        Hazard::Obstacle { bearing, .. } => evasion::evade(*bearing, scan, &EVASION),
     }
 }
 

@@ -37,7 +37,7 @@
 //! so it does not decide an episode's outcome (the figures of all three implementations are
 //! in `docs/results.md`, issue 15).
 //!
-//! The three implementations share `domain.rs`: avoid (an unexplained object within 0.8 m
+//! The three implementations share `domain.rs`: evade (an unexplained object within 0.8 m
 //! from any side, or a blind laser), approach (the target confirmed by the camera), search
 //! (the seeded covering wander), in that order of priority.
 

@@ -1,5 +1,5 @@
 //! Task 2 in Structural-BT: the reactive paradigm, three S-A pipelines in priority order
-//! (avoid an obstacle the map does not explain, approach the recognized target, search the
+//! (evade an obstacle the map does not explain, approach the recognized target, search the
 //! floor). The task writes only the sensing conditions and the actors; the tree succeeds
 //! only when the approach actor reaches the target (the other actors keep running).
 
@@ -58,7 +58,7 @@ impl Actor for Evade {
     fn resume(&mut self, hazard: &Hazard) -> Act {
         self.log.rule_holds(domain::EVADE);
         let scan = scan(self.robot.borrow().scan());
-        drive(&self.robot, domain::avoid(hazard, &scan));
+        drive(&self.robot, domain::evade(hazard, &scan));
         Act::Running
     }
 }

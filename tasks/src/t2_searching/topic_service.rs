@@ -6,7 +6,7 @@
 //!   range), or the laser is blind.
 //! - `behaviour_arbiter` owns `/cmd_vel` and holds the priorities as its own logic: once per
 //!   instant, when that instant's obstacle report and camera frame are both in (an
-//!   exact-time synchronizer), it avoids the obstacle if one is near, else looks for the
+//!   exact-time synchronizer), it evades the obstacle if one is near, else looks for the
 //!   target in the frame and approaches it once confirmed (the task is done when it
 //!   arrives there), else searches the floor with the seeded search wander; a behaviour
 //!   that loses the arbitration forgets its path. The target's confirmation sees only the
@@ -151,7 +151,7 @@ impl ObstacleMonitorNode {
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Behaviour {
     Idle,
-    Avoid,
+    Evade,
     Approach,
     Search,
 }
@@ -210,7 +210,7 @@ impl ArbiterState {
         let (grid, coverage) = self.map.as_mut()?;
         let (command, behaviour) = 'chosen: {
             if let (Some(hazard), Some(scan)) = (&self.obstacle.1, &self.scan) {
-                break 'chosen (domain::avoid(hazard, scan), Behaviour::Avoid);
+                break 'chosen (domain::evade(hazard, scan), Behaviour::Evade);
             }
             if let Some(frame) = &self.frame {
                 let seen = domain::target_detections(frame);
@@ -241,7 +241,7 @@ impl ArbiterState {
             }
         };
         match behaviour {
-            Behaviour::Avoid => self.log.rule_holds(domain::EVADE),
+            Behaviour::Evade => self.log.rule_holds(domain::EVADE),
             Behaviour::Approach => self.log.rule_holds(domain::APPROACH),
             Behaviour::Search => self.log.rule_holds(domain::SEARCH),
             Behaviour::Idle => {}
@@ -250,7 +250,7 @@ impl ArbiterState {
             match self.active {
                 Behaviour::Approach => self.approach.reset(),
                 Behaviour::Search => self.search.reset(),
-                Behaviour::Avoid | Behaviour::Idle => {}
+                Behaviour::Evade | Behaviour::Idle => {}
             }
             self.active = behaviour;
         }

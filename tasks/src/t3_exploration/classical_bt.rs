@@ -19,7 +19,7 @@ use sim::{KnownMap, ModelParams, Twist};
 use super::domain::{self, ContingentPlan, Drive, DriveStatus, Look, LookStatus, Operator};
 use crate::common::grid;
 use crate::common::pursuit::pursuit;
-use crate::interface::{Claim, FailureReason, Robot, TreeImplementation, TreeSetup};
+use crate::interface::{Claim, EventLog, FailureReason, Robot, TreeImplementation, TreeSetup};
 
 /// The tree, in BehaviorTree.CPP v4 XML.
 const TREE: &str = include_str!("classical_bt.xml");
@@ -48,10 +48,11 @@ fn enter(ctx: &mut TickCtx<'_>, plan: &ContingentPlan, node: usize) -> Result<()
     ctx.set_output("location", plan.location(node).unwrap_or("").to_owned())
 }
 
-/// `DriveTo` (a vantage point) and `Approach` (the object the last look placed; writes the
-/// area to `{declared}` on arrival).
-struct DriveLeaf {
+/// `DriveTo` (a vantage point, the first stage of `{node}`'s operator) and `Approach` (the
+/// object the last look placed; writes the area to `{declared}` on arrival).
+struct NavigateTo {
     robot: Robot,
+    log: EventLog,
     grid: Rc<OccupancyGrid>,
     pursuit: PursuitParams,
     shared: Rc<RefCell<Shared>>,
@@ -59,7 +60,7 @@ struct DriveLeaf {
     drive: Option<Drive>,
 }
 
-impl DriveLeaf {
+impl NavigateTo {
     fn drive(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
         let Some(drive) = &mut self.drive else {
             return fail(ctx, "no drive in progress".to_owned());
@@ -83,13 +84,15 @@ impl DriveLeaf {
     }
 }
 
-impl StatefulAction for DriveLeaf {
+impl StatefulAction for NavigateTo {
     fn on_start(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
         let area: String = ctx.input("area")?;
         let here = self.robot.borrow().pose().pose.position;
         let shared = self.shared.borrow();
         let goal = match (&shared.plan, self.approach) {
             (Some(plan), false) => {
+                let node: usize = ctx.input("node")?;
+                domain::operator_started(&self.log, node, plan.operator(node));
                 let v = plan.vantage(&area);
                 Ok((v.position, Some(v.heading)))
             }
@@ -119,18 +122,19 @@ impl StatefulAction for DriveLeaf {
     }
 }
 
-/// `LookInto` (the plan's look, writing its observation) and `PlaceObject` (a
+/// `LookInto` (the plan's look at `{node}`, writing its observation) and `PlaceObject` (a
 /// declaration's longer look that places the object): hold still while a look into
 /// `{area}` takes its frames.
-struct LookLeaf {
+struct LookInto {
     frames: usize,
+    log: EventLog,
     robot: Robot,
     map: KnownMap,
     params: ModelParams,
     shared: Rc<RefCell<Shared>>,
 }
 
-impl LookLeaf {
+impl LookInto {
     fn look(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
         let mut robot = self.robot.borrow_mut();
         robot.command(Twist::default());
@@ -153,9 +157,13 @@ impl LookLeaf {
     }
 }
 
-impl StatefulAction for LookLeaf {
+impl StatefulAction for LookInto {
     fn on_start(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
         let area: String = ctx.input("area")?;
+        if self.frames == domain::LOOK_FRAMES {
+            let node: usize = ctx.input("node")?;
+            domain::operator_started(&self.log, node, &Operator::Look);
+        }
         match Look::new(
             &self.map,
             &area,
@@ -250,10 +258,13 @@ pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
         let mut ports = vec![input_port::<String>("area")];
         if approach {
             ports.push(output_port::<String>("declared"));
+        } else {
+            ports.push(input_port_of::<usize>("node"));
         }
-        let (r, g, s) = (robot.clone(), grid.clone(), shared.clone());
-        factory.register_stateful_action(id, ports, move || DriveLeaf {
+        let (r, g, s, l) = (robot.clone(), grid.clone(), shared.clone(), log.clone());
+        factory.register_stateful_action(id, ports, move || NavigateTo {
             robot: r.clone(),
+            log: l.clone(),
             grid: g.clone(),
             pursuit,
             shared: s.clone(),
@@ -268,11 +279,13 @@ pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
         let mut ports = vec![input_port::<String>("area")];
         if frames == domain::LOOK_FRAMES {
             ports.push(output_port::<String>("observation"));
+            ports.push(input_port_of::<usize>("node"));
         }
-        let (r, s) = (robot.clone(), shared.clone());
+        let (r, s, l) = (robot.clone(), shared.clone(), log.clone());
         let (map, params) = (knowledge.map.clone(), knowledge.params.clone());
-        factory.register_stateful_action(id, ports, move || LookLeaf {
+        factory.register_stateful_action(id, ports, move || LookInto {
             frames,
+            log: l.clone(),
             robot: r.clone(),
             map: map.clone(),
             params: params.clone(),

@@ -8,16 +8,16 @@
             <ScriptCondition code="operator != 'done'"/>
             <Switch5 variable="{operator}" case_1="go_explore_a" case_2="go_explore_b"
                      case_3="look" case_4="declare_explore_a" case_5="declare_explore_b">
-              <DriveTo area="explore_a"/>
-              <DriveTo area="explore_b"/>
-              <LookInto area="{location}" observation="{observation}"/>
+              <DriveTo area="explore_a" node="{node}"/>
+              <DriveTo area="explore_b" node="{node}"/>
+              <LookInto area="{location}" node="{node}" observation="{observation}"/>
               <Sequence>
-                <DriveTo area="explore_a"/>
+                <DriveTo area="explore_a" node="{node}"/>
                 <PlaceObject area="explore_a"/>
                 <Approach area="explore_a" declared="{declared}"/>
               </Sequence>
               <Sequence>
-                <DriveTo area="explore_b"/>
+                <DriveTo area="explore_b" node="{node}"/>
                 <PlaceObject area="explore_b"/>
                 <Approach area="explore_b" declared="{declared}"/>
               </Sequence>

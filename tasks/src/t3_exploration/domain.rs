@@ -565,6 +565,20 @@ impl Stage {
     }
 }
 
+/// What an implementation logs when it dispatches the operator of the plan's node `node`
+/// (as its first stage starts): a look's start, or the operator's dispatch with its node.
+pub fn operator_started(log: &EventLog, node: usize, operator: &Operator) {
+    log.decide(match operator {
+        Operator::Look => Decision::LookStarted {
+            look: operator.name(),
+        },
+        _ => Decision::Dispatch {
+            operator: operator.name(),
+            args: serde_json::json!({ "node": node }),
+        },
+    });
+}
+
 /// What an implementation logs when an operator of the plan ends: the event (stream
 /// `operator`: the node, the operator and, after a look, the observation) and the decision
 /// (a look's outcome, or the end of a move or declaration).

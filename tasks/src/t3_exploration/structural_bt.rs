@@ -25,12 +25,14 @@ use crate::common::pursuit::pursuit;
 use crate::interface::{Claim, EventLog, FailureReason, Robot, TreeImplementation, TreeSetup};
 
 /// One operator of the executed plan: a stage of the policy graph's node `node`, or the
-/// summary of its look (`summary`); `ends` is the graph's operator this one completes.
+/// summary of its look (`summary`); `begins` and `ends` are the graph's operator this one
+/// starts or completes.
 #[derive(Clone, Debug)]
 struct Op {
     node: usize,
     stage: Stage,
     summary: bool,
+    begins: Option<Operator>,
     ends: Option<Operator>,
 }
 
@@ -63,12 +65,16 @@ impl Policy {
                         node,
                         stage: stage.clone(),
                         summary,
+                        begins: None,
                         ends: None,
                     };
                     ops.push(op(false));
                     if look {
                         ops.push(op(true));
                     }
+                }
+                if let Some(first) = ops.first_mut() {
+                    first.begins = Some(plan.operator(node).clone());
                 }
                 if let Some(last) = ops.last_mut() {
                     last.ends = Some(plan.operator(node).clone());
@@ -116,12 +122,12 @@ impl Plan for Policy {
 
 /// Generates the planning problem: the exploration POMDP from the known map and the
 /// camera's parameters.
-struct ModelGenerator {
+struct GenerateExplorationModel {
     map: KnownMap,
     params: ModelParams,
 }
 
-impl Sensor for ModelGenerator {
+impl Sensor for GenerateExplorationModel {
     type Input = ();
     type Output = ExplorationModel;
 
@@ -131,11 +137,11 @@ impl Sensor for ModelGenerator {
 }
 
 /// Solves the model offline to its policy graph.
-struct OfflinePlanner {
+struct SolvePolicy {
     log: EventLog,
 }
 
-impl Planner for OfflinePlanner {
+impl Planner for SolvePolicy {
     type Problem = ExplorationModel;
     type Plan = Policy;
 
@@ -156,7 +162,7 @@ struct Shared {
 
 /// Drives: to a vantage point (`drive`), or to the object the last look placed
 /// (`approach`, which ends the run's declaration).
-struct Navigator {
+struct NavigateTo {
     robot: Robot,
     grid: Rc<OccupancyGrid>,
     pursuit: PursuitParams,
@@ -166,10 +172,13 @@ struct Navigator {
     drive: Option<Drive>,
 }
 
-impl Actor for Navigator {
+impl Actor for NavigateTo {
     type Operator = Op;
 
     fn start(&mut self, op: &Op) -> Act {
+        if let Some(begun) = &op.begins {
+            domain::operator_started(&self.log, op.node, begun);
+        }
         let here = self.robot.borrow().pose().pose.position;
         let goal = match &op.stage {
             Stage::Drive(area) => self
@@ -226,14 +235,15 @@ impl Actor for Navigator {
 }
 
 /// Holds the robot still while a look takes its camera frames (`capture`).
-struct FrameCapture {
+struct CaptureFrames {
     robot: Robot,
+    log: EventLog,
     map: KnownMap,
     params: ModelParams,
     shared: Rc<RefCell<Shared>>,
 }
 
-impl Actor for FrameCapture {
+impl Actor for CaptureFrames {
     type Operator = Op;
 
     fn start(&mut self, op: &Op) -> Act {
@@ -241,6 +251,9 @@ impl Actor for FrameCapture {
         else {
             return Act::Failure("a capture needs an area to look into".to_owned());
         };
+        if let Some(begun) = &op.begins {
+            domain::operator_started(&self.log, op.node, begun);
+        }
         let camera = &self.params.camera;
         match Look::new(&self.map, area, camera, self.params.rates.camera, frames) {
             Ok(look) => self.shared.borrow_mut().look = Some(look),
@@ -266,12 +279,12 @@ impl Actor for FrameCapture {
 }
 
 /// Formulates the look's observation from the frames it took (`look`).
-struct LookSummary {
+struct SummarizeLook {
     shared: Rc<RefCell<Shared>>,
     log: EventLog,
 }
 
-impl Sensor for LookSummary {
+impl Sensor for SummarizeLook {
     type Input = Op;
     type Output = String;
 
@@ -314,14 +327,16 @@ pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
     let (m, p, l) = (map.clone(), params.clone(), log.clone());
     let (r, s, l2) = (robot.clone(), shared.clone(), log.clone());
     let (r2, s2) = (robot.clone(), shared.clone());
-    let (s3, l3, f) = (shared.clone(), log.clone(), failure.clone());
+    let (s3, l3, l4, f) = (shared.clone(), log.clone(), log.clone(), failure.clone());
     framework
-        .sensor("GenerateExplorationModel", move || ModelGenerator {
-            map: m.clone(),
-            params: p.clone(),
+        .sensor("GenerateExplorationModel", move || {
+            GenerateExplorationModel {
+                map: m.clone(),
+                params: p.clone(),
+            }
         })
-        .planner("SolvePolicy", move || OfflinePlanner { log: l.clone() })
-        .actor("Navigate", move || Navigator {
+        .planner("SolvePolicy", move || SolvePolicy { log: l.clone() })
+        .actor("NavigateTo", move || NavigateTo {
             robot: r.clone(),
             grid: grid.clone(),
             pursuit,
@@ -330,13 +345,14 @@ pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
             log: l2.clone(),
             drive: None,
         })
-        .actor("CaptureFrames", move || FrameCapture {
+        .actor("CaptureFrames", move || CaptureFrames {
             robot: r2.clone(),
+            log: l4.clone(),
             map: map.clone(),
             params: params.clone(),
             shared: s2.clone(),
         })
-        .sensor("SummarizeLook", move || LookSummary {
+        .sensor("SummarizeLook", move || SummarizeLook {
             shared: s3.clone(),
             log: l3.clone(),
         })
@@ -352,7 +368,7 @@ pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
             "ExecutePolicy",
             "policy",
             [
-                handling(NodeSpec::new("Navigate"), &["drive", "approach"]),
+                handling(NodeSpec::new("NavigateTo"), &["drive", "approach"]),
                 handling(NodeSpec::new("CaptureFrames"), &["capture"]),
                 handling(NodeSpec::new("SummarizeLook"), &["look"]),
             ],

@@ -3,14 +3,14 @@
 //!
 //! - `plan_executor` builds the exploration POMDP from the map and the camera's launch
 //!   parameters once `/map` arrives, solves it to the policy graph (published as DOT on the
-//!   latched `/policy_graph`) and walks it: each operator's stages become goals, `look`
+//!   latched `/policy_graph`) and walks it: each operator's stages become goals, `look_into`
 //!   goals (the plan's looks, and a declaration's longer look placing the object) to the
 //!   perception node and `navigate_to` goals (a vantage point, or the object
 //!   a look placed) to the navigation node; a look's observation picks the branch. A
 //!   stage's goal follows the one before at once; the next operator is dispatched by the
 //!   executive's 10 Hz timer, on the period after its predecessor completed (as the trees'
 //!   loops start it on the next tick).
-//! - `perception` is the `look` action server: it summarizes the camera frames of a look,
+//! - `perception` is the `look_into` action server: it summarizes the camera frames of a look,
 //!   from the latest frame when the goal arrives, into an area and answers the observation
 //!   and where it saw the area's object; it aborts when the camera stays dark.
 //! - `navigation` is the `navigate_to` action server: it plans a grid path from the latest
@@ -45,19 +45,19 @@ use crate::common::grid;
 use crate::common::pursuit::pursuit;
 use crate::interface::{Claim, EventLog, Launch, NodesImplementation, Progress};
 
-/// `t3_msgs/action/Look` goal: `string area`, `uint32 frames`.
+/// `t3_msgs/action/LookInto` goal: `string area`, `uint32 frames`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct LookGoal {
+pub struct LookIntoGoal {
     /// The area to look into.
     pub area: String,
     /// How many camera frames to take.
     pub frames: u32,
 }
 
-/// `t3_msgs/action/Look` result: `bool success`, `string message`, `string observation`,
+/// `t3_msgs/action/LookInto` result: `bool success`, `string message`, `string observation`,
 /// `bool object_seen`, `geometry_msgs/Point object`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct LookResult {
+pub struct LookIntoResult {
     /// Whether the look took its frames.
     pub success: bool,
     /// Why not, on failure.
@@ -70,9 +70,9 @@ pub struct LookResult {
     pub object: Point,
 }
 
-/// `t3_msgs/action/Look` feedback: `uint32 frames`.
+/// `t3_msgs/action/LookInto` feedback: `uint32 frames`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct LookFeedback {
+pub struct LookIntoFeedback {
     /// Camera frames taken so far.
     pub frames: u32,
 }
@@ -106,9 +106,9 @@ pub struct NavigateToFeedback {
 }
 
 define_action! {
-    /// `t3_msgs/action/Look`: look into an area and answer the observation.
-    pub LookAction: "t3_msgs/action/Look" {
-        goal: LookGoal, result: LookResult, feedback: LookFeedback
+    /// `t3_msgs/action/LookInto`: look into an area and answer the observation.
+    pub LookInto: "t3_msgs/action/LookInto" {
+        goal: LookIntoGoal, result: LookIntoResult, feedback: LookIntoFeedback
     }
 }
 
@@ -195,7 +195,7 @@ struct ExecutorNode {
 #[derive(Clone)]
 struct Clients {
     state: Rc<RefCell<ExecutorState>>,
-    look: Rc<ActionClient<LookAction>>,
+    look: Rc<ActionClient<LookInto>>,
     navigation: Rc<ActionClient<NavigateTo>>,
     log: EventLog,
 }
@@ -210,6 +210,9 @@ impl Clients {
         let mut state = self.state.borrow_mut();
         state.execution = Execution::Executing { node, stage };
         let Some(plan) = &state.plan else { return };
+        if stage == 0 {
+            domain::operator_started(&self.log, node, plan.operator(node));
+        }
         let goal = match &plan.stages(node)[stage] {
             Stage::Drive(area) => {
                 let v = plan.vantage(area);
@@ -229,13 +232,13 @@ impl Clients {
             Stage::Look(area) | Stage::Place(area) => {
                 let (area, stage_frames) = (area.clone(), plan.stages(node)[stage].frames());
                 drop(state);
-                let goal = LookGoal {
+                let goal = LookIntoGoal {
                     area: area.clone(),
                     frames: stage_frames.unwrap_or(domain::LOOK_FRAMES) as u32,
                 };
                 let done = self.clone();
                 let options =
-                    SendGoalOptions::<LookAction>::new().result(move |outcome| match outcome {
+                    SendGoalOptions::<LookInto>::new().result(move |outcome| match outcome {
                         Ok(w) if w.code == GoalStatusCode::Succeeded => {
                             let r = &w.result;
                             done.state.borrow_mut().object =
@@ -361,7 +364,7 @@ struct PerceptionState {
     map: Option<KnownMap>,
     pose: Option<sim::Pose2>,
     frame: Option<sim::Detections>,
-    look: Option<(ServerGoalHandle<LookAction>, Look)>,
+    look: Option<(ServerGoalHandle<LookInto>, Look)>,
 }
 
 impl PerceptionState {
@@ -378,7 +381,7 @@ impl PerceptionState {
             LookStatus::Looking => return,
             LookStatus::Observed(z) => {
                 let object = look.object();
-                handle.succeed(LookResult {
+                handle.succeed(LookIntoResult {
                     success: true,
                     message: String::new(),
                     observation: z.to_owned(),
@@ -386,21 +389,21 @@ impl PerceptionState {
                     object: object.map(point).unwrap_or_default(),
                 })
             }
-            LookStatus::Failed(message) => handle.abort(LookResult {
+            LookStatus::Failed(message) => handle.abort(LookIntoResult {
                 message,
-                ..LookResult::default()
+                ..LookIntoResult::default()
             }),
         };
         self.look = None;
     }
 }
 
-/// `perception`: the `look` action server on the camera's detections.
+/// `perception`: the `look_into` action server on the camera's detections.
 struct PerceptionNode {
     _map: Subscription<KnownMapMsg>,
     _pose: Subscription<PoseStamped>,
     _detections: Subscription<DetectionArray>,
-    _server: ActionServer<LookAction>,
+    _server: ActionServer<LookInto>,
 }
 
 impl PerceptionNode {
@@ -434,8 +437,8 @@ impl PerceptionNode {
             .map_err(e)?;
         let accepted = state.clone();
         let server = node
-            .create_action_server::<LookAction>(
-                "look",
+            .create_action_server::<LookInto>(
+                "look_into",
                 |_, _| GoalResponse::AcceptAndExecute,
                 |_| CancelResponse::Accept,
                 move |handle| {
@@ -458,9 +461,9 @@ impl PerceptionNode {
                             state.take_frame();
                         }
                         Err(message) => {
-                            let _ = handle.abort(LookResult {
+                            let _ = handle.abort(LookIntoResult {
                                 message,
-                                ..LookResult::default()
+                                ..LookIntoResult::default()
                             });
                         }
                     }
@@ -611,7 +614,7 @@ pub fn launch(launch: &Launch, log: EventLog) -> Result<NodesImplementation, Str
     let e = |e: topic_service::Error| e.to_string();
     let clients = Clients {
         state: state.clone(),
-        look: Rc::new(executor.create_action_client("look").map_err(e)?),
+        look: Rc::new(executor.create_action_client("look_into").map_err(e)?),
         navigation: Rc::new(executor.create_action_client("navigate_to").map_err(e)?),
         log,
     };

@@ -1,9 +1,10 @@
-//! Task 4 in Structural-BT: the online probabilistic paradigm. Until the `Caught` goal
-//! condition holds, an S-P structure senses (the tracker's observation updates the particle
-//! belief) and plans the next operator (DESPOT's move), and a P-A structure executes it with
-//! the `Move` actor, which drives towards the next cell and finishes when the robot enters
-//! another cell or the reading changes, so the next step replans while the robot is still
-//! under way. The task writes only the sensors, the planner and the actor.
+//! Task 4 in Structural-BT: the online probabilistic paradigm. Until the `TargetCaught`
+//! goal condition holds, an S-P structure senses (`UpdateBelief`: the tracker's observation
+//! updates the particle belief) and plans the next operator (`PlanMove`: DESPOT's move), and
+//! a P-A structure (`ExecutePlan`) executes it with the `ExecuteMove` actor, which drives
+//! towards the next cell and finishes when the robot enters another cell or the reading
+//! changes, so the next step replans while the robot is still under way. The task writes
+//! only the sensors, the planner and the actor.
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -54,7 +55,7 @@ struct Problem {
 }
 
 /// Looks at the scan and updates the belief.
-struct TrackTarget {
+struct UpdateBelief {
     robot: Robot,
     sensing: Sensing,
     model: Rc<ChaseModel>,
@@ -62,7 +63,7 @@ struct TrackTarget {
     log: EventLog,
 }
 
-impl Sensor for TrackTarget {
+impl Sensor for UpdateBelief {
     type Input = ();
     type Output = Problem;
 
@@ -89,12 +90,12 @@ impl Sensor for TrackTarget {
 }
 
 /// Whether the target is within the catch distance.
-struct Caught {
+struct TargetCaught {
     robot: Robot,
     sensing: Sensing,
 }
 
-impl Sensor for Caught {
+impl Sensor for TargetCaught {
     type Input = ();
     type Output = Option<()>;
 
@@ -129,7 +130,7 @@ impl Planner for PlanMove {
 }
 
 /// Drives a move until the robot enters another cell or the reading changes.
-struct Drive {
+struct ExecuteMove {
     robot: Robot,
     sensing: Sensing,
     cells: Rc<CellMap>,
@@ -137,7 +138,7 @@ struct Drive {
     follower: Option<PathFollower>,
 }
 
-impl Actor for Drive {
+impl Actor for ExecuteMove {
     type Operator = Move;
 
     fn start(&mut self, step: &Move) -> Act {
@@ -203,14 +204,14 @@ pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
     let (r1, r2, r3) = (robot.clone(), robot.clone(), robot.clone());
     let (m1, m2, c) = (model.clone(), model.clone(), cells.clone());
     framework
-        .sensor("TrackTarget", move || TrackTarget {
+        .sensor("UpdateBelief", move || UpdateBelief {
             robot: r1.clone(),
             sensing: s1.clone(),
             model: m1.clone(),
             belief: Belief::new(&m1, seed),
             log: l.clone(),
         })
-        .condition("Caught", move || Caught {
+        .condition("TargetCaught", move || TargetCaught {
             robot: r2.clone(),
             sensing: s2.clone(),
         })
@@ -219,26 +220,26 @@ pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
             log: l2.clone(),
             planner: ChasePlanner::new(&m2, seed, domain::TRIALS),
         })
-        .actor("Move", move || Drive {
+        .actor("ExecuteMove", move || ExecuteMove {
             robot: r3.clone(),
             sensing: s3.clone(),
             cells: c.clone(),
             pursuit,
             follower: None,
         })
-        .plan_act_sense::<NextOperator<Move>>("ExecuteMove")
+        .plan_act_sense::<NextOperator<Move>>("ExecutePlan")
         .on_failure(move |failure| *f.borrow_mut() = Some(failure.to_string()));
     let root = online_probabilistic(
-        NodeSpec::new("Caught"),
+        NodeSpec::new("TargetCaught"),
         sense_plan(
-            NodeSpec::new("TrackTarget"),
+            NodeSpec::new("UpdateBelief"),
             NodeSpec::new("PlanMove"),
             "move",
         ),
         plan_act_sense(
-            "ExecuteMove",
+            "ExecutePlan",
             "move",
-            [handling(NodeSpec::new("Move"), &["move"])],
+            [handling(NodeSpec::new("ExecuteMove"), &["move"])],
         ),
     );
     let tree = framework

@@ -1,18 +1,19 @@
 //! Task 4 in the topic-service framework: three ROS nodes on the simulator's bridge
-//! (`/scan`, `/pose`, `/cmd_vel`) and the latched `/map`.
+//! (`/scan`, `/pose`, `/cmd_vel`) and the latched `/map`, named after the trees' leaves
+//! where they do the same.
 //!
 //! - `tracker` keeps the belief: it reads every `/scan` at the latest `/pose`, publishes the
 //!   observation on `/target_observation` (the robot's cell, the reading, whether the target
 //!   is caught), and serves `/update_belief`, which updates the belief with the latest
 //!   observation and answers its particles.
 //! - `chase_planner` runs the chase: it asks `/update_belief` for the belief, plans the next
-//!   move with DESPOT and sends it to `move_cell` as a goal; when the goal finishes it asks
-//!   again on the next observation, and it stops (cancelling the goal) once an observation
-//!   says the target is caught.
-//! - `motion` is the `move_cell` action server: it starts a move as soon as it is accepted
-//!   and follows the move's path on every observation (so it acts on the step's own scan and
-//!   pose, as the trees do, not on a timer that runs before the step's observation is
-//!   published), publishing `/cmd_vel`, and succeeds when an observation puts the robot in
+//!   move with DESPOT (`plan_move`) and sends it to `execute_move` as a goal; when the goal
+//!   finishes it plans again on the next observation, and it stops (cancelling the goal)
+//!   once an observation says the target is caught.
+//! - `motion` is the `execute_move` action server: it starts a move as soon as it is
+//!   accepted and follows the move's path on every observation (so it acts on the step's own
+//!   scan and pose, as the trees do, not on a timer that runs before the step's observation
+//!   is published), publishing `/cmd_vel`, and succeeds when an observation puts the robot in
 //!   another cell or changes the reading.
 //!
 //! Every node reads the model parameters and the seed from the launch parameters, and runs
@@ -107,27 +108,27 @@ pub struct UpdateBeliefResponse {
     pub target_cells: Vec<u32>,
 }
 
-/// `t4_msgs/action/MoveCell` goal: `uint8 direction`, `TargetObservation planned_on`.
+/// `t4_msgs/action/ExecuteMove` goal: `uint8 direction`, `TargetObservation planned_on`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct MoveCellGoal {
+pub struct ExecuteMoveGoal {
     /// The move, counter-clockwise from east in 45-degree steps.
     pub direction: u8,
     /// The observation the move was planned on (its cell and reading).
     pub planned_on: TargetObservation,
 }
 
-/// `t4_msgs/action/MoveCell` result: `bool success`, `string message`.
+/// `t4_msgs/action/ExecuteMove` result: `bool success`, `string message`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct MoveCellResult {
+pub struct ExecuteMoveResult {
     /// Whether the move ended as planned (another cell or another reading).
     pub success: bool,
     /// Why not, on failure.
     pub message: String,
 }
 
-/// `t4_msgs/action/MoveCell` feedback: `uint32 robot_cell`.
+/// `t4_msgs/action/ExecuteMove` feedback: `uint32 robot_cell`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct MoveCellFeedback {
+pub struct ExecuteMoveFeedback {
     /// The robot's cell.
     pub robot_cell: u32,
 }
@@ -142,9 +143,9 @@ define_service! {
 }
 
 define_action! {
-    /// `t4_msgs/action/MoveCell`: drive one planned move.
-    pub MoveCell: "t4_msgs/action/MoveCell" {
-        goal: MoveCellGoal, result: MoveCellResult, feedback: MoveCellFeedback
+    /// `t4_msgs/action/ExecuteMove`: drive one planned move.
+    pub ExecuteMove: "t4_msgs/action/ExecuteMove" {
+        goal: ExecuteMoveGoal, result: ExecuteMoveResult, feedback: ExecuteMoveFeedback
     }
 }
 
@@ -309,14 +310,14 @@ struct PlannerNode {
     _map: Subscription<KnownMapMsg>,
     _observation: Subscription<TargetObservation>,
     _belief: Rc<Client<UpdateBelief>>,
-    _motion: Rc<ActionClient<MoveCell>>,
+    _motion: Rc<ActionClient<ExecuteMove>>,
 }
 
 /// Asks for the belief, plans on it and sends the move; on its end, starts over.
-fn chase_step(
+fn plan_move(
     state: &Rc<RefCell<Planning>>,
     belief: &Rc<Client<UpdateBelief>>,
-    motion: &Rc<ActionClient<MoveCell>>,
+    motion: &Rc<ActionClient<ExecuteMove>>,
 ) {
     let (planned, actions) = (state.clone(), motion.clone());
     let sent = belief.async_send_request_with_callback(
@@ -353,25 +354,26 @@ fn chase_step(
                     .decide(domain::move_chosen(direction, &planned_on));
                 direction
             };
-            let goal = MoveCellGoal {
+            let goal = ExecuteMoveGoal {
                 direction: direction as u8,
                 planned_on: response.observation.clone(),
             };
             let done = planned.clone();
-            let options = SendGoalOptions::<MoveCell>::new().result(move |outcome| match outcome {
-                Ok(wrapped) if wrapped.code == GoalStatusCode::Succeeded => {
-                    done.borrow_mut().replan = true
-                }
-                Ok(wrapped) if wrapped.code == GoalStatusCode::Canceled => {}
-                Ok(wrapped) => {
-                    done.borrow_mut().chase = Chase::Failed(format!(
-                        "the move ended {}: {}",
-                        wrapped.code.name(),
-                        wrapped.result.message
-                    ))
-                }
-                Err(e) => done.borrow_mut().chase = Chase::Failed(format!("the move: {e}")),
-            });
+            let options =
+                SendGoalOptions::<ExecuteMove>::new().result(move |outcome| match outcome {
+                    Ok(wrapped) if wrapped.code == GoalStatusCode::Succeeded => {
+                        done.borrow_mut().replan = true
+                    }
+                    Ok(wrapped) if wrapped.code == GoalStatusCode::Canceled => {}
+                    Ok(wrapped) => {
+                        done.borrow_mut().chase = Chase::Failed(format!(
+                            "the move ended {}: {}",
+                            wrapped.code.name(),
+                            wrapped.result.message
+                        ))
+                    }
+                    Err(e) => done.borrow_mut().chase = Chase::Failed(format!("the move: {e}")),
+                });
             if let Err(e) = actions.async_send_goal(&goal, options) {
                 planned.borrow_mut().chase = Chase::Failed(format!("sending a move: {e}"));
             }
@@ -392,7 +394,7 @@ impl PlannerNode {
             keep.borrow_mut().model = Some((model, planner));
         })?;
         let belief = Rc::new(node.create_client::<UpdateBelief>("/update_belief")?);
-        let motion = Rc::new(node.create_action_client::<MoveCell>("move_cell")?);
+        let motion = Rc::new(node.create_action_client::<ExecuteMove>("execute_move")?);
         let (client, actions) = (belief.clone(), motion.clone());
         let observation = node.create_subscription(
             OBSERVATION_TOPIC,
@@ -407,11 +409,11 @@ impl PlannerNode {
                     Chase::Idle if m.caught => state.borrow_mut().chase = Chase::Caught,
                     Chase::Idle if state.borrow().model.is_some() => {
                         state.borrow_mut().chase = Chase::Chasing;
-                        chase_step(&state, &client, &actions);
+                        plan_move(&state, &client, &actions);
                     }
                     Chase::Chasing if state.borrow().replan => {
                         state.borrow_mut().replan = false;
-                        chase_step(&state, &client, &actions);
+                        plan_move(&state, &client, &actions);
                     }
                     _ => {}
                 }
@@ -432,13 +434,14 @@ struct MotionState {
     cells: Option<Rc<CellMap>>,
     pose: Option<Pose2>,
     observation: Option<TargetObservation>,
-    goal: Option<(ServerGoalHandle<MoveCell>, PathFollower)>,
+    goal: Option<(ServerGoalHandle<ExecuteMove>, PathFollower)>,
 }
 
 impl MotionState {
     /// One control step of the move being driven, on the latest pose: the command, or the
-    /// move's end when `observation` puts the robot in another cell or changes the reading (the
-    /// observation the move was planned on does not), when its path ends, or when it is cancelled.
+    /// move's end when `observation` puts the robot in another cell or changes the reading
+    /// (the observation the move was planned on does not), when its path ends, or when it is
+    /// cancelled.
     fn drive(&mut self, observation: Option<&TargetObservation>, cmd_vel: &Publisher<TwistMsg>) {
         let Some(pose) = self.pose else { return };
         let Some((handle, follower)) = &mut self.goal else {
@@ -446,7 +449,7 @@ impl MotionState {
         };
         if handle.is_canceling() {
             let _ = cmd_vel.publish(&TwistMsg::default());
-            let _ = handle.canceled(MoveCellResult::default());
+            let _ = handle.canceled(ExecuteMoveResult::default());
             self.goal = None;
             return;
         }
@@ -458,7 +461,7 @@ impl MotionState {
         let command = match follower.step(&pose.isometry()) {
             FollowStatus::Driving(cmd) if !moved => TwistMsg::planar(cmd.linear, cmd.angular),
             _ => {
-                let _ = handle.succeed(MoveCellResult {
+                let _ = handle.succeed(ExecuteMoveResult {
                     success: true,
                     message: String::new(),
                 });
@@ -467,20 +470,20 @@ impl MotionState {
             }
         };
         let _ = cmd_vel.publish(&command);
-        let _ = handle.publish_feedback(&MoveCellFeedback {
+        let _ = handle.publish_feedback(&ExecuteMoveFeedback {
             robot_cell: planned.robot_cell,
         });
     }
 }
 
-/// `motion`: the `move_cell` action server. It drives on every observation (the tracker's result
-/// of the step's own scan and pose), and starts a move as soon as it is accepted, on the
-/// observation it was planned on.
+/// `motion`: the `execute_move` action server. It drives on every observation (the
+/// tracker's result of the step's own scan and pose), and starts a move as soon as it is
+/// accepted, on the observation it was planned on.
 struct MotionNode {
     _map: Subscription<KnownMapMsg>,
     _pose: Subscription<PoseStamped>,
     _observation: Subscription<TargetObservation>,
-    _server: ActionServer<MoveCell>,
+    _server: ActionServer<ExecuteMove>,
 }
 
 impl MotionNode {
@@ -510,14 +513,14 @@ impl MotionNode {
             },
         )?;
         let accepted = state.clone();
-        let server = node.create_action_server::<MoveCell>(
-            "move_cell",
+        let server = node.create_action_server::<ExecuteMove>(
+            "execute_move",
             |_, _| GoalResponse::AcceptAndExecute,
             |_| CancelResponse::Accept,
             move |handle| {
                 let mut state = accepted.borrow_mut();
                 let Some(cells) = &state.cells else {
-                    let _ = handle.abort(MoveCellResult {
+                    let _ = handle.abort(ExecuteMoveResult {
                         success: false,
                         message: "no map yet".to_owned(),
                     });
@@ -535,7 +538,7 @@ impl MotionNode {
                         state.drive(None, &cmd_vel);
                     }
                     Err(e) => {
-                        let _ = handle.abort(MoveCellResult {
+                        let _ = handle.abort(ExecuteMoveResult {
                             success: false,
                             message: e.to_string(),
                         });
