@@ -162,6 +162,38 @@ pub fn reference_metrics(task: Task, seed: u64) -> Result<serde_json::Value, Set
     })
 }
 
+/// How many seconds the `i`-th decision of `approach` may lie from the `i`-th decision of
+/// the classical-bt implementation of `task` for the two to count as the same decision (the
+/// equivalence tests and the report's decision agreement use it): one control period, but
+/// for the structural-bt implementations of the tasks whose P-A/S structure executes a
+/// sequence of operators (t1's tour, t3's policy graph). A P-A/S structure executes one plan
+/// step per tick, so it starts each operator, and each stage of one, on the tick after its
+/// predecessor succeeded, where the classical tree and the topic-service dispatcher start it
+/// in the same period; the lag adds up along the plan (and a t3 look that starts later can
+/// wait for its look period's next frame). Over seeds 0..50 it stays under 1.2 s in t1 and
+/// 2.2 s in t3 (docs/results.md, issue 25), bounded here by 1.5 s and 2.5 s. In t4 the
+/// structure takes one step per move, as the classical tree does, and in t2 there is none.
+pub fn decision_lag(task: Task, approach: Approach) -> f64 {
+    match (task, approach) {
+        (Task::T1, Approach::StructuralBt) => 1.5,
+        (Task::T3, Approach::StructuralBt) => 2.5,
+        _ => 1.0 / sim::ModelParams::default().control_rate,
+    }
+}
+
+/// Where the decisions of `approach` on an episode of `task` first part from those of the
+/// classical-bt implementation on the same seed ([`runner::divergence`] within
+/// [`decision_lag`]), `None` when they are the same decisions.
+pub fn parting(
+    task: Task,
+    approach: Approach,
+    classical: &[runner::TimedDecision],
+    decisions: &[runner::TimedDecision],
+) -> Option<f64> {
+    let lag = decision_lag(task, approach);
+    runner::divergence(classical, decisions, |_| lag)
+}
+
 /// Builds a behavior-tree implementation of `task` from `setup`.
 fn build_bt(
     task: Task,

@@ -3,9 +3,11 @@
 //! an episode repeats bit for bit with its recording, and injected faults are survived or
 //! end the episode with a clear reason, never a panic.
 
-use sim::{Fault, FaultKind, FaultPlan, SimConfig};
+mod common;
+
+use sim::{Fault, FaultKind, FaultPlan};
 use tasks::interface::Decision;
-use tasks::runner::{RunOptions, RunResult, divergence, run};
+use tasks::runner::RunOptions;
 use tasks::{Approach, Task};
 
 /// The seeds checked here (the full acceptance sweep is `harness eval --task t1`).
@@ -14,21 +16,10 @@ const SEEDS: [u64; 2] = [3, 11];
 /// The seeds on which the three must take the same decisions.
 const EQUIVALENCE_SEEDS: std::ops::Range<u64> = 0..20;
 
-/// How far, seconds, the structural-bt implementation's decisions may lag the others'
-/// (its P-A/S structure takes one plan step per tick).
-const STRUCTURAL_LAG: f64 = 1.5;
-
-fn episode(approach: Approach, seed: u64, options: &RunOptions) -> RunResult {
-    run(Task::T1, approach, seed, options).expect("the episode runs")
-}
-
 #[test]
 fn the_implementations_succeed_and_agree_on_the_visit_order() {
     for seed in SEEDS {
-        let results: Vec<RunResult> = Approach::ALL
-            .iter()
-            .map(|&a| episode(a, seed, &RunOptions::default()))
-            .collect();
+        let results = common::the_three(Task::T1, seed);
         for r in &results {
             assert!(r.success, "seed {seed} {}: {:?}", r.approach, r.reason);
             assert_eq!(r.collisions, 0, "seed {seed} {}", r.approach);
@@ -54,12 +45,8 @@ fn the_implementations_succeed_and_agree_on_the_visit_order() {
 
 #[test]
 fn the_three_take_the_same_decisions() {
-    let period = 1.0 / SimConfig::with_seed(0).params.control_rate;
     for seed in EQUIVALENCE_SEEDS {
-        let runs: Vec<RunResult> = Approach::ALL
-            .iter()
-            .map(|&a| episode(a, seed, &RunOptions::default()))
-            .collect();
+        let runs = common::the_three(Task::T1, seed);
         for r in &runs {
             assert!(r.success, "seed {seed} {}: {:?}", r.approach, r.reason);
             let goals = r
@@ -69,26 +56,17 @@ fn the_three_take_the_same_decisions() {
                 .count();
             assert_eq!(goals, 5, "seed {seed} {}: one goal per target", r.approach);
         }
-        let [topic, classical, structural] = &runs[..] else {
-            unreachable!("three approaches")
-        };
         // The classical tree starts the next goal in the tick its predecessor arrives, as
-        // the dispatcher does in the spin its result comes in: the same times.
+        // the dispatcher does in the spin its result comes in: the same times. A P-A/S
+        // structure executes one plan step per tick: it starts the next goal on the tick
+        // after the previous one succeeded, so the structural-bt robot starts each leg one
+        // control period later than the others and drives it a little differently; the lag
+        // this builds up is bounded by `tasks::decision_lag` (1.1 s at most on seeds 0..20,
+        // docs/results.md).
         assert_eq!(
-            divergence(&classical.decisions, &topic.decisions, |_| period),
-            None,
-            "seed {seed}: classical-bt and topic-service part"
-        );
-        // A P-A/S structure executes one plan step per tick: it starts the next goal on the
-        // tick after the previous one succeeded, so the structural-bt robot starts each leg
-        // one control period later than the others and drives it a little differently. The
-        // lag this builds up is bounded (1.1 s at most on seeds 0..20, docs/results.md).
-        assert_eq!(
-            divergence(&classical.decisions, &structural.decisions, |_| {
-                STRUCTURAL_LAG
-            }),
-            None,
-            "seed {seed}: classical-bt and structural-bt part"
+            common::partings(Task::T1, &runs),
+            [None, None],
+            "seed {seed}: topic-service or structural-bt parts from classical-bt"
         );
     }
 }
@@ -103,8 +81,8 @@ fn an_episode_repeats_bit_for_bit_with_its_recording() {
         (Approach::StructuralBt, "/events/bt"),
         (Approach::TopicService, "/events/topics"),
     ] {
-        let a = episode(approach, SEEDS[0], &options);
-        let b = episode(approach, SEEDS[0], &options);
+        let a = common::episode(Task::T1, approach, SEEDS[0], &options);
+        let b = common::episode(Task::T1, approach, SEEDS[0], &options);
         assert_eq!(a.to_json(), b.to_json());
         let recording = a.recording.expect("a recording");
         assert!(recording.len() > 100_000, "{} bytes", recording.len());
@@ -131,7 +109,8 @@ fn a_stalled_actuator_is_survived_and_a_blocked_door_ends_with_a_reason() {
         },
         ..RunOptions::default()
     };
-    let stalled = episode(
+    let stalled = common::episode(
+        Task::T1,
         Approach::ClassicalBt,
         SEEDS[0],
         &fault(FaultKind::ActuatorStall, 5.0, 4.0),
@@ -150,7 +129,7 @@ fn a_stalled_actuator_is_survived_and_a_blocked_door_ends_with_a_reason() {
         faults: FaultPlan { faults },
         ..RunOptions::default()
     };
-    let blocked = episode(Approach::StructuralBt, SEEDS[0], &options);
+    let blocked = common::episode(Task::T1, Approach::StructuralBt, SEEDS[0], &options);
     assert!(!blocked.success);
     let reason = blocked.reason.expect("a reason");
     assert!(reason.contains("time limit"), "{reason}");

@@ -11,6 +11,8 @@
 //! world forces. The full 50-seed pilot whose figures task 2's scenario documents is
 //! `cargo test -p tests --test t2_searching -- --ignored --nocapture`.
 
+mod common;
+
 use std::collections::BTreeSet;
 use std::f64::consts::PI;
 
@@ -21,8 +23,8 @@ use planning::skills::free_direction::Corridor;
 use planning::skills::obstacle::ObstacleDetector;
 use planning::skills::scan::LaserScan;
 use planning::skills::wander::{Wander, WanderParams};
-use sim::{Fault, FaultKind, FaultPlan, RobotInterface, Sim, SimConfig, Twist};
-use tasks::runner::{RunOptions, RunResult, divergence, run};
+use sim::{Fault, FaultKind, FaultPlan, RobotInterface, Sim, Twist};
+use tasks::runner::RunOptions;
 use tasks::scenario::Scenario;
 use tasks::t2_searching::{REACH_DISTANCE, Searching};
 use tasks::{Approach, Task};
@@ -34,29 +36,18 @@ const SEEDS: [u64; 3] = [5, 11, 1];
 /// The seeds on which the three must take the same decisions.
 const EQUIVALENCE_SEEDS: std::ops::Range<u64> = 0..20;
 
-fn episode(approach: Approach, seed: u64, options: &RunOptions) -> RunResult {
-    run(Task::T2, approach, seed, options).expect("the episode runs")
-}
-
 #[test]
 fn the_three_take_the_same_decisions() {
-    let period = 1.0 / SimConfig::with_seed(0).params.control_rate;
     let mut parted = Vec::new();
     for seed in EQUIVALENCE_SEEDS {
-        let runs: Vec<RunResult> = Approach::ALL
-            .iter()
-            .map(|&a| episode(a, seed, &RunOptions::default()))
-            .collect();
-        let [topic, classical, structural] = &runs[..] else {
-            unreachable!("three approaches")
-        };
-        assert!(!classical.decisions.is_empty(), "seed {seed}");
+        let runs = common::the_three(Task::T2, seed);
+        assert!(!runs[1].decisions.is_empty(), "seed {seed}");
+        let [topic, structural] = common::partings(Task::T2, &runs);
         assert_eq!(
-            divergence(&classical.decisions, &structural.decisions, |_| period),
-            None,
+            structural, None,
             "seed {seed}: classical-bt and structural-bt part"
         );
-        if let Some(time) = divergence(&classical.decisions, &topic.decisions, |_| period) {
+        if let Some(time) = topic {
             parted.push((seed, time));
         }
     }
@@ -74,7 +65,7 @@ fn the_three_implementations_find_and_reach_the_target() {
     let mut rooms = BTreeSet::new();
     for seed in SEEDS {
         for approach in Approach::ALL {
-            let r = episode(approach, seed, &RunOptions::default());
+            let r = common::episode(Task::T2, approach, seed, &RunOptions::default());
             assert!(r.success, "seed {seed} {approach}: {:?}", r.reason);
             assert_eq!(r.collisions, 0, "seed {seed} {approach}");
             let m = &r.metrics;
@@ -104,8 +95,8 @@ fn an_episode_repeats_bit_for_bit_with_its_recording() {
         (Approach::ClassicalBt, "/events/bt"),
         (Approach::TopicService, "/events/topics"),
     ] {
-        let a = episode(approach, SEEDS[0], &options);
-        let b = episode(approach, SEEDS[0], &options);
+        let a = common::episode(Task::T2, approach, SEEDS[0], &options);
+        let b = common::episode(Task::T2, approach, SEEDS[0], &options);
         assert!(a.success, "{approach}: {:?}", a.reason);
         assert_eq!(a.to_json(), b.to_json());
         let recording = a.recording.expect("a recording");
@@ -133,7 +124,7 @@ fn a_laser_dropout_burst_stops_the_robot_until_the_laser_is_back() {
         ..RunOptions::default()
     };
     for approach in [Approach::TopicService, Approach::StructuralBt] {
-        let r = episode(approach, SEEDS[0], &options);
+        let r = common::episode(Task::T2, approach, SEEDS[0], &options);
         assert_eq!(r.collisions, 0, "{approach}");
         assert!(r.success, "{approach}: {:?}", r.reason);
         // The trace has one position per physics step (20 Hz). Half a second after the

@@ -4,9 +4,12 @@
 //! recording, and a camera dropout during a look repeats the look or, when the camera
 //! stays dark, ends the episode with a clear reason, never a panic.
 
+mod common;
+
 use serde_json::Value;
-use sim::{Fault, FaultKind, FaultPlan, Recording, SimConfig};
-use tasks::runner::{RunOptions, RunResult, divergence, run};
+use sim::{Fault, FaultKind, FaultPlan, Recording};
+use tasks::interface::Decision;
+use tasks::runner::{RunOptions, RunResult};
 use tasks::t3_exploration::domain::ContingentPlan;
 use tasks::{Approach, Task};
 
@@ -19,20 +22,12 @@ const SEEDS: [u64; 2] = [0, 1];
 /// any range.
 const EQUIVALENCE_SEEDS: std::ops::Range<u64> = 0..20;
 
-/// How far, seconds, the structural-bt implementation's decisions may lag the others'
-/// (its P-A/S structure takes one plan step per tick).
-const STRUCTURAL_LAG: f64 = 2.5;
-
 fn recorded(faults: FaultPlan) -> RunOptions {
     RunOptions {
         record: true,
         faults,
         ..RunOptions::default()
     }
-}
-
-fn episode(approach: Approach, seed: u64, options: &RunOptions) -> RunResult {
-    run(Task::T3, approach, seed, options).expect("the episode runs")
 }
 
 /// The plan event and the operator events an episode recorded, with their times.
@@ -53,7 +48,7 @@ fn the_implementations_share_the_plan_and_execute_the_same_operators() {
         let plan = ContingentPlan::solve(&knowledge.map, &knowledge.params.camera).unwrap();
         let mut sequences = Vec::new();
         for approach in Approach::ALL {
-            let result = episode(approach, seed, &recorded(FaultPlan::none()));
+            let result = common::episode(Task::T3, approach, seed, &recorded(FaultPlan::none()));
             assert!(
                 result.success,
                 "{approach} seed {seed}: {:?}",
@@ -80,39 +75,45 @@ fn the_implementations_share_the_plan_and_execute_the_same_operators() {
 
 #[test]
 fn the_three_take_the_same_decisions() {
-    let period = 1.0 / SimConfig::with_seed(0).params.control_rate;
     for seed in EQUIVALENCE_SEEDS {
-        let runs: Vec<RunResult> = Approach::ALL
-            .iter()
-            .map(|&a| episode(a, seed, &RunOptions::default()))
-            .collect();
-        let [topic, classical, structural] = &runs[..] else {
-            unreachable!("three approaches")
-        };
-        assert_eq!(
-            divergence(&classical.decisions, &topic.decisions, |_| period),
-            None,
-            "seed {seed}: classical-bt and topic-service part"
-        );
+        let runs = common::the_three(Task::T3, seed);
         // A P-A/S structure executes one plan step per tick: each stage starts on the tick
         // after the previous one succeeded, and a look that starts later can miss its look
-        // period's first frame and wait for the next. The lag this builds up is bounded
-        // (2.2 s at most on seeds 0..20, docs/results.md).
+        // period's first frame and wait for the next. The lag this builds up is bounded by
+        // `tasks::decision_lag` (2.2 s at most on seeds 0..20, docs/results.md).
         assert_eq!(
-            divergence(&classical.decisions, &structural.decisions, |_| {
-                STRUCTURAL_LAG
-            }),
-            None,
-            "seed {seed}: classical-bt and structural-bt part"
+            common::partings(Task::T3, &runs),
+            [None, None],
+            "seed {seed}: topic-service or structural-bt parts from classical-bt"
         );
+        for r in &runs {
+            let started = r.decisions.iter().filter(|d| {
+                matches!(
+                    d.decision,
+                    Decision::Dispatch { .. } | Decision::LookStarted { .. }
+                )
+            });
+            let ended = r.decisions.iter().filter(|d| {
+                matches!(
+                    d.decision,
+                    Decision::Finished { .. } | Decision::LookFinished { .. }
+                )
+            });
+            assert_eq!(
+                started.count(),
+                ended.count(),
+                "seed {seed} {}: every operator started is finished",
+                r.approach
+            );
+        }
     }
 }
 
 #[test]
 fn an_episode_repeats_bit_for_bit_with_its_recording() {
     for approach in Approach::ALL {
-        let a = episode(approach, SEEDS[1], &recorded(FaultPlan::none()));
-        let b = episode(approach, SEEDS[1], &recorded(FaultPlan::none()));
+        let a = common::episode(Task::T3, approach, SEEDS[1], &recorded(FaultPlan::none()));
+        let b = common::episode(Task::T3, approach, SEEDS[1], &recorded(FaultPlan::none()));
         assert_eq!(a.to_json(), b.to_json(), "{approach}");
         assert!(a.recording == b.recording, "{approach}");
     }
@@ -130,13 +131,13 @@ fn a_camera_dropout_during_a_look_repeats_it_and_a_dark_camera_fails_the_run() {
         })
     };
     for approach in Approach::ALL {
-        let clean = episode(approach, SEEDS[0], &recorded(FaultPlan::none()));
+        let clean = common::episode(Task::T3, approach, SEEDS[0], &recorded(FaultPlan::none()));
         let (_, operators) = plan_and_operators(&clean);
         assert_eq!(operators[0].1["operator"], "go_explore_a", "{approach}");
         // The first look takes the second before it ends: drop the camera out in its middle.
         let (looked, first_look) = &operators[1];
         assert_eq!(first_look["operator"], "look", "{approach}");
-        let faulted = episode(approach, SEEDS[0], &dropout(looked - 0.5, 0.3));
+        let faulted = common::episode(Task::T3, approach, SEEDS[0], &dropout(looked - 0.5, 0.3));
         assert!(faulted.success, "{approach}: {:?}", faulted.reason);
         let (_, again) = plan_and_operators(&faulted);
         assert!(
@@ -144,7 +145,12 @@ fn a_camera_dropout_during_a_look_repeats_it_and_a_dark_camera_fails_the_run() {
             "{approach}: the look was repeated, ending at {} instead of {looked}",
             again[1].0
         );
-        let dark = episode(approach, SEEDS[0], &dropout(looked - 0.5, f64::INFINITY));
+        let dark = common::episode(
+            Task::T3,
+            approach,
+            SEEDS[0],
+            &dropout(looked - 0.5, f64::INFINITY),
+        );
         assert!(!dark.success, "{approach}");
         let reason = dark.reason.expect("a reason");
         assert!(
@@ -171,7 +177,7 @@ fn pilot_operator_sequences() {
         let runs: Vec<(Approach, Vec<(f64, Value)>)> = Approach::ALL
             .into_iter()
             .map(|a| {
-                let r = episode(a, seed, &recorded(FaultPlan::none()));
+                let r = common::episode(Task::T3, a, seed, &recorded(FaultPlan::none()));
                 (a, plan_and_operators(&r).1)
             })
             .collect();

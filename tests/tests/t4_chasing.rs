@@ -5,12 +5,14 @@
 //! burst spreads the belief and the chase resumes after it. (The full
 //! acceptance sweep is `harness eval --task t4`.)
 
+mod common;
+
 use std::rc::Rc;
 
 use nalgebra::{Point2, Vector2};
 use sim::{Fault, FaultKind, FaultPlan, Recording, SimConfig, World};
 use tasks::interface::Decision;
-use tasks::runner::{RunOptions, RunResult, divergence, run};
+use tasks::runner::RunOptions;
 use tasks::t4_chasing::domain::{Belief, CellMap, ChaseModel, Observation, Reading};
 use tasks::t4_chasing::driver::{Chooser, drive};
 use tasks::{Approach, Task};
@@ -27,10 +29,6 @@ fn cells() -> (World, Rc<CellMap>) {
     let map = world.known_map(|_| false);
     let cells = CellMap::new(&map, params.robot.radius, params.laser.range_max);
     (world, Rc::new(cells))
-}
-
-fn episode(approach: Approach, seed: u64, options: &RunOptions) -> RunResult {
-    run(Task::T4, approach, seed, options).expect("the episode runs")
 }
 
 #[test]
@@ -73,7 +71,7 @@ fn the_motion_model_explains_the_simulated_target_better_than_chance() {
     // One sample per second of the physics' 20 Hz trace.
     let per_second = params.physics_rate as usize;
     for seed in SEEDS {
-        let trace = episode(Approach::StructuralBt, seed, &options)
+        let trace = common::episode(Task::T4, Approach::StructuralBt, seed, &options)
             .trace
             .expect("a trace");
         let (mut model_ll, mut uniform_ll, mut steps, mut unexplained) = (0.0, 0.0, 0, 0);
@@ -116,10 +114,7 @@ fn the_motion_model_explains_the_simulated_target_better_than_chance() {
 #[test]
 fn the_implementations_catch_the_target_and_the_trees_agree_step_for_step() {
     for seed in SEEDS {
-        let results: Vec<RunResult> = Approach::ALL
-            .iter()
-            .map(|&a| episode(a, seed, &RunOptions::default()))
-            .collect();
+        let results = common::the_three(Task::T4, seed);
         for r in &results {
             assert!(r.success, "seed {seed} {}: {:?}", r.approach, r.reason);
             assert_eq!(r.collisions, 0, "seed {seed} {}", r.approach);
@@ -144,8 +139,8 @@ fn an_episode_repeats_bit_for_bit_with_its_recording() {
         (Approach::StructuralBt, "/events/bt"),
         (Approach::TopicService, "/events/topics"),
     ] {
-        let a = episode(approach, SEEDS[0], &options);
-        let b = episode(approach, SEEDS[0], &options);
+        let a = common::episode(Task::T4, approach, SEEDS[0], &options);
+        let b = common::episode(Task::T4, approach, SEEDS[0], &options);
         assert_eq!(a.to_json(), b.to_json(), "{approach}");
         let recording = a.recording.expect("a recording");
         assert!(recording == b.recording.expect("a recording"), "{approach}");
@@ -231,7 +226,7 @@ fn a_laser_dropout_burst_spreads_the_belief_and_the_chase_resumes_after_it() {
     };
     let end = start + duration;
     for approach in Approach::ALL {
-        let r = episode(approach, SEEDS[0], &options);
+        let r = common::episode(Task::T4, approach, SEEDS[0], &options);
         assert!(r.success, "{approach}: {:?}", r.reason);
         let recording = Recording::from_bytes(r.recording.as_ref().expect("a recording"))
             .expect("the recording reads back");
@@ -268,28 +263,16 @@ fn a_laser_dropout_burst_spreads_the_belief_and_the_chase_resumes_after_it() {
 
 #[test]
 fn the_three_take_the_same_decisions() {
-    let period = 1.0 / SimConfig::with_seed(0).params.control_rate;
     for seed in EQUIVALENCE_SEEDS {
-        let runs: Vec<RunResult> = Approach::ALL
-            .iter()
-            .map(|&a| episode(a, seed, &RunOptions::default()))
-            .collect();
-        for r in &runs[1..] {
-            assert_eq!(
-                divergence(&runs[0].decisions, &r.decisions, |_| period),
-                None,
-                "seed {seed}: {} and {} part",
-                runs[0].approach,
-                r.approach
-            );
-        }
+        let runs = common::the_three(Task::T4, seed);
+        assert_eq!(
+            common::partings(Task::T4, &runs),
+            [None, None],
+            "seed {seed}: topic-service or structural-bt parts from classical-bt"
+        );
     }
 }
 
-/// The pilot of the trial count (`docs/results.md`, issue 17): catch rate, catch time and
-/// planning CPU time per episode for DESPOT with several trial counts and for the greedy
-/// chase, on seeds 0..50. Run with `cargo test --release -p tests --test t4_chasing pilot
-/// -- --ignored --nocapture`.
 #[test]
 #[ignore = "a pilot of several minutes"]
 fn pilot_of_the_trial_count() {
