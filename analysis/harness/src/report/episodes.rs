@@ -18,7 +18,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
-use tasks::runner::{RunOptions, RunResult, run as run_episode};
+use tasks::runner::{RunOptions, RunResult, TimedDecision, run as run_episode};
 
 use crate::output_file::OutputFile;
 use crate::sources::{Stamp, hex};
@@ -204,6 +204,9 @@ pub struct Episode {
     pub collisions: u32,
     /// The task's own figures.
     pub metrics: serde_json::Value,
+    /// The implementation's decisions, all of them (the report's decision agreement compares
+    /// them across approaches, also from records).
+    pub decisions: Vec<TimedDecision>,
 }
 
 impl Episode {
@@ -218,6 +221,7 @@ impl Episode {
             sim_time: r.sim_time,
             collisions: r.collisions,
             metrics: r.metrics.clone(),
+            decisions: r.decisions.clone(),
         }
     }
 

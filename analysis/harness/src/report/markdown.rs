@@ -2,7 +2,7 @@
 //! values the data files hold), in this order: new code per task and approach and what each
 //! ratio measures, how to read the report, the method, Table 1 beside the paper's values,
 //! reuse frequency (Figure 17), lines by category (Figure 18), the sensitivity table, success
-//! rates, task metrics, framework changes, differences from the paper, threats to validity
+//! rates, the decision agreement, task metrics, framework changes, differences from the paper, threats to validity
 //! and the analyzer's diagnostics.
 
 use std::fmt::Write;
@@ -12,7 +12,7 @@ use analysis::reuse::diagnostics::Severity;
 use super::Results;
 use super::figures::{ImplementationFigures, TaskFigures};
 use super::task_metrics::COMPARISONS;
-use super::{paper, plots};
+use super::{agreement, paper, plots};
 
 /// A ratio as the paper prints it (three decimals), `-` without a value.
 fn r3(v: Option<f64>) -> String {
@@ -124,6 +124,7 @@ pub fn report(results: &Results) -> String {
     loc(&mut out, results);
     sensitivity(&mut out, results);
     success(&mut out, results);
+    agreement(&mut out, results);
     task_metrics(&mut out, results);
     framework_changes(&mut out, results);
     differences(&mut out, results);
@@ -345,8 +346,9 @@ fn how_to_read(out: &mut String) {
          - An ordering `a > b ~ c` ranks the approaches from the highest value down under the \
          tie rule: `>` only where the difference exceeds 10% of the smaller value, `~` a \
          tie. The exact orderings (every difference counts) are in `data/orderings.csv`.\n\
-         - The success rates show whether the three implementations of a task do the same job; \
-         each failing seed comes with the command that replays it.\n\
+         - Success rates say whether each implementation achieves its task (each failing \
+         seed comes with the command that replays it); whether the three of a task do the same \
+         job, decision by decision, the decision agreement says.\n\
          - The paper's values come from its own C++/ROS implementations; ours from the Rust \
          frameworks and tasks of this workspace, measured by the same definitions where the \
          paper gives them (section \"Where our figures differ from the paper's\").\n"
@@ -721,7 +723,7 @@ fn sensitivity(out: &mut String, results: &Results) {
 }
 
 fn success(out: &mut String, results: &Results) {
-    heading(out, "Do the implementations do the same job? Success rates");
+    heading(out, "Success rates");
     let _ = writeln!(
         out,
         "Success rate over seeds {}..{} with its Wilson 95% interval; mean simulated time over \
@@ -792,6 +794,55 @@ fn success(out: &mut String, results: &Results) {
         }
         let _ = writeln!(out);
     }
+}
+
+fn agreement(out: &mut String, results: &Results) {
+    heading(
+        out,
+        "Do the implementations do the same job? Decision agreement",
+    );
+    let _ = writeln!(
+        out,
+        "Per task, the seeds of {}..{} on which the three implementations take the same \
+         decisions (the decision trace: plans, dispatched and finished operators, looks, \
+         reactive rules firing and releasing, moves), in the same order, each within one \
+         control period of the classical-bt implementation's, or within the lag a task \
+         bounds for a reason inherent to a framework (`tasks::decision_lag` says why: {}); \
+         on the others, the time of the first decision that parts and the approach that \
+         parts first.\n",
+        results.plan.seeds.start,
+        results.plan.seeds.end,
+        agreement::named_lags(&results.plan).join(", ")
+    );
+    let mut table = Table::new(
+        &[
+            "task",
+            "seeds",
+            "identical",
+            "share",
+            "first divergence on the others",
+        ],
+        "lrrrl",
+    );
+    for r in &results.agreement {
+        let parted: Vec<String> = r
+            .parted
+            .iter()
+            .map(|p| format!("seed {}: {} at {:.1} s", p.seed, p.approach, p.time))
+            .collect();
+        table.row([
+            r.task.clone(),
+            r.seeds.to_string(),
+            r.identical.to_string(),
+            percent(r.share),
+            if parted.is_empty() {
+                "none".to_string()
+            } else {
+                parted.join("; ")
+            },
+        ]);
+    }
+    table.write(out);
 }
 
 fn task_metrics(out: &mut String, results: &Results) {
@@ -961,8 +1012,8 @@ fn threats(out: &mut String, results: &Results) {
          ratio measures the effort saved. New code (G, G + D) is the figure least sensitive \
          to framework size.\n\
          - **Simulation.** Success rates come from {} seeds per implementation on one \
-         simulated robot (the Wilson intervals show the uncertainty); they say the \
-         implementations do the same job there, not on hardware.\n\
+         simulated robot (the Wilson intervals show the uncertainty), and the decision \
+         agreement compares the three implementations there, not on hardware.\n\
          - **The paper's numbers** are taken from its text; its code was not available to \
          re-measure.\n",
         results.plan.seeds.end - results.plan.seeds.start

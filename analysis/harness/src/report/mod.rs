@@ -10,11 +10,13 @@
 //!
 //! - [`episodes`], the sweep's plan, records and shards;
 //! - [`success`], success rates with Wilson intervals;
+//! - [`agreement`], the decision agreement of the three approaches per task;
 //! - [`task_metrics`], the tasks' own figures;
 //! - [`figures`], the analyzer's figures of the tasks;
 //! - [`markdown`], the text of REPORT.md;
 //! - [`output`], the report's folder written whole or not at all.
 
+pub mod agreement;
 pub mod baseline;
 pub mod data;
 pub mod episodes;
@@ -34,6 +36,7 @@ use analysis::reuse::{self, Config};
 use anyhow::Context;
 use tasks::{Approach, Task};
 
+use agreement::AgreementRow;
 use episodes::{Episode, Plan};
 use figures::ReuseFigures;
 use success::SuccessRow;
@@ -51,6 +54,8 @@ pub struct Results {
     pub episodes: Vec<Episode>,
     /// Success rates per task and approach.
     pub success: Vec<SuccessRow>,
+    /// Decision agreement per task.
+    pub agreement: Vec<AgreementRow>,
     /// The tasks' own figures.
     pub task_metrics: TaskMetrics,
     /// The reuse figures of the tasks.
@@ -138,6 +143,7 @@ impl Results {
     pub fn new(plan: Plan, episodes: Vec<Episode>, inputs: Inputs) -> Results {
         Results {
             success: success::rows(&plan, &episodes),
+            agreement: agreement::rows(&plan, &episodes),
             task_metrics: task_metrics::task_metrics(&plan, &episodes),
             plan,
             episodes,

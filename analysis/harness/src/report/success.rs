@@ -145,6 +145,7 @@ mod tests {
             sim_time: 10.0 + seed as f64,
             collisions: 0,
             metrics: serde_json::json!({}),
+            decisions: Vec::new(),
         };
         let records = [
             episode("topic-service", 0, true),

@@ -190,6 +190,7 @@ mod tests {
                 "optimal_tour_length": 10.0,
                 "visit_order": ["a"],
             }),
+            decisions: Vec::new(),
         };
         let m = task_metrics(
             &plan,
