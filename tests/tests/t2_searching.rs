@@ -51,10 +51,14 @@ fn the_three_take_the_same_decisions() {
             parted.push((seed, time));
         }
     }
-    // The topic-service nodes read the pose estimate from `/pose`, whose heading travels
-    // as a quaternion and comes back rounded in its last bits; over a long search such a
-    // difference can tip the hazard detector's threshold once. On seeds 0..20 that parts
-    // the topic-service implementation from the trees on one seed (18, at 68.5 s).
+    // Inherent to the topic-service approach: its nodes see the sensors as ROS messages
+    // carry them, a `sensor_msgs/LaserScan` with its ranges and angles in float32 and the
+    // pose's heading as a quaternion, where the trees read the robot's f64 values. The
+    // commands differ in their last bits, the robot's paths drift apart, and over a long
+    // search a hazard or a search goal can come out differently. Fed the same rounded
+    // sensors, the trees take the topic-service decisions exactly (seeds 18 and 37,
+    // docs/results.md). On seeds 0..20 this parts the topic-service implementation from
+    // the trees on one seed (18, at 68.5 s).
     eprintln!("topic-service parts from the trees on (seed, time): {parted:?}");
     assert!(parted.len() <= 1, "{parted:?}");
     assert!(parted.iter().all(|&(_, time)| time > 60.0), "{parted:?}");
