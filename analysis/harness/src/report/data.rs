@@ -61,12 +61,17 @@ pub fn files(results: &Results) -> Vec<(String, String)> {
     let mut out = vec![
         ("reuse.json".to_string(), json(figures)),
         ("success.json".to_string(), json(&results.success)),
+        ("agreement.json".to_string(), json(&results.agreement)),
         ("task_metrics.json".to_string(), json(&results.task_metrics)),
         ("sweep.json".to_string(), json(&results.plan)),
     ];
     let mut episodes = String::new();
     for e in &results.episodes {
-        episodes.push_str(&serde_json::to_string(e).expect("episodes serialize"));
+        // The decisions as `harness run` gives them (a long trace as its count and digest):
+        // the agreement they make is in agreement.json.
+        let mut record = serde_json::to_value(e).expect("episodes serialize");
+        record["decisions"] = tasks::runner::decisions_json(&e.decisions);
+        episodes.push_str(&record.to_string());
         episodes.push('\n');
     }
     out.push(("episodes.jsonl".to_string(), episodes));
