@@ -1,9 +1,10 @@
-//! Task 4 in Structural-BT: the online probabilistic paradigm. Until the `Caught` goal
-//! condition holds, an S-P structure senses (the tracker's look updates the particle
-//! belief) and plans the next operator (DESPOT's move), and a P-A structure executes it with
-//! the `Move` actor, which drives towards the next cell and finishes when the robot enters
-//! another cell or the reading changes, so the next step replans while the robot is still
-//! under way. The task writes only the sensors, the planner and the actor.
+//! Task 4 in Structural-BT: the online probabilistic paradigm. Until the `TargetCaught`
+//! goal condition holds, an S-P structure senses (`UpdateBelief`: the tracker's observation
+//! updates the particle belief) and plans the next operator (`PlanMove`: DESPOT's move), and
+//! a P-A structure (`ExecutePlan`) executes it with the `ExecuteMove` actor, which drives
+//! towards the next cell and finishes when the robot enters another cell or the reading
+//! changes, so the next step replans while the robot is still under way. The task writes
+//! only the sensors, the planner and the actor.
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -16,7 +17,9 @@ use structural_bt::compose::{handling, plan_act_sense, sense_plan};
 use structural_bt::paradigms::online_probabilistic;
 use structural_bt::{Act, Actor, Framework, NextOperator, Operator, Planner, Sensor};
 
-use super::domain::{self, Belief, CellMap, ChaseModel, ChasePlanner, Look, Reading, Sensing};
+use super::domain::{
+    self, Belief, CellMap, ChaseModel, ChasePlanner, Observation, Reading, Sensing,
+};
 use crate::common::pursuit::pursuit;
 use crate::common::scan::scan;
 use crate::interface::{Claim, EventLog, FailureReason, Robot, TreeImplementation, TreeSetup};
@@ -35,23 +38,24 @@ impl Operator for Move {
     }
 }
 
-/// The look of the robot's latest scan at its pose estimate.
-fn look(robot: &Robot, sensing: &mut Sensing) -> Result<Look, String> {
+/// The observation of the robot's latest scan at its pose estimate.
+fn observe(robot: &Robot, sensing: &mut Sensing) -> Result<Observation, String> {
     let robot = robot.borrow();
     let pose = robot.pose().pose.isometry();
     sensing
-        .look(&scan(robot.scan()), &pose)
+        .observe(&scan(robot.scan()), &pose)
         .ok_or_else(|| "the pose estimate lies on no cell of the map".to_owned())
 }
 
-/// What the planner plans from: the belief after the latest look, and that look.
+/// What the planner plans from: the belief after the latest observation, and that
+/// observation.
 struct Problem {
     belief: Belief,
-    look: Look,
+    observation: Observation,
 }
 
 /// Looks at the scan and updates the belief.
-struct TrackTarget {
+struct UpdateBelief {
     robot: Robot,
     sensing: Sensing,
     model: Rc<ChaseModel>,
@@ -59,41 +63,46 @@ struct TrackTarget {
     log: EventLog,
 }
 
-impl Sensor for TrackTarget {
+impl Sensor for UpdateBelief {
     type Input = ();
     type Output = Problem;
 
     fn sense(&mut self, _: &()) -> Result<Problem, String> {
-        let look = look(&self.robot, &mut self.sensing)?;
-        let now = self.robot.borrow().time();
+        let observation = observe(&self.robot, &mut self.sensing)?;
+        let time = self.robot.borrow().time();
         self.belief
-            .update(&self.model, &look, now)
+            .update(&self.model, &observation, time)
             .map_err(|e| e.to_string())?;
         if self.log.is_recording() {
             self.log.push(
                 "belief",
-                json!({ "cells": self.belief.support(), "reading": format!("{:?}", look.reading) }),
+                json!({
+                    "cells": self.belief.support(),
+                    "reading": format!("{:?}", observation.reading),
+                }),
             );
         }
         Ok(Problem {
             belief: self.belief.clone(),
-            look,
+            observation,
         })
     }
 }
 
 /// Whether the target is within the catch distance.
-struct Caught {
+struct TargetCaught {
     robot: Robot,
     sensing: Sensing,
 }
 
-impl Sensor for Caught {
+impl Sensor for TargetCaught {
     type Input = ();
     type Output = Option<()>;
 
     fn sense(&mut self, _: &()) -> Result<Option<()>, String> {
-        Ok(look(&self.robot, &mut self.sensing)?.caught.then_some(()))
+        Ok(observe(&self.robot, &mut self.sensing)?
+            .caught
+            .then_some(()))
     }
 }
 
@@ -111,17 +120,17 @@ impl Planner for PlanMove {
     fn plan(&mut self, problem: &Problem) -> Result<NextOperator<Move>, String> {
         let direction = self.planner.plan(&self.model, problem.belief.particles());
         self.log
-            .decide(domain::move_chosen(direction, &problem.look));
+            .decide(domain::move_chosen(direction, &problem.observation));
         Ok(NextOperator(Move {
             direction,
-            from: problem.look.robot,
-            reading: problem.look.reading,
+            from: problem.observation.robot,
+            reading: problem.observation.reading,
         }))
     }
 }
 
 /// Drives a move until the robot enters another cell or the reading changes.
-struct Drive {
+struct ExecuteMove {
     robot: Robot,
     sensing: Sensing,
     cells: Rc<CellMap>,
@@ -129,7 +138,7 @@ struct Drive {
     follower: Option<PathFollower>,
 }
 
-impl Actor for Drive {
+impl Actor for ExecuteMove {
     type Operator = Move;
 
     fn start(&mut self, step: &Move) -> Act {
@@ -142,11 +151,11 @@ impl Actor for Drive {
     }
 
     fn resume(&mut self, step: &Move) -> Act {
-        let now = match look(&self.robot, &mut self.sensing) {
-            Ok(now) => now,
+        let observation = match observe(&self.robot, &mut self.sensing) {
+            Ok(observation) => observation,
             Err(reason) => return Act::Failure(reason),
         };
-        if now.robot != step.from || now.reading != step.reading {
+        if observation.robot != step.from || observation.reading != step.reading {
             return Act::Success;
         }
         let Some(follower) = &mut self.follower else {
@@ -195,14 +204,14 @@ pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
     let (r1, r2, r3) = (robot.clone(), robot.clone(), robot.clone());
     let (m1, m2, c) = (model.clone(), model.clone(), cells.clone());
     framework
-        .sensor("TrackTarget", move || TrackTarget {
+        .sensor("UpdateBelief", move || UpdateBelief {
             robot: r1.clone(),
             sensing: s1.clone(),
             model: m1.clone(),
             belief: Belief::new(&m1, seed),
             log: l.clone(),
         })
-        .condition("Caught", move || Caught {
+        .condition("TargetCaught", move || TargetCaught {
             robot: r2.clone(),
             sensing: s2.clone(),
         })
@@ -211,26 +220,26 @@ pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
             log: l2.clone(),
             planner: ChasePlanner::new(&m2, seed, domain::TRIALS),
         })
-        .actor("Move", move || Drive {
+        .actor("ExecuteMove", move || ExecuteMove {
             robot: r3.clone(),
             sensing: s3.clone(),
             cells: c.clone(),
             pursuit,
             follower: None,
         })
-        .plan_act_sense::<NextOperator<Move>>("ExecuteMove")
+        .plan_act_sense::<NextOperator<Move>>("ExecutePlan")
         .on_failure(move |failure| *f.borrow_mut() = Some(failure.to_string()));
     let root = online_probabilistic(
-        NodeSpec::new("Caught"),
+        NodeSpec::new("TargetCaught"),
         sense_plan(
-            NodeSpec::new("TrackTarget"),
+            NodeSpec::new("UpdateBelief"),
             NodeSpec::new("PlanMove"),
             "move",
         ),
         plan_act_sense(
-            "ExecuteMove",
+            "ExecutePlan",
             "move",
-            [handling(NodeSpec::new("Move"), &["move"])],
+            [handling(NodeSpec::new("ExecuteMove"), &["move"])],
         ),
     );
     let tree = framework

@@ -1,19 +1,20 @@
 //! Task 4 in the topic-service framework: three ROS nodes on the simulator's bridge
-//! (`/scan`, `/pose`, `/cmd_vel`) and the latched `/map`.
+//! (`/scan`, `/pose`, `/cmd_vel`) and the latched `/map`, named after the trees' leaves
+//! where they do the same.
 //!
 //! - `tracker` keeps the belief: it reads every `/scan` at the latest `/pose`, publishes the
-//!   look on `/target_look` (the robot's cell, the reading, whether the target is caught),
-//!   and serves `/update_belief`, which updates the belief with the latest look and answers
-//!   its particles.
+//!   observation on `/target_observation` (the robot's cell, the reading, whether the target
+//!   is caught), and serves `/update_belief`, which updates the belief with the latest
+//!   observation and answers its particles.
 //! - `chase_planner` runs the chase: it asks `/update_belief` for the belief, plans the next
-//!   move with DESPOT and sends it to `move_cell` as a goal; when the goal finishes it asks
-//!   again on the next look, and it stops (cancelling the goal) once a look says the target
-//!   is caught.
-//! - `motion` is the `move_cell` action server: it starts a move as soon as it is accepted
-//!   and follows the move's path on every look (so it acts on the step's own scan and pose,
-//!   as the trees do, not on a timer that runs before the step's look is published),
-//!   publishing `/cmd_vel`, and succeeds when a look puts the robot in another cell or
-//!   changes the reading.
+//!   move with DESPOT (`plan_move`) and sends it to `execute_move` as a goal; when the goal
+//!   finishes it plans again on the next observation, and it stops (cancelling the goal)
+//!   once an observation says the target is caught.
+//! - `motion` is the `execute_move` action server: it starts a move as soon as it is
+//!   accepted and follows the move's path on every observation (so it acts on the step's own
+//!   scan and pose, as the trees do, not on a timer that runs before the step's observation
+//!   is published), publishing `/cmd_vel`, and succeeds when an observation puts the robot in
+//!   another cell or changes the reading.
 //!
 //! Every node reads the model parameters and the seed from the launch parameters, and runs
 //! on simulated time (`/clock`).
@@ -36,15 +37,17 @@ use topic_service::{
     Subscription, define_action, define_service, impl_message,
 };
 
-use super::domain::{self, Belief, CellMap, ChaseModel, ChasePlanner, ChaseState, Look, Reading};
+use super::domain::{
+    self, Belief, CellMap, ChaseModel, ChasePlanner, ChaseState, Observation, Reading,
+};
 use crate::common::pursuit::pursuit;
 use crate::common::scan::scan;
 use crate::interface::{Claim, EventLog, Launch, NodesImplementation, Progress};
 
-/// `t4_msgs/msg/TargetLook`: `uint32 robot_cell`, `bool blind`, `bool seen`, `uint8 sector`,
+/// `t4_msgs/msg/TargetObservation`: `uint32 robot_cell`, `bool blind`, `bool seen`, `uint8 sector`,
 /// `uint8 band`, `bool caught`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct TargetLook {
+pub struct TargetObservation {
     /// The robot's cell.
     pub robot_cell: u32,
     /// The scan returned nothing usable.
@@ -59,19 +62,19 @@ pub struct TargetLook {
     pub caught: bool,
 }
 
-impl TargetLook {
-    fn from_look(look: &Look) -> Self {
-        let (seen, sector, band) = match look.reading {
+impl TargetObservation {
+    fn from_observation(observation: &Observation) -> Self {
+        let (seen, sector, band) = match observation.reading {
             Some(Reading::Seen { sector, band }) => (true, sector, band),
             _ => (false, 0, 0),
         };
-        TargetLook {
-            robot_cell: look.robot,
-            blind: look.reading.is_none(),
+        TargetObservation {
+            robot_cell: observation.robot,
+            blind: observation.reading.is_none(),
             seen,
             sector,
             band,
-            caught: look.caught,
+            caught: observation.caught,
         }
     }
 
@@ -91,63 +94,63 @@ impl TargetLook {
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct UpdateBeliefRequest {}
 
-/// `t4_msgs/srv/UpdateBelief` response: `bool success`, `string message`, `TargetLook look`,
-/// `uint32[] target_cells` (one per particle).
+/// `t4_msgs/srv/UpdateBelief` response: `bool success`, `string message`,
+/// `TargetObservation observation`, `uint32[] target_cells` (one per particle).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct UpdateBeliefResponse {
     /// Whether the belief was updated.
     pub success: bool,
     /// Why not, on failure.
     pub message: String,
-    /// The look it was updated with.
-    pub look: TargetLook,
+    /// The observation it was updated with.
+    pub observation: TargetObservation,
     /// The particles' target cells.
     pub target_cells: Vec<u32>,
 }
 
-/// `t4_msgs/action/MoveCell` goal: `uint8 direction`, `TargetLook planned_on`.
+/// `t4_msgs/action/ExecuteMove` goal: `uint8 direction`, `TargetObservation planned_on`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct MoveCellGoal {
+pub struct ExecuteMoveGoal {
     /// The move, counter-clockwise from east in 45-degree steps.
     pub direction: u8,
-    /// The look the move was planned on (its cell and reading).
-    pub planned_on: TargetLook,
+    /// The observation the move was planned on (its cell and reading).
+    pub planned_on: TargetObservation,
 }
 
-/// `t4_msgs/action/MoveCell` result: `bool success`, `string message`.
+/// `t4_msgs/action/ExecuteMove` result: `bool success`, `string message`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct MoveCellResult {
+pub struct ExecuteMoveResult {
     /// Whether the move ended as planned (another cell or another reading).
     pub success: bool,
     /// Why not, on failure.
     pub message: String,
 }
 
-/// `t4_msgs/action/MoveCell` feedback: `uint32 robot_cell`.
+/// `t4_msgs/action/ExecuteMove` feedback: `uint32 robot_cell`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct MoveCellFeedback {
+pub struct ExecuteMoveFeedback {
     /// The robot's cell.
     pub robot_cell: u32,
 }
 
-impl_message!(TargetLook => "t4_msgs/msg/TargetLook");
+impl_message!(TargetObservation => "t4_msgs/msg/TargetObservation");
 
 define_service! {
-    /// `t4_msgs/srv/UpdateBelief`: update the belief with the latest look and return it.
+    /// `t4_msgs/srv/UpdateBelief`: update the belief with the latest observation and return it.
     pub UpdateBelief: "t4_msgs/srv/UpdateBelief" {
         request: UpdateBeliefRequest, response: UpdateBeliefResponse
     }
 }
 
 define_action! {
-    /// `t4_msgs/action/MoveCell`: drive one planned move.
-    pub MoveCell: "t4_msgs/action/MoveCell" {
-        goal: MoveCellGoal, result: MoveCellResult, feedback: MoveCellFeedback
+    /// `t4_msgs/action/ExecuteMove`: drive one planned move.
+    pub ExecuteMove: "t4_msgs/action/ExecuteMove" {
+        goal: ExecuteMoveGoal, result: ExecuteMoveResult, feedback: ExecuteMoveFeedback
     }
 }
 
-/// The look topic.
-const LOOK_TOPIC: &str = "/target_look";
+/// The observation topic.
+const OBSERVATION_TOPIC: &str = "/target_observation";
 
 /// The model parameters the nodes need, read from the launch parameters.
 fn model_params(node: &Node) -> Result<(ModelParams, u64), topic_service::Error> {
@@ -185,10 +188,10 @@ struct Tracking {
     model: ChaseModel,
     sensing: domain::Sensing,
     belief: Belief,
-    look: Option<(Look, f64)>,
+    observation: Option<(Observation, f64)>,
 }
 
-/// `tracker`: reads the scans, publishes the looks and keeps the belief.
+/// `tracker`: reads the scans, publishes the observations and keeps the belief.
 struct TrackerNode {
     _map: Subscription<KnownMapMsg>,
     _pose: Subscription<PoseStamped>,
@@ -209,7 +212,7 @@ impl TrackerNode {
                 sensing: domain::Sensing::new(&map, cells, &params),
                 belief: Belief::new(&model, seed),
                 model,
-                look: None,
+                observation: None,
             });
         })?;
         let latest = pose.clone();
@@ -217,16 +220,17 @@ impl TrackerNode {
             node.create_subscription("/pose", Qos::keep_last(10), move |m: &PoseStamped| {
                 *latest.borrow_mut() = Some(convert::planar(&m.pose));
             })?;
-        let looks: Publisher<TargetLook> = node.create_publisher(LOOK_TOPIC, Qos::keep_last(10))?;
+        let observations: Publisher<TargetObservation> =
+            node.create_publisher(OBSERVATION_TOPIC, Qos::keep_last(10))?;
         let keep = state.clone();
         let scan = node.create_subscription("/scan", Qos::keep_last(10), move |m: &ScanMsg| {
             let (Some(tracking), Some(pose)) = (&mut *keep.borrow_mut(), *pose.borrow()) else {
                 return;
             };
             let scan = scan(&convert::scan(m));
-            if let Some(look) = tracking.sensing.look(&scan, &pose.isometry()) {
-                tracking.look = Some((look, convert::seconds(&m.header.stamp)));
-                let _ = looks.publish(&TargetLook::from_look(&look));
+            if let Some(observation) = tracking.sensing.observe(&scan, &pose.isometry()) {
+                tracking.observation = Some((observation, convert::seconds(&m.header.stamp)));
+                let _ = observations.publish(&TargetObservation::from_observation(&observation));
             }
         })?;
         let service = node.create_service::<UpdateBelief>("/update_belief", move |_| {
@@ -234,7 +238,7 @@ impl TrackerNode {
             let Some(Tracking {
                 model,
                 belief,
-                look: Some((look, time)),
+                observation: Some((observation, time)),
                 ..
             }) = &mut *state
             else {
@@ -243,7 +247,7 @@ impl TrackerNode {
                     ..UpdateBeliefResponse::default()
                 };
             };
-            if let Err(e) = belief.update(model, look, *time) {
+            if let Err(e) = belief.update(model, observation, *time) {
                 return UpdateBeliefResponse {
                     message: e.to_string(),
                     ..UpdateBeliefResponse::default()
@@ -252,13 +256,16 @@ impl TrackerNode {
             if log.is_recording() {
                 log.push(
                     "belief",
-                    json!({ "cells": belief.support(), "reading": format!("{:?}", look.reading) }),
+                    json!({
+                        "cells": belief.support(),
+                        "reading": format!("{:?}", observation.reading),
+                    }),
                 );
             }
             UpdateBeliefResponse {
                 success: true,
                 message: String::new(),
-                look: TargetLook::from_look(look),
+                observation: TargetObservation::from_observation(observation),
                 target_cells: belief
                     .particles()
                     .particles()
@@ -279,7 +286,7 @@ impl TrackerNode {
 /// Where the chase stands.
 #[derive(Debug, Clone, PartialEq)]
 enum Chase {
-    /// Waiting for the first look.
+    /// Waiting for the first observation.
     Idle,
     /// Asked for the belief, or driving a move.
     Chasing,
@@ -293,7 +300,7 @@ enum Chase {
 struct Planning {
     model: Option<(ChaseModel, ChasePlanner)>,
     chase: Chase,
-    /// The last move ended: plan the next one on the next look.
+    /// The last move ended: plan the next one on the next observation.
     replan: bool,
     log: EventLog,
 }
@@ -301,16 +308,16 @@ struct Planning {
 /// `chase_planner`: belief, plan, move, again, until the target is caught.
 struct PlannerNode {
     _map: Subscription<KnownMapMsg>,
-    _look: Subscription<TargetLook>,
+    _observation: Subscription<TargetObservation>,
     _belief: Rc<Client<UpdateBelief>>,
-    _motion: Rc<ActionClient<MoveCell>>,
+    _motion: Rc<ActionClient<ExecuteMove>>,
 }
 
 /// Asks for the belief, plans on it and sends the move; on its end, starts over.
-fn chase_step(
+fn plan_move(
     state: &Rc<RefCell<Planning>>,
     belief: &Rc<Client<UpdateBelief>>,
-    motion: &Rc<ActionClient<MoveCell>>,
+    motion: &Rc<ActionClient<ExecuteMove>>,
 ) {
     let (planned, actions) = (state.clone(), motion.clone());
     let sent = belief.async_send_request_with_callback(
@@ -329,7 +336,7 @@ fn chase_step(
                 let Some((model, planner)) = &mut state.model else {
                     return;
                 };
-                let robot = response.look.robot_cell;
+                let robot = response.observation.robot_cell;
                 let particles = response.target_cells.iter().map(|&target| ChaseState {
                     robot,
                     target,
@@ -337,35 +344,36 @@ fn chase_step(
                 });
                 let belief = ParticleBelief::from_particles(particles.collect());
                 let direction = planner.plan(model, &belief);
-                let planned_on = Look {
+                let planned_on = Observation {
                     robot,
-                    reading: response.look.reading(),
-                    caught: response.look.caught,
+                    reading: response.observation.reading(),
+                    caught: response.observation.caught,
                 };
                 state
                     .log
                     .decide(domain::move_chosen(direction, &planned_on));
                 direction
             };
-            let goal = MoveCellGoal {
+            let goal = ExecuteMoveGoal {
                 direction: direction as u8,
-                planned_on: response.look.clone(),
+                planned_on: response.observation.clone(),
             };
             let done = planned.clone();
-            let options = SendGoalOptions::<MoveCell>::new().result(move |outcome| match outcome {
-                Ok(wrapped) if wrapped.code == GoalStatusCode::Succeeded => {
-                    done.borrow_mut().replan = true
-                }
-                Ok(wrapped) if wrapped.code == GoalStatusCode::Canceled => {}
-                Ok(wrapped) => {
-                    done.borrow_mut().chase = Chase::Failed(format!(
-                        "the move ended {}: {}",
-                        wrapped.code.name(),
-                        wrapped.result.message
-                    ))
-                }
-                Err(e) => done.borrow_mut().chase = Chase::Failed(format!("the move: {e}")),
-            });
+            let options =
+                SendGoalOptions::<ExecuteMove>::new().result(move |outcome| match outcome {
+                    Ok(wrapped) if wrapped.code == GoalStatusCode::Succeeded => {
+                        done.borrow_mut().replan = true
+                    }
+                    Ok(wrapped) if wrapped.code == GoalStatusCode::Canceled => {}
+                    Ok(wrapped) => {
+                        done.borrow_mut().chase = Chase::Failed(format!(
+                            "the move ended {}: {}",
+                            wrapped.code.name(),
+                            wrapped.result.message
+                        ))
+                    }
+                    Err(e) => done.borrow_mut().chase = Chase::Failed(format!("the move: {e}")),
+                });
             if let Err(e) = actions.async_send_goal(&goal, options) {
                 planned.borrow_mut().chase = Chase::Failed(format!("sending a move: {e}"));
             }
@@ -386,10 +394,12 @@ impl PlannerNode {
             keep.borrow_mut().model = Some((model, planner));
         })?;
         let belief = Rc::new(node.create_client::<UpdateBelief>("/update_belief")?);
-        let motion = Rc::new(node.create_action_client::<MoveCell>("move_cell")?);
+        let motion = Rc::new(node.create_action_client::<ExecuteMove>("execute_move")?);
         let (client, actions) = (belief.clone(), motion.clone());
-        let look =
-            node.create_subscription(LOOK_TOPIC, Qos::keep_last(10), move |m: &TargetLook| {
+        let observation = node.create_subscription(
+            OBSERVATION_TOPIC,
+            Qos::keep_last(10),
+            move |m: &TargetObservation| {
                 let chase = state.borrow().chase.clone();
                 match chase {
                     Chase::Chasing if m.caught => {
@@ -399,56 +409,59 @@ impl PlannerNode {
                     Chase::Idle if m.caught => state.borrow_mut().chase = Chase::Caught,
                     Chase::Idle if state.borrow().model.is_some() => {
                         state.borrow_mut().chase = Chase::Chasing;
-                        chase_step(&state, &client, &actions);
+                        plan_move(&state, &client, &actions);
                     }
                     Chase::Chasing if state.borrow().replan => {
                         state.borrow_mut().replan = false;
-                        chase_step(&state, &client, &actions);
+                        plan_move(&state, &client, &actions);
                     }
                     _ => {}
                 }
-            })?;
+            },
+        )?;
         Ok(PlannerNode {
             _map: map,
-            _look: look,
+            _observation: observation,
             _belief: belief,
             _motion: motion,
         })
     }
 }
 
-/// The motion node's state: the cells, the latest pose and look, the move being driven.
+/// The motion node's state: the cells, the latest pose and observation, the move being driven.
 #[derive(Default)]
 struct MotionState {
     cells: Option<Rc<CellMap>>,
     pose: Option<Pose2>,
-    look: Option<TargetLook>,
-    goal: Option<(ServerGoalHandle<MoveCell>, PathFollower)>,
+    observation: Option<TargetObservation>,
+    goal: Option<(ServerGoalHandle<ExecuteMove>, PathFollower)>,
 }
 
 impl MotionState {
     /// One control step of the move being driven, on the latest pose: the command, or the
-    /// move's end when `look` puts the robot in another cell or changes the reading (the
-    /// look the move was planned on does not), when its path ends, or when it is cancelled.
-    fn drive(&mut self, look: Option<&TargetLook>, cmd_vel: &Publisher<TwistMsg>) {
+    /// move's end when `observation` puts the robot in another cell or changes the reading
+    /// (the observation the move was planned on does not), when its path ends, or when it is
+    /// cancelled.
+    fn drive(&mut self, observation: Option<&TargetObservation>, cmd_vel: &Publisher<TwistMsg>) {
         let Some(pose) = self.pose else { return };
         let Some((handle, follower)) = &mut self.goal else {
             return;
         };
         if handle.is_canceling() {
             let _ = cmd_vel.publish(&TwistMsg::default());
-            let _ = handle.canceled(MoveCellResult::default());
+            let _ = handle.canceled(ExecuteMoveResult::default());
             self.goal = None;
             return;
         }
         let planned = &handle.goal().planned_on;
-        let moved = look.is_some_and(|look| {
-            look.robot_cell != planned.robot_cell || look.reading() != planned.reading()
+        let moved = observation.is_some_and(|observation| {
+            observation.robot_cell != planned.robot_cell
+                || observation.reading() != planned.reading()
         });
         let command = match follower.step(&pose.isometry()) {
             FollowStatus::Driving(cmd) if !moved => TwistMsg::planar(cmd.linear, cmd.angular),
             _ => {
-                let _ = handle.succeed(MoveCellResult {
+                let _ = handle.succeed(ExecuteMoveResult {
                     success: true,
                     message: String::new(),
                 });
@@ -457,20 +470,20 @@ impl MotionState {
             }
         };
         let _ = cmd_vel.publish(&command);
-        let _ = handle.publish_feedback(&MoveCellFeedback {
+        let _ = handle.publish_feedback(&ExecuteMoveFeedback {
             robot_cell: planned.robot_cell,
         });
     }
 }
 
-/// `motion`: the `move_cell` action server. It drives on every look (the tracker's result
-/// of the step's own scan and pose), and starts a move as soon as it is accepted, on the
-/// look it was planned on.
+/// `motion`: the `execute_move` action server. It drives on every observation (the
+/// tracker's result of the step's own scan and pose), and starts a move as soon as it is
+/// accepted, on the observation it was planned on.
 struct MotionNode {
     _map: Subscription<KnownMapMsg>,
     _pose: Subscription<PoseStamped>,
-    _look: Subscription<TargetLook>,
-    _server: ActionServer<MoveCell>,
+    _observation: Subscription<TargetObservation>,
+    _server: ActionServer<ExecuteMove>,
 }
 
 impl MotionNode {
@@ -490,21 +503,24 @@ impl MotionNode {
                 keep.borrow_mut().pose = Some(convert::planar(&m.pose));
             })?;
         let (keep, publish) = (state.clone(), cmd_vel.clone());
-        let look =
-            node.create_subscription(LOOK_TOPIC, Qos::keep_last(10), move |m: &TargetLook| {
+        let observation = node.create_subscription(
+            OBSERVATION_TOPIC,
+            Qos::keep_last(10),
+            move |m: &TargetObservation| {
                 let mut state = keep.borrow_mut();
-                state.look = Some(m.clone());
+                state.observation = Some(m.clone());
                 state.drive(Some(m), &publish);
-            })?;
+            },
+        )?;
         let accepted = state.clone();
-        let server = node.create_action_server::<MoveCell>(
-            "move_cell",
+        let server = node.create_action_server::<ExecuteMove>(
+            "execute_move",
             |_, _| GoalResponse::AcceptAndExecute,
             |_| CancelResponse::Accept,
             move |handle| {
                 let mut state = accepted.borrow_mut();
                 let Some(cells) = &state.cells else {
-                    let _ = handle.abort(MoveCellResult {
+                    let _ = handle.abort(ExecuteMoveResult {
                         success: false,
                         message: "no map yet".to_owned(),
                     });
@@ -522,7 +538,7 @@ impl MotionNode {
                         state.drive(None, &cmd_vel);
                     }
                     Err(e) => {
-                        let _ = handle.abort(MoveCellResult {
+                        let _ = handle.abort(ExecuteMoveResult {
                             success: false,
                             message: e.to_string(),
                         });
@@ -533,7 +549,7 @@ impl MotionNode {
         Ok(MotionNode {
             _map: map,
             _pose: pose,
-            _look: look,
+            _observation: observation,
             _server: server,
         })
     }
