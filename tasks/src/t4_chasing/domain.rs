@@ -3,15 +3,16 @@
 //! parameters, the observation model over the tracking skill's coarse output, the particle
 //! belief, the DESPOT planner with its bounds, and how a planned move is driven.
 //!
-//! - [`CellMap`]: square cells of [`CELL`] m centred on the multiples of 0.5 m, free when
-//!   the centre keeps the robot's radius plus [`CENTRE_MARGIN`] from every wall surface,
-//!   joined by the 8 compass moves whose straight segment keeps the radius plus
-//!   [`MOVE_MARGIN`] (a diagonal move also needs both cells beside it). Every door of world
-//!   t4 (1.2 m wide, centred on a multiple of 0.5 m) holds a free cell on its centre, 0.55 m
-//!   from either jamb's surface, so every door stays passable. The map of t4 has 1007 free
-//!   cells that connect, so the chase has 1007 x 1007 = 1,014,049 states (robot cell, target cell) plus
-//!   the caught state; shortest move counts, the cells' mutual visibility (line of sight
-//!   within laser range) and readings are tabulated once.
+//! - [`CellMap`]: square cells of [`CELL`] m on `planning`'s occupancy grid, centred on the
+//!   multiples of 0.5 m, free when the centre keeps the robot's radius plus
+//!   [`CENTRE_MARGIN`] from every wall surface, joined by the grid's 8-connected moves
+//!   (a diagonal move needs both cells beside it) whose straight segment keeps the radius
+//!   plus [`MOVE_MARGIN`]. Every door of world t4 (1.2 m wide, centred on a multiple of
+//!   0.5 m) holds a free cell on its centre, 0.55 m from either jamb's surface, so every
+//!   door stays passable. The map of t4 has 1007 free cells that connect, so the chase has
+//!   1007 x 1007 = 1,014,049 states (robot cell, target cell) plus the caught state;
+//!   shortest move counts (`planning`'s [`MoveCounts`]), the cells' mutual visibility (line
+//!   of sight within laser range) and readings are tabulated once.
 //! - [`ChaseModel`]: a step is one move of the robot to a neighbouring cell at its top speed
 //!   (1 s straight, 1.41 s diagonally), rewarded by minus its duration; the target follows
 //!   the simulator's policy on the cells (it flees along the move that points most directly
@@ -35,6 +36,8 @@ use nalgebra::{Isometry2, Point2, Vector2};
 use planning::skills::chase::{most_likely_cell, nearest_cell, step_towards};
 use planning::skills::scan::LaserScan;
 use planning::skills::tracking::{SensorNoise, Tracker, TrackerParams};
+use planning::solvers::distances::MoveCounts;
+use planning::solvers::grid::{Cell, OccupancyGrid};
 use planning::solvers::pomdp::bounds::{DefaultPolicy, Particle, UpperBound};
 use planning::solvers::pomdp::despot::{Despot, DespotConfig, SearchBudget};
 use planning::solvers::pomdp::model::{GenerativeModel, ObservationLikelihood, Step};
@@ -139,16 +142,18 @@ fn move_length(k: usize) -> f64 {
     }
 }
 
-/// The grid abstraction of the map: free cells, their moves, shortest move counts and
-/// mutual visibility.
+/// The grid abstraction of the map: free cells of `planning`'s occupancy grid, their moves,
+/// shortest move counts and mutual visibility.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CellMap {
-    cols: usize,
-    rows: usize,
+    /// The free cells (of the largest connected set) on `planning`'s grid, cell `(x, y)`
+    /// centred on `(x * CELL, y * CELL)`.
+    grid: OccupancyGrid,
+    /// The number of each free cell per grid index.
     index: Vec<u32>,
     centres: Vec<Point2<f64>>,
     moves: Vec<[u32; 8]>,
-    distances: Vec<u16>,
+    distances: MoveCounts,
     visible: Vec<u64>,
     /// The reading of cell `b`'s centre from cell `a`'s, per `a * n + b`, packed as
     /// `sector * bands + band`.
@@ -157,19 +162,32 @@ pub struct CellMap {
 
 impl CellMap {
     /// The cells of `map` for a robot of `robot_radius` whose laser reaches `laser_range`.
+    ///
+    /// # Panics
+    /// When the map is empty (a [`KnownMap`] of the simulator never is).
     pub fn new(map: &KnownMap, robot_radius: f64, laser_range: f64) -> CellMap {
         let walls = segments(&map.walls);
         let surfaces = WallMap::new(&walls, map.wall_thickness);
         let cols = (map.width / CELL).floor() as usize + 1;
         let rows = (map.height / CELL).floor() as usize + 1;
-        let mut index = vec![NONE; cols * rows];
+        let half = Vector2::new(CELL, CELL) / 2.0;
+        let mut grid = OccupancyGrid::free(
+            Point2::origin() - half,
+            Point2::new(cols as f64, rows as f64) * CELL - half,
+            CELL,
+        )
+        .expect("a map has a positive size");
+        let mut index = vec![NONE; grid.len()];
         let mut centres = Vec::new();
         for r in 0..rows {
             for c in 0..cols {
-                let p = Point2::new(c as f64 * CELL, r as f64 * CELL);
+                let cell = Cell::new(c, r);
+                let p = grid.center_of(cell);
                 if surfaces.distance_to(&p) >= robot_radius + CENTRE_MARGIN {
-                    index[r * cols + c] = centres.len() as u32;
+                    index[grid.index(cell)] = centres.len() as u32;
                     centres.push(p);
+                } else {
+                    grid.set_blocked(cell, true);
                 }
             }
         }
@@ -183,25 +201,21 @@ impl CellMap {
         };
         let all_moves: Vec<[u32; 8]> = (0..n)
             .map(|i| {
-                let (c, r) = (
-                    (centres[i].x / CELL).round() as i64,
-                    (centres[i].y / CELL).round() as i64,
-                );
+                let here = grid
+                    .cell_of(&centres[i])
+                    .expect("a centre lies on its cell");
                 std::array::from_fn(|k| {
                     let (dc, dr) = MOVES[k];
-                    let (c, r) = (c + dc, r + dr);
-                    if c < 0 || r < 0 || c >= cols as i64 || r >= rows as i64 {
-                        return NONE;
-                    }
-                    let at = |c: i64, r: i64| index[r as usize * cols + c as usize];
-                    let j = at(c, r);
-                    // A diagonal move needs both cells beside it: it cuts no corner.
-                    let beside =
-                        dc == 0 || dr == 0 || (at(c - dc, r) != NONE && at(c, r - dr) != NONE);
-                    if j != NONE && beside && clear(&centres[i], &centres[j as usize]) {
-                        j
-                    } else {
-                        NONE
+                    match grid.step(here, dc, dr) {
+                        Some(next) => {
+                            let j = index[grid.index(next)];
+                            if clear(&centres[i], &centres[j as usize]) {
+                                j
+                            } else {
+                                NONE
+                            }
+                        }
+                        None => NONE,
                     }
                 })
             })
@@ -238,7 +252,6 @@ impl CellMap {
             }
         }
         let keep = |i: &usize| renumber[*i] != NONE;
-        let centres: Vec<Point2<f64>> = (0..n).filter(keep).map(|i| centres[i]).collect();
         let moves: Vec<[u32; 8]> = (0..n)
             .filter(keep)
             .map(|i| {
@@ -251,25 +264,22 @@ impl CellMap {
                 })
             })
             .collect();
-        for i in index.iter_mut().filter(|i| **i != NONE) {
-            *i = renumber[*i as usize];
-        }
-        let n = centres.len();
-        let mut distances = vec![u16::MAX; n * n];
-        let mut queue = std::collections::VecDeque::new();
-        for from in 0..n {
-            let row = &mut distances[from * n..(from + 1) * n];
-            row[from] = 0;
-            queue.push_back(from);
-            while let Some(c) = queue.pop_front() {
-                for &m in moves[c].iter().filter(|&&m| m != NONE) {
-                    if row[m as usize] == u16::MAX {
-                        row[m as usize] = row[c] + 1;
-                        queue.push_back(m as usize);
-                    }
+        for (g, i) in index.iter_mut().enumerate() {
+            if *i != NONE {
+                *i = renumber[*i as usize];
+                if *i == NONE {
+                    grid.set_blocked(grid.cell_at(g), true);
                 }
             }
         }
+        let centres: Vec<Point2<f64>> = (0..n).filter(keep).map(|i| centres[i]).collect();
+        let n = centres.len();
+        let distances = MoveCounts::new(n, |c| {
+            moves[c]
+                .into_iter()
+                .filter(|&m| m != NONE)
+                .map(|m| m as usize)
+        });
         let words = n.div_ceil(64);
         let mut visible = vec![0u64; n * words];
         let mut set = |a: usize, b: usize| visible[a * words + b / 64] |= 1 << (b % 64);
@@ -292,8 +302,7 @@ impl CellMap {
             })
             .collect();
         CellMap {
-            cols,
-            rows,
+            grid,
             index,
             centres,
             moves,
@@ -334,7 +343,9 @@ impl CellMap {
 
     /// Shortest number of moves between two cells (`u16::MAX` if unconnected).
     pub fn distance(&self, a: u32, b: u32) -> u16 {
-        self.distances[a as usize * self.len() + b as usize]
+        self.distances
+            .get(a as usize, b as usize)
+            .map_or(u16::MAX, |d| d as u16)
     }
 
     /// Whether the centres of two cells see each other within laser range.
@@ -362,13 +373,14 @@ impl CellMap {
             for dr in -ring..=ring {
                 for dc in -ring..=ring {
                     let (c, r) = (c + dc, r + dr);
-                    if c < 0 || r < 0 || c >= self.cols as i64 || r >= self.rows as i64 {
+                    if c < 0 || r < 0 {
                         continue;
                     }
-                    let i = self.index[r as usize * self.cols + c as usize];
-                    if i == NONE {
+                    let cell = Cell::new(c as usize, r as usize);
+                    if !self.grid.is_free(cell) {
                         continue;
                     }
+                    let i = self.index[self.grid.index(cell)];
                     let d = nalgebra::distance(p, &self.centres[i as usize]);
                     if best.is_none_or(|b| d < b.0) {
                         best = Some((d, i));

@@ -1,7 +1,9 @@
 //! Grid distances between many places: one Dijkstra per source over the same 8-connected
-//! move model as A*, collected into a distance matrix.
+//! move model as A*, collected into a distance matrix; and shortest move counts between
+//! all pairs of a cell graph's nodes ([`MoveCounts`], one breadth-first search per node),
+//! for planners that count moves rather than metres.
 
-use std::collections::BinaryHeap;
+use std::collections::{BinaryHeap, VecDeque};
 
 use nalgebra::DMatrix;
 
@@ -79,6 +81,60 @@ pub fn distance_matrix(grid: &OccupancyGrid, cells: &[Cell]) -> DMatrix<f64> {
     m
 }
 
+/// Shortest move counts between all pairs of the nodes `0..n` of a graph, by one
+/// breadth-first search per node; at most [`MoveCounts::MAX`] moves (farther or unconnected
+/// pairs count as unreachable).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MoveCounts {
+    n: usize,
+    counts: Vec<u16>,
+}
+
+impl MoveCounts {
+    /// The largest move count kept.
+    pub const MAX: u32 = u16::MAX as u32 - 1;
+
+    /// The move counts of the graph of `n` nodes where `moves(a)` lists the nodes one move
+    /// from `a` (each below `n`).
+    pub fn new<I: IntoIterator<Item = usize>>(n: usize, moves: impl Fn(usize) -> I) -> Self {
+        let mut counts = vec![u16::MAX; n * n];
+        let mut queue = VecDeque::new();
+        for from in 0..n {
+            let row = &mut counts[from * n..(from + 1) * n];
+            row[from] = 0;
+            queue.push_back(from);
+            while let Some(c) = queue.pop_front() {
+                if u32::from(row[c]) == Self::MAX {
+                    continue;
+                }
+                for m in moves(c) {
+                    if row[m] == u16::MAX {
+                        row[m] = row[c] + 1;
+                        queue.push_back(m);
+                    }
+                }
+            }
+        }
+        Self { n, counts }
+    }
+
+    /// Number of nodes.
+    pub fn len(&self) -> usize {
+        self.n
+    }
+
+    /// Whether the graph has no node.
+    pub fn is_empty(&self) -> bool {
+        self.n == 0
+    }
+
+    /// The fewest moves from `a` to `b`, `None` when `b` is unreachable from `a`.
+    pub fn get(&self, a: usize, b: usize) -> Option<u32> {
+        let c = self.counts[a * self.n + b];
+        (c != u16::MAX).then_some(u32::from(c))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -126,5 +182,18 @@ mod tests {
         assert!(f.distance(Cell::new(7, 0)).is_infinite());
         let f = distance_field(&g, Cell::new(0, 0));
         assert!((f.distance(Cell::new(2, 2)) - 4.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn move_counts_are_breadth_first_and_mark_the_unreachable() {
+        // A path 0 - 1 - 2 - 3 with a shortcut 0 - 2, and node 4 on its own.
+        let edges: [&[usize]; 5] = [&[1, 2], &[0, 2], &[1, 3, 0], &[2], &[]];
+        let m = MoveCounts::new(5, |a| edges[a].iter().copied());
+        assert_eq!(m.len(), 5);
+        assert_eq!(m.get(0, 3), Some(2));
+        assert_eq!(m.get(3, 0), Some(2));
+        assert_eq!(m.get(1, 1), Some(0));
+        assert_eq!(m.get(0, 4), None);
+        assert_eq!(m.get(4, 4), Some(0));
     }
 }

@@ -225,9 +225,23 @@ impl OccupancyGrid {
         self.origin + Vector2::new(cell.x as f64 + 0.5, cell.y as f64 + 0.5) * self.resolution
     }
 
-    /// The free 8-connected neighbours of a cell with the move cost in metres. A diagonal
-    /// move is allowed only when both orthogonal cells it passes are free (no corner
-    /// cutting).
+    /// The cell one 8-connected move `(dx, dy)` (each of -1, 0, 1) away from `cell`, when
+    /// that cell is free and, for a diagonal move, both orthogonal cells it passes are free
+    /// (no corner cutting).
+    pub fn step(&self, cell: Cell, dx: i64, dy: i64) -> Option<Cell> {
+        let (x, y) = (cell.x as i64, cell.y as i64);
+        if !self.is_free_signed(x + dx, y + dy) {
+            return None;
+        }
+        let diagonal = dx != 0 && dy != 0;
+        if diagonal && !(self.is_free_signed(x + dx, y) && self.is_free_signed(x, y + dy)) {
+            return None;
+        }
+        Some(Cell::new((x + dx) as usize, (y + dy) as usize))
+    }
+
+    /// The free 8-connected neighbours of a cell with the move cost in metres (the moves of
+    /// [`OccupancyGrid::step`]).
     pub fn neighbours(&self, cell: Cell) -> impl Iterator<Item = (Cell, f64)> + '_ {
         const MOVES: [(i64, i64); 8] = [
             (1, 0),
@@ -239,20 +253,13 @@ impl OccupancyGrid {
             (-1, 1),
             (-1, -1),
         ];
-        let (x, y) = (cell.x as i64, cell.y as i64);
         MOVES.iter().filter_map(move |&(dx, dy)| {
-            if !self.is_free_signed(x + dx, y + dy) {
-                return None;
-            }
-            let diagonal = dx != 0 && dy != 0;
-            if diagonal && !(self.is_free_signed(x + dx, y) && self.is_free_signed(x, y + dy)) {
-                return None;
-            }
-            let step = if diagonal { DIAGONAL } else { STRAIGHT };
-            Some((
-                Cell::new((x + dx) as usize, (y + dy) as usize),
-                step * self.resolution,
-            ))
+            let step = if dx != 0 && dy != 0 {
+                DIAGONAL
+            } else {
+                STRAIGHT
+            };
+            Some((self.step(cell, dx, dy)?, step * self.resolution))
         })
     }
 
@@ -436,6 +443,14 @@ mod tests {
         let corner: Vec<(Cell, f64)> = g.neighbours(Cell::new(0, 0)).collect();
         assert_eq!(corner.len(), 3);
         assert!(corner.contains(&(Cell::new(1, 1), std::f64::consts::SQRT_2)));
+        assert_eq!(g.step(Cell::new(1, 1), -1, -1), Some(Cell::new(0, 0)));
+        assert_eq!(
+            g.step(Cell::new(1, 1), 1, 1),
+            None,
+            "cuts the blocked corner"
+        );
+        assert_eq!(g.step(Cell::new(1, 1), 1, 0), None, "blocked");
+        assert_eq!(g.step(Cell::new(0, 0), -1, 0), None, "outside");
     }
 
     #[test]

@@ -1,9 +1,12 @@
-//! The grid world shared by Tag and LaserTag: free cells, the robot's four moves, the
-//! opponent's evasive random walk, shortest-path distances, and the default policy and
-//! upper bound the online planner uses on both.
+//! The grid world shared by Tag and LaserTag, on the path planners' occupancy grid and
+//! move counts: free cells, the robot's four moves, the opponent's evasive random walk,
+//! shortest-path distances, and the default policy and upper bound the online planner uses
+//! on both.
 
-use std::collections::VecDeque;
+use nalgebra::Point2;
 
+use crate::solvers::distances::MoveCounts;
+use crate::solvers::grid::{Cell, OccupancyGrid};
 use crate::solvers::pomdp::mdp::value_iteration;
 
 /// Action index: move north (row - 1).
@@ -26,15 +29,16 @@ pub const TAG_REWARD: f64 = 10.0;
 /// Reward of a tag elsewhere.
 pub const FAILED_TAG_REWARD: f64 = -10.0;
 
-/// A rectangular grid with blocked cells; free cells are numbered row by row.
+/// A rectangular grid with blocked cells, on the path planners' [`OccupancyGrid`] of unit
+/// cells (column `x`, row `y`); free cells are numbered row by row.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ChaseGrid {
-    rows: usize,
-    cols: usize,
-    index: Vec<Option<usize>>,
+    grid: OccupancyGrid,
+    /// The number of each free cell per grid index (`usize::MAX` for a blocked cell).
+    index: Vec<usize>,
     cells: Vec<(usize, usize)>,
     moves: Vec<[usize; 4]>,
-    distances: Vec<Vec<u32>>,
+    distances: MoveCounts,
     /// The opponent's next cell per `robot * n + opponent` and fifth of `[0, 1)` (every
     /// probability of its walk is a multiple of 0.2).
     opponent_next: Vec<[u16; 5]>,
@@ -42,39 +46,48 @@ pub struct ChaseGrid {
 
 impl ChaseGrid {
     /// The grid of `rows x cols` cells where `free(row, col)` says which are free.
+    ///
+    /// # Panics
+    /// When `rows` or `cols` is zero, or more than 65535 cells are free.
     pub fn new(rows: usize, cols: usize, free: impl Fn(usize, usize) -> bool) -> Self {
-        let mut index = vec![None; rows * cols];
+        let mut grid =
+            OccupancyGrid::free(Point2::origin(), Point2::new(cols as f64, rows as f64), 1.0)
+                .expect("a chase grid has at least one row and one column");
+        let mut index = vec![usize::MAX; grid.len()];
         let mut cells = Vec::new();
         for r in 0..rows {
             for c in 0..cols {
+                let cell = Cell::new(c, r);
                 if free(r, c) {
-                    index[r * cols + c] = Some(cells.len());
+                    index[grid.index(cell)] = cells.len();
                     cells.push((r, c));
+                } else {
+                    grid.set_blocked(cell, true);
                 }
             }
         }
         let mut grid = ChaseGrid {
-            rows,
-            cols,
+            grid,
             index,
             cells,
             moves: Vec::new(),
-            distances: Vec::new(),
+            distances: MoveCounts::new(0, |_| []),
             opponent_next: Vec::new(),
         };
         grid.moves = (0..grid.cells.len())
             .map(|cell| {
+                let (r, c) = grid.cells[cell];
                 let mut m = [cell; 4];
                 for (dir, target) in m.iter_mut().enumerate() {
                     let (dr, dc) = [(-1, 0), (0, 1), (1, 0), (0, -1)][dir];
-                    if let Some(t) = grid.offset(cell, dr, dc) {
-                        *target = t;
+                    if let Some(t) = grid.grid.step(Cell::new(c, r), dc, dr) {
+                        *target = grid.index[grid.grid.index(t)];
                     }
                 }
                 m
             })
             .collect();
-        grid.distances = (0..grid.cells.len()).map(|c| grid.bfs(c)).collect();
+        grid.distances = MoveCounts::new(grid.cells.len(), |c| grid.moves[c]);
         let n = grid.cells.len();
         assert!(n <= usize::from(u16::MAX), "at most 65535 free cells");
         grid.opponent_next = (0..n * n)
@@ -83,29 +96,14 @@ impl ChaseGrid {
         grid
     }
 
-    fn bfs(&self, from: usize) -> Vec<u32> {
-        let mut dist = vec![u32::MAX; self.cells.len()];
-        dist[from] = 0;
-        let mut queue = VecDeque::from([from]);
-        while let Some(c) = queue.pop_front() {
-            for &n in &self.moves[c] {
-                if dist[n] == u32::MAX {
-                    dist[n] = dist[c] + 1;
-                    queue.push_back(n);
-                }
-            }
-        }
-        dist
-    }
-
     /// Number of rows.
     pub fn rows(&self) -> usize {
-        self.rows
+        self.grid.height()
     }
 
     /// Number of columns.
     pub fn cols(&self) -> usize {
-        self.cols
+        self.grid.width()
     }
 
     /// Number of free cells.
@@ -120,9 +118,10 @@ impl ChaseGrid {
 
     /// The free cell at `(row, column)`, if any.
     pub fn cell_at(&self, row: usize, col: usize) -> Option<usize> {
-        (row < self.rows && col < self.cols)
-            .then(|| self.index[row * self.cols + col])
-            .flatten()
+        let cell = Cell::new(col, row);
+        self.grid
+            .is_free(cell)
+            .then(|| self.index[self.grid.index(cell)])
     }
 
     /// The free cell `(dr, dc)` away from `cell`, if any.
@@ -140,14 +139,12 @@ impl ChaseGrid {
 
     /// Shortest-path distance in moves between two free cells (`u32::MAX` if unreachable).
     pub fn distance(&self, from: usize, to: usize) -> u32 {
-        self.distances[from][to]
+        self.distances.get(from, to).unwrap_or(u32::MAX)
     }
 
     /// Whether every free cell can reach every other.
     pub fn is_connected(&self) -> bool {
-        self.distances
-            .first()
-            .is_none_or(|d| d.iter().all(|&x| x != u32::MAX))
+        (0..self.cells.len()).all(|c| self.distances.get(0, c).is_some())
     }
 
     /// The opponent's cell after the move that the fifth `fifth` (0 to 4) of `[0, 1)`
