@@ -24,8 +24,9 @@
 //! - [`Belief`]: particles over the target's cell, updated by `planning`'s particle filter
 //!   from each [`Look`] (a dropped scan only predicts).
 //! - [`ChasePlanner`]: DESPOT with a fixed number of trials ([`TRIALS`]), the greedy chase
-//!   rule of `planning::skills::chase` as its default policy and the closing-speed bound
-//!   [`ChaseModel::upper_value`] as its upper bound.
+//!   rule of `planning::skills::chase` as its default policy (a cut rollout valued by the
+//!   distance left to its target), and the closing-speed bound [`ChaseModel::upper_value`]
+//!   as its upper bound.
 //! - [`Sensing`]: the tracking skill on a scan, reduced to the observation.
 //! - [`move_path`] and [`pursuit`]: the path the robot follows for a planned move, on which
 //!   it replans when it enters another cell or the reading changes.
@@ -95,6 +96,10 @@ pub const DEPTH: usize = 20;
 /// Steps of a default-policy rollout at most (the rest is valued as a chase that never
 /// ends).
 pub const ROLLOUT_DEPTH: usize = 10;
+/// Steps a cut rollout's chase is taken to last per move between the robot and its
+/// scenario's target (see [`ChaseBounds`]'s tail value; the pilot of `docs/results.md`,
+/// issue 30, chose it).
+pub const TAIL_STEPS_PER_MOVE: f64 = 2.0;
 /// A new node's rollout value is estimated from this many of its particles.
 pub const ROLLOUT_PARTICLES: usize = 5;
 /// Particles of the belief.
@@ -733,7 +738,8 @@ impl GenerativeModel for ChaseModel {
 
 /// The default policy and upper bound of the chase: the greedy rule that goes for the
 /// nearest cell a particle's target holds (so a spread belief is swept from near to far,
-/// and a concentrated one is chased), and [`ChaseModel::upper_value`].
+/// and a concentrated one is chased), valued where a rollout is cut by the distance left
+/// to the target, and [`ChaseModel::upper_value`].
 #[derive(Debug, Default)]
 pub struct ChaseBounds;
 
@@ -754,8 +760,18 @@ impl DefaultPolicy<ChaseModel> for ChaseBounds {
         .unwrap_or(0)
     }
 
-    fn tail_value(&self, model: &ChaseModel, _state: &ChaseState) -> f64 {
-        -model.duration(1) / (1.0 - DISCOUNT)
+    /// The value of a chase that ends after [`TAIL_STEPS_PER_MOVE`] steps of a diagonal
+    /// move's duration per move between the robot and the target: an estimate, not a
+    /// bound, that credits a rollout for ending nearer to its scenario's target (a constant
+    /// tail, the chase that never ends, left the search blind to everything beyond its
+    /// horizon; `docs/results.md`, issue 30).
+    fn tail_value(&self, model: &ChaseModel, state: &ChaseState) -> f64 {
+        if state.caught {
+            return 0.0;
+        }
+        let moves = f64::from(model.cells().distance(state.robot, state.target));
+        let steps = moves * TAIL_STEPS_PER_MOVE;
+        -(1.0 - DISCOUNT.powf(steps)) / (1.0 - DISCOUNT) * model.duration(1)
     }
 }
 

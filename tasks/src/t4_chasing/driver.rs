@@ -1,11 +1,12 @@
 //! The comparison driver of task 4 (not a fourth implementation, and not measured for
-//! reuse): the chase of `domain.rs` in a plain loop, with the move chosen either by DESPOT
-//! with a given number of trials or by the greedy chase rule (drive to the belief's most
-//! likely cell, `planning::skills::chase`), so the report can show what planning under
-//! uncertainty buys in catch time, and the pilot can weigh DESPOT's trial count against its
-//! planning cost. It senses, replans and drives as the implementations do (a new plan when
-//! the robot enters another cell, the reading changes or the move's path ends), on the
-//! scenario's seeded world and time limit, and counts the planning's CPU time.
+//! reuse): the chase of `domain.rs` in a plain loop, with the move chosen by DESPOT with a
+//! given number of trials, by DESPOT's default policy alone, or by the greedy chase rule
+//! (drive to the belief's most likely cell, `planning::skills::chase`), so the report can
+//! show what planning under uncertainty buys in catch time, and the pilots can weigh
+//! DESPOT's settings against its planning cost. It senses, replans and drives as the
+//! implementations do (a new plan when the robot enters another cell, the reading changes
+//! or the move's path ends), on the scenario's seeded world and time limit, counts the
+//! planning's CPU time, and scores the observation model against the simulator.
 
 use std::time::Duration;
 
@@ -13,7 +14,11 @@ use planning::skills::chase::step_towards;
 use planning::skills::path_following::{FollowStatus, PathFollower};
 use sim::{RobotInterface, Sim, Twist};
 
-use super::domain::{self, Belief, CellMap, ChaseModel, ChasePlanner, Reading, Sensing};
+use planning::solvers::pomdp::bounds::{DefaultPolicy, Particle};
+
+use super::domain::{
+    self, Belief, CellMap, ChaseBounds, ChaseModel, ChasePlanner, ChaseState, Reading, Sensing,
+};
 use super::{Chasing, TIME_LIMIT};
 use crate::common::pursuit::pursuit;
 use crate::common::scan::scan;
@@ -27,6 +32,8 @@ pub enum Chooser {
     Despot(usize),
     /// The greedy chase rule: the move towards the belief's most likely cell.
     Greedy,
+    /// DESPOT's default policy alone, on the whole belief.
+    DefaultPolicy,
 }
 
 /// One driven episode.
@@ -36,6 +43,12 @@ pub struct Drive {
     pub success: bool,
     /// When the target was first within the catch distance (ground truth).
     pub time_to_catch: Option<f64>,
+    /// When the target was first in the laser's sight (ground truth).
+    pub time_to_first_sight: Option<f64>,
+    /// The observation model's log-likelihood of each look's reading given the true robot
+    /// and target cells, summed, and the number of looks it sums (the model checked
+    /// against the simulator).
+    pub reading_log_likelihood: (f64, usize),
     /// Collisions counted by the simulator.
     pub collisions: u32,
     /// Number of plans.
@@ -65,6 +78,17 @@ fn greedy(cells: &CellMap, belief: &Belief, robot: u32) -> usize {
         .unwrap_or(0)
 }
 
+/// The move DESPOT's default policy takes on the whole of `belief`.
+fn default_policy(model: &ChaseModel, belief: &Belief) -> usize {
+    let particles: Vec<Particle<ChaseState>> = belief
+        .particles()
+        .particles()
+        .iter()
+        .map(|&state| Particle { state, scenario: 0 })
+        .collect();
+    ChaseBounds.action(model, &particles)
+}
+
 /// Drives the episode of `seed` with `chooser`.
 pub fn drive(seed: u64, chooser: Chooser) -> Result<Drive, SetupError> {
     let mut scenario = Chasing::new(seed)?;
@@ -82,11 +106,12 @@ pub fn drive(seed: u64, chooser: Chooser) -> Result<Drive, SetupError> {
     let mut belief = Belief::new(&model, seed);
     let mut planner = match chooser {
         Chooser::Despot(trials) => Some(ChasePlanner::new(&model, seed, trials)),
-        Chooser::Greedy => None,
+        Chooser::Greedy | Chooser::DefaultPolicy => None,
     };
     let pursuit = pursuit(params);
     let mut current: Option<(u32, Option<Reading>, PathFollower)> = None;
     let (mut plans, mut planning, mut claimed) = (0, Duration::ZERO, false);
+    let mut reading_log_likelihood = (0.0, 0);
     while sim.time() < TIME_LIMIT {
         let pose = sim.pose().pose.isometry();
         let Some(look) = sensing.look(&scan(sim.scan()), &pose) else {
@@ -95,6 +120,11 @@ pub fn drive(seed: u64, chooser: Chooser) -> Result<Drive, SetupError> {
         if look.caught {
             claimed = true;
             break;
+        }
+        let truth = sim.target_position().and_then(|t| cells.cell_of(&t));
+        if let (Some(reading), Some(target)) = (look.reading, truth) {
+            reading_log_likelihood.0 += model.reading_likelihood(look.robot, target, &reading).ln();
+            reading_log_likelihood.1 += 1;
         }
         let stale = current
             .as_ref()
@@ -106,6 +136,7 @@ pub fn drive(seed: u64, chooser: Chooser) -> Result<Drive, SetupError> {
             let started = thread_cpu_time();
             let k = match &mut planner {
                 Some(p) => p.plan(&model, belief.particles()),
+                None if chooser == Chooser::DefaultPolicy => default_policy(&model, &belief),
                 None => greedy(&cells, &belief, look.robot),
             };
             planning += thread_cpu_time().saturating_sub(started);
@@ -132,6 +163,8 @@ pub fn drive(seed: u64, chooser: Chooser) -> Result<Drive, SetupError> {
     Ok(Drive {
         success: claimed && judgement.reason.is_none() && sim.collisions() == 0,
         time_to_catch: judgement.metrics["time_to_catch"].as_f64(),
+        time_to_first_sight: judgement.metrics["time_to_first_sight"].as_f64(),
+        reading_log_likelihood,
         collisions: sim.collisions(),
         plans,
         planning,
