@@ -16,7 +16,7 @@
 //! interval holds the rate always gets yes.
 
 /// The two-sided 95% normal quantile.
-const Z: f64 = 1.959_963_984_540_054;
+pub(crate) const Z: f64 = 1.959_963_984_540_054;
 
 /// The observed rate `successes / trials`, 0 when there are no trials.
 pub fn rate(successes: usize, trials: usize) -> f64 {

@@ -11,7 +11,7 @@ use analysis::reuse::diagnostics::Severity;
 
 use super::Results;
 use super::figures::{ImplementationFigures, TaskFigures};
-use super::task_metrics::COMPARISONS;
+use super::task_metrics::{COMPARISONS, ComparisonRow};
 use super::{paper, plots};
 
 /// A ratio as the paper prints it (three decimals), `-` without a value.
@@ -794,6 +794,29 @@ fn success(out: &mut String, results: &Results) {
     }
 }
 
+/// One comparison's result in words: the mean ratio with its 95% interval over the
+/// episodes, the median, and on how many episodes it is below 1.
+fn comparison_in_words(out: &mut String, c: &ComparisonRow) {
+    let (Some(s), Some(median)) = (c.summary.as_ref(), c.median) else {
+        let _ = writeln!(out, "- {} {}: no episode to compare.", c.task, c.approach);
+        return;
+    };
+    let interval = c.interval.map_or(String::new(), |(lo, hi)| {
+        format!(" (95% interval of the mean {lo:.3} to {hi:.3})")
+    });
+    let verdict = match c.interval {
+        Some((_, hi)) if hi < 1.0 => "below 1 beyond the interval",
+        Some((lo, _)) if lo > 1.0 => "above 1 beyond the interval",
+        _ => "not told apart from 1 by the interval",
+    };
+    let _ = writeln!(
+        out,
+        "- {} {}, {}: mean ratio {:.3}{interval}, median {median:.3}, below 1 on {} of {} \
+         episodes; the mean is {verdict}.",
+        c.task, c.approach, c.label, s.mean, c.below_one, s.n
+    );
+}
+
 fn task_metrics(out: &mut String, results: &Results) {
     let m = &results.task_metrics;
     heading(out, "Task metrics");
@@ -835,6 +858,10 @@ fn task_metrics(out: &mut String, results: &Results) {
             ]);
         }
         table.write(out);
+        for c in &m.comparisons {
+            comparison_in_words(out, c);
+        }
+        let _ = writeln!(out);
     }
     let _ = writeln!(out, "Every numeric metric the episodes report:\n");
     let mut table = Table::new(

@@ -101,6 +101,37 @@ pub struct ComparisonRow {
     pub ratio_of: String,
     /// The ratio's summary, `None` when no successful episode has both figures.
     pub summary: Option<Summary>,
+    /// The ratio's median over the episodes, `None` as for the summary.
+    pub median: Option<f64>,
+    /// The 95% interval of the mean ratio over the episodes (normal approximation, mean
+    /// plus or minus 1.96 standard errors), `None` with fewer than two episodes.
+    pub interval: Option<(f64, f64)>,
+    /// Episodes whose ratio is below 1.
+    pub below_one: usize,
+}
+
+/// The median of `values`, `None` when empty.
+fn median(values: &[f64]) -> Option<f64> {
+    let mut sorted = values.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    let n = sorted.len();
+    match n {
+        0 => None,
+        _ if n % 2 == 1 => Some(sorted[n / 2]),
+        _ => Some((sorted[n / 2 - 1] + sorted[n / 2]) / 2.0),
+    }
+}
+
+/// The 95% normal interval of the mean of `values`, `None` with fewer than two.
+fn mean_interval(values: &[f64]) -> Option<(f64, f64)> {
+    let n = values.len();
+    if n < 2 {
+        return None;
+    }
+    let mean = values.iter().sum::<f64>() / n as f64;
+    let variance = values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1) as f64;
+    let half = crate::interval::Z * (variance / n as f64).sqrt();
+    Some((mean - half, mean + half))
 }
 
 /// The task metrics of a sweep.
@@ -156,6 +187,9 @@ pub fn task_metrics(plan: &Plan, records: &[Episode]) -> TaskMetrics {
                     label: c.label.to_string(),
                     ratio_of: format!("{} / {}", c.value, c.reference),
                     summary: Summary::of(&ratios),
+                    median: median(&ratios),
+                    interval: mean_interval(&ratios),
+                    below_one: ratios.iter().filter(|r| **r < 1.0).count(),
                 });
             }
         }
@@ -204,5 +238,20 @@ mod tests {
         assert_eq!(m.metrics[1].summary.mean, 12.0);
         let ratio = m.comparisons[0].summary.as_ref().unwrap();
         assert!((ratio.mean - 1.2).abs() < 1e-12 && (ratio.max - 1.3).abs() < 1e-12);
+        let c = &m.comparisons[0];
+        assert!((c.median.unwrap() - 1.2).abs() < 1e-12);
+        // Ratios 1.1 and 1.3: standard error 0.1.
+        let (lo, hi) = c.interval.unwrap();
+        assert!((lo - (1.2 - 0.196)).abs() < 1e-3 && (hi - (1.2 + 0.196)).abs() < 1e-3);
+        assert_eq!(c.below_one, 0);
+    }
+
+    #[test]
+    fn medians_and_intervals_of_few_values() {
+        assert_eq!(median(&[3.0, 1.0, 2.0]), Some(2.0));
+        assert_eq!(median(&[4.0, 1.0]), Some(2.5));
+        assert_eq!(median(&[]), None);
+        assert_eq!(mean_interval(&[1.0]), None);
+        assert_eq!(mean_interval(&[2.0, 2.0]), Some((2.0, 2.0)));
     }
 }
