@@ -81,10 +81,10 @@ impl Conditioned {
         {
             ctx.reset_children();
             self.halt(ctx);
-            ctx.halted_self = true;
             if let Some(e) = self.halt_error.take() {
                 return Err(e);
             }
+            ctx.shared.halted_self = true;
             return Ok(Some(Status::Skipped));
         }
         Ok(None)

@@ -21,9 +21,6 @@ pub struct TickCtx<'a> {
     pub(crate) child_count: u32,
     pub(crate) rest: &'a mut [Slot],
     pub(crate) shared: &'a mut Shared,
-    /// Set by a node that halted itself in its tick (a `_while` that became false): the
-    /// Skipped it returns then leaves it Idle instead of keeping its status.
-    pub(crate) halted_self: bool,
 }
 
 impl std::fmt::Debug for TickCtx<'_> {
@@ -50,7 +47,6 @@ impl<'a> TickCtx<'a> {
             child_count: head.child_count,
             rest,
             shared,
-            halted_self: false,
         }
     }
 
@@ -154,9 +150,26 @@ impl<'a> TickCtx<'a> {
         }
     }
 
+    /// [`TickCtx::reset_children`] for a caller that knows that no child is Running: without
+    /// an observer, each child is reset by one store, without reading its status.
+    #[inline(always)]
+    pub(crate) fn reset_children_none_running(&mut self) {
+        if self.shared.observer.is_some() {
+            return self.reset_children();
+        }
+        let first = self.first_child as usize;
+        let children = &self.shared.children[first..first + self.child_count()];
+        for &c in children {
+            let slot = &mut self.rest[c as usize - self.uid - 1];
+            debug_assert!(slot.head.status != Status::Running, "child {c} is Running");
+            slot.head.status = Status::Idle;
+        }
+    }
+
     pub(crate) fn binding(&self, port: &str) -> Result<usize, BtError> {
-        let first = self.head.first_port as usize;
-        let ports = &self.shared.ports[first..first + self.head.port_count as usize];
+        let links = self.shared.links[self.uid];
+        let first = links.first_port as usize;
+        let ports = &self.shared.ports[first..first + links.port_count as usize];
         ports
             .iter()
             .position(|p| p.name == port)
@@ -270,7 +283,7 @@ impl<'a> TickCtx<'a> {
     pub fn blackboard(&mut self) -> BlackboardScope<'_> {
         BlackboardScope {
             bb: &mut self.shared.bb,
-            scope: self.head.scope as usize,
+            scope: self.shared.links[self.uid].scope as usize,
         }
     }
 }

@@ -16,7 +16,7 @@ use crate::ports::{FromPortStr, PortDecl, PortDirection, PortKind, blackboard_ke
 use crate::script::{Enums, Script};
 use crate::status::Status;
 use crate::subtree::SubTreeNode;
-use crate::tree::{Binding, Head, NodeInfo, PortBinding, Shared, Slot, Tree};
+use crate::tree::{Binding, Head, Links, NodeInfo, PortBinding, Shared, Slot, Tree};
 
 /// What a builder sees of the node it builds.
 #[derive(Debug)]
@@ -374,6 +374,7 @@ impl Factory {
             slots: Vec::new(),
             children: Vec::new(),
             ports: Vec::new(),
+            links: Vec::new(),
             bb: Blackboard::default(),
             meta: Vec::new(),
             stack: vec![main.id.clone()],
@@ -384,6 +385,7 @@ impl Factory {
             slots,
             children,
             ports,
+            links,
             bb,
             meta,
             ..
@@ -393,11 +395,13 @@ impl Factory {
             shared: Shared {
                 children,
                 ports,
+                links,
                 bb,
                 meta,
                 observer: None,
                 clock: self.clock.clone(),
                 wake_up: false,
+                halted_self: false,
             },
             document: doc.clone(),
         };
@@ -450,6 +454,7 @@ pub(crate) struct Builder<'f> {
     slots: Vec<Slot>,
     children: Vec<u32>,
     ports: Vec<PortBinding>,
+    links: Vec<Links>,
     pub(crate) bb: Blackboard,
     meta: Vec<NodeInfo>,
     stack: Vec<String>,
@@ -499,10 +504,12 @@ impl Builder<'_> {
                 status: Status::Idle,
                 first_child: 0,
                 child_count: 0,
-                first_port: first_port as u32,
-                port_count: (self.ports.len() - first_port) as u32,
-                scope: scope as u32,
             },
+        });
+        self.links.push(Links {
+            first_port: first_port as u32,
+            port_count: (self.ports.len() - first_port) as u32,
+            scope: scope as u32,
         });
         self.meta.push(NodeInfo {
             uid,

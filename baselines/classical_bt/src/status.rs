@@ -5,7 +5,13 @@ use std::fmt;
 use crate::ports::FromPortStr;
 
 /// Result of ticking a node, as in BehaviorTree.CPP's `NodeStatus`.
+///
+/// A word wide (`repr(u64)`): then `Result<Status, BtError>`, what every tick returns, is
+/// a pair of words that a tick returns in two registers, where a byte-wide status made it
+/// a 16-byte aggregate returned through memory (a store in the node and a load in its
+/// parent on every node-tick).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+#[repr(u64)]
 pub enum Status {
     /// Not ticked since it was created, last finished or was halted.
     #[default]
@@ -26,7 +32,7 @@ pub enum Status {
 impl Status {
     /// Idle or Skipped: the results after which a node's status stays as it was.
     pub(crate) fn sets_no_status(self) -> bool {
-        (self as u8) <= (Status::Skipped as u8)
+        (self as u64) <= (Status::Skipped as u64)
     }
 
     /// Success or Failure.

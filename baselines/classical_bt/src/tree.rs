@@ -21,14 +21,20 @@ pub(crate) struct Slot {
     pub(crate) head: Head,
 }
 
-/// A node's status and where its children and ports are. Kept apart from the node's
-/// behaviour so that a tick lends it to the node's [`TickCtx`] by reference instead of
-/// copying it.
+/// A node's status and where its children are. Kept apart from the node's behaviour so
+/// that a tick lends it to the node's [`TickCtx`] by reference instead of copying it. What
+/// the tick path does not need is in the node's [`Links`], so that a [`Slot`] is 32 bytes
+/// and a run over many children (a tick, then the reset) touches less memory.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Head {
     pub(crate) status: Status,
     pub(crate) first_child: u32,
     pub(crate) child_count: u32,
+}
+
+/// Where a node's ports are (in [`Shared::ports`]) and its blackboard scope.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Links {
     pub(crate) first_port: u32,
     pub(crate) port_count: u32,
     pub(crate) scope: u32,
@@ -74,21 +80,29 @@ pub struct NodeInfo {
 pub(crate) struct Shared {
     pub(crate) children: Vec<u32>,
     pub(crate) ports: Vec<PortBinding>,
+    /// Each node's [`Links`], by uid.
+    pub(crate) links: Vec<Links>,
     pub(crate) bb: Blackboard,
     pub(crate) meta: Vec<NodeInfo>,
     pub(crate) observer: Option<Observer>,
     pub(crate) clock: Rc<dyn Clock>,
     pub(crate) wake_up: bool,
+    /// Set by a node that halted itself in its tick (a `_while` that became false) right
+    /// before it returns Skipped, which then leaves it Idle instead of keeping its status;
+    /// cleared by the engine when it reads it. In the tree rather than in each [`TickCtx`],
+    /// so that making a node's context costs one store less.
+    pub(crate) halted_self: bool,
 }
 
-#[inline]
+#[inline(always)]
 fn set_status(head: &mut Head, uid: usize, new: Status, shared: &mut Shared) {
-    if head.status != new {
+    // Without an observer, one store, whether or not the status changes.
+    if shared.observer.is_none() {
+        head.status = new;
+    } else if head.status != new {
         let previous = head.status;
         head.status = new;
-        if shared.observer.is_some() {
-            notify(uid, previous, new, shared);
-        }
+        notify(uid, previous, new, shared);
     }
 }
 
@@ -130,7 +144,7 @@ pub(crate) fn tick_slot(
             return Err(returned_idle(&ctx));
         }
         // A node that halted itself is Idle, as after any halt.
-        if ctx.halted_self {
+        if std::mem::take(&mut ctx.shared.halted_self) {
             set_status(head, uid, Status::Idle, shared);
         }
         // A skipped node keeps its status; only its parent learns that it was skipped.
@@ -281,7 +295,7 @@ impl Tree {
 
     /// The blackboard scope node `uid` uses (its SubTree's scope).
     pub fn blackboard_of(&mut self, uid: usize) -> BlackboardScope<'_> {
-        let scope = self.slots[uid].head.scope as usize;
+        let scope = self.shared.links[uid].scope as usize;
         BlackboardScope {
             bb: &mut self.shared.bb,
             scope,

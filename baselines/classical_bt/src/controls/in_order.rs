@@ -71,7 +71,14 @@ impl InOrder {
                 }
             }
         };
-        ctx.reset_children();
+        // A child is Running only if it returned Running (then the tick returned above) or
+        // it was Running and returned Skipped (counted in `skipped`): without skipped
+        // children, none is Running, and the reset need not read their statuses.
+        if self.skipped == 0 {
+            ctx.reset_children_none_running();
+        } else {
+            ctx.reset_children();
+        }
         self.current = 0;
         // As in BehaviorTree.CPP, the count of skipped children survives a run that ended
         // early: it starts over only from Idle.
