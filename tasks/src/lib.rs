@@ -162,8 +162,10 @@ pub fn reference_metrics(task: Task, seed: u64) -> Result<serde_json::Value, Set
     })
 }
 
-/// Builds a behavior-tree implementation of `task` from `setup`.
-fn build_bt(
+/// Builds a behavior-tree implementation of `task` from `setup`, as the runner does (the
+/// harness builds them to check their tree files against the node models of their
+/// factories).
+pub fn build_bt(
     task: Task,
     approach: Approach,
     setup: &TreeSetup,

@@ -1,12 +1,16 @@
 //! `harness`: the command-line front end of the project (behavior-tree tools, simulator,
 //! planners, ROS demo, reuse analysis and, with no arguments, the report).
 
+#[macro_use]
+mod stdout;
+
 mod charts;
 mod cli;
 mod interval;
 mod output_file;
 mod report;
 mod sources;
+mod tree_models;
 
 use std::process::ExitCode;
 
@@ -15,7 +19,11 @@ use clap::Parser;
 fn main() -> ExitCode {
     restore_sigpipe();
     let cli = cli::Cli::parse();
-    match cli.command().run() {
+    match cli
+        .command()
+        .run()
+        .and_then(|code| stdout::flush().map(|()| code))
+    {
         Ok(code) => code,
         Err(err) => {
             eprintln!("error: {}", message(&err));

@@ -8,7 +8,7 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
-use common::{harness, scratch_path, stderr, stdout};
+use common::{harness, measured_copy, scratch_path, stderr, stdout};
 
 fn workspace() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
@@ -132,34 +132,12 @@ fn slurm_report() -> PathBuf {
     out.join("report")
 }
 
-/// Copies `from` into `to`, folders included.
-fn copy_tree(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).unwrap();
-    for entry in std::fs::read_dir(from).unwrap() {
-        let entry = entry.unwrap();
-        let target = to.join(entry.file_name());
-        if entry.file_type().unwrap().is_dir() {
-            copy_tree(&entry.path(), &target);
-        } else {
-            std::fs::copy(entry.path(), &target).unwrap();
-        }
-    }
-}
-
 #[test]
 fn seven_added_glue_lines_fail_the_check_naming_each_implementations_g() {
     // a copy of the measured sources, the configuration and the baseline
-    let root = scratch_path("report_cli", "seven_lines");
-    let _ = std::fs::remove_dir_all(&root);
-    let config = analysis::reuse::Config::load(&workspace().join("reuse.toml")).unwrap();
-    for crate_root in config.crates.values() {
-        let src = crate_root.parent().unwrap();
-        copy_tree(&workspace().join(src), &root.join(src));
-    }
-    std::fs::copy(workspace().join("reuse.toml"), root.join("reuse.toml")).unwrap();
-    std::fs::create_dir_all(root.join("reports")).unwrap();
+    let root = measured_copy("report_cli", "seven_lines");
+    let config = analysis::reuse::Config::load(&root.join("reuse.toml")).unwrap();
     let baseline_path = workspace().join("reports/baseline.json");
-    std::fs::copy(&baseline_path, root.join("reports/baseline.json")).unwrap();
     // seven lines of glue at the end of every implementation's first file
     let glue = "\nfn added_glue() -> u32 {\n    let a = 1;\n    let b = 2;\n    let c = a + b;\n    \
                 let d = c * 2;\n    d + 1\n}\n";

@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use common::{harness, scratch_path, stderr};
+use common::{harness, measured_copy, scratch_path, stderr};
 
 fn workspace() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
@@ -261,6 +261,20 @@ fn one_record(name: &str) -> (PathBuf, Vec<String>) {
     (path, text.lines().map(str::to_string).collect())
 }
 
+/// Runs the sweep of seed 0 into the records file `name` and returns its path.
+fn sweep_records(name: &str) -> PathBuf {
+    let records = scratch_path("robustness", name);
+    let sweep = harness(&[
+        "eval",
+        "--seeds",
+        "0..1",
+        "--records",
+        records.to_str().unwrap(),
+    ]);
+    assert!(sweep.status.success(), "{}", stderr(&sweep));
+    records
+}
+
 /// Writes `lines` to a new records file and returns `eval merge`'s message on it.
 fn merge_refused(name: &str, lines: &[String]) -> String {
     let path = scratch_path("robustness", name);
@@ -324,15 +338,7 @@ fn merge_refuses_edited_foreign_or_inconsistent_records() {
 #[test]
 fn a_report_killed_while_it_writes_leaves_its_folder_as_it_was() {
     let config = config();
-    let records = scratch_path("robustness", "sweep.jsonl");
-    let sweep = harness(&[
-        "eval",
-        "--seeds",
-        "0..1",
-        "--records",
-        records.to_str().unwrap(),
-    ]);
-    assert!(sweep.status.success(), "{}", stderr(&sweep));
+    let records = sweep_records("sweep.jsonl");
     let root = scratch_dir("killed");
     let out = root.join("reports");
     std::fs::create_dir_all(out.join("data")).unwrap();
@@ -394,4 +400,108 @@ fn a_report_killed_while_it_writes_leaves_its_folder_as_it_was() {
         before.get(Path::new("REPORT.md"))
     );
     assert!(!staging.exists() && !root.join(".reports.old").exists());
+}
+
+#[test]
+fn tree_files_that_do_not_build_with_their_runs_node_models_fail_reuse_and_check() {
+    let root = measured_copy("robustness", "tree_models");
+    // One fault per file: a task node's required input left out, an unknown node ID, a port
+    // the node type does not have, and a SubTree that contains itself.
+    let faults = [
+        (
+            "t1_navigation",
+            r#"<PlanTour problem="{problem}" tour"#,
+            "<PlanTour tour",
+            "5:7: node type `PlanTour` needs port `problem`",
+        ),
+        (
+            "t2_searching",
+            r#"<Evade hazard="{hazard}"/>"#,
+            r#"<Evadee hazard="{hazard}"/>"#,
+            "6:9: unknown node type `Evadee`",
+        ),
+        (
+            "t3_exploration",
+            r#"<DriveTo area="explore_a"/>"#,
+            r#"<DriveTo area="explore_a" speed="2"/>"#,
+            "11:15: node type `DriveTo` has no port `speed`",
+        ),
+        (
+            "t4_chasing",
+            "<TargetCaught/>",
+            r#"<SubTree ID="Caught"/>"#,
+            "recursive SubTree",
+        ),
+    ];
+    for (task, from, to, _) in faults {
+        let file = root.join(format!("tasks/src/{task}/classical_bt.xml"));
+        let text = std::fs::read_to_string(&file).unwrap();
+        assert!(text.contains(from), "{task}: {from:?}");
+        let mut text = text.replacen(from, to, 1);
+        if task == "t4_chasing" {
+            let recursive = r#"<BehaviorTree ID="Caught"><Sequence><SubTree ID="Caught"/></Sequence></BehaviorTree>"#;
+            text = text.replace("</root>", &format!("{recursive}\n</root>"));
+        }
+        std::fs::write(&file, text).unwrap();
+    }
+    let config = root.join("reuse.toml");
+    let config = config.to_str().unwrap();
+    for command in ["reuse", "check"] {
+        let message = refused(&[command, "--config", config]);
+        assert_says(&message, "4 tree file problem(s)");
+        for (task, _, _, says) in faults {
+            let file = format!("tasks/src/{task}/classical_bt.xml:");
+            let line = message.lines().find(|l| l.contains(&file));
+            let line = line.unwrap_or_else(|| panic!("{command}: {file} not in:\n{message}"));
+            assert_says(line, says);
+        }
+    }
+}
+
+#[test]
+fn a_full_disk_is_an_error_not_a_panic() {
+    // standard output that cannot take a byte
+    for args in [["bt", "model"], ["sim", "params"]] {
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
+        let out = Command::new(env!("CARGO_BIN_EXE_harness"))
+            .args(args)
+            .stdout(full)
+            .output()
+            .unwrap();
+        let message = stderr(&out);
+        assert!(!out.status.success(), "{args:?} succeeded");
+        assert!(!message.contains("panicked"), "{args:?}:\n{message}");
+        assert_says(
+            &message,
+            "writing to standard output: No space left on device",
+        );
+    }
+    // a report written to a file system that fills up (a small tmpfs, mounted in a private
+    // mount namespace) fails, and leaves no file behind (only the report's folder, which
+    // its lock needs)
+    let records = sweep_records("full_disk.jsonl");
+    let root = scratch_dir("full_disk");
+    let script = format!(
+        "mount -t tmpfs -o size=256k none {root} || exit 99; \
+         {bin} report --config {config} --out {root}/reports --from-records {records}; \
+         echo rc=$?; ls -A {root}; find {root} -type f",
+        root = root.display(),
+        bin = env!("CARGO_BIN_EXE_harness"),
+        config = config(),
+        records = records.display(),
+    );
+    let out = Command::new("unshare")
+        .args(["-rm", "sh", "-c", &script])
+        .output()
+        .unwrap();
+    let (listing, message) = (common::stdout(&out), stderr(&out));
+    assert!(out.status.success(), "{listing}\n{message}");
+    assert!(!message.contains("panicked"), "{message}");
+    assert_says(&message, "No space left on device");
+    assert_says(&listing, "rc=1");
+    let left: Vec<&str> = listing.lines().filter(|l| !l.starts_with("rc=")).collect();
+    assert_eq!(left, ["reports"], "left behind:\n{listing}");
 }

@@ -405,7 +405,7 @@ impl Factory {
             },
             document: doc.clone(),
         };
-        crate::introspect::built(&tree);
+        crate::introspect::built(self, &tree);
         Ok(tree)
     }
 }

@@ -1,8 +1,9 @@
 //! Introspection of the Rust types behind a built tree's nodes: [`Tree::rust_types`] lists
 //! them for a tree at hand, and [`BuildWatch`] collects them for every tree built on the
-//! current thread while it lives, so a test or a tool can see the trees that code it does
-//! not control builds (the reuse analysis's cross-check compares them with the node types
-//! it counts from the source).
+//! current thread while it lives, with the node models of the factory that built it, so a
+//! test or a tool can see the trees that code it does not control builds (the reuse
+//! analysis's cross-check compares them with the node types it counts from the source, and
+//! `harness reuse` checks tree files against the models).
 //!
 //! ```
 //! use classical_bt::{BuildWatch, Factory};
@@ -17,6 +18,7 @@
 
 use std::cell::{Cell, RefCell};
 
+use crate::factory::{Factory, NodeModel};
 use crate::node::TreeNode;
 use crate::tree::Tree;
 
@@ -46,8 +48,15 @@ impl Tree {
     }
 }
 
-/// The node types of the trees one watch saw.
-type Seen = Vec<Vec<&'static str>>;
+/// What one watch saw of one built tree: its node types, and the models of the node types
+/// its factory had registered.
+struct Built {
+    types: Vec<&'static str>,
+    models: Vec<NodeModel>,
+}
+
+/// The trees one watch saw.
+type Seen = Vec<Built>;
 
 thread_local! {
     /// The watches alive on this thread, each by id with the trees it saw.
@@ -57,8 +66,9 @@ thread_local! {
 }
 
 /// While it lives, records [`Tree::rust_types`] of every tree a [`crate::Factory`] builds on
-/// this thread (several watches may be alive: each sees the trees built during its own
-/// life). Without a watch, building a tree costs one thread-local check.
+/// this thread, and the factory's node models ([`Factory::models`]); several watches may
+/// be alive: each sees the trees built during its own life. Without a watch, building a
+/// tree costs one thread-local check.
 #[derive(Debug)]
 pub struct BuildWatch {
     id: u64,
@@ -74,10 +84,22 @@ impl BuildWatch {
 
     /// The node types of the trees built so far, in build order.
     pub fn trees(&self) -> Vec<Vec<&'static str>> {
+        self.seen(|built| built.types.clone())
+    }
+
+    /// For each tree built so far, in build order, the models of every node type its
+    /// factory had registered (built-in ones included), sorted by ID: with
+    /// [`Factory::register_stub`] they make a factory that loads and checks tree files as
+    /// that factory would, without the code behind its nodes.
+    pub fn models(&self) -> Vec<Vec<NodeModel>> {
+        self.seen(|built| built.models.clone())
+    }
+
+    fn seen<T>(&self, f: impl Fn(&Built) -> T) -> Vec<T> {
         WATCHES.with(|w| {
             let w = w.borrow();
             let (_, trees) = w.iter().find(|(id, _)| *id == self.id).expect("alive");
-            trees.clone()
+            trees.iter().map(f).collect()
         })
     }
 }
@@ -88,14 +110,18 @@ impl Drop for BuildWatch {
     }
 }
 
-/// Called by the factory for every tree it built.
-pub(crate) fn built(tree: &Tree) {
+/// Called by `factory` for every tree it built.
+pub(crate) fn built(factory: &Factory, tree: &Tree) {
     WATCHES.with(|w| {
         let mut w = w.borrow_mut();
         if !w.is_empty() {
             let types = tree.rust_types();
+            let models: Vec<NodeModel> = factory.models().into_iter().cloned().collect();
             for (_, trees) in w.iter_mut() {
-                trees.push(types.clone());
+                trees.push(Built {
+                    types: types.clone(),
+                    models: models.clone(),
+                });
             }
         }
     });
@@ -140,6 +166,38 @@ mod tests {
             ]
         );
         assert_eq!(tree.rust_types().len(), tree.nodes().len());
+    }
+
+    #[test]
+    fn stubs_from_a_watch_s_models_check_trees_as_the_watched_factory_would() {
+        let watch = BuildWatch::start();
+        let mut factory = Factory::new();
+        factory.register_simple_action("Go", vec![crate::input_port::<i32>("speed")], |_| {
+            Ok(Status::Success)
+        });
+        let ok = r#"<root BTCPP_format="4"><BehaviorTree ID="Main">
+            <Sequence><Go speed="3"/></Sequence></BehaviorTree></root>"#;
+        factory.build_from_xml(ok, "<ok>").unwrap();
+        let models = watch.models();
+        assert_eq!(models.len(), 1);
+        let go = models[0].iter().find(|m| m.id == "Go").expect("Go's model");
+        let mut stubs = Factory::new();
+        stubs.register_stub(go.clone());
+        stubs.build_from_xml(ok, "<ok>").unwrap();
+        for (bad, error) in [
+            ("<Go/>", "needs port `speed`"),
+            (r#"<Go speed="fast"/>"#, "fast"),
+            (r#"<Go speed="3" slow="1"/>"#, "slow"),
+            ("<Stop/>", "Stop"),
+        ] {
+            let xml = format!(
+                r#"<root BTCPP_format="4"><BehaviorTree ID="Main">{bad}</BehaviorTree></root>"#
+            );
+            for f in [&factory, &stubs] {
+                let message = f.build_from_xml(&xml, "<bad>").unwrap_err().to_string();
+                assert!(message.contains(error), "{bad}: {message}");
+            }
+        }
     }
 
     #[test]

@@ -129,15 +129,29 @@ impl Factory {
                 Some(def) => from_model(def),
                 None => from_use(id, usage),
             };
-            match model.kind {
-                NodeKind::Control => {
-                    self.register(model, |_| Ok(Box::new(Sequence::<false>::default())))
-                }
-                NodeKind::Decorator => self.register(model, |_| Ok(Box::new(PassThrough))),
-                _ => self.register(model, |_| Ok(Box::new(AlwaysSuccess))),
-            }
+            self.register_stub(model);
             stubbed.push(id.clone());
         }
         stubbed
+    }
+
+    /// Registers a stub under `model` (replacing any node type of its ID): its ports, with
+    /// their types, defaults and whether they may be left out, are the model's, so a tree
+    /// builds with it exactly when it would with the node the model describes (but for
+    /// what that node's own builder checks). An action or condition stub succeeds, a
+    /// decorator stub returns its child's status, and a control stub runs its children as
+    /// a Sequence.
+    pub fn register_stub(&mut self, model: NodeModel) {
+        match model.kind {
+            NodeKind::Control => {
+                self.register(model, |_| Ok(Box::new(Sequence::<false>::default())))
+            }
+            NodeKind::Decorator | NodeKind::SubTree => {
+                self.register(model, |_| Ok(Box::new(PassThrough)))
+            }
+            NodeKind::Action | NodeKind::Condition => {
+                self.register(model, |_| Ok(Box::new(AlwaysSuccess)))
+            }
+        }
     }
 }

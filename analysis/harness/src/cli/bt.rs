@@ -102,7 +102,7 @@ pub fn run(command: BtCommand) -> anyhow::Result<ExitCode> {
         BtCommand::Dot(args) => {
             let mut factory = Factory::new();
             register_scripted_leaves(&mut factory, &ScriptLog::default());
-            print!("{}", xml::to_dot(&load(&factory, &args.tree)?));
+            out!("{}", xml::to_dot(&load(&factory, &args.tree)?))?;
             Ok(ExitCode::SUCCESS)
         }
         BtCommand::Check(args) => check(&args),
@@ -131,26 +131,26 @@ fn check(args: &CheckArgs) -> anyhow::Result<ExitCode> {
     let mut failed = 0;
     for report in &reports {
         for warning in &report.warnings {
-            println!("{warning}");
+            outln!("{warning}")?;
         }
         match &report.error {
-            None => println!(
+            None => outln!(
                 "ok {} ({} trees: {})",
                 report.file.display(),
                 report.trees.len(),
                 report.trees.join(", ")
-            ),
+            )?,
             Some(error) => {
                 failed += 1;
-                println!("FAILED {error}");
+                outln!("FAILED {error}")?;
             }
         }
     }
-    println!(
+    outln!(
         "{} of {} files loaded and built",
         reports.len() - failed,
         reports.len()
-    );
+    )?;
     Ok(if failed == 0 {
         ExitCode::SUCCESS
     } else {
@@ -168,7 +168,7 @@ fn model(args: &ModelArgs) -> anyhow::Result<ExitCode> {
         docs.push(xml::parse_document(&text, &file.display().to_string())?);
     }
     factory.register_stubs(&docs);
-    print!("{}", factory.tree_nodes_model());
+    out!("{}", factory.tree_nodes_model())?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -205,7 +205,7 @@ fn trace(args: &TraceArgs) -> anyhow::Result<ExitCode> {
             .tick_once()
             .with_context(|| format!("{}: tick {k}", args.tree.display()))?;
         let entries = entries_suffix(&mut tree, &keys);
-        println!("{}{entries}", trace_line(k, &log.borrow(), status));
+        outln!("{}{entries}", trace_line(k, &log.borrow(), status))?;
         clock.advance(dt);
     }
     Ok(ExitCode::SUCCESS)
@@ -225,9 +225,9 @@ fn bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
     }
     let ns_per_tick = start.elapsed().as_nanos() as f64 / args.ticks as f64;
     let nodes = tree.len();
-    println!(
+    outln!(
         "nodes={nodes} ns_per_tick={ns_per_tick:.1} ns_per_node_tick={:.3}",
         ns_per_tick / nodes as f64
-    );
+    )?;
     Ok(ExitCode::SUCCESS)
 }

@@ -1,11 +1,14 @@
 //! `harness check`: recomputes the reuse figures and compares them with the baseline
 //! (`reports/baseline.json`); fails, naming each figure, when a ratio moves by more than
 //! 0.005, a reuse frequency changes, the ordering of approaches changes on a task, or a
-//! task, approach, rule or component is on one side only. It never writes the baseline.
+//! task, approach, rule or component is on one side only; and fails, naming file and line,
+//! when a tree file of an implementation does not build with its run's node models
+//! (`crate::tree_models`). It never writes the baseline.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use anyhow::Context;
 use clap::Args;
 
 use crate::report::baseline::{self, Baseline};
@@ -33,14 +36,28 @@ pub fn run(args: CheckArgs) -> anyhow::Result<ExitCode> {
     let root = args.config.parent().map(PathBuf::from).unwrap_or_default();
     crate::sources::check_if_built_here(&root)?;
     let expected = Baseline::load(&path)?;
-    let current = Baseline::of(&crate::report::reuse_figures(&args.config)?);
+    let config = analysis::reuse::Config::load(&args.config)
+        .with_context(|| format!("reuse analysis of {}", args.config.display()))?;
+    let (figures, problems) = std::thread::scope(|scope| {
+        let trees = scope.spawn(|| crate::tree_models::problems(&config));
+        let figures = crate::report::reuse_figures(&args.config);
+        (
+            figures,
+            trees.join().expect("the tree check does not panic"),
+        )
+    });
+    let current = Baseline::of(&figures?);
+    let problems = problems?;
+    if !problems.is_empty() {
+        return Ok(crate::tree_models::fail_on(&problems));
+    }
     let changes = baseline::compare(&expected, &current);
     if changes.is_empty() {
-        println!(
+        outln!(
             "reuse figures match {} ({} task(s))",
             path.display(),
             current.tasks.len()
-        );
+        )?;
         return Ok(ExitCode::SUCCESS);
     }
     eprintln!(

@@ -109,7 +109,7 @@ pub struct MergeArgs {
 pub fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
     if let Some(EvalCommand::Merge(merge)) = args.merge {
         let (plan, stamp, records) = episodes::merge_records(&merge.files)?;
-        println!(
+        outln!(
             "{} episodes (seeds {}..{}) from {} file(s), commit {}, sources {}",
             records.len(),
             plan.seeds.start,
@@ -117,8 +117,8 @@ pub fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
             merge.files.len(),
             stamp.commit,
             stamp.sources
-        );
-        print_rows(&plan, &records, merge.json);
+        )?;
+        print_rows(&plan, &records, merge.json)?;
         return Ok(ExitCode::SUCCESS);
     }
     let Some(seeds) = args.seeds else {
@@ -144,31 +144,32 @@ pub fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
     } else {
         format!(", shard {}/{}", shard.index, shard.count)
     };
-    println!(
+    outln!(
         "{} episodes (seeds {}..{}{shard_note}) in {:.1} s wall time",
         records.len(),
         plan.seeds.start,
         plan.seeds.end,
         started.elapsed().as_secs_f64()
-    );
-    print_rows(&plan, &records, args.json);
+    )?;
+    print_rows(&plan, &records, args.json)?;
     Ok(ExitCode::SUCCESS)
 }
 
 /// Prints the table and, with `json`, the rows as a JSON array on the last line; rows with
 /// no episode (possible in a shard) are left out.
-fn print_rows(plan: &Plan, records: &[Episode], json: bool) {
+fn print_rows(plan: &Plan, records: &[Episode], json: bool) -> anyhow::Result<()> {
     let rows: Vec<success::SuccessRow> = success::rows(plan, records)
         .into_iter()
         .filter(|r| r.episodes > 0)
         .collect();
-    print!("{}", success::table(&rows));
+    out!("{}", success::table(&rows))?;
     if json {
-        println!(
+        outln!(
             "{}",
             serde_json::to_string(&rows).expect("the rows serialize")
-        );
+        )?;
     }
+    Ok(())
 }
 
 #[cfg(test)]

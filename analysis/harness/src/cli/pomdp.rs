@@ -130,40 +130,42 @@ fn run_solve(args: &SolveArgs) -> anyhow::Result<ExitCode> {
             path.display()
         );
     }
-    println!(
+    outln!(
         "states={} actions={} observations={} discount={}",
         model.num_states(),
         model.num_actions(),
         model.num_observations(),
         discount
-    );
+    )?;
     let config = SolverConfig {
         precision: args.precision,
         max_trials: args.max_trials,
         ..SolverConfig::default()
     };
     let solution = solve(&model, &config).with_context(|| format!("solving {}", path.display()))?;
-    println!(
+    outln!(
         "trials={} alpha_vectors={} upper_points={} elapsed_s={:.3}",
         solution.trials,
         solution.alphas.len(),
         solution.upper_points,
         solution.elapsed.as_secs_f64(),
-    );
+    )?;
     if let Some(out) = &args.policy_graph {
         let graph = PolicyGraph::extract(&model, &solution.alphas, &GraphConfig::default());
         std::fs::write(out, graph.to_dot())
             .with_context(|| format!("writing {}", out.display()))?;
-        println!(
+        outln!(
             "policy_graph_nodes={} file={}",
             graph.nodes().len(),
             out.display()
-        );
+        )?;
     }
-    println!(
+    outln!(
         "value={} lower={} upper={}",
-        solution.lower, solution.lower, solution.upper
-    );
+        solution.lower,
+        solution.lower,
+        solution.upper
+    )?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -219,7 +221,7 @@ fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
         num_particles: args.particles,
         ..FilterConfig::default()
     };
-    println!(
+    outln!(
         "problem={:?} episodes={} budget={budget:?} scenarios={} particles={} max_steps={} \
          seed={} threads={} rollout_depth={} rollout_particles={} lambda={}",
         args.problem,
@@ -232,7 +234,7 @@ fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
         limit(despot.rollout_depth),
         limit(despot.rollout_particles),
         despot.lambda
-    );
+    )?;
     let benchmark = match args.problem {
         Problem::Tiger => Benchmark::Tiger,
         Problem::Tag => Benchmark::Tag,
@@ -254,14 +256,17 @@ fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
     })?;
     let summary = summarize(&episodes);
     let terminated = episodes.iter().filter(|e| e.terminated).count();
-    println!(
+    outln!(
         "mean_steps={:.2} trials_per_step={:.1} terminated={terminated}",
-        summary.mean_steps, summary.trials_per_step
-    );
-    println!(
+        summary.mean_steps,
+        summary.trials_per_step
+    )?;
+    outln!(
         "mean_discounted_reward={:.4} stderr={:.4} episodes={}",
-        summary.mean, summary.stderr, summary.episodes
-    );
+        summary.mean,
+        summary.stderr,
+        summary.episodes
+    )?;
     Ok(ExitCode::SUCCESS)
 }
 

@@ -1,5 +1,7 @@
 //! `harness reuse`: runs the reuse analyzer on a configuration and prints its tables, or the
-//! JSON document (schema in `docs/reuse-config.md`).
+//! JSON document (schema in `docs/reuse-config.md`); fails, after printing them, when a tree
+//! file of an implementation does not build with its run's node models
+//! (`crate::tree_models`).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -20,14 +22,19 @@ pub struct ReuseArgs {
     pub json: bool,
 }
 
-/// Runs the analysis.
+/// Runs the analysis, and the check of the tree files beside it.
 pub fn run(args: ReuseArgs) -> anyhow::Result<ExitCode> {
-    let report = reuse::analyze_file(&args.config)
+    let config = reuse::Config::load(&args.config)
         .with_context(|| format!("reuse analysis of {}", args.config.display()))?;
+    let (report, problems) = std::thread::scope(|scope| {
+        let trees = scope.spawn(|| crate::tree_models::problems(&config));
+        let report = reuse::analyze(&config);
+        (report, trees.join().expect("the tree check does not panic"))
+    });
     if args.json {
-        println!("{}", report.to_json());
+        outln!("{}", report.to_json())?;
     } else {
-        print!("{}", reuse::render::text(&report));
+        out!("{}", reuse::render::text(&report))?;
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(crate::tree_models::fail_on(&problems?))
 }

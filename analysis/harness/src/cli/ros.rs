@@ -66,7 +66,7 @@ fn run_demo(args: &DemoArgs) -> anyhow::Result<ExitCode> {
     };
     let report = demo::run(&config)
         .with_context(|| format!("ros demo in world {} ({:?})", args.world, args.transport))?;
-    println!(
+    outln!(
         "ros demo: {:.1} s simulated in {:.2} s wall time, transport {:?}{}",
         report.sim_seconds,
         report.wall_seconds,
@@ -76,14 +76,17 @@ fn run_demo(args: &DemoArgs) -> anyhow::Result<ExitCode> {
         } else {
             String::new()
         }
-    );
-    println!("{:<22} {:>8}", "topic", "messages");
+    )?;
+    outln!("{:<22} {:>8}", "topic", "messages")?;
     for (topic, count) in &report.published {
-        println!("{topic:<22} {count:>8}");
+        outln!("{topic:<22} {count:>8}")?;
     }
-    println!(
+    outln!(
         "wander node: {} scans received, {} commands sent; bridge applied {}; robot travelled {:.2} m",
-        report.wander.scans, report.wander.commands, report.commands_applied, report.distance
-    );
+        report.wander.scans,
+        report.wander.commands,
+        report.commands_applied,
+        report.distance
+    )?;
     Ok(ExitCode::SUCCESS)
 }

@@ -112,7 +112,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         )?;
         output.write(plan.graph.to_dot().as_bytes())?;
     }
-    println!(
+    outln!(
         "{} {} seed {}: {} after {:.1} s simulated, {} collision(s)",
         result.task,
         result.approach,
@@ -123,7 +123,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         },
         result.sim_time,
         result.collisions
-    );
-    println!("{}", result.to_json());
+    )?;
+    outln!("{}", result.to_json())?;
     Ok(ExitCode::SUCCESS)
 }

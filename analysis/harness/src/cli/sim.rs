@@ -87,7 +87,7 @@ pub fn run(command: SimCommand) -> anyhow::Result<ExitCode> {
         SimCommand::Bench(args) => run_bench(&args),
         SimCommand::Record(args) => record(&args),
         SimCommand::Params => {
-            println!("{}", ModelParams::default().to_json());
+            outln!("{}", ModelParams::default().to_json())?;
             Ok(ExitCode::SUCCESS)
         }
     }
@@ -120,7 +120,7 @@ fn show(args: &ShowArgs) -> anyhow::Result<ExitCode> {
     sim::plot::plot(&world, None, &title, out.partial())
         .with_context(|| format!("drawing {}", args.out.display()))?;
     out.commit()?;
-    println!("wrote {}", args.out.display());
+    outln!("wrote {}", args.out.display())?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -144,21 +144,21 @@ fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
     }
     let plain = plain.expect("at least one run");
     if let Some(recorded) = recorded {
-        println!(
+        outln!(
             "recording: wall_seconds={:.4} bytes={} overhead_percent={:.1} recorder_seconds={:.4} recorder_percent={:.1}",
             recorded.wall_seconds,
             recorded.recorded_bytes,
             100.0 * (recorded.wall_seconds - plain.wall_seconds) / plain.wall_seconds,
             recorded.recorder_seconds,
             recorded.recorder_percent()
-        );
+        )?;
     }
-    println!(
+    outln!(
         "sim_seconds={} wall_seconds={:.4} real_time_factor={:.1}",
         plain.sim_seconds,
         plain.wall_seconds,
         plain.real_time_factor()
-    );
+    )?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -200,11 +200,11 @@ fn record(args: &RecordArgs) -> anyhow::Result<ExitCode> {
             .with_context(|| format!("drawing {}", plot.path().display()))?;
         plot.commit()?;
     }
-    println!(
+    outln!(
         "wrote {} ({} s, {} collisions)",
         args.out.display(),
         sim.time(),
         sim.collisions()
-    );
+    )?;
     Ok(ExitCode::SUCCESS)
 }
