@@ -122,6 +122,15 @@ fn analyze_here(config: &Config) -> Report {
         implicit: &implicit,
         interface_macros: HashSet::new(),
         tokens,
+        runner_items: program
+            .items
+            .ids()
+            .filter(|&i| {
+                let path = program.item_path(i);
+                let runner_calls = &config.analysis.runner_calls;
+                runner_calls.iter().any(|p| under(&path, p))
+            })
+            .collect(),
     };
     let interface_macros = analysis.resolve_interface_macros(&mut diagnostics);
     let analysis = Analysis {
@@ -132,6 +141,10 @@ fn analyze_here(config: &Config) -> Report {
     let gates = analysis.resolve_gates(&mut diagnostics);
     let node_traits = analysis.resolve_node_traits(&mut diagnostics);
     let mut measured_files: BTreeSet<FileId> = BTreeSet::new();
+    // The formatting checks of the files measured so far, running while the analysis goes
+    // on: one after each task, of the files it measured first.
+    let mut formatting: Vec<rustfmt::Pending> = Vec::new();
+    let mut checked: BTreeSet<FileId> = BTreeSet::new();
     let mut tasks = Vec::new();
     let mut copies = Vec::new();
     for task in &config.tasks {
@@ -159,6 +172,21 @@ fn analyze_here(config: &Config) -> Report {
                 glue_tokens: report.tokens.glue,
             });
             implementations.push(report);
+        }
+        if config.analysis.rustfmt_check {
+            let files = measured_files
+                .difference(&checked)
+                .map(|&f| {
+                    let file = &program.files[f];
+                    let path = file
+                        .path
+                        .canonicalize()
+                        .unwrap_or_else(|_| file.path.clone());
+                    (path, file.display.clone())
+                })
+                .collect();
+            formatting.push(rustfmt::start(files, "2024"));
+            checked.extend(measured_files.iter().copied());
         }
         analysis.domain_fairness(task, &domain_usage, &mut diagnostics);
         tasks.push(TaskReport {
@@ -190,19 +218,8 @@ fn analyze_here(config: &Config) -> Report {
             );
         }
     }
-    if config.analysis.rustfmt_check {
-        let files: Vec<(PathBuf, PathBuf)> = measured_files
-            .iter()
-            .map(|&f| {
-                let file = &program.files[f];
-                let path = file
-                    .path
-                    .canonicalize()
-                    .unwrap_or_else(|_| file.path.clone());
-                (path, file.display.clone())
-            })
-            .collect();
-        diagnostics.extend(rustfmt::check(&files, "2024"));
+    for check in formatting {
+        diagnostics.extend(check.finish());
     }
     diagnostics::normalize(&mut diagnostics);
     Report {
@@ -253,6 +270,8 @@ struct ResolvedComponent {
     covers_modules: HashSet<ModId>,
     constructors: HashSet<ItemId>,
     constructor_methods: HashSet<String>,
+    scope_methods: HashSet<String>,
+    scope_elements: HashSet<String>,
     impl_traits: HashSet<ItemId>,
     compositions: HashMap<ItemId, u32>,
     xml_elements: HashSet<String>,
@@ -483,6 +502,8 @@ struct Analysis<'a> {
     interface_macros: HashSet<ItemId>,
     /// The tokens of every configured implementation and domain file.
     tokens: HashMap<FileId, Vec<Token>>,
+    /// The items under the configured `runner_calls`, found once for all implementations.
+    runner_items: Vec<ItemId>,
 }
 
 impl Analysis<'_> {
@@ -567,6 +588,13 @@ impl Analysis<'_> {
                         r.constructor_methods.insert(name.to_string());
                     }
                 }
+                for path in &c.scope_methods {
+                    if self.item("scope method", path, diagnostics).is_some() {
+                        let name = path.rsplit("::").next().unwrap_or(path);
+                        r.scope_methods.insert(name.to_string());
+                    }
+                }
+                r.scope_elements = c.scope_elements.iter().cloned().collect();
                 for path in &c.impl_traits {
                     match self.item("trait", path, diagnostics) {
                         Some(Def::Item(t)) if self.program.items[t].kind == ItemKind::Trait => {
@@ -947,11 +975,7 @@ impl Analysis<'_> {
             removed: without.removed.clone(),
         };
         roots.instantiated.extend(&registered.instantiated);
-        let runner_calls = &self.config.analysis.runner_calls;
-        roots.items.extend(self.program.items.ids().filter(|&i| {
-            let path = self.program.item_path(i);
-            runner_calls.iter().any(|p| under(&path, p))
-        }));
+        roots.items.extend(self.runner_items.iter().copied());
         roots.items.extend(open_items);
         let fine = self.reach_measured(&subject, builders, &roots, Granularity::Function);
         Measured {
@@ -1577,7 +1601,8 @@ impl Analysis<'_> {
     /// its reuse frequency): the references that construct one, call one of its
     /// constructor methods or compositions, or build one of its nodes in code; the impl
     /// blocks of its traits; its tree XML elements, including those named by an id one of
-    /// its registration functions registered.
+    /// its registration functions registered; and the scopes it uses (one for all the
+    /// calls of its scope methods, one per scope element).
     fn instances(
         &self,
         subject: &Subject<'_>,
@@ -1592,10 +1617,20 @@ impl Analysis<'_> {
             .iter()
             .flat_map(|f| registered.ids.get(f).into_iter().flatten())
             .collect();
+        // Whether the implementation uses its tree's scope (see `scope_methods`).
+        let mut uses_scope = false;
+        let mut scope_call = |r: &Ref| {
+            let call = r
+                .method
+                .as_ref()
+                .is_some_and(|m| c.scope_methods.contains(m));
+            uses_scope |= call;
+            call
+        };
         for &i in &subject.glue_items {
             for (at, r) in self.resolution.items[i].iter().enumerate() {
                 let n = self.instance_weight(c, builders, &registered_names, r);
-                if n > 0 {
+                if n > 0 || scope_call(r) {
                     out.removed.item_refs.insert((i, at));
                     out.frequency += n;
                 }
@@ -1604,7 +1639,7 @@ impl Analysis<'_> {
         for &imp in &subject.glue_impls {
             for (at, r) in self.resolution.shells[imp].iter().enumerate() {
                 let n = self.instance_weight(c, builders, &registered_names, r);
-                if n > 0 {
+                if n > 0 || scope_call(r) {
                     out.removed.shell_refs.insert((imp, at));
                     out.frequency += n;
                 }
@@ -1616,8 +1651,12 @@ impl Analysis<'_> {
                 out.frequency += 1;
             }
         }
+        out.frequency += u32::from(uses_scope);
         for (element, &count) in &trees.counts {
-            if c.xml_elements.contains(element) || registered_names.contains(element) {
+            if c.xml_elements.contains(element)
+                || registered_names.contains(element)
+                || c.scope_elements.contains(element)
+            {
                 out.frequency += count;
             }
         }

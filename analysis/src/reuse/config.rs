@@ -255,6 +255,17 @@ pub struct Component {
     /// instance (`topic_service::Node::create_publisher`).
     #[serde(default)]
     pub constructor_methods: Vec<String>,
+    /// Framework methods (full path) by which the implementation uses the scope of the tree
+    /// it builds (`classical_bt::Tree::blackboard`): their calls are the roots the marginal
+    /// rule leaves out, as a constructor method's are, but all of them together are one
+    /// instance, the tree's own scope, however many calls there are.
+    #[serde(default)]
+    pub scope_methods: Vec<String>,
+    /// Tree XML elements each of which opens one more scope (`SubTree`, whose tree has a
+    /// blackboard scope of its own): one instance each in the reuse frequency, and left in
+    /// place by the marginal rule (leaving one out would leave out the whole SubTree).
+    #[serde(default)]
+    pub scope_elements: Vec<String>,
     /// Traits (full path) each of whose `impl` blocks in the implementation is one instance.
     #[serde(default)]
     pub impl_traits: Vec<String>,

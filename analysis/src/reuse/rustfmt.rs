@@ -1,24 +1,53 @@
 //! The formatting check of the measured files: lines are counted on rustfmt-formatted code,
-//! so every measured file that `rustfmt --check` would change is flagged. One `rustfmt`
-//! process checks all files; it picks up the workspace's `rustfmt.toml`.
+//! so every measured file that `rustfmt --check` would change is flagged. A `rustfmt`
+//! process checks a batch of files in the background ([`start`]) while the analysis goes on,
+//! and [`Pending::finish`] collects what it found; it picks up the workspace's
+//! `rustfmt.toml`.
 
 use std::path::PathBuf;
-use std::process::Command;
+use std::process::{Child, Command, Stdio};
 
 use super::diagnostics::{Diagnostic, Kind};
 
-/// Checks `files` (pairs of the path to open and the path to show); one diagnostic per
-/// file that is not formatted, or one note when rustfmt cannot be run.
-pub fn check(files: &[(PathBuf, PathBuf)], edition: &str) -> Vec<Diagnostic> {
-    if files.is_empty() {
-        return Vec::new();
+/// A `rustfmt --check` of some files, running.
+#[derive(Debug)]
+pub struct Pending {
+    /// The files (pairs of the path to open and the path to show).
+    files: Vec<(PathBuf, PathBuf)>,
+    /// The process, or why it could not be started; None for no files.
+    child: Option<std::io::Result<Child>>,
+}
+
+/// Starts checking `files` (pairs of the path to open and the path to show).
+pub fn start(files: Vec<(PathBuf, PathBuf)>, edition: &str) -> Pending {
+    let child = (!files.is_empty()).then(|| {
+        Command::new("rustfmt")
+            .arg("--check")
+            .arg("--edition")
+            .arg(edition)
+            .args(files.iter().map(|(path, _)| path))
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+    });
+    Pending { files, child }
+}
+
+impl Pending {
+    /// Waits for the check; one diagnostic per file that is not formatted, or one note
+    /// when rustfmt cannot be run.
+    pub fn finish(self) -> Vec<Diagnostic> {
+        let Some(child) = self.child else {
+            return Vec::new();
+        };
+        diagnose(&self.files, child.and_then(Child::wait_with_output))
     }
-    let output = Command::new("rustfmt")
-        .arg("--check")
-        .arg("--edition")
-        .arg(edition)
-        .args(files.iter().map(|(path, _)| path))
-        .output();
+}
+
+fn diagnose(
+    files: &[(PathBuf, PathBuf)],
+    output: std::io::Result<std::process::Output>,
+) -> Vec<Diagnostic> {
     let output = match output {
         Ok(output) => output,
         Err(err) => {
