@@ -12,6 +12,10 @@ Usage, from the workspace root:
 
     target/pyvenv/bin/python baselines/classical_bt/benches/btcpp_speed.py \
         --harness target/release/harness
+
+With `--before OTHER`, a second harness binary (an earlier build) is ticked in the same
+rounds, right after the first, and gets its own columns: a before/after comparison in one
+run, against the same BehaviorTree.CPP figures.
 """
 
 import argparse
@@ -73,6 +77,7 @@ def harness_ns_per_tick(harness, path, ticks):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--harness", required=True, help="the harness binary (release build)")
+    parser.add_argument("--before", help="another harness binary, measured in the same rounds")
     parser.add_argument("--ticks", type=int, default=20000, help="root ticks per measurement")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as folder:
@@ -80,17 +85,23 @@ def main():
         for name, (xml, nodes) in TREES.items():
             path = pathlib.Path(folder) / f"{len(rows)}.xml"
             path.write_text(xml)
-            btcpp, ours = [], []
+            btcpp, ours, before = [], [], []
             for _ in range(ROUNDS):
                 btcpp.append(btcpp_ns_per_tick(xml, args.ticks))
                 ours.append(harness_ns_per_tick(args.harness, path, args.ticks))
-            rows.append((name, nodes, min(btcpp), min(ours)))
+                if args.before:
+                    before.append(harness_ns_per_tick(args.before, path, args.ticks))
+            rows.append((name, nodes, min(btcpp), min(ours), min(before, default=None)))
+    extra = " before ns/node-tick | before ratio |" if args.before else ""
     print("| tree | nodes | BehaviorTree.CPP ns/tick | ns/node-tick | classical_bt ns/tick "
-          "| ns/node-tick | ratio |")
-    print("|---|---|---|---|---|---|---|")
-    for name, nodes, btcpp, ours in rows:
-        print(f"| {name} | {nodes} | {btcpp:.0f} | {btcpp / nodes:.1f} | {ours:.0f} "
-              f"| {ours / nodes:.2f} | {btcpp / ours:.1f}x |")
+          "| ns/node-tick | ratio |" + extra)
+    print("|---|---|---|---|---|---|---|" + ("---|---|" if args.before else ""))
+    for name, nodes, btcpp, ours, before in rows:
+        line = (f"| {name} | {nodes} | {btcpp:.0f} | {btcpp / nodes:.1f} | {ours:.0f} "
+                f"| {ours / nodes:.2f} | {btcpp / ours:.1f}x |")
+        if before is not None:
+            line += f" {before / nodes:.2f} | {btcpp / before:.1f}x |"
+        print(line)
 
 
 if __name__ == "__main__":
