@@ -194,8 +194,10 @@ pub fn parting(
     runner::divergence(classical, decisions, |_| lag)
 }
 
-/// Builds a behavior-tree implementation of `task` from `setup`.
-fn build_bt(
+/// Builds a behavior-tree implementation of `task` from `setup`, as the runner does (the
+/// harness builds them to check their tree files against the node models of their
+/// factories).
+pub fn build_bt(
     task: Task,
     approach: Approach,
     setup: &TreeSetup,
