@@ -1,9 +1,10 @@
 //! The offline solver and policy graphs: Tiger's value and plan, bounds against a
-//! brute-force finite-horizon value.
+//! brute-force finite-horizon value, and the bounds of a larger problem at two precisions.
 
 use planning::solvers::pomdp::belief::DiscreteBelief;
 use planning::solvers::pomdp::model::DiscreteModel;
 use planning::solvers::pomdp::models::tiger;
+use planning::solvers::pomdp::parse::parse_pomdp;
 use planning::solvers::pomdp::point_based::{SolverConfig, solve};
 use planning::solvers::pomdp::policy_graph::{GraphConfig, PolicyGraph};
 use planning::solvers::pomdp::table::{Labels, TableModel, TableParts};
@@ -211,4 +212,37 @@ fn the_same_model_and_settings_give_the_same_solution() {
     let b = solve(&model, &SolverConfig::default()).unwrap();
     assert_eq!((a.trials, a.lower, a.upper), (b.trials, b.lower, b.upper));
     assert_eq!(a.alphas.vectors(), b.alphas.vectors());
+}
+
+#[test]
+fn the_tiger_corridor_closes_its_gap_with_bounds_that_agree_across_precisions() {
+    let text = include_str!("../data/tiger-corridor.pomdp");
+    let model = parse_pomdp(text).expect("the bundled tiger-corridor.pomdp is valid");
+    assert_eq!(
+        (
+            model.num_states(),
+            model.num_actions(),
+            model.num_observations()
+        ),
+        (14, 4, 10)
+    );
+    let solve_to = |precision| {
+        solve(
+            &model,
+            &SolverConfig {
+                precision,
+                max_trials: 5000,
+                ..SolverConfig::default()
+            },
+        )
+        .unwrap()
+    };
+    let coarse = solve_to(0.5);
+    let fine = solve_to(2e-3);
+    assert!(fine.upper - fine.lower <= 2e-3, "{fine:?}");
+    // Valid bounds of the same value overlap whatever the precision.
+    assert!(
+        fine.lower <= coarse.upper && coarse.lower <= fine.upper,
+        "{coarse:?} {fine:?}"
+    );
 }

@@ -7,9 +7,21 @@
 //! the wall clock, so the same model and settings always give the same solution; a run
 //! that reaches the trial limit first is an error ([`NotConverged`]) with its bounds, never
 //! a silent result.
+//!
+//! What keeps a trial from paying for the whole size of the bounds, as in SARSOP: the
+//! sampled beliefs live in a belief tree (`belief_tree`) that keeps each one's successors
+//! and bounds, which a visit updates with only the vectors and points added since the last
+//! one; a new vector removes those it dominates pointwise, and the vectors best at none of
+//! the beliefs the trials went through are pruned whenever their number doubles; the upper
+//! bound prunes the points the others imply ([`SawtoothBound::prune`]). A belief met for the
+//! first time still evaluates both bounds over every vector and point.
 
+mod belief_tree;
+
+use std::collections::BTreeSet;
 use std::time::{Duration, Instant};
 
+use self::belief_tree::{BeliefTree, Branch, Outcome};
 use super::alpha::{AlphaSet, AlphaVector};
 use super::belief::DiscreteBelief;
 use super::model::DiscreteModel;
@@ -81,11 +93,27 @@ struct Solver<'m, M: DiscreteModel + ?Sized> {
     gamma: f64,
     alphas: AlphaSet,
     upper: SawtoothBound,
+    tree: BeliefTree,
     max_depth: usize,
     pruned_at: usize,
 }
 
-type Successors = Vec<(usize, f64, DiscreteBelief)>;
+/// Where a run stands after a trial, as [`solve_observed`] reports it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Progress {
+    /// Trials run so far.
+    pub trials: usize,
+    /// Lower bound at the initial belief.
+    pub lower: f64,
+    /// Upper bound at the initial belief.
+    pub upper: f64,
+    /// Number of alpha vectors.
+    pub alpha_vectors: usize,
+    /// Number of belief points in the upper bound.
+    pub upper_points: usize,
+    /// Number of beliefs in the search's belief tree.
+    pub beliefs: usize,
+}
 
 /// Solves `model` from its initial belief to `config.precision`, or fails after
 /// `config.max_trials` trials.
@@ -93,18 +121,28 @@ pub fn solve<M: DiscreteModel + ?Sized>(
     model: &M,
     config: &SolverConfig,
 ) -> Result<Solution, NotConverged> {
+    solve_observed(model, config, |_| {})
+}
+
+/// [`solve`], calling `observe` after every trial.
+pub fn solve_observed<M: DiscreteModel + ?Sized>(
+    model: &M,
+    config: &SolverConfig,
+    mut observe: impl FnMut(&Progress),
+) -> Result<Solution, NotConverged> {
     let start = Instant::now();
     let mut solver = Solver {
         model,
         gamma: model.discount(),
         alphas: AlphaSet::blind(model),
         upper: SawtoothBound::new(model),
+        tree: BeliefTree::default(),
         max_depth: config.max_depth,
         pruned_at: model.num_actions(),
     };
-    let root = DiscreteBelief::initial(model);
+    let root = solver.node_of(DiscreteBelief::initial(model));
     let mut trials = 0;
-    let (mut lower, mut upper) = solver.bounds(&root);
+    let (mut lower, mut upper) = solver.root_bounds(root);
     while upper - lower > config.precision {
         if trials >= config.max_trials {
             return Err(NotConverged {
@@ -115,15 +153,21 @@ pub fn solve<M: DiscreteModel + ?Sized>(
             });
         }
         let eps = (config.trial_gap_fraction * (upper - lower)).max(config.precision);
-        solver.trial(&root, 0, eps);
+        solver.trial(root, 0, eps);
         trials += 1;
         if solver.alphas.len() > 2 * solver.pruned_at.max(64) {
-            let mut beliefs: Vec<DiscreteBelief> = solver.upper.beliefs().cloned().collect();
-            beliefs.push(root.clone());
-            solver.alphas.prune(&beliefs, 0);
-            solver.pruned_at = solver.alphas.len();
+            solver.prune_alphas();
         }
-        (lower, upper) = solver.bounds(&root);
+        solver.upper.prune();
+        (lower, upper) = solver.root_bounds(root);
+        observe(&Progress {
+            trials,
+            lower,
+            upper,
+            alpha_vectors: solver.alphas.len(),
+            upper_points: solver.upper.num_points(),
+            beliefs: solver.tree.nodes().len(),
+        });
     }
     Ok(Solution {
         lower,
@@ -136,68 +180,154 @@ pub fn solve<M: DiscreteModel + ?Sized>(
 }
 
 impl<M: DiscreteModel + ?Sized> Solver<'_, M> {
-    fn bounds(&mut self, b: &DiscreteBelief) -> (f64, f64) {
-        let lo = self.alphas.value(b);
-        let up = self.upper.value(b).max(lo);
-        (lo, up)
+    /// The node of `belief`, added with its bounds when the tree has none.
+    fn node_of(&mut self, belief: DiscreteBelief) -> usize {
+        match self.tree.find(&belief) {
+            Some(id) => id,
+            None => {
+                let lower = self.alphas.cache(&belief);
+                let upper = self.upper.cache(&belief);
+                self.tree.add(belief, lower, upper)
+            }
+        }
     }
 
-    fn trial(&mut self, b: &DiscreteBelief, depth: usize, eps: f64) {
-        let (lo, up) = self.bounds(b);
+    /// The bounds at node `id`, brought up to date.
+    fn bounds(&mut self, id: usize) -> (f64, f64) {
+        let node = self.tree.node_mut(id);
+        self.alphas.refresh(&node.belief, &mut node.lower);
+        self.upper.refresh(&node.belief, &mut node.upper);
+        (node.lower.value, node.upper.value.max(node.lower.value))
+    }
+
+    /// The bounds at the root, the lower one over the vectors the solution returns.
+    fn root_bounds(&mut self, root: usize) -> (f64, f64) {
+        let (_, up) = self.bounds(root);
+        let lo = self.alphas.value(&self.tree.node(root).belief);
+        (lo, up.max(lo))
+    }
+
+    /// Keeps the vectors best at some belief a trial went through (as last computed
+    /// there). A belief the trials only reached as a successor computes its best vector
+    /// anew when its cached one is gone ([`Solver::best_vector`]).
+    fn prune_alphas(&mut self) {
+        let used: BTreeSet<u64> = self
+            .tree
+            .nodes()
+            .iter()
+            .filter(|n| n.branches.is_some())
+            .map(|n| n.lower.best)
+            .collect();
+        self.alphas.retain_ids(&used);
+        self.pruned_at = self.alphas.len();
+    }
+
+    /// Adds the successors of node `id` under every action, once.
+    fn expand(&mut self, id: usize) {
+        if self.tree.node(id).branches.is_some() {
+            return;
+        }
+        let belief = self.tree.node(id).belief.clone();
+        let mut branches = Vec::with_capacity(self.model.num_actions());
+        for a in 0..self.model.num_actions() {
+            let mut outcomes = Vec::new();
+            for (o, p, next) in belief.successors(self.model, a) {
+                outcomes.push(Outcome {
+                    observation: o,
+                    probability: p,
+                    node: self.node_of(next),
+                });
+            }
+            branches.push(Branch {
+                reward: belief.expected_reward(self.model, a),
+                outcomes,
+            });
+        }
+        self.tree.node_mut(id).branches = Some(branches);
+    }
+
+    fn trial(&mut self, id: usize, depth: usize, eps: f64) {
+        let (lo, up) = self.bounds(id);
         let threshold = eps * self.gamma.powi(-(depth as i32));
         if up - lo <= threshold || depth >= self.max_depth {
             return;
         }
-        let successors: Vec<Successors> = (0..self.model.num_actions())
-            .map(|a| b.successors(self.model, a))
-            .collect();
-        let best_action = self.upper_backup(b, &successors);
+        self.expand(id);
+        let best_action = self.upper_backup(id);
         let next_threshold = threshold / self.gamma;
-        let mut chosen: Option<(f64, &DiscreteBelief)> = None;
-        for (_, p, next) in &successors[best_action] {
-            let (l, u) = self.bounds(next);
-            let excess = p * (u - l - next_threshold);
+        let mut chosen: Option<(f64, usize)> = None;
+        for k in 0..self.tree.branches(id)[best_action].outcomes.len() {
+            let outcome = self.tree.outcome(id, best_action, k);
+            let (l, u) = self.bounds(outcome.node);
+            let excess = outcome.probability * (u - l - next_threshold);
             if excess > 0.0 && chosen.is_none_or(|(e, _)| excess > e) {
-                chosen = Some((excess, next));
+                chosen = Some((excess, outcome.node));
             }
         }
         if let Some((_, next)) = chosen {
             self.trial(next, depth + 1, eps);
         }
-        self.upper_backup(b, &successors);
-        self.lower_backup(b, &successors);
+        self.upper_backup(id);
+        self.lower_backup(id);
     }
 
-    /// Backs the upper bound up at `b`; returns the action of the best upper Q-value.
-    fn upper_backup(&mut self, b: &DiscreteBelief, successors: &[Successors]) -> usize {
+    /// Backs the upper bound up at the expanded node `id`; returns the action of the best
+    /// upper Q-value.
+    fn upper_backup(&mut self, id: usize) -> usize {
         let mut best = (0, f64::NEG_INFINITY);
-        for (a, succ) in successors.iter().enumerate() {
-            let future: f64 = succ
-                .iter()
-                .map(|(_, p, next)| p * self.upper.value(next))
-                .sum();
-            let q = b.expected_reward(self.model, a) + self.gamma * future;
+        for a in 0..self.model.num_actions() {
+            let mut future = 0.0;
+            for k in 0..self.tree.branches(id)[a].outcomes.len() {
+                let outcome = self.tree.outcome(id, a, k);
+                let node = self.tree.node_mut(outcome.node);
+                self.upper.refresh(&node.belief, &mut node.upper);
+                future += outcome.probability * node.upper.value;
+            }
+            let q = self.tree.branches(id)[a].reward + self.gamma * future;
             if q > best.1 {
                 best = (a, q);
             }
         }
-        self.upper.add(b.clone(), best.1);
+        let node = self.tree.node_mut(id);
+        self.upper.refresh(&node.belief, &mut node.upper);
+        if best.1 < node.upper.value - 1e-12 {
+            node.upper = self.upper.insert(node.belief.clone(), best.1);
+        }
         best.0
     }
 
-    fn lower_backup(&mut self, b: &DiscreteBelief, successors: &[Successors]) {
+    /// The index of the vector best at node `id`, its cache brought up to date (and
+    /// computed anew when its best vector was pruned).
+    fn best_vector(&mut self, id: usize) -> usize {
+        let node = self.tree.node_mut(id);
+        self.alphas.refresh(&node.belief, &mut node.lower);
+        match self.alphas.index_of(node.lower.best) {
+            Some(i) => i,
+            None => {
+                node.lower = self.alphas.cache(&node.belief);
+                self.alphas
+                    .index_of(node.lower.best)
+                    .expect("a fresh cache names a vector of the set")
+            }
+        }
+    }
+
+    /// Backs the lower bound up at the expanded node `id`.
+    fn lower_backup(&mut self, id: usize) {
         let ns = self.model.num_states();
         let no = self.model.num_observations();
         let mut best: Option<AlphaVector> = None;
-        let mut best_value = self.alphas.value(b);
-        for (a, succ) in successors.iter().enumerate() {
+        self.best_vector(id);
+        let mut best_value = self.tree.node(id).lower.value;
+        for a in 0..self.model.num_actions() {
             let mut choice = vec![usize::MAX; no];
             let mut fallback = (0usize, f64::NEG_INFINITY);
-            for (o, p, next) in succ {
-                let (i, _) = self.alphas.best(next);
-                choice[*o] = i;
-                if *p > fallback.1 {
-                    fallback = (i, *p);
+            for k in 0..self.tree.branches(id)[a].outcomes.len() {
+                let outcome = self.tree.outcome(id, a, k);
+                let i = self.best_vector(outcome.node);
+                choice[outcome.observation] = i;
+                if outcome.probability > fallback.1 {
+                    fallback = (i, outcome.probability);
                 }
             }
             for c in &mut choice {
@@ -224,7 +354,7 @@ impl<M: DiscreteModel + ?Sized> Solver<'_, M> {
                     self.model.reward(s, a) + self.gamma * future
                 })
                 .collect();
-            let v = b.dot(&values);
+            let v = self.tree.node(id).belief.dot(&values);
             if v > best_value + 1e-12 {
                 best_value = v;
                 best = Some(AlphaVector { action: a, values });
@@ -232,6 +362,8 @@ impl<M: DiscreteModel + ?Sized> Solver<'_, M> {
         }
         if let Some(alpha) = best {
             self.alphas.push(alpha);
+            let node = self.tree.node_mut(id);
+            self.alphas.refresh(&node.belief, &mut node.lower);
         }
     }
 }
