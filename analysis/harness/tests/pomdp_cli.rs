@@ -99,6 +99,40 @@ fn solve_prints_tigers_value_and_writes_its_policy_graph() {
 }
 
 #[test]
+fn solve_reports_its_progress_every_so_many_trials() {
+    let file = scratch_file("tiger3.pomdp", TIGER);
+    let out = harness(&["pomdp", "solve", file.to_str().unwrap(), "--progress", "10"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    let trials = last_line_fields(
+        text.lines()
+            .find(|l| l.starts_with("trials="))
+            .expect("a summary line"),
+    );
+    let lines: Vec<Vec<(String, String)>> = text
+        .lines()
+        .filter_map(|l| l.strip_prefix("progress "))
+        .map(last_line_fields)
+        .collect();
+    assert_eq!(
+        lines.len(),
+        number(&trials, "trials") as usize / 10,
+        "{text}"
+    );
+    let mut previous = (f64::NEG_INFINITY, f64::INFINITY);
+    for (k, fields) in lines.iter().enumerate() {
+        assert_eq!(number(fields, "trials") as usize, 10 * (k + 1), "{text}");
+        let (lower, upper) = (number(fields, "lower"), number(fields, "upper"));
+        assert!(lower <= upper, "{text}");
+        assert!(lower >= previous.0 && upper <= previous.1, "{text}");
+        previous = (lower, upper);
+    }
+    let out = harness(&["pomdp", "solve", file.to_str().unwrap(), "--progress", "0"]);
+    assert!(!out.status.success());
+    assert!(stderr(&out).contains("--progress"), "{}", stderr(&out));
+}
+
+#[test]
 fn solve_names_the_line_of_a_malformed_file() {
     let file = scratch_file("broken.pomdp", &TIGER.replace("0.85 0.15", "0.85 zero"));
     let out = harness(&["pomdp", "solve", file.to_str().unwrap()]);

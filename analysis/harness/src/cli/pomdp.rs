@@ -12,7 +12,7 @@ use planning::solvers::pomdp::despot::{DespotConfig, SearchBudget};
 use planning::solvers::pomdp::model::DiscreteModel;
 use planning::solvers::pomdp::parse::parse_pomdp;
 use planning::solvers::pomdp::particles::FilterConfig;
-use planning::solvers::pomdp::point_based::{SolverConfig, solve};
+use planning::solvers::pomdp::point_based::{Progress, SolverConfig, solve_observed};
 use planning::solvers::pomdp::policy_graph::{GraphConfig, PolicyGraph};
 use planning::solvers::pomdp::simulate::summarize;
 
@@ -39,6 +39,9 @@ pub struct SolveArgs {
     /// Write the policy graph in DOT to this file.
     #[arg(long)]
     pub policy_graph: Option<PathBuf>,
+    /// Print the bounds, the sizes and the process's CPU time every this many trials.
+    #[arg(long)]
+    pub progress: Option<usize>,
 }
 
 /// A built-in benchmark problem.
@@ -118,6 +121,9 @@ fn run_solve(args: &SolveArgs) -> anyhow::Result<ExitCode> {
     if args.max_trials == 0 {
         bail!("--max-trials must be at least 1");
     }
+    if args.progress == Some(0) {
+        bail!("--progress must be at least 1");
+    }
     let path = &args.file;
     let text =
         std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
@@ -142,13 +148,31 @@ fn run_solve(args: &SolveArgs) -> anyhow::Result<ExitCode> {
         max_trials: args.max_trials,
         ..SolverConfig::default()
     };
-    let solution = solve(&model, &config).with_context(|| format!("solving {}", path.display()))?;
+    let every = args.progress.unwrap_or(usize::MAX);
+    let report = |p: &Progress| {
+        if p.trials % every == 0 {
+            println!(
+                "progress trials={} lower={} upper={} alpha_vectors={} upper_points={} \
+                 beliefs={} cpu_s={:.3}",
+                p.trials,
+                p.lower,
+                p.upper,
+                p.alpha_vectors,
+                p.upper_points,
+                p.beliefs,
+                process_cpu_seconds()
+            );
+        }
+    };
+    let solution = solve_observed(&model, &config, report)
+        .with_context(|| format!("solving {}", path.display()))?;
     println!(
-        "trials={} alpha_vectors={} upper_points={} elapsed_s={:.3}",
+        "trials={} alpha_vectors={} upper_points={} elapsed_s={:.3} cpu_s={:.3}",
         solution.trials,
         solution.alphas.len(),
         solution.upper_points,
         solution.elapsed.as_secs_f64(),
+        process_cpu_seconds(),
     );
     if let Some(out) = &args.policy_graph {
         let graph = PolicyGraph::extract(&model, &solution.alphas, &GraphConfig::default());
@@ -165,6 +189,12 @@ fn run_solve(args: &SolveArgs) -> anyhow::Result<ExitCode> {
         solution.lower, solution.lower, solution.upper
     );
     Ok(ExitCode::SUCCESS)
+}
+
+/// The CPU time this process has used, in seconds (0 where the system does not tell it).
+fn process_cpu_seconds() -> f64 {
+    nix::time::clock_gettime(nix::time::ClockId::CLOCK_PROCESS_CPUTIME_ID)
+        .map_or(0.0, |t| std::time::Duration::from(t).as_secs_f64())
 }
 
 /// The longest search time per step `pomdp bench` accepts.
