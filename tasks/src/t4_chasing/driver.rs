@@ -123,12 +123,14 @@ pub fn drive(seed: u64, chooser: Chooser) -> Result<Drive, SetupError> {
         }
         let truth = sim.target_position().and_then(|t| cells.cell_of(&t));
         if let (Some(reading), Some(target)) = (observation.reading, truth) {
-            reading_log_likelihood.0 += model.reading_likelihood(observation.robot, target, &reading).ln();
+            reading_log_likelihood.0 += model
+                .reading_likelihood(observation.robot, target, &reading)
+                .ln();
             reading_log_likelihood.1 += 1;
         }
-        let stale = current
-            .as_ref()
-            .is_none_or(|(from, reading, _)| observation.robot != *from || observation.reading != *reading);
+        let stale = current.as_ref().is_none_or(|(from, reading, _)| {
+            observation.robot != *from || observation.reading != *reading
+        });
         if stale {
             if belief.update(&model, &observation, sim.time()).is_err() {
                 break;
