@@ -153,7 +153,7 @@ fn run_solve(args: &SolveArgs) -> anyhow::Result<ExitCode> {
     // with its error once the solver returns.
     let mut unwritten = None;
     let report = |p: &Progress| {
-        if unwritten.is_none() && p.trials % every == 0 {
+        if unwritten.is_none() && p.trials.is_multiple_of(every) {
             unwritten = outln!(
                 "progress trials={} lower={} upper={} alpha_vectors={} upper_points={} \
                  beliefs={} cpu_s={:.3}",
