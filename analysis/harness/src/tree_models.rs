@@ -24,7 +24,9 @@ const SEED: u64 = 0;
 
 /// Every problem in the tree files of `config`'s implementations, one message each
 /// (`file:line:column: what`); empty when all of them build with their runs' node models.
-/// Fails when an implementation with tree files cannot be built.
+/// Implementations of a task or approach this binary does not run are not checked (they
+/// have no run to take node models from). Fails when an implementation with tree files
+/// cannot be built.
 pub fn problems(config: &Config) -> anyhow::Result<Vec<String>> {
     let mut problems = Vec::new();
     for task_config in &config.tasks {
@@ -32,9 +34,14 @@ pub fn problems(config: &Config) -> anyhow::Result<Vec<String>> {
             if implementation.trees.is_empty() {
                 continue;
             }
-            let approach = implementation.approach.get_ref();
-            let task: Task = task_config.id.parse()?;
-            let approach: Approach = approach.parse()?;
+            // Only the tasks and approaches this binary runs have node models; another
+            // workspace's implementations (the analyzer's fixtures) have none to check.
+            let (Ok(task), Ok(approach)) = (
+                task_config.id.parse::<Task>(),
+                implementation.approach.get_ref().parse::<Approach>(),
+            ) else {
+                continue;
+            };
             let factory = stub_factory(&models_of(task, approach)?);
             for file in &implementation.trees {
                 let path = config.root.join(file);

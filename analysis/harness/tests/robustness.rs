@@ -422,8 +422,8 @@ fn tree_files_that_do_not_build_with_their_runs_node_models_fail_reuse_and_check
         ),
         (
             "t3_exploration",
-            r#"<DriveTo area="explore_a"/>"#,
-            r#"<DriveTo area="explore_a" speed="2"/>"#,
+            r#"<DriveTo area="explore_a" node="{node}"/>"#,
+            r#"<DriveTo area="explore_a" node="{node}" speed="2"/>"#,
             "11:15: node type `DriveTo` has no port `speed`",
         ),
         (
