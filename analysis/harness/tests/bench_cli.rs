@@ -32,8 +32,11 @@ fn prints_each_tasks_rate_and_the_total() {
         assert_eq!(field(line, "episodes"), "3", "three approaches: {line}");
         let rate: f64 = field(line, "episodes_per_cpu_second").parse().unwrap();
         let cpu: f64 = field(line, "cpu_seconds").parse().unwrap();
+        // `cpu_seconds` is printed to 0.01 s, so the product is off by up to half of
+        // that times the rate (a fast task's 0.1 s shows as 2.9 episodes).
+        let printed = 0.005 * rate + 0.01;
         assert!(
-            rate > 0.0 && cpu > 0.0 && (rate * cpu - 3.0).abs() < 0.1,
+            rate > 0.0 && cpu > 0.0 && (rate * cpu - 3.0).abs() <= printed,
             "{line}"
         );
     }
