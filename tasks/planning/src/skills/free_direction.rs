@@ -16,7 +16,12 @@ pub struct Corridor {
 impl Corridor {
     /// Whether no return of `scan` lies in the corridor from the robot along `direction`.
     pub fn is_free(&self, scan: &LaserScan, direction: f64) -> bool {
-        scan.beams().all(|b| {
+        // A return inside the corridor is nearer than the corridor's far corners, so the
+        // farther returns are passed over before any trigonometry. The 1% margin is far
+        // above the rounding of `along` and `across`, so no return is passed over that the
+        // test below would find inside.
+        let reach = 1.01 * self.length.hypot(self.half_width);
+        scan.beams().filter(|b| b.range < reach).all(|b| {
             let off = wrap_angle(b.bearing - direction);
             let along = b.range * off.cos();
             let across = b.range * off.sin();
@@ -53,6 +58,25 @@ mod tests {
             range_min: 0.05,
             range_max: 6.0,
             ranges: (0..n).map(|i| range_at(-PI + inc * i as f64)).collect(),
+        }
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn far_returns_passed_over_change_no_answer(
+            ranges in proptest::collection::vec(0.0..4.0f64, 36),
+            length in 0.1..2.5f64,
+            half_width in 0.01..0.6f64,
+            direction in -PI..PI,
+        ) {
+            let s = scan(|b| ranges[((b + PI) / (2.0 * PI) * 36.0) as usize % 36]);
+            let corridor = Corridor { length, half_width };
+            let every_return = s.beams().all(|b| {
+                let off = wrap_angle(b.bearing - direction);
+                let (along, across) = (b.range * off.cos(), b.range * off.sin());
+                !(along > 0.0 && along < length && across.abs() < half_width)
+            });
+            proptest::prop_assert_eq!(corridor.is_free(&s, direction), every_return);
         }
     }
 

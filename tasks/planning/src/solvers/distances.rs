@@ -37,57 +37,77 @@ impl DistanceField {
 /// cell, of the path's move costs summed from the source in floating point (rounding is
 /// monotone), so it does not depend on the order in which a bucket's cells are settled.
 pub fn distance_field(grid: &OccupancyGrid, source: Cell) -> DistanceField {
-    /// Buckets in use at once: a move reaches at most `2 * sqrt(2) + 1` buckets ahead.
-    const RING: usize = 8;
-    let mut distances = vec![f64::INFINITY; grid.len()];
-    if grid.is_free(source) {
-        let width = grid.resolution() / 2.0;
-        let mut buckets: [Vec<usize>; RING] = Default::default();
-        let mut settled = vec![false; grid.len()];
-        let s = grid.index(source);
-        distances[s] = 0.0;
-        buckets[0].push(s);
-        let mut waiting = 1;
-        let mut k = 0;
-        while waiting > 0 {
-            let mut bucket = std::mem::take(&mut buckets[k % RING]);
-            waiting -= bucket.len();
-            for &index in &bucket {
-                if std::mem::replace(&mut settled[index], true) {
-                    continue;
-                }
-                let key = distances[index];
-                for (next, step) in grid.neighbours(grid.cell_at(index)) {
-                    let j = grid.index(next);
-                    let candidate = key + step;
-                    if candidate < distances[j] {
-                        distances[j] = candidate;
-                        let b = (candidate / width) as usize;
-                        debug_assert!(b > k && b < k + RING, "a move of {step} m");
-                        buckets[b % RING].push(j);
-                        waiting += 1;
-                    }
-                }
-            }
-            bucket.clear();
-            buckets[k % RING] = bucket;
-            k += 1;
-        }
-    }
     DistanceField {
         width: grid.width(),
-        distances,
+        distances: dijkstra(grid, source, None),
     }
 }
 
+/// The distances of [`distance_field`] from `source`; with `targets`, the search stops once
+/// every target inside the grid is settled, and only the targets' distances are final.
+fn dijkstra(grid: &OccupancyGrid, source: Cell, targets: Option<&[Cell]>) -> Vec<f64> {
+    /// Buckets in use at once: a move reaches at most `2 * sqrt(2) + 1` buckets ahead.
+    const RING: usize = 8;
+    let mut distances = vec![f64::INFINITY; grid.len()];
+    if !grid.is_free(source) {
+        return distances;
+    }
+    let mut wanted = vec![false; if targets.is_some() { grid.len() } else { 0 }];
+    let mut unsettled = usize::MAX;
+    if let Some(targets) = targets {
+        for &t in targets.iter().filter(|&&t| grid.contains(t)) {
+            wanted[grid.index(t)] = true;
+        }
+        unsettled = wanted.iter().filter(|&&w| w).count();
+    }
+    let width = grid.resolution() / 2.0;
+    let mut buckets: [Vec<usize>; RING] = Default::default();
+    let mut settled = vec![false; grid.len()];
+    let s = grid.index(source);
+    distances[s] = 0.0;
+    buckets[0].push(s);
+    let mut waiting = 1;
+    let mut k = 0;
+    while waiting > 0 && unsettled > 0 {
+        let mut bucket = std::mem::take(&mut buckets[k % RING]);
+        waiting -= bucket.len();
+        for &index in &bucket {
+            if std::mem::replace(&mut settled[index], true) {
+                continue;
+            }
+            if wanted.get(index) == Some(&true) {
+                unsettled -= 1;
+            }
+            let key = distances[index];
+            grid.for_each_neighbour_index(index, |j, step| {
+                let candidate = key + step;
+                if candidate < distances[j] {
+                    distances[j] = candidate;
+                    let b = (candidate / width) as usize;
+                    debug_assert!(b > k && b < k + RING, "a move of {step} m");
+                    buckets[b % RING].push(j);
+                    waiting += 1;
+                }
+            });
+        }
+        bucket.clear();
+        buckets[k % RING] = bucket;
+        k += 1;
+    }
+    distances
+}
+
 /// The matrix of shortest path lengths between all pairs of `cells` (entry `(i, j)` from
-/// `cells[i]` to `cells[j]`), computed with one Dijkstra per source; infinite entries mark
-/// unreachable pairs.
+/// `cells[i]` to `cells[j]`), computed with one Dijkstra per source that stops once every
+/// cell of `cells` is settled; infinite entries mark unreachable pairs.
 pub fn distance_matrix(grid: &OccupancyGrid, cells: &[Cell]) -> DMatrix<f64> {
     let n = cells.len();
     let mut m = DMatrix::from_element(n, n, f64::INFINITY);
     for (i, &source) in cells.iter().enumerate() {
-        let field = distance_field(grid, source);
+        let field = DistanceField {
+            width: grid.width(),
+            distances: dijkstra(grid, source, Some(cells)),
+        };
         for (j, &target) in cells.iter().enumerate() {
             m[(i, j)] = field.distance(target);
         }
@@ -243,6 +263,27 @@ mod tests {
             for (i, w) in want.iter().enumerate() {
                 let got = field.distance(g.cell_at(i));
                 proptest::prop_assert_eq!(got.to_bits(), w.to_bits(), "cell {}", i);
+            }
+        }
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn the_matrix_stops_early_with_the_fields_distances(
+            blocked in proptest::collection::vec((0usize..30, 0usize..20), 0..200),
+            cells in proptest::collection::vec((0usize..30, 0usize..20), 1..6),
+        ) {
+            let mut g = OccupancyGrid::free(Point2::origin(), Point2::new(3.0, 2.0), 0.1).unwrap();
+            for &(x, y) in &blocked {
+                g.set_blocked(Cell::new(x, y), true);
+            }
+            let cells: Vec<Cell> = cells.iter().map(|&(x, y)| Cell::new(x, y)).collect();
+            let m = distance_matrix(&g, &cells);
+            for (i, &from) in cells.iter().enumerate() {
+                let field = distance_field(&g, from);
+                for (j, &to) in cells.iter().enumerate() {
+                    proptest::prop_assert_eq!(m[(i, j)].to_bits(), field.distance(to).to_bits());
+                }
             }
         }
     }

@@ -263,6 +263,43 @@ impl OccupancyGrid {
         })
     }
 
+    /// Calls `visit` with each free 8-connected neighbour of the cell with linear index
+    /// `index` (a cell of the grid), as a linear index with the move cost in metres: the
+    /// moves of [`OccupancyGrid::neighbours`], in the same order, for searches over
+    /// per-cell tables. Each of the eight cells around is looked up once.
+    #[inline]
+    pub fn for_each_neighbour_index(&self, index: usize, mut visit: impl FnMut(usize, f64)) {
+        let (x, y) = ((index % self.width) as i64, (index / self.width) as i64);
+        let free = |dx: i64, dy: i64| self.is_free_signed(x + dx, y + dy);
+        let (east, west, north, south) = (free(1, 0), free(-1, 0), free(0, 1), free(0, -1));
+        let w = self.width;
+        let (straight, diagonal) = (STRAIGHT * self.resolution, DIAGONAL * self.resolution);
+        if east {
+            visit(index + 1, straight);
+        }
+        if west {
+            visit(index - 1, straight);
+        }
+        if north {
+            visit(index + w, straight);
+        }
+        if south {
+            visit(index - w, straight);
+        }
+        if east && north && free(1, 1) {
+            visit(index + w + 1, diagonal);
+        }
+        if east && south && free(1, -1) {
+            visit(index - w + 1, diagonal);
+        }
+        if west && north && free(-1, 1) {
+            visit(index + w - 1, diagonal);
+        }
+        if west && south && free(-1, -1) {
+            visit(index - w - 1, diagonal);
+        }
+    }
+
     /// The octile distance between two cells in metres: the exact cost of the shortest
     /// 8-connected move sequence on an empty grid, so an admissible A* heuristic.
     pub fn octile(&self, a: Cell, b: Cell) -> f64 {
@@ -382,6 +419,29 @@ mod tests {
             OccupancyGrid::from_geometry(p(0.0, 0.0), p(1.0, 1.0), 0.1, &[], &[], -1.0),
             Err(GridError::BadInflation(-1.0))
         );
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn neighbour_indices_are_the_neighbours(
+            size in (1usize..12, 1usize..9),
+            blocked in proptest::collection::vec((0usize..12, 0usize..9), 0..60),
+        ) {
+            let max = p(size.0 as f64 * 0.5, size.1 as f64 * 0.5);
+            let mut g = OccupancyGrid::free(p(0.0, 0.0), max, 0.5).unwrap();
+            for &(x, y) in &blocked {
+                g.set_blocked(Cell::new(x, y), true);
+            }
+            for i in 0..g.len() {
+                let mut by_index: Vec<(Cell, u64)> = Vec::new();
+                g.for_each_neighbour_index(i, |j, cost| by_index.push((g.cell_at(j), cost.to_bits())));
+                let by_cell: Vec<(Cell, u64)> = g
+                    .neighbours(g.cell_at(i))
+                    .map(|(c, cost)| (c, cost.to_bits()))
+                    .collect();
+                proptest::prop_assert_eq!(by_index, by_cell, "cell {}", i);
+            }
+        }
     }
 
     #[test]
