@@ -9,7 +9,8 @@
 //! - [`runner`]: one episode of a task with one approach ([`runner::run`]).
 //! - `tN_*/`: one folder per task: `mod.rs` the scenario, `domain.rs` the models the three
 //!   implementations share, then `topic_service.rs`, `classical_bt.rs` (with its tree XML)
-//!   and `structural_bt.rs`.
+//!   and `structural_bt.rs`; a task's variants ([`variant`]) in subfolders
+//!   (`t3_exploration/online/`, `t4_chasing/greedy/`), the same four files each.
 //!
 //! ```no_run
 //! use tasks::runner::{RunOptions, run};
@@ -28,6 +29,7 @@ pub mod t1_navigation;
 pub mod t2_searching;
 pub mod t3_exploration;
 pub mod t4_chasing;
+pub mod variant;
 
 use std::fmt;
 use std::str::FromStr;
@@ -35,6 +37,7 @@ use std::str::FromStr;
 use interface::{EventLog, Launch, NodesImplementation, TreeImplementation, TreeSetup};
 use runner::RunError;
 use scenario::{Scenario, SetupError};
+pub use variant::{TaskId, Variant};
 
 /// The four tasks.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -173,8 +176,12 @@ pub fn reference_metrics(task: Task, seed: u64) -> Result<serde_json::Value, Set
 /// wait for its look period's next frame). Over seeds 0..50 it stays under 1.2 s in t1 and
 /// 2.2 s in t3 (docs/results.md, issue 25), bounded here by 1.5 s and 2.5 s. In t4 the
 /// structure takes one step per move, as the classical tree does, and in t2 there is none.
-pub fn decision_lag(task: Task, approach: Approach) -> f64 {
-    match (task, approach) {
+/// A variant's decisions may lag as its task's: t3-online's structural-bt implementation
+/// starts each operator's stages a tick apart too, and its online paradigm senses and
+/// plans an operator on the tick after its predecessor ended (2.2 s at most over seeds
+/// 0..50, docs/results.md, issue 29, "variants").
+pub fn decision_lag(task: impl Into<TaskId>, approach: Approach) -> f64 {
+    match (task.into().task(), approach) {
         (Task::T1, Approach::StructuralBt) => 1.5,
         (Task::T3, Approach::StructuralBt) => 2.5,
         _ => 1.0 / sim::ModelParams::default().control_rate,
@@ -185,7 +192,7 @@ pub fn decision_lag(task: Task, approach: Approach) -> f64 {
 /// classical-bt implementation on the same seed ([`runner::divergence`] within
 /// [`decision_lag`]), `None` when they are the same decisions.
 pub fn parting(
-    task: Task,
+    task: impl Into<TaskId>,
     approach: Approach,
     classical: &[runner::TimedDecision],
     decisions: &[runner::TimedDecision],
@@ -198,10 +205,14 @@ pub fn parting(
 /// harness builds them to check their tree files against the node models of their
 /// factories).
 pub fn build_bt(
-    task: Task,
+    task: impl Into<TaskId>,
     approach: Approach,
     setup: &TreeSetup,
 ) -> Result<TreeImplementation, String> {
+    let task = match task.into() {
+        TaskId::Task(task) => task,
+        TaskId::Variant(variant) => return variant::build_bt(variant, approach, setup),
+    };
     match (task, approach) {
         (Task::T1, Approach::ClassicalBt) => t1_navigation::classical_bt::build(setup),
         (Task::T1, Approach::StructuralBt) => t1_navigation::structural_bt::build(setup),
@@ -216,7 +227,15 @@ pub fn build_bt(
 }
 
 /// Launches the topic-service implementation of `task` in the launch's executor.
-fn build_ros(task: Task, launch: &Launch, log: EventLog) -> Result<NodesImplementation, String> {
+fn build_ros(
+    task: impl Into<TaskId>,
+    launch: &Launch,
+    log: EventLog,
+) -> Result<NodesImplementation, String> {
+    let task = match task.into() {
+        TaskId::Task(task) => task,
+        TaskId::Variant(variant) => return variant::build_ros(variant, launch, log),
+    };
     match task {
         Task::T1 => t1_navigation::topic_service::launch(launch, log),
         Task::T2 => t2_searching::topic_service::launch(launch, log),

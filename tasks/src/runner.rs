@@ -38,7 +38,7 @@ use crate::interface::{
     TreeImplementation, TreeSetup,
 };
 use crate::scenario::{Scenario, SetupError};
-use crate::{Approach, Task};
+use crate::{Approach, Task, TaskId, Variant};
 
 /// The episode JSON lists the decisions when there are at most this many, else gives their
 /// count and digest.
@@ -101,6 +101,8 @@ pub enum RunError {
 pub struct RunResult {
     /// The task.
     pub task: Task,
+    /// The variant of the task the episode ran, if it ran one.
+    pub variant: Option<Variant>,
     /// The approach.
     pub approach: Approach,
     /// The seed.
@@ -126,9 +128,16 @@ pub struct RunResult {
 }
 
 impl RunResult {
-    /// The result as the one JSON object `harness run` prints.
+    /// What the episode ran: the task, or its variant.
+    pub fn id(&self) -> TaskId {
+        self.variant
+            .map_or(TaskId::Task(self.task), TaskId::Variant)
+    }
+
+    /// The result as the one JSON object `harness run` prints (`variant` only for a
+    /// variant's episode).
     pub fn to_json(&self) -> Value {
-        json!({
+        let mut value = json!({
             "task": self.task.to_string(),
             "approach": self.approach.to_string(),
             "seed": self.seed,
@@ -138,7 +147,11 @@ impl RunResult {
             "collisions": self.collisions,
             "metrics": self.metrics,
             "decisions": decisions_json(&self.decisions),
-        })
+        });
+        if let Some(variant) = self.variant {
+            value["variant"] = json!(variant.name());
+        }
+        value
     }
 }
 
@@ -303,13 +316,15 @@ enum End {
     TimeLimit,
 }
 
-/// Plays one episode.
+/// Plays one episode of a task, or of a variant of one (`task` is either).
 pub fn run(
-    task: Task,
+    task: impl Into<TaskId>,
     approach: Approach,
     seed: u64,
     options: &RunOptions,
 ) -> Result<RunResult, RunError> {
+    let id = task.into();
+    let task = id.task();
     if approach != Approach::TopicService && options.transport != Transport::InProcess {
         return Err(RunError::TransportNotSupported(approach));
     }
@@ -324,57 +339,56 @@ pub fn run(
     let build_error = |reason| RunError::Build { approach, reason };
 
     type Advance = Box<dyn FnMut(&mut Sim) -> Result<(), topic_service::Error>>;
-    let (mut stepper, mut advance, paced): (Stepper, Advance, _) = if approach
-        == Approach::TopicService
-    {
-        let executor = Executor::new(options.transport.clone());
-        let bridge = RosBridge::new(&executor)?;
-        let map_server = MapServer::new(&executor, &knowledge.map)?;
-        let paced = !executor.is_in_process();
-        let launch = Launch {
-            executor,
-            parameters: launch_parameters(&knowledge.params, knowledge.seed),
+    let (mut stepper, mut advance, paced): (Stepper, Advance, _) =
+        if approach == Approach::TopicService {
+            let executor = Executor::new(options.transport.clone());
+            let bridge = RosBridge::new(&executor)?;
+            let map_server = MapServer::new(&executor, &knowledge.map)?;
+            let paced = !executor.is_in_process();
+            let launch = Launch {
+                executor,
+                parameters: launch_parameters(&knowledge.params, knowledge.seed),
+            };
+            let implementation =
+                crate::build_ros(id, &launch, observers.log.clone()).map_err(build_error)?;
+            observers.log.tap(&launch.executor);
+            if paced {
+                // The implementation's nodes have been discovered once one takes the map
+                // (which sensors they read is theirs to choose).
+                map_server.wait_for_subscribers(1, DISCOVERY_TIMEOUT)?;
+            }
+            bridge.publish_all(&sim.borrow())?;
+            let advance = move |sim: &mut Sim| {
+                let _serving = &map_server;
+                bridge.step(sim)
+            };
+            let stepper = Stepper::Nodes {
+                implementation,
+                executor: launch.executor,
+            };
+            (stepper, Box::new(advance), paced.then(Instant::now))
+        } else {
+            let robot: Robot = sim.clone();
+            let clock = ManualClock::new();
+            let setup = TreeSetup::new(
+                knowledge,
+                robot.clone(),
+                observers.log.clone(),
+                clock.clone(),
+            );
+            let mut implementation = crate::build_bt(id, approach, &setup).map_err(build_error)?;
+            observers.log.observe_tree(&mut implementation.tree);
+            let advance = |sim: &mut Sim| {
+                sim.step();
+                Ok(())
+            };
+            let stepper = Stepper::Tree {
+                implementation: Box::new(implementation),
+                clock,
+                robot,
+            };
+            (stepper, Box::new(advance), None)
         };
-        let implementation =
-            crate::build_ros(task, &launch, observers.log.clone()).map_err(build_error)?;
-        observers.log.tap(&launch.executor);
-        if paced {
-            // The implementation's nodes have been discovered once one takes the map
-            // (which sensors they read is theirs to choose).
-            map_server.wait_for_subscribers(1, DISCOVERY_TIMEOUT)?;
-        }
-        bridge.publish_all(&sim.borrow())?;
-        let advance = move |sim: &mut Sim| {
-            let _serving = &map_server;
-            bridge.step(sim)
-        };
-        let stepper = Stepper::Nodes {
-            implementation,
-            executor: launch.executor,
-        };
-        (stepper, Box::new(advance), paced.then(Instant::now))
-    } else {
-        let robot: Robot = sim.clone();
-        let clock = ManualClock::new();
-        let setup = TreeSetup::new(
-            knowledge,
-            robot.clone(),
-            observers.log.clone(),
-            clock.clone(),
-        );
-        let mut implementation = crate::build_bt(task, approach, &setup).map_err(build_error)?;
-        observers.log.observe_tree(&mut implementation.tree);
-        let advance = |sim: &mut Sim| {
-            sim.step();
-            Ok(())
-        };
-        let stepper = Stepper::Tree {
-            implementation: Box::new(implementation),
-            clock,
-            robot,
-        };
-        (stepper, Box::new(advance), None)
-    };
     let end = play(
         &mut *scenario,
         &sim,
@@ -407,6 +421,7 @@ pub fn run(
     };
     Ok(RunResult {
         task,
+        variant: id.variant(),
         approach,
         seed,
         success: reason.is_none(),
@@ -421,11 +436,16 @@ pub fn run(
     })
 }
 
-/// The tree of the behavior-tree implementation of `task` with `approach`, built as for the
-/// episode of `seed` and not yet ticked (to draw it, for example with
-/// `classical_bt::xml::to_xml` of its document).
-pub fn built_tree(task: Task, approach: Approach, seed: u64) -> Result<Tree, RunError> {
-    let scenario = crate::scenario(task, seed)?;
+/// The tree of the behavior-tree implementation of `task` (or of a variant) with
+/// `approach`, built as for the episode of `seed` and not yet ticked (to draw it, for
+/// example with `classical_bt::xml::to_xml` of its document).
+pub fn built_tree(
+    task: impl Into<TaskId>,
+    approach: Approach,
+    seed: u64,
+) -> Result<Tree, RunError> {
+    let id = task.into();
+    let scenario = crate::scenario(id.task(), seed)?;
     let sim = Sim::new(scenario.world().clone(), scenario.config())?;
     let robot: Robot = Rc::new(RefCell::new(sim));
     let setup = TreeSetup::new(
@@ -434,7 +454,7 @@ pub fn built_tree(task: Task, approach: Approach, seed: u64) -> Result<Tree, Run
         EventLog::default(),
         ManualClock::new(),
     );
-    let implementation = crate::build_bt(task, approach, &setup);
+    let implementation = crate::build_bt(id, approach, &setup);
     implementation
         .map(|implementation| implementation.tree)
         .map_err(|reason| RunError::Build { approach, reason })

@@ -17,14 +17,15 @@ use analysis::reuse::Config;
 use classical_bt::{BuildWatch, Factory, ManualClock, NodeModel};
 use sim::Sim;
 use tasks::interface::{EventLog, Robot, TreeSetup};
-use tasks::{Approach, Task};
+use tasks::{Approach, TaskId};
 
 /// The seed the implementations are built for: their factories do not depend on it.
 const SEED: u64 = 0;
 
 /// Every problem in the tree files of `config`'s implementations, one message each
 /// (`file:line:column: what`); empty when all of them build with their runs' node models.
-/// Implementations of a task or approach this binary does not run are not checked (they
+/// A variant's `[[task]]` (`t3-online`) is checked like a task's. Implementations of a
+/// task or approach this binary does not run are not checked (they
 /// have no run to take node models from). Fails when an implementation with tree files
 /// cannot be built.
 pub fn problems(config: &Config) -> anyhow::Result<Vec<String>> {
@@ -37,7 +38,7 @@ pub fn problems(config: &Config) -> anyhow::Result<Vec<String>> {
             // Only the tasks and approaches this binary runs have node models; another
             // workspace's implementations (the analyzer's fixtures) have none to check.
             let (Ok(task), Ok(approach)) = (
-                task_config.id.parse::<Task>(),
+                task_config.id.parse::<TaskId>(),
                 implementation.approach.get_ref().parse::<Approach>(),
             ) else {
                 continue;
@@ -77,9 +78,9 @@ pub fn fail_on(problems: &[String]) -> ExitCode {
 
 /// The node models of the factory that built the tree of `task` under `approach` (the
 /// last tree, if it built several), built as the runner builds it.
-fn models_of(task: Task, approach: Approach) -> anyhow::Result<Vec<NodeModel>> {
+fn models_of(task: TaskId, approach: Approach) -> anyhow::Result<Vec<NodeModel>> {
     let what = || format!("building {task} under {approach} for its node models");
-    let mut scenario = tasks::scenario(task, SEED).with_context(what)?;
+    let mut scenario = tasks::scenario(task.task(), SEED).with_context(what)?;
     let sim = Sim::new(scenario.world().clone(), scenario.config()).with_context(what)?;
     scenario.observe(&sim);
     let robot: Robot = Rc::new(RefCell::new(sim));

@@ -292,6 +292,11 @@ pub struct Task {
     /// Human-readable name.
     #[serde(default)]
     pub name: String,
+    /// The id of the task this one is a variant of (the same scenario solved by another
+    /// planner or paradigm, its implementations derived from that task's), with its place
+    /// in the file; `None` for a task of its own.
+    #[serde(default)]
+    pub variant_of: Option<Spanned<String>>,
     /// The domain file shared by the task's implementations (D).
     pub domain: PathBuf,
     /// Task code shared with other tasks that the task's implementations reach (for
@@ -400,6 +405,21 @@ impl Config {
             }
         }
         for task in &self.tasks {
+            if let Some(of) = &task.variant_of
+                && !self
+                    .tasks
+                    .iter()
+                    .any(|t| t.id == *of.get_ref() && t.id != task.id)
+            {
+                return Err(bad(
+                    of,
+                    format!(
+                        "task `{}` is a variant of `{}`, which is no other [[task]]'s id",
+                        task.id,
+                        of.get_ref()
+                    ),
+                ));
+            }
             for implementation in &task.implementations {
                 if self.approach(implementation.approach.get_ref()).is_none() {
                     return Err(bad(
@@ -460,5 +480,38 @@ mod tests {
             Config::parse("[crates]\nc = \"c/lib.rs\"\n", Path::new("a/b/reuse.toml")).unwrap();
         assert_eq!(ok.resolve(&ok.crates["c"]), Path::new("a/b/c/lib.rs"));
         assert!(ok.analysis.implicit_methods.iter().any(|m| m == "drop"));
+    }
+
+    #[test]
+    fn a_variant_names_another_task() {
+        let task = |id: &str, of: &str| format!("[[task]]\nid = \"{id}\"\n{of}domain = \"d.rs\"\n");
+        let ok = format!(
+            "[crates]\n{}{}",
+            task("t", ""),
+            task("t-v", "variant_of = \"t\"\n")
+        );
+        let config = Config::parse(&ok, Path::new("reuse.toml")).unwrap();
+        let of = config.tasks[1]
+            .variant_of
+            .as_ref()
+            .map(|v| v.get_ref().as_str());
+        assert_eq!(
+            (config.tasks[0].variant_of.is_none(), of),
+            (true, Some("t"))
+        );
+        for of in ["t9", "t-v"] {
+            let bad = format!(
+                "[crates]\n{}{}",
+                task("t", ""),
+                task("t-v", &format!("variant_of = \"{of}\"\n"))
+            );
+            let err = Config::parse(&bad, Path::new("reuse.toml")).unwrap_err();
+            assert!(
+                err.to_string().starts_with(&format!(
+                    "reuse.toml:7:14: task `t-v` is a variant of `{of}`, which is no other"
+                )),
+                "{err}"
+            );
+        }
     }
 }

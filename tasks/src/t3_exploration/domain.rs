@@ -391,7 +391,8 @@ impl ExplorationModel {
     }
 }
 
-fn area_index(area: &str) -> usize {
+/// The index of `area` in [`AREAS`] (operators name only the model's areas).
+pub(crate) fn area_index(area: &str) -> usize {
     AREAS
         .iter()
         .position(|a| *a == area)
@@ -498,18 +499,7 @@ impl ContingentPlan {
 
     /// The stages that execute the operator of `node`.
     pub fn stages(&self, node: usize) -> Vec<Stage> {
-        match self.operator(node) {
-            Operator::GoTo(area) => vec![Stage::Drive(area.clone())],
-            Operator::Look => self
-                .location(node)
-                .map(|a| vec![Stage::Look(a.to_owned())])
-                .unwrap_or_default(),
-            Operator::Declare(area) => vec![
-                Stage::Drive(area.clone()),
-                Stage::Place(area.clone()),
-                Stage::Approach(area.clone()),
-            ],
-        }
+        Stage::of(self.operator(node), self.location(node))
     }
 
     /// The plan's figures for a run's metrics.
@@ -555,6 +545,23 @@ pub enum Stage {
 }
 
 impl Stage {
+    /// The stages that execute `operator` with the robot at the vantage point of
+    /// `location` (`None`: the start); none for a look from the start, where no area is in
+    /// view.
+    pub fn of(operator: &Operator, location: Option<&str>) -> Vec<Stage> {
+        match operator {
+            Operator::GoTo(area) => vec![Stage::Drive(area.clone())],
+            Operator::Look => location
+                .map(|a| vec![Stage::Look(a.to_owned())])
+                .unwrap_or_default(),
+            Operator::Declare(area) => vec![
+                Stage::Drive(area.clone()),
+                Stage::Place(area.clone()),
+                Stage::Approach(area.clone()),
+            ],
+        }
+    }
+
     /// The frames of a look or place stage, `None` for a drive.
     pub fn frames(&self) -> Option<usize> {
         match self {

@@ -19,6 +19,7 @@
 
 pub mod classical_bt;
 pub mod domain;
+pub mod online;
 pub mod structural_bt;
 pub mod topic_service;
 

@@ -21,6 +21,7 @@
 pub mod classical_bt;
 pub mod domain;
 pub mod driver;
+pub mod greedy;
 pub mod structural_bt;
 pub mod topic_service;
 

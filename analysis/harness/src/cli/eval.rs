@@ -1,4 +1,4 @@
-//! `harness eval`: a sweep of seeds over tasks and approaches, run in parallel (each
+//! `harness eval`: a sweep of seeds over tasks (and their variants) and approaches, run in parallel (each
 //! episode is deterministic, so the number of jobs changes no result), with a progress bar
 //! on standard error; then one table row per task and approach: episodes, successes, the
 //! success rate with its Wilson 95% interval, the mean simulated time over all episodes,
@@ -17,7 +17,7 @@ use std::str::FromStr;
 
 use anyhow::bail;
 use clap::{Args, Subcommand};
-use tasks::{Approach, Task};
+use tasks::{Approach, Task, TaskId};
 
 use crate::output_file;
 use crate::report::episodes::{self, Episode, Plan, Shard};
@@ -64,9 +64,12 @@ pub struct EvalArgs {
     /// Merge the records of shards instead of running a sweep.
     #[command(subcommand)]
     pub merge: Option<EvalCommand>,
-    /// Only this task (default: every implemented task).
+    /// Only this task (default: every implemented task and variant).
     #[arg(long)]
     pub task: Option<Task>,
+    /// Only this variant of the task: `online` (t3) or `greedy` (t4).
+    #[arg(long, requires = "task")]
+    pub variant: Option<String>,
     /// Only this approach (default: all three).
     #[arg(long)]
     pub approach: Option<Approach>,
@@ -128,7 +131,10 @@ pub fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
     if let Some(path) = &args.records {
         output_file::check_path("--records", path)?;
     }
-    let tasks: Vec<Task> = args.task.map_or(Task::ALL.to_vec(), |task| vec![task]);
+    let tasks: Vec<TaskId> = match args.task {
+        None => TaskId::all(),
+        Some(task) => vec![TaskId::of(task, args.variant.as_deref())?],
+    };
     let approaches: Vec<Approach> = args.approach.map_or(Approach::ALL.to_vec(), |a| vec![a]);
     let plan = Plan::new(&tasks, &approaches, seeds.0);
     let shard = args.shard.unwrap_or(Shard::ALL);

@@ -1,4 +1,5 @@
-//! `harness run`: one episode of a task with one approach; prints a summary line, then the
+//! `harness run`: one episode of a task (or of a variant of one, `--variant`) with one
+//! approach; prints a summary line, then the
 //! result as one JSON object on the last line (a failed episode is a result, not an error:
 //! the exit code is non-zero only when the episode could not be run). `--record` writes the MCAP recording and
 //! `--plot` the episode's plot, and for task 3 `--policy-graph` its contingent plan in DOT;
@@ -10,7 +11,7 @@ use std::process::ExitCode;
 use anyhow::{Context, bail};
 use clap::Args;
 use tasks::runner::{RunOptions, run as run_episode};
-use tasks::{Approach, Task};
+use tasks::{Approach, Task, TaskId};
 use topic_service::{DdsOptions, Transport};
 
 use super::ros::TransportArg;
@@ -22,6 +23,9 @@ pub struct RunArgs {
     /// The task: t1, t2, t3 or t4.
     #[arg(long)]
     pub task: Task,
+    /// A variant of the task: `online` (t3) or `greedy` (t4).
+    #[arg(long)]
+    pub variant: Option<String>,
     /// The approach: topic-service, classical-bt or structural-bt.
     #[arg(long)]
     pub approach: Approach,
@@ -59,11 +63,9 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     {
         bail!("the plot {} must end in .png or .svg", plot.display());
     }
-    if args.policy_graph.is_some() && args.task != Task::T3 {
-        bail!(
-            "--policy-graph is for task t3 (the offline plan), not {}",
-            args.task
-        );
+    let id = TaskId::of(args.task, args.variant.as_deref())?;
+    if args.policy_graph.is_some() && id != TaskId::Task(Task::T3) {
+        bail!("--policy-graph is for task t3 (the offline plan), not {id}");
     }
     crate::sources::check_build_root()?;
     distinct(&[
@@ -84,10 +86,12 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         trace: plot.is_some(),
         ..RunOptions::default()
     };
-    let result = run_episode(args.task, args.approach, args.seed, &options).with_context(|| {
+    let result = run_episode(id, args.approach, args.seed, &options).with_context(|| {
         format!(
-            "run --task {} --approach {} --seed {}",
-            args.task, args.approach, args.seed
+            "run {} --approach {} --seed {}",
+            crate::report::episodes::task_args(id),
+            args.approach,
+            args.seed
         )
     })?;
     if let (Some(output), Some(bytes)) = (record, &result.recording) {
@@ -96,7 +100,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     if let (Some(output), Some(trace)) = (plot, &result.trace) {
         let title = format!(
             "{} {} seed {}: {}",
-            result.task,
+            result.id(),
             result.approach,
             result.seed,
             if result.success { "success" } else { "failure" }
@@ -114,7 +118,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     }
     outln!(
         "{} {} seed {}: {} after {:.1} s simulated, {} collision(s)",
-        result.task,
+        result.id(),
         result.approach,
         result.seed,
         match &result.reason {

@@ -1,4 +1,4 @@
-//! Decision agreement: per task, on how many of the sweep's seeds the three implementations
+//! Decision agreement: per task (and variant), on how many of the sweep's seeds the three implementations
 //! take the same decisions, and where they first part on the others. Success rates cannot
 //! say whether the three do the same job (they are at their ceiling); the decision traces
 //! can.
@@ -14,7 +14,7 @@
 //! two approaches' parting times.
 
 use serde::Serialize;
-use tasks::{Approach, Task};
+use tasks::{Approach, TaskId};
 
 use super::episodes::{Episode, Plan};
 
@@ -54,11 +54,11 @@ pub fn rows(plan: &Plan, records: &[Episode]) -> Vec<AgreementRow> {
         let approach = approach.to_string();
         records
             .iter()
-            .find(|r| r.task == task && r.approach == approach && r.seed == seed)
+            .find(|r| r.id() == task && r.approach == approach && r.seed == seed)
     };
     let mut out = Vec::new();
     for name in &plan.tasks {
-        let Ok(task) = name.parse::<Task>() else {
+        let Ok(task) = name.parse::<TaskId>() else {
             continue;
         };
         let (mut seeds, mut parted) = (0, Vec::new());
@@ -108,7 +108,7 @@ pub fn rows(plan: &Plan, records: &[Episode]) -> Vec<AgreementRow> {
 /// The lags beyond one control period the plan's tasks allow an approach
 /// ([`tasks::decision_lag`], which says why), as `approach lag s in task`.
 pub fn named_lags(plan: &Plan) -> Vec<String> {
-    let tasks = plan.tasks.iter().filter_map(|t| t.parse::<Task>().ok());
+    let tasks = plan.tasks.iter().filter_map(|t| t.parse::<TaskId>().ok());
     tasks
         .flat_map(|task| Approach::ALL.map(|approach| (task, approach)))
         .filter(|&(task, approach)| {
@@ -131,6 +131,7 @@ mod tests {
     fn episode(approach: Approach, seed: u64, times: &[f64]) -> Episode {
         Episode {
             task: "t2".to_owned(),
+            variant: None,
             approach: approach.to_string(),
             seed,
             success: true,
@@ -153,7 +154,7 @@ mod tests {
 
     #[test]
     fn a_seed_is_identical_only_when_both_others_agree_with_the_reference() {
-        let plan = Plan::new(&[Task::T2], &Approach::ALL, 0..3);
+        let plan = Plan::new(&[tasks::Task::T2], &Approach::ALL, 0..3);
         let mut records = Vec::new();
         for seed in 0..3 {
             records.push(episode(Approach::ClassicalBt, seed, &[0.0, 5.0]));
@@ -176,7 +177,7 @@ mod tests {
 
     #[test]
     fn the_named_lags_are_those_beyond_a_control_period() {
-        let plan = Plan::new(&Task::ALL, &Approach::ALL, 0..1);
+        let plan = Plan::new(&tasks::Task::ALL, &Approach::ALL, 0..1);
         assert_eq!(
             named_lags(&plan),
             ["structural-bt 1.5 s in t1", "structural-bt 2.5 s in t3"]
@@ -185,7 +186,7 @@ mod tests {
 
     #[test]
     fn a_seed_without_all_three_records_is_left_out() {
-        let plan = Plan::new(&[Task::T2], &Approach::ALL, 0..2);
+        let plan = Plan::new(&[tasks::Task::T2], &Approach::ALL, 0..2);
         let records = vec![
             episode(Approach::ClassicalBt, 0, &[1.0]),
             episode(Approach::TopicService, 0, &[1.0]),

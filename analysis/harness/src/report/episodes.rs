@@ -1,4 +1,5 @@
-//! Episodes of a sweep: the plan (every task, approach and seed, in one fixed order), the
+//! Episodes of a sweep: the plan (every task or variant, approach and seed, in one fixed
+//! order), the
 //! per-episode record, the parallel run with its progress bar, and the JSON-lines files
 //! through which shards of a sweep (`eval --shard K/N`) are run apart and merged again.
 //!
@@ -22,13 +23,21 @@ use tasks::runner::{RunOptions, RunResult, TimedDecision, run as run_episode};
 
 use crate::output_file::OutputFile;
 use crate::sources::{Stamp, hex};
-use tasks::{Approach, Task};
+use tasks::{Approach, TaskId};
+
+/// The `harness run` arguments that name `id`: `--task t3`, or `--task t3 --variant online`.
+pub fn task_args(id: TaskId) -> String {
+    match id.variant() {
+        None => format!("--task {}", id.task()),
+        Some(variant) => format!("--task {} --variant {}", id.task(), variant.name()),
+    }
+}
 
 /// One episode to run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub struct EpisodeId {
-    /// The task.
-    pub task: Task,
+    /// The task or variant.
+    pub task: TaskId,
     /// The approach.
     pub approach: Approach,
     /// The seed.
@@ -39,16 +48,19 @@ impl std::fmt::Display for EpisodeId {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "--task {} --approach {} --seed {}",
-            self.task, self.approach, self.seed
+            "{} --approach {} --seed {}",
+            task_args(self.task),
+            self.approach,
+            self.seed
         )
     }
 }
 
-/// What a sweep runs: every approach on every task over a half-open seed range.
+/// What a sweep runs: every approach on every task (or variant) over a half-open seed
+/// range.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Plan {
-    /// Task ids, in order.
+    /// Task ids (`t3`, or a variant's `t3-online`), in order.
     pub tasks: Vec<String>,
     /// Approach ids, in order.
     pub approaches: Vec<String>,
@@ -57,17 +69,21 @@ pub struct Plan {
 }
 
 impl Plan {
-    /// The plan over `tasks`, `approaches` and `seeds`.
-    pub fn new(tasks: &[Task], approaches: &[Approach], seeds: Range<u64>) -> Plan {
+    /// The plan over `tasks` (tasks or variants), `approaches` and `seeds`.
+    pub fn new<T: Copy + Into<TaskId>>(
+        tasks: &[T],
+        approaches: &[Approach],
+        seeds: Range<u64>,
+    ) -> Plan {
         Plan {
-            tasks: tasks.iter().map(Task::to_string).collect(),
+            tasks: tasks.iter().map(|&t| t.into().to_string()).collect(),
             approaches: approaches.iter().map(Approach::to_string).collect(),
             seeds,
         }
     }
 
-    /// The tasks of the plan.
-    pub fn task_list(&self) -> anyhow::Result<Vec<Task>> {
+    /// The tasks and variants of the plan.
+    pub fn task_list(&self) -> anyhow::Result<Vec<TaskId>> {
         self.tasks
             .iter()
             .map(|t| t.parse().map_err(anyhow::Error::from))
@@ -188,8 +204,11 @@ impl Shard {
 /// The record of one episode (the JSON object `harness run` prints).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Episode {
-    /// Task id.
+    /// Task id (the task a variant varies, for a variant's episode).
     pub task: String,
+    /// The variant's name (`online`), for a variant's episode only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub variant: Option<String>,
     /// Approach id.
     pub approach: String,
     /// The seed.
@@ -214,6 +233,7 @@ impl Episode {
     pub fn from_result(r: &RunResult) -> Episode {
         Episode {
             task: r.task.to_string(),
+            variant: r.variant.map(|v| v.name().to_owned()),
             approach: r.approach.to_string(),
             seed: r.seed,
             success: r.success,
@@ -225,22 +245,34 @@ impl Episode {
         }
     }
 
+    /// What it ran, as the plan names it: the task id, or the variant's (`t3-online`).
+    pub fn id(&self) -> String {
+        match &self.variant {
+            None => self.task.clone(),
+            Some(variant) => format!("{}-{variant}", self.task),
+        }
+    }
+
     /// The `harness run` arguments that replay it.
     pub fn run_command(&self) -> String {
+        let variant = match &self.variant {
+            None => String::new(),
+            Some(variant) => format!(" --variant {variant}"),
+        };
         format!(
-            "cargo run --release -- run --task {} --approach {} --seed {}",
+            "cargo run --release -- run --task {}{variant} --approach {} --seed {}",
             self.task, self.approach, self.seed
         )
     }
 
     fn key(&self) -> (String, String, u64) {
-        (self.task.clone(), self.approach.clone(), self.seed)
+        (self.id(), self.approach.clone(), self.seed)
     }
 }
 
 /// Runs `episodes` on `jobs` threads (all CPUs when `None`) with a progress bar on standard
 /// error; the records come back in the order of `episodes`, whatever the job count, each
-/// with the reference figures of its task and seed ([`tasks::reference_metrics`]) added to
+/// with the reference figures of its task (the one a variant varies) and seed ([`tasks::reference_metrics`]) added to
 /// its metrics. The references are worked out beside the episodes, on the same threads, so
 /// that neither waits for the other to finish.
 pub fn run_all(episodes: &[EpisodeId], jobs: Option<usize>) -> anyhow::Result<Vec<Episode>> {
@@ -253,7 +285,10 @@ pub fn run_all(episodes: &[EpisodeId], jobs: Option<usize>) -> anyhow::Result<Ve
         ProgressStyle::with_template("{bar:40} {pos}/{len} episodes, {elapsed} ({eta} left)")
             .context("progress bar template")?,
     );
-    let runs: BTreeSet<(Task, u64)> = episodes.iter().map(|id| (id.task, id.seed)).collect();
+    let runs: BTreeSet<(tasks::Task, u64)> = episodes
+        .iter()
+        .map(|id| (id.task.task(), id.seed))
+        .collect();
     let (records, references) = pool.install(|| {
         rayon::join(
             || {
@@ -482,7 +517,7 @@ mod tests {
 
     #[test]
     fn shards_partition_the_plan() {
-        let plan = Plan::new(&[Task::T1], &Approach::ALL, 0..7);
+        let plan = Plan::new(&[tasks::Task::T1], &Approach::ALL, 0..7);
         let all = plan.episodes().unwrap();
         assert_eq!(all.len(), 21);
         let mut union: Vec<EpisodeId> = (0..4)

@@ -1,11 +1,12 @@
 //! The report (`harness report`, what `cargo run --release` runs with no arguments): runs
-//! the simulation sweep of every task (all three approaches over the seeds,
+//! the simulation sweep of every task and variant (all three approaches over the seeds,
 //! in parallel) and the reuse analysis of `reuse.toml`, then writes `reports/REPORT.md`,
 //! the data files under `reports/data/` ([`data`]), the charts under `reports/figures/`
 //! ([`plots`]) and compares the reuse figures with
 //! `reports/baseline.json` ([`baseline`]).
 //!
-//! The report covers every task of `tasks::Task::ALL`; nothing here names a task except the paper's values ([`paper`]) and the task metrics set against a
+//! The report covers every task of `tasks::Task::ALL`, and the sweep every variant
+//! (`tasks::TaskId::all`); nothing here names a task except the paper's values ([`paper`]) and the task metrics set against a
 //! reference ([`task_metrics::COMPARISONS`]).
 //!
 //! - [`episodes`], the sweep's plan, records and shards;
@@ -120,9 +121,10 @@ impl Inputs {
     }
 }
 
-/// The plan of the report's sweep: every task and approach over `seeds`.
+/// The plan of the report's sweep: every task and variant, and every approach, over
+/// `seeds`.
 pub fn plan(seeds: std::ops::Range<u64>) -> Plan {
-    Plan::new(&Task::ALL, &Approach::ALL, seeds)
+    Plan::new(&tasks::TaskId::all(), &Approach::ALL, seeds)
 }
 
 /// Runs `plan`'s episodes on `jobs` threads (all CPUs when `None`); the time goes to

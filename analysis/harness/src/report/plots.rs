@@ -106,9 +106,11 @@ pub fn write(results: &Results, dir: &Path) -> anyhow::Result<()> {
         },
         &dir.join(LOC),
     )?;
+    // The chart shows the tasks; the variants' rows are in the report's success table.
     let points = results
         .success
         .iter()
+        .filter(|r| r.task.parse::<Task>().is_ok())
         .map(|r| {
             let (task, approach) = ids(&r.task, &r.approach)?;
             Ok(SuccessPoint {
@@ -133,7 +135,11 @@ pub fn write(results: &Results, dir: &Path) -> anyhow::Result<()> {
         &dir.join(SUCCESS),
     )?;
     let seed = results.plan.seeds.start;
-    for task in results.plan.task_list()? {
+    // A variant plays its task's episodes: the trajectories are drawn for the tasks.
+    for id in results.plan.task_list()? {
+        let tasks::TaskId::Task(task) = id else {
+            continue;
+        };
         let approaches = results.plan.approach_list()?;
         let runs: Vec<RunResult> = approaches
             .par_iter()

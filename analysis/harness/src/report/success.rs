@@ -1,4 +1,4 @@
-//! Success rates: per task and approach, the episodes, successes, the rate with its Wilson
+//! Success rates: per task (or variant) and approach, the episodes, successes, the rate with its Wilson
 //! 95% interval ([`crate::interval`]), the mean simulated time, collisions and the failing
 //! seeds, from episode records (so one run and merged shards give the same rows).
 
@@ -21,7 +21,7 @@ pub struct Failure {
 /// One row: a task and approach over the seeds.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SuccessRow {
-    /// Task id.
+    /// Task id (a variant's: `t3-online`).
     pub task: String,
     /// Approach id.
     pub approach: String,
@@ -54,7 +54,7 @@ pub fn rows(plan: &Plan, records: &[Episode]) -> Vec<SuccessRow> {
         for approach in &plan.approaches {
             let mine: Vec<&Episode> = records
                 .iter()
-                .filter(|r| &r.task == task && &r.approach == approach)
+                .filter(|r| r.id() == *task && &r.approach == approach)
                 .collect();
             out.push(row(task, approach, &mine));
         }
@@ -95,7 +95,7 @@ fn row(task: &str, approach: &str, results: &[&Episode]) -> SuccessRow {
 /// The rows as the text table `harness eval` prints.
 pub fn table(rows: &[SuccessRow]) -> String {
     let mut out = format!(
-        "{:<5} {:<14} {:>8} {:>9} {:>7} {:>15} {:>10} {:>10} {:>10}  failed seeds\n",
+        "{:<9} {:<14} {:>8} {:>9} {:>7} {:>15} {:>10} {:>10} {:>10}  failed seeds\n",
         "task",
         "approach",
         "episodes",
@@ -109,7 +109,7 @@ pub fn table(rows: &[SuccessRow]) -> String {
     for r in rows {
         let seeds: Vec<String> = r.failed_seeds.iter().map(u64::to_string).collect();
         out.push_str(&format!(
-            "{:<5} {:<14} {:>8} {:>9} {:>6.1}% {:>15} {:>9.1}s {:>10} {:>10}  {}\n",
+            "{:<9} {:<14} {:>8} {:>9} {:>6.1}% {:>15} {:>9.1}s {:>10} {:>10}  {}\n",
             r.task,
             r.approach,
             r.episodes,
@@ -138,6 +138,7 @@ mod tests {
         };
         let episode = |approach: &str, seed, success| Episode {
             task: "t1".into(),
+            variant: None,
             approach: approach.into(),
             seed,
             success,

@@ -155,7 +155,7 @@ pub fn task_metrics(plan: &Plan, records: &[Episode]) -> TaskMetrics {
         for approach in &plan.approaches {
             let good: Vec<&Episode> = records
                 .iter()
-                .filter(|r| &r.task == task && &r.approach == approach && r.success)
+                .filter(|r| r.id() == *task && &r.approach == approach && r.success)
                 .collect();
             let keys: BTreeSet<&str> = good
                 .iter()
