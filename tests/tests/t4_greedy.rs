@@ -1,12 +1,18 @@
 //! Task 4 with the greedy chase (the variant t4-greedy) end to end: the three
-//! implementations catch the target, take the same decisions seed by seed (the rule of the
-//! other tasks' equivalence tests), and chase as the comparison driver's greedy chase does.
+//! implementations catch the target and take the same decisions seed by seed (the rule of
+//! the other tasks' equivalence tests), and the planner steps towards the belief's most
+//! likely cell.
 
 mod common;
 
+use std::rc::Rc;
+
+use planning::solvers::pomdp::particles::ParticleBelief;
+use sim::{SimConfig, World};
 use tasks::Variant;
 use tasks::interface::Decision;
-use tasks::t4_chasing::driver::{Chooser, drive};
+use tasks::t4_chasing::domain::{CellMap, ChaseModel, ChaseState};
+use tasks::t4_chasing::greedy::GreedyPlanner;
 
 /// The seeds on which the three must take the same decisions; `harness eval --task t4
 /// --variant greedy` sweeps any range.
@@ -36,13 +42,35 @@ fn the_three_catch_the_target_and_take_the_same_decisions() {
 }
 
 #[test]
-fn the_implementations_chase_as_the_drivers_greedy_chase() {
-    for seed in [3, 7] {
-        let reference = drive(seed, Chooser::Greedy).expect("the driver runs");
-        let [_, classical, _] = common::the_three(Variant::Greedy, seed);
-        let caught = classical.metrics["time_to_catch"].as_f64();
-        assert_eq!(caught, reference.time_to_catch, "seed {seed}");
-        let moves = classical.decisions.len();
-        assert_eq!(moves, reference.plans, "seed {seed}: one move per plan");
+fn the_planner_steps_towards_the_cell_most_particles_hold() {
+    let world = World::builtin("t4").expect("world t4");
+    let params = SimConfig::with_seed(0).params;
+    let map = world.known_map(|_| false);
+    let cells = Rc::new(CellMap::new(
+        &map,
+        params.robot.radius,
+        params.laser.range_max,
+    ));
+    let model = ChaseModel::new(cells.clone(), &params);
+    let mut planner = GreedyPlanner::new(&model);
+    let last = cells.len() as u32 - 1;
+    for (robot, likely, other) in [
+        (0, last, last / 2),
+        (last, 0, last / 3),
+        (last / 2, 7, last),
+    ] {
+        // Two particles on `likely`, one on `other`: the rule goes for `likely`.
+        let particles = [likely, other, likely].map(|target| ChaseState {
+            robot,
+            target,
+            caught: false,
+        });
+        let belief = ParticleBelief::from_particles(particles.to_vec());
+        let k = planner.plan(&model, &belief);
+        let next = cells.neighbour(robot, k).expect("an open move");
+        assert!(
+            cells.distance(next, likely) < cells.distance(robot, likely),
+            "from {robot} towards {likely}: move {k} to {next}"
+        );
     }
 }

@@ -66,7 +66,7 @@ fn run_prints_the_result_and_writes_the_recording_and_plot() {
 
 #[test]
 fn bad_input_is_an_error_naming_the_value() {
-    let cases: [(&[&str], &str); 5] = [
+    let cases: [(&[&str], &str); 8] = [
         (
             &[
                 "run",
@@ -111,6 +111,36 @@ fn bad_input_is_an_error_naming_the_value() {
                 "plan.dot",
             ],
             "--policy-graph is for task t3",
+        ),
+        (
+            &[
+                "run",
+                "--task",
+                "t4",
+                "--variant",
+                "online",
+                "--approach",
+                "classical-bt",
+                "--seed",
+                "1",
+            ],
+            "task t4 has no variant \"online\" (expected one of: \"greedy\")",
+        ),
+        (
+            &[
+                "eval",
+                "--task",
+                "t1",
+                "--variant",
+                "greedy",
+                "--seeds",
+                "0..1",
+            ],
+            "task t1 has no variant \"greedy\" (it has none)",
+        ),
+        (
+            &["eval", "--variant", "online", "--seeds", "0..1"],
+            "--task",
         ),
     ];
     for (args, needle) in cases {

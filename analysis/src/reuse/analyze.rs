@@ -165,9 +165,12 @@ fn analyze_here(config: &Config) -> Report {
                 &mut measured_files,
             );
             domain_usage.push((implementation_label(implementation), used_domain));
+            // A variant is its task's code changed on purpose (the change-cost measure
+            // counts that); for reuse by copy it is one task with the task it varies.
+            let family = task.variant_of.as_ref().map_or(&task.id, |of| of.get_ref());
             copies.push(clones::Subject {
                 approach: report.approach.clone(),
-                task: task.id.clone(),
+                task: family.clone(),
                 files: code,
                 glue_tokens: report.tokens.glue,
             });
