@@ -531,6 +531,45 @@ mod tests {
     }
 
     #[test]
+    fn a_variants_episodes_and_records_name_it() {
+        let online = TaskId::Variant(tasks::Variant::Online);
+        let plan = Plan::new(&[online], &[Approach::ClassicalBt], 0..1);
+        assert_eq!(plan.tasks, ["t3-online"]);
+        assert_eq!(plan.task_list().unwrap(), [online]);
+        let ids = plan.episodes().unwrap();
+        assert_eq!(
+            ids[0].to_string(),
+            "--task t3 --variant online --approach classical-bt --seed 0"
+        );
+        let mut record = Episode {
+            task: "t3".into(),
+            variant: Some("online".into()),
+            approach: "classical-bt".into(),
+            seed: 0,
+            success: true,
+            reason: None,
+            sim_time: 1.0,
+            collisions: 0,
+            metrics: serde_json::json!({}),
+            decisions: Vec::new(),
+        };
+        assert_eq!(record.id(), "t3-online");
+        assert!(
+            record
+                .run_command()
+                .contains("--task t3 --variant online --approach")
+        );
+        let json = serde_json::to_value(&record).unwrap();
+        assert_eq!(json["variant"], "online");
+        // A task's record reads and writes as before variants existed.
+        record.variant = None;
+        let json = serde_json::to_value(&record).unwrap();
+        assert!(json.get("variant").is_none(), "{json}");
+        let back: Episode = serde_json::from_value(json).unwrap();
+        assert_eq!((back.id(), back.variant), ("t3".to_owned(), None));
+    }
+
+    #[test]
     fn shard_specs_are_checked() {
         assert_eq!("1/3".parse::<Shard>(), Ok(Shard { index: 1, count: 3 }));
         assert!("3/3".parse::<Shard>().unwrap_err().contains("0..N"));

@@ -135,11 +135,9 @@ pub fn write(results: &Results, dir: &Path) -> anyhow::Result<()> {
         &dir.join(SUCCESS),
     )?;
     let seed = results.plan.seeds.start;
-    // A variant plays its task's episodes: the trajectories are drawn for the tasks.
+    // A variant's plot is drawn in its task's world, under the variant's id.
     for id in results.plan.task_list()? {
-        let tasks::TaskId::Task(task) = id else {
-            continue;
-        };
+        let task = id.task();
         let approaches = results.plan.approach_list()?;
         let runs: Vec<RunResult> = approaches
             .par_iter()
@@ -148,8 +146,9 @@ pub fn write(results: &Results, dir: &Path) -> anyhow::Result<()> {
                     trace: true,
                     ..RunOptions::default()
                 };
-                run_episode(task, approach, seed, &options).with_context(|| {
-                    format!("run --task {task} --approach {approach} --seed {seed}")
+                run_episode(id, approach, seed, &options).with_context(|| {
+                    let task = super::episodes::task_args(id);
+                    format!("run {task} --approach {approach} --seed {seed}")
                 })
             })
             .collect::<anyhow::Result<_>>()?;
@@ -174,7 +173,7 @@ pub fn write(results: &Results, dir: &Path) -> anyhow::Result<()> {
                 world: &first.world,
                 episodes,
             },
-            &dir.join(trajectory_stem(&task.to_string())),
+            &dir.join(trajectory_stem(&id.to_string())),
         )?;
     }
     Ok(())

@@ -213,6 +213,7 @@ mod tests {
         };
         let episode = |seed, success, path: f64| Episode {
             task: "t1".into(),
+            variant: None,
             approach: "structural-bt".into(),
             seed,
             success,
