@@ -106,9 +106,11 @@ pub fn write(results: &Results, dir: &Path) -> anyhow::Result<()> {
         },
         &dir.join(LOC),
     )?;
+    // The chart shows the tasks; the variants' rows are in the report's success table.
     let points = results
         .success
         .iter()
+        .filter(|r| r.task.parse::<Task>().is_ok())
         .map(|r| {
             let (task, approach) = ids(&r.task, &r.approach)?;
             Ok(SuccessPoint {
@@ -133,7 +135,9 @@ pub fn write(results: &Results, dir: &Path) -> anyhow::Result<()> {
         &dir.join(SUCCESS),
     )?;
     let seed = results.plan.seeds.start;
-    for task in results.plan.task_list()? {
+    // A variant's plot is drawn in its task's world, under the variant's id.
+    for id in results.plan.task_list()? {
+        let task = id.task();
         let approaches = results.plan.approach_list()?;
         let runs: Vec<RunResult> = approaches
             .par_iter()
@@ -142,8 +146,9 @@ pub fn write(results: &Results, dir: &Path) -> anyhow::Result<()> {
                     trace: true,
                     ..RunOptions::default()
                 };
-                run_episode(task, approach, seed, &options).with_context(|| {
-                    format!("run --task {task} --approach {approach} --seed {seed}")
+                run_episode(id, approach, seed, &options).with_context(|| {
+                    let task = super::episodes::task_args(id);
+                    format!("run {task} --approach {approach} --seed {seed}")
                 })
             })
             .collect::<anyhow::Result<_>>()?;
@@ -168,7 +173,7 @@ pub fn write(results: &Results, dir: &Path) -> anyhow::Result<()> {
                 world: &first.world,
                 episodes,
             },
-            &dir.join(trajectory_stem(&task.to_string())),
+            &dir.join(trajectory_stem(&id.to_string())),
         )?;
     }
     Ok(())
