@@ -10,6 +10,7 @@
 use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 use std::path::{Component as PathComponent, Path, PathBuf};
 
+use super::change::{self, Reach};
 use super::clones::{self, CodeLines};
 use super::config::{Approach, Config, Implementation, Task};
 use super::diagnostics::{self, Diagnostic, Kind};
@@ -147,6 +148,7 @@ fn analyze_here(config: &Config) -> Report {
     let mut checked: BTreeSet<FileId> = BTreeSet::new();
     let mut tasks = Vec::new();
     let mut copies = Vec::new();
+    let mut reaches: HashMap<(String, String), Reach> = HashMap::new();
     for task in &config.tasks {
         let mut implementations = Vec::new();
         let mut domain_usage: Vec<(String, BTreeSet<ItemId>)> = Vec::new();
@@ -154,7 +156,7 @@ fn analyze_here(config: &Config) -> Report {
             let approach = config
                 .approach(implementation.approach.get_ref())
                 .expect("validated by Config::parse");
-            let (report, used_domain, code) = analysis.implementation(
+            let (report, used_domain, code, reach) = analysis.implementation(
                 task,
                 implementation,
                 approach,
@@ -165,6 +167,7 @@ fn analyze_here(config: &Config) -> Report {
                 &mut measured_files,
             );
             domain_usage.push((implementation_label(implementation), used_domain));
+            reaches.insert((task.id.clone(), approach.id.clone()), reach);
             copies.push(clones::Subject {
                 approach: report.approach.clone(),
                 task: task.id.clone(),
@@ -198,6 +201,19 @@ fn analyze_here(config: &Config) -> Report {
             implementations,
         });
     }
+    let item_lines = |i: ItemId| analysis.item_lines(i);
+    let context = change::Context {
+        config,
+        program: &program,
+        tokens: &analysis.tokens,
+        reaches: &reaches,
+        item_lines: &item_lines,
+    };
+    let changes = config
+        .changes
+        .iter()
+        .map(|c| change::measure(c, &context))
+        .collect();
     let found = clones::clones(&copies);
     for (report, found) in tasks
         .iter_mut()
@@ -226,6 +242,7 @@ fn analyze_here(config: &Config) -> Report {
         schema_version: SCHEMA_VERSION,
         config: config.file.clone(),
         tasks,
+        changes,
         diagnostics,
     }
 }
@@ -823,8 +840,9 @@ impl Analysis<'_> {
         items + shells
     }
 
-    /// Measures one implementation, step by step; returns its report and the domain items
-    /// its own code uses.
+    /// Measures one implementation, step by step; returns its report, the domain items its
+    /// own code uses, its code line by line for the clone detection and what the change
+    /// costs need of it.
     #[allow(clippy::too_many_arguments)]
     fn implementation(
         &self,
@@ -836,7 +854,12 @@ impl Analysis<'_> {
         node_traits: &HashSet<ItemId>,
         diagnostics: &mut Vec<Diagnostic>,
         measured: &mut BTreeSet<FileId>,
-    ) -> (ImplementationReport, BTreeSet<ItemId>, Vec<CodeLines>) {
+    ) -> (
+        ImplementationReport,
+        BTreeSet<ItemId>,
+        Vec<CodeLines>,
+        Reach,
+    ) {
         let (components, builders) = resolved;
         let base = self.subject(task, implementation, approach);
         let trees = self.read_trees(&base, builders, diagnostics);
@@ -916,6 +939,7 @@ impl Analysis<'_> {
         };
         let xml_reader_lines = self.xml_reader_lines(subject, fine);
         let used_domain = self.domain_used_by_glue(subject, builders, roots);
+        let reach = self.reach(subject, fine);
         let report = ImplementationReport {
             approach: approach.id.clone(),
             files: implementation.files.iter().map(|f| normalize(f)).collect(),
@@ -938,7 +962,34 @@ impl Analysis<'_> {
             node_types: self.node_types(subject, fine, node_traits),
             reached: self.reached_paths(subject, fine),
         };
-        (report, used_domain, code)
+        (report, used_domain, code, reach)
+    }
+
+    /// Step 9: what the change costs need of the implementation: its interface
+    /// definitions' lines, the items it reaches per category, its domain items.
+    fn reach(&self, subject: &Subject<'_>, fine: &Reached) -> Reach {
+        let program = self.program;
+        let reached = |which: Category| -> BTreeSet<ItemId> {
+            fine.items
+                .iter()
+                .copied()
+                .filter(|&i| subject.category(program, i) == which)
+                .collect()
+        };
+        Reach {
+            interface: subject
+                .interface_items
+                .iter()
+                .map(|&i| {
+                    let it = &program.items[i];
+                    (program.item_file(i), it.first_line, it.last_line)
+                })
+                .collect(),
+            framework: reached(Category::Framework),
+            skills: reached(Category::Skill),
+            solvers: reached(Category::Solver),
+            domain: subject.domain_items.iter().copied().collect(),
+        }
     }
 
     /// Steps 2b to 4: closes the gates the trees leave closed, follows the registrations

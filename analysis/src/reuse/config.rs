@@ -30,6 +30,10 @@ pub struct Config {
     /// The tasks.
     #[serde(default, rename = "task")]
     pub tasks: Vec<Task>,
+    /// The changes whose cost is measured, each from one task's implementations to
+    /// another's.
+    #[serde(default, rename = "change")]
+    pub changes: Vec<Change>,
     /// The folder of the configuration file: every relative path is resolved against it.
     #[serde(skip)]
     pub root: PathBuf,
@@ -317,6 +321,27 @@ impl Task {
     }
 }
 
+/// A change whose cost is measured: in every approach that implements both tasks, what it
+/// takes to go from the implementation of `from` to that of `to`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Change {
+    /// The task (or variant) id the change starts from, with its place in the file.
+    pub from: Spanned<String>,
+    /// The task (or variant) id the change ends in, with its place in the file.
+    pub to: Spanned<String>,
+    /// What the change is (`hierarchical to hybrid`).
+    #[serde(default)]
+    pub description: String,
+}
+
+impl Change {
+    /// The change as the tables name it: `from -> to`.
+    pub fn label(&self) -> String {
+        format!("{} -> {}", self.from.get_ref(), self.to.get_ref())
+    }
+}
+
 /// One implementation of a task under one approach.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -375,6 +400,11 @@ impl Config {
         self.approaches.iter().find(|a| a.id == id)
     }
 
+    /// The task with this id.
+    pub fn task(&self, id: &str) -> Option<&Task> {
+        self.tasks.iter().find(|t| t.id == id)
+    }
+
     fn validate(&self, text: &str) -> Result<(), ReuseError> {
         let bad = |at: &Spanned<String>, message: String| {
             let (line, column) = line_column(text, at.span().start);
@@ -408,6 +438,20 @@ impl Config {
                             "task `{}` has an implementation for unknown approach `{}`",
                             task.id,
                             implementation.approach.get_ref()
+                        ),
+                    ));
+                }
+            }
+        }
+        for change in &self.changes {
+            for end in [&change.from, &change.to] {
+                if self.task(end.get_ref()).is_none() {
+                    return Err(bad(
+                        end,
+                        format!(
+                            "change `{}` names unknown task `{}`",
+                            change.label(),
+                            end.get_ref()
                         ),
                     ));
                 }
@@ -460,5 +504,31 @@ mod tests {
             Config::parse("[crates]\nc = \"c/lib.rs\"\n", Path::new("a/b/reuse.toml")).unwrap();
         assert_eq!(ok.resolve(&ok.crates["c"]), Path::new("a/b/c/lib.rs"));
         assert!(ok.analysis.implicit_methods.iter().any(|m| m == "drop"));
+    }
+
+    #[test]
+    fn a_change_naming_an_unknown_task_is_rejected_naming_the_entry() {
+        let tasks = "[crates]\n[[task]]\nid = \"t1\"\ndomain = \"d.rs\"\n";
+        let text = format!(
+            "{tasks}[[change]]\nfrom = \"t1\"\nto = \"t1\"\n[[change]]\nfrom = \"t1\"\nto = \"t9\"\n"
+        );
+        let err = Config::parse(&text, Path::new("reuse.toml")).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "reuse.toml:10:6: change `t1 -> t9` names unknown task `t9`"
+        );
+        let ok = Config::parse(
+            &format!("{tasks}[[change]]\nfrom = \"t1\"\nto = \"t1\"\ndescription = \"none\"\n"),
+            Path::new("reuse.toml"),
+        )
+        .unwrap();
+        assert_eq!(ok.changes[0].label(), "t1 -> t1");
+        assert_eq!(ok.changes[0].description, "none");
+        assert!(
+            Config::parse(tasks, Path::new("reuse.toml"))
+                .unwrap()
+                .changes
+                .is_empty()
+        );
     }
 }

@@ -1,6 +1,7 @@
 //! Line counting with tokei: code lines only (no blanks, comments or doc comments). A
 //! sub-range of a file is counted as the difference of two prefix counts, so a block comment
-//! that crosses an item boundary is classified as tokei classifies it in the whole file.
+//! that crosses an item boundary is classified as tokei classifies it in the whole file, and
+//! so is each line when the code lines themselves are wanted ([`LineCounter::code_lines`]).
 
 use std::cell::RefCell;
 use std::collections::HashMap;
@@ -78,6 +79,47 @@ impl LineCounter {
         }
         self.prefix(last).saturating_sub(self.prefix(first - 1))
     }
+
+    /// Whether each line is a code line (index 0 is line 1): line `k` is code when
+    /// `range(k, k)` is 1, so these are exactly the lines [`LineCounter::range`] counts.
+    /// Each run of lines that look alike (code, or blank and line comments) is confirmed
+    /// with one `range` of the whole run, and only a run that does not confirm is asked
+    /// line by line (block comments, multi-line strings).
+    pub fn code_lines(&self) -> Vec<bool> {
+        let comment = match self.language {
+            LanguageType::Xml => "<!--",
+            _ => "//",
+        };
+        let guess: Vec<bool> = (0..self.line_count())
+            .map(|k| {
+                let line = self.text[self.line_starts[k]..self.line_starts[k + 1]].trim();
+                !line.is_empty() && !line.starts_with(comment)
+            })
+            .collect();
+        let mut out = Vec::with_capacity(guess.len());
+        let mut first = 0;
+        while first < guess.len() {
+            let code = guess[first];
+            let last = (first..guess.len())
+                .take_while(|&k| guess[k] == code)
+                .last()
+                .unwrap_or(first);
+            let length = last - first + 1;
+            let found = self.range(first + 1, last + 1);
+            if found == if code { length } else { 0 } {
+                out.extend(std::iter::repeat_n(code, length));
+            } else {
+                out.extend((first + 1..=last + 1).map(|k| self.range(k, k) == 1));
+            }
+            first = last + 1;
+        }
+        out
+    }
+
+    /// Line `k` (1-based) without its line break.
+    pub fn line(&self, k: usize) -> &str {
+        self.text[self.line_starts[k - 1]..self.line_starts[k]].trim_end_matches(['\n', '\r'])
+    }
 }
 
 /// Tokei's code-line count of a text. Doc comments are parsed by tokei as embedded
@@ -130,6 +172,25 @@ fn d() {}
         assert_eq!(c.range(15, 15), 1);
         assert_eq!(c.range(1, 8) + c.range(9, 15), c.whole());
         assert_eq!(c.range(5, 4), 0);
+    }
+
+    #[test]
+    fn code_lines_are_the_lines_the_ranges_count() {
+        let c = LineCounter::rust(SAMPLE.to_string());
+        let code = c.code_lines();
+        let lines: Vec<usize> = (1..=15).filter(|&k| code[k - 1]).collect();
+        // line 7 is code to the eye but starts inside a block comment, and line 13 sits in
+        // one: tokei counts neither
+        assert_eq!(lines, [5, 6, 8, 11, 15]);
+        assert_eq!(lines.len(), c.whole());
+        for k in 1..=15 {
+            assert_eq!(usize::from(code[k - 1]), c.range(k, k), "line {k}");
+        }
+        assert_eq!(c.line(6), "    let x = 1; /* starts");
+        let s = LineCounter::rust("let s = \"a\n// not a comment\n\";\n".to_string());
+        assert_eq!(s.code_lines(), [true, true, true]);
+        let x = LineCounter::xml("<root>\n  <!-- note -->\n\n  <A/>\n</root>".into());
+        assert_eq!(x.code_lines(), [true, false, false, true, true]);
     }
 
     #[test]

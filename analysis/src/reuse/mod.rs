@@ -7,15 +7,18 @@
 //! builds the [`model`] (modules, items, impls, raw references collected by [`refs`]);
 //! [`resolve`] resolves names through `use` declarations; [`reach`] computes what each
 //! implementation reaches; [`lines`] counts code lines with tokei and [`tokens`] Rust
-//! tokens; [`clones`] finds the glue copied between tasks; [`analyze`] puts it all
-//! together into a [`report::Report`], with [`ordering`] ranking each task's approaches
+//! tokens; [`clones`] finds the glue copied between tasks; [`change`] measures the
+//! configured changes with [`diff`]; [`analyze`] puts it all together into a
+//! [`report::Report`], with [`ordering`] ranking each task's approaches
 //! under every rule and [`diagnostics`] for everything it could not do; [`render`] prints
 //! the tables.
 
 pub mod analyze;
+pub mod change;
 pub mod clones;
 pub mod config;
 pub mod diagnostics;
+pub mod diff;
 pub mod error;
 pub mod lines;
 pub mod macros;

@@ -1,10 +1,11 @@
 //! Readable text tables of a [`Report`]: line counts, ratios and Frakes-Terry measures per
 //! implementation, component reuse frequencies, the ordering of approaches under every rule
-//! and where the rules disagree, then the diagnostics.
+//! and where the rules disagree, the change costs (when changes are configured), then the
+//! diagnostics.
 
 use std::fmt::Write;
 
-use super::report::Report;
+use super::report::{Report, needed_lines};
 
 fn percent(value: Option<f64>) -> String {
     value.map_or_else(|| "-".to_string(), |v| format!("{:.1}%", v * 100.0))
@@ -118,12 +119,50 @@ pub fn text(report: &Report) -> String {
             let _ = writeln!(out, "    disagrees: {disagreement}");
         }
     }
+    changes(&mut out, report);
     let _ = writeln!(out);
     let _ = writeln!(out, "Diagnostics: {}", report.diagnostics.len());
     for d in &report.diagnostics {
         let _ = writeln!(out, "  {d}");
     }
     out
+}
+
+/// The change costs, one row per change and approach, and what each needed outside the
+/// implementation; nothing without configured changes.
+fn changes(out: &mut String, report: &Report) {
+    if report.changes.is_empty() {
+        return;
+    }
+    let _ = writeln!(out);
+    let _ = writeln!(
+        out,
+        "Change costs (G's code: lines and tokens added/deleted, files touched, tree XML elements added/deleted; outside the implementation, the lines `to` reaches and `from` does not)"
+    );
+    let _ = writeln!(
+        out,
+        "{:<20} {:<14} {:>11} {:>13} {:>5} {:>9} {:>6} {:>6} {:>6} {:>6}",
+        "change", "approach", "lines +/-", "tokens +/-", "files", "xml +/-", "F", "T", "L", "D"
+    );
+    for change in &report.changes {
+        for c in &change.implementations {
+            let needed = c.needed.categories().map(|(_, items)| needed_lines(items));
+            let _ = writeln!(
+                out,
+                "{:<20} {:<14} {:>11} {:>13} {:>5} {:>9} {:>6} {:>6} {:>6} {:>6}",
+                change.label(),
+                c.approach,
+                format!("+{}/-{}", c.lines.added, c.lines.deleted),
+                format!("+{}/-{}", c.tokens.added, c.tokens.deleted),
+                c.files_touched,
+                format!("+{}/-{}", c.xml_elements.added, c.xml_elements.deleted),
+                needed[0],
+                needed[1],
+                needed[2],
+                needed[3],
+            );
+        }
+    }
 }
 
 #[cfg(test)]
@@ -137,10 +176,12 @@ mod tests {
             schema_version: SCHEMA_VERSION,
             config: "reuse.toml".into(),
             tasks: Vec::new(),
+            changes: Vec::new(),
             diagnostics: Vec::new(),
         };
         let text = text(&report);
         assert!(text.starts_with("Reuse analysis of reuse.toml"));
+        assert!(!text.contains("Change costs"));
         assert!(text.contains("Diagnostics: 0"));
         assert_eq!(percent(Some(0.1234)), "12.3%");
         assert_eq!(percent(None), "-");

@@ -23,6 +23,8 @@ pub struct Report {
     pub config: PathBuf,
     /// Per task.
     pub tasks: Vec<TaskReport>,
+    /// Per configured change, in the configuration's order.
+    pub changes: Vec<ChangeReport>,
     /// Everything the analyzer could not do or found suspicious.
     pub diagnostics: Vec<Diagnostic>,
 }
@@ -279,6 +281,99 @@ pub struct ReachedItems {
     pub solvers: Vec<String>,
 }
 
+/// One change (`[[change]]`) and what it cost in each approach that implements both ends.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct ChangeReport {
+    /// The task id it starts from.
+    pub from: String,
+    /// The task id it ends in.
+    pub to: String,
+    /// What the change is.
+    pub description: String,
+    /// Per approach, in the order of `from`'s implementations.
+    pub implementations: Vec<ChangeCost>,
+}
+
+impl ChangeReport {
+    /// The change as the tables name it: `from -> to`.
+    pub fn label(&self) -> String {
+        format!("{} -> {}", self.from, self.to)
+    }
+}
+
+/// What one change cost in one approach, on G's lines and tokens (docs/metrics.md).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct ChangeCost {
+    /// The approach id.
+    pub approach: String,
+    /// Code lines added and deleted (a line diff of each pair of files).
+    pub lines: Churn,
+    /// Tokens added and deleted (a token diff of each pair of files).
+    pub tokens: Churn,
+    /// Files (Rust and tree XML) added, deleted or changed.
+    pub files_touched: usize,
+    /// Tree XML elements added and deleted.
+    pub xml_elements: Churn,
+    /// What `to` reaches outside its implementation and `from` does not.
+    pub needed: Needed,
+}
+
+/// An amount added and an amount deleted.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct Churn {
+    /// Added.
+    pub added: usize,
+    /// Deleted.
+    pub deleted: usize,
+}
+
+impl Churn {
+    /// Added and deleted together.
+    pub fn total(&self) -> usize {
+        self.added + self.deleted
+    }
+}
+
+/// The code outside an implementation that the end of a change reaches and its start does
+/// not, per category, each item with its lines, sorted by path.
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize)]
+pub struct Needed {
+    /// F.
+    pub framework: Vec<NeededItem>,
+    /// T.
+    pub skills: Vec<NeededItem>,
+    /// L.
+    pub solvers: Vec<NeededItem>,
+    /// D (the domain and shared task files' items).
+    pub domain: Vec<NeededItem>,
+}
+
+impl Needed {
+    /// The categories with their names: F, T, L, D.
+    pub fn categories(&self) -> [(&'static str, &[NeededItem]); 4] {
+        [
+            ("F", &self.framework),
+            ("T", &self.skills),
+            ("L", &self.solvers),
+            ("D", &self.domain),
+        ]
+    }
+}
+
+/// One item the end of a change needs.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct NeededItem {
+    /// Its full path.
+    pub path: String,
+    /// Its code lines.
+    pub lines: usize,
+}
+
+/// The total lines of some needed items.
+pub fn needed_lines(items: &[NeededItem]) -> usize {
+    items.iter().map(|i| i.lines).sum()
+}
+
 impl Report {
     /// The implementation of a task under an approach.
     pub fn implementation(&self, task: &str, approach: &str) -> Option<&ImplementationReport> {
@@ -288,6 +383,11 @@ impl Report {
             .implementations
             .iter()
             .find(|i| i.approach == approach)
+    }
+
+    /// The change from task `from` to task `to`.
+    pub fn change(&self, from: &str, to: &str) -> Option<&ChangeReport> {
+        self.changes.iter().find(|c| c.from == from && c.to == to)
     }
 
     /// The JSON document.

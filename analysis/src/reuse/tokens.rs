@@ -1,8 +1,9 @@
 //! Rust tokens, the unit of G that line breaking does not change: each identifier, keyword,
 //! literal, operator (a run of joined punctuation such as `::` or `=>` is one) and delimiter
 //! (an opening and a closing bracket are two), with comments and doc comments left out. Each
-//! token is kept with its line and a normalized form (identifiers and literals replaced by a
-//! placeholder, keywords kept), for the clone detection.
+//! token is kept with its line, its text (for the change costs' token diff) and a normalized
+//! form (identifiers and literals replaced by a placeholder, keywords kept), for the clone
+//! detection.
 
 use std::iter::Peekable;
 
@@ -13,6 +14,8 @@ use proc_macro2::{Delimiter, Spacing, TokenStream, TokenTree, token_stream};
 pub struct Token {
     /// 1-based line where it starts.
     pub line: usize,
+    /// Its text as written (a joined operator whole).
+    pub text: String,
     /// Its normalized form: `$id` for an identifier that is no keyword, `$lit` for a
     /// literal, the text otherwise.
     pub normalized: String,
@@ -53,9 +56,13 @@ pub fn rust(text: &str) -> Option<Vec<Token>> {
                     continue;
                 }
                 match out.last_mut() {
-                    Some(last) if joint => last.normalized.push(p.as_char()),
+                    Some(last) if joint => {
+                        last.normalized.push(p.as_char());
+                        last.text.push(p.as_char());
+                    }
                     _ => out.push(Token {
                         line: p.span().start().line,
+                        text: p.as_char().to_string(),
                         normalized: p.as_char().to_string(),
                     }),
                 }
@@ -64,12 +71,13 @@ pub fn rust(text: &str) -> Option<Vec<Token>> {
             TokenTree::Ident(ident) => {
                 let text = ident.to_string();
                 let normalized = if KEYWORDS.contains(&text.as_str()) {
-                    text
+                    text.clone()
                 } else {
                     "$id".to_string()
                 };
                 out.push(Token {
                     line: ident.span().start().line,
+                    text,
                     normalized,
                 });
                 joint = false;
@@ -77,6 +85,7 @@ pub fn rust(text: &str) -> Option<Vec<Token>> {
             TokenTree::Literal(literal) => {
                 out.push(Token {
                     line: literal.span().start().line,
+                    text: literal.to_string(),
                     normalized: "$lit".to_string(),
                 });
                 joint = false;
@@ -91,10 +100,12 @@ pub fn rust(text: &str) -> Option<Vec<Token>> {
                 let close = delimiters.map(|(open, close)| {
                     out.push(Token {
                         line: group.span_open().start().line,
+                        text: open.to_string(),
                         normalized: open.to_string(),
                     });
                     Token {
                         line: group.span_close().start().line,
+                        text: close.to_string(),
                         normalized: close.to_string(),
                     }
                 });
@@ -184,6 +195,14 @@ mod tests {
     fn tokens_keep_their_lines_and_test_ranges_are_left_out() {
         let tokens = rust("fn a() {}\n#[cfg(test)]\nmod t {}\n").unwrap();
         assert_eq!(tokens.last().unwrap().line, 3);
+        let texts: Vec<&str> = tokens.iter().map(|t| t.text.as_str()).collect();
+        assert_eq!(
+            texts,
+            [
+                "fn", "a", "(", ")", "{", "}", "#", "[", "cfg", "(", "test", ")", "]", "mod", "t",
+                "{", "}"
+            ]
+        );
         assert_eq!(outside(&tokens, &[(2, 3)]).count(), 6);
         assert!(rust("fn a( {").is_none());
     }

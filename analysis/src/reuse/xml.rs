@@ -20,6 +20,8 @@ pub struct Element {
     pub column: usize,
     /// Its attribute names (`_skipIf`, `num_attempts`, ...).
     pub attributes: Vec<String>,
+    /// Each attribute's value, in the order of `attributes`.
+    pub values: Vec<String>,
 }
 
 /// A parsed tree file.
@@ -100,6 +102,7 @@ pub fn parse(text: &str) -> Result<TreeFile, (usize, usize, String)> {
             line,
             column,
             attributes: node.attributes().map(|a| a.name().to_string()).collect(),
+            values: node.attributes().map(|a| a.value().to_string()).collect(),
         });
     }
     Ok(TreeFile {
@@ -168,6 +171,7 @@ mod tests {
         );
         assert_eq!((tree.elements[3].line, tree.elements[3].column), (4, 7));
         assert_eq!(tree.elements[3].attributes, ["ID"]);
+        assert_eq!(tree.elements[3].values, ["MoveTo"]);
         assert_eq!(tree.code_lines, 8);
     }
 
