@@ -241,3 +241,75 @@ fn regenerations_from_a_sweep_its_records_and_its_shards_are_identical() {
         "{report}"
     );
 }
+
+#[test]
+fn a_changed_change_cost_fails_the_check_naming_change_approach_and_figure() {
+    // a copy of the measured sources with one change configured: task 1 to task 2
+    let root = measured_copy("report_cli", "change_cost");
+    let config = root.join("reuse.toml");
+    let mut text = std::fs::read_to_string(&config).unwrap();
+    text.push_str("\n[[change]]\nfrom = \"t1\"\nto = \"t2\"\ndescription = \"a test change\"\n");
+    std::fs::write(&config, text).unwrap();
+    let config = config.to_str().unwrap();
+    // without the change in the baseline, the check names it
+    let out = harness(&["check", "--config", config]);
+    assert!(!out.status.success());
+    let message = stderr(&out);
+    assert!(
+        message.contains("change t1 -> t2: measured now, not in the baseline"),
+        "{message}"
+    );
+    // the baseline with the change's costs as measured, one of them 7 lines short
+    let out = harness(&["reuse", "--config", config, "--json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let report: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let change = &report["changes"][0];
+    assert_eq!(change["description"], "a test change");
+    let mut implementations = serde_json::Map::new();
+    for cost in change["implementations"].as_array().unwrap() {
+        let n = |v: &serde_json::Value| v.as_u64().unwrap();
+        let needed = |category: &str| -> u64 {
+            cost["needed"][category]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|i| n(&i["lines"]))
+                .sum()
+        };
+        let counts = serde_json::json!({
+            "lines added": n(&cost["lines"]["added"]),
+            "lines deleted": n(&cost["lines"]["deleted"]),
+            "tokens added": n(&cost["tokens"]["added"]),
+            "tokens deleted": n(&cost["tokens"]["deleted"]),
+            "files touched": n(&cost["files_touched"]),
+            "XML elements added": n(&cost["xml_elements"]["added"]),
+            "XML elements deleted": n(&cost["xml_elements"]["deleted"]),
+            "F lines needed": needed("framework"),
+            "T lines needed": needed("skills"),
+            "L lines needed": needed("solvers"),
+            "D lines needed": needed("domain"),
+        });
+        implementations.insert(
+            cost["approach"].as_str().unwrap().to_string(),
+            serde_json::json!({ "counts": counts }),
+        );
+    }
+    let first = change["implementations"][0].clone();
+    let approach = first["approach"].as_str().unwrap().to_string();
+    let added = first["lines"]["added"].as_u64().unwrap();
+    implementations[&approach]["counts"]["lines added"] = serde_json::json!(added - 7);
+    let baseline_path = root.join("reports/baseline.json");
+    let mut baseline: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&baseline_path).unwrap()).unwrap();
+    baseline["changes"] = serde_json::json!({ "t1 -> t2": { "implementations": implementations } });
+    std::fs::write(&baseline_path, serde_json::to_string(&baseline).unwrap()).unwrap();
+    let out = harness(&["check", "--config", config]);
+    assert!(!out.status.success(), "{}", stdout(&out));
+    let message = stderr(&out);
+    let needle = format!(
+        "change t1 -> t2 {approach} lines added: {} -> {added}",
+        added - 7
+    );
+    assert!(message.contains(&needle), "{needle:?} not in:\n{message}");
+    assert!(message.starts_with("1 change(s)"), "{message}");
+}

@@ -1,8 +1,8 @@
 //! The report's charts, each written as SVG and PNG with the embedded DejaVu font (no
 //! system fonts): reuse frequency per component ([`frequency`]), a reuse ratio per task and
 //! approach with the paper's values ([`ratio`]), lines of code stacked by category
-//! ([`loc`]), success rates with their intervals ([`success`]) and one trajectory plot per
-//! task ([`trajectory`]).
+//! ([`loc`]), success rates with their intervals ([`success`]), one trajectory plot per
+//! task ([`trajectory`]) and the costs of the configured changes ([`change`]).
 //!
 //! Each chart takes a plain input struct the report fills from its data and a path stem:
 //! `charts::ratio::reuse_ratio(&chart, Path::new("reports/figures/reuse_ratio"))` writes
@@ -14,6 +14,7 @@
 //! input gives the same bytes. This file holds what the charts share: writing both formats,
 //! colours, fonts, the grouped-bar axis and the legend row.
 
+pub mod change;
 pub mod frequency;
 pub mod loc;
 pub mod ratio;

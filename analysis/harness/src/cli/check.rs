@@ -1,7 +1,8 @@
 //! `harness check`: recomputes the reuse figures and compares them with the baseline
 //! (`reports/baseline.json`); fails, naming each figure, when a ratio moves by more than
-//! 0.005, a reuse frequency changes, the ordering of approaches changes on a task, or a
-//! task, approach, rule or component is on one side only; and fails, naming file and line,
+//! 0.005, a count (G, G + D, I, C_k) or a reuse frequency changes, a change's cost changes
+//! (naming the change, the approach and the figure), the ordering of approaches changes on a
+//! task, or a task, approach, rule, component or change is on one side only; and fails, naming file and line,
 //! when a tree file of an implementation does not build with its run's node models
 //! (`crate::tree_models`). It never writes the baseline.
 

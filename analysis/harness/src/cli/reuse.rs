@@ -1,5 +1,6 @@
-//! `harness reuse`: runs the reuse analyzer on a configuration and prints its tables, or the
-//! JSON document (schema in `docs/reuse-config.md`); fails, after printing them, when a tree
+//! `harness reuse`: runs the reuse analyzer on a configuration and prints its tables (the
+//! configured changes' costs among them), or the JSON document (schema in
+//! `docs/reuse-config.md`); fails, after printing them, when a tree
 //! file of an implementation does not build with its run's node models
 //! (`crate::tree_models`).
 

@@ -2,16 +2,20 @@
 //! per task and approach every rule's ratio, the new code G, G + D and the interface
 //! definitions I in lines and in tokens, the glue copied from other tasks, every component's
 //! reuse frequency and marginal lines C_k, and per task the ordering of approaches under
-//! every rule. [`compare`] lists each change that matters: a ratio moving by more than
-//! [`RATIO_TOLERANCE`], a count, frequency or C_k changing at all, an ordering changing, or
-//! a task, approach, rule, count or component present on one side only. A baseline with an
-//! unknown or a duplicate key does not load.
+//! every rule; per configured change and approach its costs ([`CHANGE_COSTS`]).
+//! [`compare`] lists each change that matters: a ratio moving by more than
+//! [`RATIO_TOLERANCE`], a count, frequency, C_k or change cost changing at all, an ordering
+//! changing, or a task, approach, rule, count, component or change present on one side
+//! only. A baseline with an unknown or a duplicate key does not load; one written before
+//! change costs were measured loads with none.
 
 use std::collections::BTreeMap;
 use std::path::Path;
 
 use anyhow::Context;
 use serde::{Deserialize, Serialize};
+
+use analysis::reuse::report::{ChangeCost, needed_lines};
 
 use super::figures::ReuseFigures;
 
@@ -30,6 +34,27 @@ pub struct Baseline {
     /// Per task id.
     #[serde(deserialize_with = "unique_keys")]
     pub tasks: BTreeMap<String, BaselineTask>,
+    /// Per change (`from -> to`).
+    #[serde(default, deserialize_with = "unique_keys")]
+    pub changes: BTreeMap<String, BaselineChange>,
+}
+
+/// One change's costs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BaselineChange {
+    /// Per approach id, the costs by name ([`CHANGE_COSTS`]).
+    #[serde(deserialize_with = "unique_keys")]
+    pub implementations: BTreeMap<String, BaselineCost>,
+}
+
+/// One approach's costs of a change.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BaselineCost {
+    /// The costs compared exactly, by name ([`CHANGE_COSTS`]).
+    #[serde(deserialize_with = "unique_keys")]
+    pub counts: BTreeMap<String, usize>,
 }
 
 /// One task's figures.
@@ -74,6 +99,43 @@ pub const COUNTS: [&str; 9] = [
     "C (Table 1) lines",
     "C (all) lines",
 ];
+
+/// The costs of a change the baseline holds exactly, by name.
+pub const CHANGE_COSTS: [&str; 11] = [
+    "lines added",
+    "lines deleted",
+    "tokens added",
+    "tokens deleted",
+    "files touched",
+    "XML elements added",
+    "XML elements deleted",
+    "F lines needed",
+    "T lines needed",
+    "L lines needed",
+    "D lines needed",
+];
+
+fn change_costs(c: &ChangeCost) -> BTreeMap<String, usize> {
+    let needed = c.needed.categories().map(|(_, items)| needed_lines(items));
+    let values = [
+        c.lines.added,
+        c.lines.deleted,
+        c.tokens.added,
+        c.tokens.deleted,
+        c.files_touched,
+        c.xml_elements.added,
+        c.xml_elements.deleted,
+        needed[0],
+        needed[1],
+        needed[2],
+        needed[3],
+    ];
+    CHANGE_COSTS
+        .iter()
+        .zip(values)
+        .map(|(name, value)| (name.to_string(), value))
+        .collect()
+}
 
 fn counts(i: &super::figures::ImplementationFigures) -> BTreeMap<String, usize> {
     let values = [
@@ -169,9 +231,25 @@ impl Baseline {
                 )
             })
             .collect();
+        let changes = figures
+            .changes
+            .iter()
+            .map(|c| {
+                let implementations = c
+                    .implementations
+                    .iter()
+                    .map(|cost| {
+                        let counts = change_costs(cost);
+                        (cost.approach.clone(), BaselineCost { counts })
+                    })
+                    .collect();
+                (c.label(), BaselineChange { implementations })
+            })
+            .collect();
         Baseline {
             version: BASELINE_VERSION,
             tasks,
+            changes,
         }
     }
 
@@ -310,7 +388,58 @@ pub fn compare(baseline: &Baseline, current: &Baseline) -> Vec<String> {
             }
         }
     }
+    compare_changes(baseline, current, &mut out);
     out
+}
+
+/// The changes of the change costs, each naming the change, the approach and the figure.
+fn compare_changes(baseline: &Baseline, current: &Baseline, out: &mut Vec<String>) {
+    for (change, before, after) in sides(&baseline.changes, &current.changes) {
+        let (before, after) = match (before, after) {
+            (Some(b), Some(a)) => (b, a),
+            (Some(_), None) => {
+                out.push(format!(
+                    "change {change}: in the baseline, not measured now"
+                ));
+                continue;
+            }
+            (None, _) => {
+                out.push(format!(
+                    "change {change}: measured now, not in the baseline"
+                ));
+                continue;
+            }
+        };
+        for (approach, b, a) in sides(&before.implementations, &after.implementations) {
+            let (b, a) = match (b, a) {
+                (Some(b), Some(a)) => (b, a),
+                (Some(_), None) => {
+                    out.push(format!(
+                        "change {change} {approach}: in the baseline, not measured now"
+                    ));
+                    continue;
+                }
+                (None, _) => {
+                    out.push(format!(
+                        "change {change} {approach}: measured now, not in the baseline"
+                    ));
+                    continue;
+                }
+            };
+            for (cost, cb, ca) in sides(&b.counts, &a.counts) {
+                if cb != ca {
+                    let show = |v: Option<&usize>| {
+                        v.map_or_else(|| "absent".to_string(), usize::to_string)
+                    };
+                    out.push(format!(
+                        "change {change} {approach} {cost}: {} -> {}",
+                        show(cb),
+                        show(ca)
+                    ));
+                }
+            }
+        }
+    }
 }
 
 #[cfg(test)]
@@ -333,6 +462,20 @@ mod tests {
                     orderings: BTreeMap::from([(
                         "component".to_string(),
                         order.iter().map(|a| vec![a.to_string()]).collect(),
+                    )]),
+                },
+            )]),
+            changes: BTreeMap::from([(
+                "t1 -> t5".to_string(),
+                BaselineChange {
+                    implementations: BTreeMap::from([(
+                        "classical-bt".to_string(),
+                        BaselineCost {
+                            counts: BTreeMap::from([
+                                ("lines added".to_string(), 120),
+                                ("files touched".to_string(), 2),
+                            ]),
+                        },
                     )]),
                 },
             )]),
@@ -398,6 +541,37 @@ mod tests {
                 .contains("duplicate key `Sequence`")
         );
         let _ = std::fs::remove_file(&path);
+    }
+
+    #[test]
+    fn a_changed_cost_fails_naming_change_approach_and_figure() {
+        let base = baseline(0.3, 2, &["a"]);
+        let mut current = base.clone();
+        let change = current.changes.get_mut("t1 -> t5").unwrap();
+        let cost = change.implementations.get_mut("classical-bt").unwrap();
+        *cost.counts.get_mut("lines added").unwrap() += 7;
+        cost.counts.remove("files touched");
+        assert_eq!(
+            compare(&base, &current),
+            [
+                "change t1 -> t5 classical-bt files touched: 2 -> absent",
+                "change t1 -> t5 classical-bt lines added: 120 -> 127",
+            ]
+        );
+        current.changes.clear();
+        assert_eq!(
+            compare(&base, &current),
+            ["change t1 -> t5: in the baseline, not measured now"]
+        );
+        // a baseline from before the change costs loads with none
+        let mut old: serde_json::Value = serde_json::from_str(&base.to_json()).unwrap();
+        old.as_object_mut().unwrap().remove("changes");
+        let old: Baseline = serde_json::from_value(old).unwrap();
+        assert!(old.changes.is_empty());
+        assert_eq!(
+            compare(&old, &base),
+            ["change t1 -> t5: measured now, not in the baseline"]
+        );
     }
 
     #[test]

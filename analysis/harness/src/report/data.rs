@@ -75,6 +75,16 @@ pub fn files(results: &Results) -> Vec<(String, String)> {
         episodes.push('\n');
     }
     out.push(("episodes.jsonl".to_string(), episodes));
+    if !figures.changes.is_empty() {
+        out.push((
+            "change_costs.csv".to_string(),
+            super::change_costs::csv(results),
+        ));
+        out.push((
+            "change_needed.csv".to_string(),
+            super::change_costs::needed_csv(results),
+        ));
+    }
 
     let mut new_code = Csv::new(&[
         "task",

@@ -1,14 +1,14 @@
 //! The reuse figures the report shows, taken from the analyzer's [`Report`] for the tasks
 //! that are implemented: per implementation the line counts, new code, every rule's value
 //! with its fraction (the analyzer's [`Rule::fraction`]), the component frequencies; per
-//! task the analyzer's orderings and disagreements. Nothing here recounts: it selects and
-//! names what the analyzer computed.
+//! task the analyzer's orderings and disagreements; the configured changes' costs. Nothing
+//! here recounts: it selects and names what the analyzer computed.
 
 use std::collections::BTreeMap;
 
 use analysis::reuse::diagnostics::Diagnostic;
 use analysis::reuse::ordering::Rule;
-use analysis::reuse::report::{ImplementationReport, TaskReport};
+use analysis::reuse::report::{ChangeReport, ImplementationReport, TaskReport};
 use analysis::reuse::{Config, Report};
 use serde::Serialize;
 
@@ -17,6 +17,9 @@ use serde::Serialize;
 pub struct ReuseFigures {
     /// Per task, in the configuration's order.
     pub tasks: Vec<TaskFigures>,
+    /// Per configured change, in the configuration's order (every change, whichever tasks
+    /// it joins).
+    pub changes: Vec<ChangeReport>,
     /// The analyzer's diagnostics that concern the tasks or the frameworks
     /// (those about the files of tasks the report does not cover are left out).
     pub diagnostics: Vec<Diagnostic>,
@@ -205,6 +208,7 @@ impl ReuseFigures {
             .collect();
         ReuseFigures {
             tasks: kept.into_iter().map(|t| task(t, config)).collect(),
+            changes: report.changes.clone(),
             diagnostics: report
                 .diagnostics
                 .iter()
@@ -214,11 +218,16 @@ impl ReuseFigures {
         }
     }
 
-    /// Per approach, the mean of `rule` over the tasks where the approach has a value.
+    /// The tasks the paper evaluated ([`super::paper::TASKS`]) among these.
+    pub fn paper_tasks(&self) -> impl Iterator<Item = &TaskFigures> + Clone {
+        self.tasks.iter().filter(|t| super::paper::evaluated(&t.id))
+    }
+
+    /// Per approach, the mean of `rule` over the tasks the paper evaluated where the approach
+    /// has a value (the average set beside the paper's).
     pub fn mean(&self, approach: &str, rule: &str) -> Option<f64> {
         let values: Vec<f64> = self
-            .tasks
-            .iter()
+            .paper_tasks()
             .filter_map(|t| t.implementation(approach)?.rule(rule))
             .collect();
         (!values.is_empty()).then(|| values.iter().sum::<f64>() / values.len() as f64)

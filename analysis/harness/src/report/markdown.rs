@@ -2,8 +2,9 @@
 //! values the data files hold), in this order: new code per task and approach and what each
 //! ratio measures, how to read the report, the method, Table 1 beside the paper's values,
 //! reuse frequency (Figure 17), lines by category (Figure 18), the sensitivity table, success
-//! rates, the decision agreement, task metrics, framework changes, differences from the paper, threats to validity
-//! and the analyzer's diagnostics.
+//! rates, the decision agreement, task metrics, the cost of a change (when changes are
+//! configured), framework changes, differences from the paper, threats to validity and the
+//! analyzer's diagnostics.
 
 use std::fmt::Write;
 
@@ -12,7 +13,7 @@ use analysis::reuse::diagnostics::Severity;
 use super::Results;
 use super::figures::{ImplementationFigures, TaskFigures};
 use super::task_metrics::{COMPARISONS, ComparisonRow};
-use super::{agreement, paper, plots};
+use super::{agreement, change_costs, paper, plots};
 
 /// A ratio as the paper prints it (three decimals), `-` without a value.
 fn r3(v: Option<f64>) -> String {
@@ -126,6 +127,7 @@ pub fn report(results: &Results) -> String {
     success(&mut out, results);
     agreement(&mut out, results);
     task_metrics(&mut out, results);
+    change_cost(&mut out, results);
     framework_changes(&mut out, results);
     differences(&mut out, results);
     threats(&mut out, results);
@@ -148,7 +150,7 @@ fn tasks_sentence(results: &Results) -> String {
     let mut s = format!(
         "Tasks covered: {} ({} of the paper's four).",
         covered.join(", "),
-        covered.len()
+        results.figures.paper_tasks().count()
     );
     if !missing.is_empty() {
         let _ = write!(
@@ -487,7 +489,7 @@ fn table1(out: &mut String, results: &Results) {
             ]);
         }
     }
-    let n = figures.tasks.len();
+    let n = figures.paper_tasks().count();
     for approach in figures.approaches() {
         let paper = paper::column(&approach);
         table.row([
@@ -936,6 +938,145 @@ fn task_metrics(out: &mut String, results: &Results) {
     table.write(out);
 }
 
+/// `+added / -deleted`.
+fn churn(c: analysis::reuse::report::Churn) -> String {
+    format!("+{} / -{}", c.added, c.deleted)
+}
+
+/// The change-cost table, chart and prose; nothing when no change is configured.
+fn change_cost(out: &mut String, results: &Results) {
+    let changes = &results.figures.changes;
+    if changes.is_empty() {
+        return;
+    }
+    heading(out, "The cost of a change");
+    let _ = writeln!(
+        out,
+        "What it takes in each approach to move an implementation to another paradigm or \
+         planner, computed by the analyzer from the sources (`[[change]]` in `reuse.toml`; \
+         definitions in `docs/metrics.md`): a line diff and a token diff, file by file (files \
+         paired by name), of the code G counts (rustfmt-formatted, without blanks, comments, \
+         test code and interface definitions), the files touched and the tree XML elements \
+         added and deleted. Beside them, from this report's sweep over seeds {}..{}, the \
+         success of the change's end and the share of seeds on which its three \
+         implementations take the same decisions.\n",
+        results.plan.seeds.start, results.plan.seeds.end
+    );
+    let rows = change_costs::rows(results);
+    let mut table = Table::new(
+        &[
+            "change",
+            "what",
+            "approach",
+            "lines",
+            "tokens",
+            "files touched",
+            "XML elements",
+            "end: successes",
+            "end: same decisions",
+        ],
+        "lllrrrrrr",
+    );
+    for row in &rows {
+        let c = row.cost;
+        table.row([
+            row.change.label(),
+            row.change.description.clone(),
+            c.approach.clone(),
+            churn(c.lines),
+            churn(c.tokens),
+            c.files_touched.to_string(),
+            churn(c.xml_elements),
+            row.success.map_or_else(
+                || "not run".to_string(),
+                |s| {
+                    format!(
+                        "{}/{} ({})",
+                        s.successes,
+                        s.episodes,
+                        percent(s.success_rate)
+                    )
+                },
+            ),
+            row.agreement.map_or_else(
+                || "not run".to_string(),
+                |a| format!("{}/{} ({})", a.identical, a.seeds, percent(a.share)),
+            ),
+        ]);
+    }
+    table.write(out);
+    chart(
+        out,
+        "lines and tokens added and deleted per change and approach",
+        plots::CHANGES,
+    );
+    let _ = writeln!(
+        out,
+        "Least code changed first, added and deleted together, under the tie rule \
+         (`docs/metrics.md`: `<` only where the difference exceeds 10% of the smaller value, \
+         `~` a tie, a difference within the noise of style):\n"
+    );
+    for change in changes {
+        let totals = |unit: fn(&analysis::reuse::report::ChangeCost) -> usize| {
+            ascending(
+                change
+                    .implementations
+                    .iter()
+                    .map(|c| (c.approach.clone(), unit(c)))
+                    .collect(),
+            )
+        };
+        let _ = writeln!(
+            out,
+            "- **{}** ({}): in lines {}; in tokens {}.",
+            change.label(),
+            change.description,
+            totals(|c| c.lines.total()),
+            totals(|c| c.tokens.total()),
+        );
+    }
+    let _ = writeln!(
+        out,
+        "\nWhat each change needed outside the implementation: the code lines (and items) of \
+         the framework (F), skills (T), solvers (L) and task domain (D) that the change's end \
+         reaches and its start does not. Every item with its lines is in \
+         `data/change_needed.csv`.\n"
+    );
+    let mut needed = Table::new(&["change", "approach", "F", "T", "L", "D"], "llrrrr");
+    for row in &rows {
+        needed.row(
+            [row.change.label(), row.cost.approach.clone()]
+                .into_iter()
+                .chain(row.cost.needed.categories().map(|(_, items)| {
+                    let lines = analysis::reuse::report::needed_lines(items);
+                    format!("{lines} ({})", items.len())
+                })),
+        );
+    }
+    needed.write(out);
+    let _ = writeln!(
+        out,
+        "Framework changes made for a change's end: the entries of `{}` that name it (each \
+         entry says what it is and whether it is a general feature; the whole list is in the \
+         next section):\n",
+        super::FRAMEWORK_CHANGES
+    );
+    for change in changes {
+        let entries = change_costs::framework_entries(&results.framework_changes, &change.to);
+        let _ = writeln!(
+            out,
+            "- {}: {}",
+            change.label(),
+            if entries.is_empty() {
+                "none".to_string()
+            } else {
+                entries.join("; ")
+            }
+        );
+    }
+    let _ = writeln!(out);
+}
+
 fn framework_changes(out: &mut String, results: &Results) {
     heading(out, "Framework changes made while the tasks were written");
     let _ = writeln!(
@@ -966,7 +1107,7 @@ fn differences(out: &mut String, results: &Results) {
         .chain(approaches.iter().map(String::as_str))
         .collect();
     let mut table = Table::new(&header, &format!("l{}", "r".repeat(approaches.len())));
-    for t in &results.figures.tasks {
+    for t in results.figures.paper_tasks() {
         table.row(std::iter::once(t.id.clone()).chain(approaches.iter().map(|a| difference(t, a))));
     }
     table.write(out);
@@ -993,7 +1134,7 @@ fn differences(out: &mut String, results: &Results) {
          through one crate, so the task code in the denominator is smaller and more alike \
          across approaches than in the paper, where each approach used its own third-party \
          planner.\n{}",
-        match results.figures.tasks.len() {
+        match results.figures.paper_tasks().count() {
             n @ 1..=3 => format!(
                 "- **Fewer tasks.** Only {n} of the four tasks {} implemented, so our averages \
                  cover {} alone while the paper's cover four.\n",
@@ -1061,5 +1202,131 @@ fn diagnostics(out: &mut String, results: &Results) {
     );
     for d in list {
         let _ = writeln!(out, "- {}", d.to_string().replace('|', "\\|"));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use analysis::reuse::report::{ChangeCost, ChangeReport, Churn, Needed, NeededItem};
+
+    use super::super::agreement::AgreementRow;
+    use super::super::episodes::Plan;
+    use super::super::figures::ReuseFigures;
+    use super::super::success::SuccessRow;
+    use super::*;
+
+    fn cost(approach: &str, lines: (usize, usize), tokens: (usize, usize)) -> ChangeCost {
+        ChangeCost {
+            approach: approach.to_string(),
+            lines: Churn {
+                added: lines.0,
+                deleted: lines.1,
+            },
+            tokens: Churn {
+                added: tokens.0,
+                deleted: tokens.1,
+            },
+            files_touched: 1,
+            xml_elements: Churn::default(),
+            needed: Needed {
+                framework: vec![
+                    NeededItem {
+                        path: "fw::Hybrid".to_string(),
+                        lines: 30,
+                    },
+                    NeededItem {
+                        path: "fw::Hybrid::new".to_string(),
+                        lines: 5,
+                    },
+                ],
+                ..Needed::default()
+            },
+        }
+    }
+
+    fn success(task: &str, approach: &str, successes: usize) -> SuccessRow {
+        SuccessRow {
+            task: task.to_string(),
+            approach: approach.to_string(),
+            episodes: 50,
+            successes,
+            success_rate: successes as f64 / 50.0,
+            ci_low: 0.0,
+            ci_high: 1.0,
+            mean_sim_time: 60.0,
+            collisions: 0,
+            episodes_with_collision: 0,
+            failed_seeds: Vec::new(),
+            failures: Vec::new(),
+        }
+    }
+
+    fn results(changes: Vec<ChangeReport>) -> Results {
+        let plan = Plan::new(&[], &[], 0..50);
+        Results {
+            episodes: Vec::new(),
+            success: vec![
+                success("t5", "topic-service", 50),
+                success("t5", "classical-bt", 49),
+            ],
+            agreement: vec![AgreementRow {
+                task: "t5".to_string(),
+                seeds: 50,
+                identical: 48,
+                share: 0.96,
+                parted: Vec::new(),
+            }],
+            task_metrics: super::super::task_metrics::task_metrics(&plan, &[]),
+            plan,
+            figures: ReuseFigures {
+                tasks: Vec::new(),
+                changes,
+                diagnostics: Vec::new(),
+            },
+            framework_changes: "# Changes\n\n- **structural_bt** (issue 29, 0126173): the \
+                                hybrid paradigm,\n  which t5 needs.\n- **planning**: t4 only.\n"
+                .to_string(),
+        }
+    }
+
+    #[test]
+    fn the_change_cost_table_and_its_prose() {
+        let change = ChangeReport {
+            from: "t1".to_string(),
+            to: "t5".to_string(),
+            description: "hierarchical to hybrid".to_string(),
+            implementations: vec![
+                cost("topic-service", (300, 100), (2000, 900)),
+                cost("classical-bt", (120, 40), (800, 300)),
+                cost("structural-bt", (110, 60), (700, 330)),
+            ],
+        };
+        let mut out = String::new();
+        change_cost(&mut out, &results(vec![change]));
+        for row in [
+            "| t1 -> t5 | hierarchical to hybrid | topic-service | +300 / -100 | +2000 / -900 | 1 \
+             | +0 / -0 | 50/50 (100.0%) | 48/50 (96.0%) |",
+            "| t1 -> t5 | hierarchical to hybrid | classical-bt | +120 / -40 | +800 / -300 | 1 \
+             | +0 / -0 | 49/50 (98.0%) | 48/50 (96.0%) |",
+            "| t1 -> t5 | hierarchical to hybrid | structural-bt | +110 / -60 | +700 / -330 | 1 \
+             | +0 / -0 | not run | 48/50 (96.0%) |",
+            // 160 and 170 lines differ by less than 10%: a tie; 1030 and 1100 tokens too
+            "- **t1 -> t5** (hierarchical to hybrid): in lines classical-bt (160) ~ structural-bt \
+             (170) < topic-service (400); in tokens structural-bt (1030) ~ classical-bt (1100) < \
+             topic-service (2900).",
+            "| t1 -> t5 | classical-bt | 35 (2) | 0 (0) | 0 (0) | 0 (0) |",
+            "- t1 -> t5: **structural_bt** (issue 29, 0126173)\n",
+            "![lines and tokens added and deleted per change and approach](figures/change_costs.png)",
+        ] {
+            assert!(out.contains(row), "{row:?} not in:\n{out}");
+        }
+        assert!(out.starts_with("## The cost of a change\n"));
+    }
+
+    #[test]
+    fn no_change_no_section() {
+        let mut out = String::new();
+        change_cost(&mut out, &results(Vec::new()));
+        assert_eq!(out, "");
     }
 }

@@ -12,12 +12,14 @@
 //! - [`success`], success rates with Wilson intervals;
 //! - [`agreement`], the decision agreement of the three approaches per task;
 //! - [`task_metrics`], the tasks' own figures;
-//! - [`figures`], the analyzer's figures of the tasks;
+//! - [`figures`], the analyzer's figures of the tasks and the changes;
+//! - [`change_costs`], the changes' costs beside their ends' success and agreement;
 //! - [`markdown`], the text of REPORT.md;
 //! - [`output`], the report's folder written whole or not at all.
 
 pub mod agreement;
 pub mod baseline;
+pub mod change_costs;
 pub mod data;
 pub mod episodes;
 pub mod figures;

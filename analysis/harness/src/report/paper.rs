@@ -3,6 +3,16 @@
 
 use tasks::{Approach, Task};
 
+/// The tasks the paper evaluated: the figures set beside the paper's (averages, the
+/// differences, the count of tasks covered) are taken over these alone; any other task or
+/// variant appears in the per-task tables only. This is the one place that says which.
+pub const TASKS: &[Task] = &Task::ALL;
+
+/// Whether `task` (a task id) is one the paper evaluated.
+pub fn evaluated(task: &str) -> bool {
+    TASKS.iter().any(|t| t.to_string() == task)
+}
+
 /// One approach's column of the paper's Table 1.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PaperApproach {
@@ -87,5 +97,12 @@ mod tests {
         assert_eq!(table1("classical-bt", "t2"), Some(("Seq, Fal", 0.392)));
         assert_eq!(table1("classical-bt", "t5"), None);
         assert_eq!(table1("demo", "t1"), None);
+        assert!(
+            TASKS
+                .iter()
+                .all(|t| table1("classical-bt", &t.to_string()).is_some())
+        );
+        assert!(evaluated("t1"));
+        assert!(!evaluated("t3-online"));
     }
 }

@@ -1,7 +1,7 @@
 //! The report's charts (`reports/figures/`, SVG and PNG): fills the inputs of the
 //! [`crate::charts`] drawing functions from the report's [`Results`] (reuse frequency, the
 //! Table 1 rule and the headline per task and approach with the paper's values, lines by
-//! category, success rates) and, for the trajectory plot of each task, runs the three
+//! category, success rates, the costs of the configured changes) and, for the trajectory plot of each task, runs the three
 //! approaches once more on the sweep's first seed with the ground-truth trace kept (the
 //! episodes are deterministic, so they are the sweep's own).
 
@@ -13,6 +13,7 @@ use tasks::runner::{RunOptions, RunResult, run as run_episode};
 use tasks::{Approach, Task};
 
 use super::Results;
+use crate::charts::change::{ChangeBar, ChangeChart, change_costs};
 use crate::charts::frequency::{FrequencyChart, FrequencyPoint, reuse_frequency};
 use crate::charts::loc::{LocBar, LocChart, loc_by_category};
 use crate::charts::ratio::{RatioChart, RatioPoint, reuse_ratio};
@@ -29,6 +30,8 @@ pub const HEADLINE: &str = "reuse_ratio_headline";
 pub const LOC: &str = "loc_by_category";
 /// The success rates chart.
 pub const SUCCESS: &str = "success_rates";
+/// The change-cost chart (drawn when changes are configured).
+pub const CHANGES: &str = "change_costs";
 
 /// The trajectory plot's file stem for `task`.
 pub fn trajectory_stem(task: &str) -> String {
@@ -132,6 +135,30 @@ pub fn write(results: &Results, dir: &Path) -> anyhow::Result<()> {
         },
         &dir.join(SUCCESS),
     )?;
+    let bars = figures
+        .changes
+        .iter()
+        .flat_map(|change| {
+            change.implementations.iter().map(|c| {
+                Ok(ChangeBar {
+                    change: change.label(),
+                    approach: c.approach.parse()?,
+                    lines: c.lines,
+                    tokens: c.tokens,
+                    files_touched: c.files_touched,
+                })
+            })
+        })
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    if !bars.is_empty() {
+        change_costs(
+            &ChangeChart {
+                title: "What a change costs: code added and deleted".to_string(),
+                bars,
+            },
+            &dir.join(CHANGES),
+        )?;
+    }
     let seed = results.plan.seeds.start;
     for task in results.plan.task_list()? {
         let approaches = results.plan.approach_list()?;
