@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 
 use super::analyze::normalize;
 use super::config::{Change, Config, Implementation};
-use super::diff::churn;
+use super::diff::{churn, lines_and_tokens};
 use super::lines::LineCounter;
 use super::model::{FileId, ItemId, ItemKind, Program};
 use super::report::{ChangeCost, ChangeReport, Churn, Needed, NeededItem};
@@ -63,8 +63,12 @@ struct Measured {
     name: String,
     /// Its code lines, leading and trailing white space removed.
     lines: Vec<String>,
-    /// Its tokens' texts (for tree XML: each element's name, then each attribute as
-    /// `name=value`).
+    /// For Rust, the texts of the tokens of each code line (a token on a line tokei counts
+    /// as no code, after a block comment's end, goes with the code line before it, or the
+    /// first one); for tree XML, none.
+    line_tokens: Vec<Vec<String>>,
+    /// For tree XML, its tokens' texts: each element's name, then each attribute as
+    /// `name="value"`.
     tokens: Vec<String>,
     /// For tree XML, its elements (the name and the attributes with their values).
     elements: Vec<String>,
@@ -122,11 +126,11 @@ fn cost(cx: &Context<'_>, approach: &str, from: End<'_>, to: End<'_>) -> ChangeC
             let (a, b) = (find(old, name), find(new, name));
             let on_one_side = a.is_none() || b.is_none();
             let (a, b) = (a.unwrap_or(&none), b.unwrap_or(&none));
-            let (l, t, e) = (
-                churn(&a.lines, &b.lines),
-                churn(&a.tokens, &b.tokens),
-                churn(&a.elements, &b.elements),
-            );
+            let (l, mut t) = lines_and_line_tokens(a, b);
+            let xml = interned_churn(&a.tokens, &b.tokens);
+            t.added += xml.added;
+            t.deleted += xml.deleted;
+            let e = interned_churn(&a.elements, &b.elements);
             if on_one_side || l.total() + t.total() + e.total() > 0 {
                 files_touched += 1;
             }
@@ -144,6 +148,48 @@ fn cost(cx: &Context<'_>, approach: &str, from: End<'_>, to: End<'_>) -> ChangeC
         xml_elements: elements,
         needed: needed(cx, from_reach, to_reach),
     }
+}
+
+/// [`churn`] of two sequences of texts, each text replaced by a number first (equal texts by
+/// equal numbers), which the diff compares faster than the texts.
+fn interned_churn(old: &[String], new: &[String]) -> Churn {
+    let mut ids = HashMap::new();
+    let (old, new) = (intern(old, &mut ids), intern(new, &mut ids));
+    churn(&old, &new)
+}
+
+/// Each text as its number: equal texts get equal numbers.
+fn intern<'t>(side: &'t [String], ids: &mut HashMap<&'t str, u32>) -> Vec<u32> {
+    side.iter()
+        .map(|text| {
+            let next = ids.len() as u32;
+            *ids.entry(text.as_str()).or_insert(next)
+        })
+        .collect()
+}
+
+/// [`lines_and_tokens`] of two files' code lines and the tokens on them, interned.
+fn lines_and_line_tokens(old: &Measured, new: &Measured) -> (Churn, Churn) {
+    let (mut line_ids, mut token_ids) = (HashMap::new(), HashMap::new());
+    let (old_lines, new_lines) = (
+        intern(&old.lines, &mut line_ids),
+        intern(&new.lines, &mut line_ids),
+    );
+    let mut tokens = |side: &'_ Measured| -> Vec<Vec<u32>> {
+        side.line_tokens
+            .iter()
+            .map(|line| {
+                line.iter()
+                    .map(|t| {
+                        let next = token_ids.len() as u32;
+                        *token_ids.entry(t.clone()).or_insert(next)
+                    })
+                    .collect()
+            })
+            .collect()
+    };
+    let (old_tokens, new_tokens) = (tokens(old), tokens(new));
+    lines_and_tokens(&old_lines, &new_lines, &old_tokens, &new_tokens)
 }
 
 /// The file of one end named `name`.
@@ -182,24 +228,31 @@ fn rust_files(cx: &Context<'_>, implementation: &Implementation, reach: &Reach) 
                     .iter()
                     .any(|&(first, last)| (first..=last).contains(&line))
             };
-            let lines = code_lines(&file.lines)
+            let (numbers, lines): (Vec<usize>, Vec<String>) = code_lines(&file.lines)
                 .into_iter()
                 .filter(|&(k, _)| outside(k))
-                .map(|(_, line)| line)
-                .collect();
-            let tokens = cx
+                .unzip();
+            let mut line_tokens: Vec<Vec<String>> = vec![Vec::new(); lines.len().max(1)];
+            for t in cx
                 .tokens
                 .get(&id)
-                .map(|found| {
-                    tokens::outside(found, &excluded)
-                        .map(|t| t.text.clone())
-                        .collect()
-                })
-                .unwrap_or_default();
+                .into_iter()
+                .flat_map(|found| tokens::outside(found, &excluded))
+            {
+                // the code line it is on, or the last one before it, or the first
+                let at = numbers.partition_point(|&n| n <= t.line).saturating_sub(1);
+                line_tokens[at].push(t.text.clone());
+            }
+            let mut lines = lines;
+            if lines.is_empty() && !line_tokens[0].is_empty() {
+                lines.push(String::new());
+            }
+            line_tokens.truncate(lines.len());
             Some(Measured {
                 name: file_name(&display),
                 lines,
-                tokens,
+                line_tokens,
+                tokens: Vec::new(),
                 elements: Vec::new(),
             })
         })
@@ -227,12 +280,14 @@ fn tree_files(cx: &Context<'_>, trees: &[PathBuf]) -> Vec<Measured> {
             let display = normalize(tree);
             let text = std::fs::read_to_string(cx.config.resolve(&display)).ok()?;
             let parsed = xml::parse(&text).ok()?;
+            let lines: Vec<String> = code_lines(&LineCounter::xml(text))
+                .into_iter()
+                .map(|(_, line)| line)
+                .collect();
             let mut measured = Measured {
                 name: file_name(&display),
-                lines: code_lines(&LineCounter::xml(text))
-                    .into_iter()
-                    .map(|(_, line)| line)
-                    .collect(),
+                line_tokens: vec![Vec::new(); lines.len()],
+                lines,
                 ..Measured::default()
             };
             for e in parsed.elements {
