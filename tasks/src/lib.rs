@@ -28,6 +28,7 @@ pub mod t1_navigation;
 pub mod t2_searching;
 pub mod t3_exploration;
 pub mod t4_chasing;
+pub mod t5_patrol;
 
 use std::fmt;
 use std::str::FromStr;
@@ -36,7 +37,7 @@ use interface::{EventLog, Launch, NodesImplementation, TreeImplementation, TreeS
 use runner::RunError;
 use scenario::{Scenario, SetupError};
 
-/// The four tasks.
+/// The tasks: the paper's four and the hybrid paradigm's fifth.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Task {
     /// Target navigation (hierarchical).
@@ -47,11 +48,15 @@ pub enum Task {
     T3,
     /// Target chasing (online probabilistic).
     T4,
+    /// Patrol with interruptions (hybrid).
+    T5,
 }
 
 impl Task {
     /// All tasks, in order.
-    pub const ALL: [Task; 4] = [Task::T1, Task::T2, Task::T3, Task::T4];
+    pub const ALL: [Task; 5] = [Task::T1, Task::T2, Task::T3, Task::T4, Task::T5];
+    /// The tasks the paper evaluated (section 6.1), which its figures compare with.
+    pub const PAPER: [Task; 4] = [Task::T1, Task::T2, Task::T3, Task::T4];
 }
 
 /// The three approaches.
@@ -93,6 +98,7 @@ impl fmt::Display for Task {
             Task::T2 => "t2",
             Task::T3 => "t3",
             Task::T4 => "t4",
+            Task::T5 => "t5",
         })
     }
 }
@@ -107,7 +113,7 @@ impl FromStr for Task {
             .ok_or_else(|| UnknownName {
                 what: "task",
                 name: s.to_owned(),
-                expected: "t1, t2, t3, t4",
+                expected: "t1, t2, t3, t4, t5",
             })
     }
 }
@@ -144,6 +150,7 @@ pub fn scenario(task: Task, seed: u64) -> Result<Box<dyn Scenario>, RunError> {
         Task::T2 => Ok(Box::new(t2_searching::Searching::new(seed)?)),
         Task::T3 => Ok(Box::new(t3_exploration::Exploration::new(seed)?)),
         Task::T4 => Ok(Box::new(t4_chasing::Chasing::new(seed)?)),
+        Task::T5 => Ok(Box::new(t5_patrol::Patrol::new(seed)?)),
     }
 }
 
@@ -158,7 +165,7 @@ pub fn reference_metrics(task: Task, seed: u64) -> Result<serde_json::Value, Set
             let greedy = t4_chasing::driver::drive(seed, t4_chasing::driver::Chooser::Greedy)?;
             serde_json::json!({ "greedy_time_to_catch": greedy.time_to_catch })
         }
-        Task::T1 | Task::T2 | Task::T3 => serde_json::json!({}),
+        Task::T1 | Task::T2 | Task::T3 | Task::T5 => serde_json::json!({}),
     })
 }
 
@@ -211,6 +218,8 @@ pub fn build_bt(
         (Task::T3, Approach::StructuralBt) => t3_exploration::structural_bt::build(setup),
         (Task::T4, Approach::ClassicalBt) => t4_chasing::classical_bt::build(setup),
         (Task::T4, Approach::StructuralBt) => t4_chasing::structural_bt::build(setup),
+        (Task::T5, Approach::ClassicalBt) => t5_patrol::classical_bt::build(setup),
+        (Task::T5, Approach::StructuralBt) => t5_patrol::structural_bt::build(setup),
         (_, Approach::TopicService) => Err(format!("{approach} is not a behavior-tree approach")),
     }
 }
@@ -222,5 +231,6 @@ fn build_ros(task: Task, launch: &Launch, log: EventLog) -> Result<NodesImplemen
         Task::T2 => t2_searching::topic_service::launch(launch, log),
         Task::T3 => t3_exploration::topic_service::launch(launch, log),
         Task::T4 => t4_chasing::topic_service::launch(launch, log),
+        Task::T5 => t5_patrol::topic_service::launch(launch, log),
     }
 }

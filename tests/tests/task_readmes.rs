@@ -11,11 +11,12 @@ use tasks::runner::built_tree;
 use tasks::{Approach, Task};
 
 /// The task folders, by task.
-const FOLDERS: [(Task, &str); 4] = [
+const FOLDERS: [(Task, &str); 5] = [
     (Task::T1, "t1_navigation"),
     (Task::T2, "t2_searching"),
     (Task::T3, "t3_exploration"),
     (Task::T4, "t4_chasing"),
+    (Task::T5, "t5_patrol"),
 ];
 
 /// The approaches whose built tree a README shows.

@@ -26,8 +26,8 @@ fn prints_each_tasks_rate_and_the_total() {
     let text = stdout(&out);
     assert!(out.status.success(), "{}\n{text}", stderr(&out));
     let lines: Vec<&str> = text.lines().collect();
-    assert_eq!(lines.len(), 5, "{text}");
-    for (line, task) in lines.iter().zip(["t1", "t2", "t3", "t4"]) {
+    assert_eq!(lines.len(), 6, "{text}");
+    for (line, task) in lines.iter().zip(["t1", "t2", "t3", "t4", "t5"]) {
         assert_eq!(field(line, "task"), task, "{line}");
         assert_eq!(field(line, "episodes"), "3", "three approaches: {line}");
         let rate: f64 = field(line, "episodes_per_cpu_second").parse().unwrap();
@@ -40,7 +40,7 @@ fn prints_each_tasks_rate_and_the_total() {
             "{line}"
         );
     }
-    assert!(lines[4].starts_with("all episodes=12 "), "{text}");
+    assert!(lines[5].starts_with("all episodes=15 "), "{text}");
 }
 
 #[test]

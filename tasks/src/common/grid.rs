@@ -10,6 +10,9 @@ use super::walls::segments;
 pub const RESOLUTION: f64 = 0.05;
 /// Clearance kept from walls beyond the robot's radius and half the wall thickness, metres.
 pub const MARGIN: f64 = 0.1;
+/// The wider clearance of [`crowded`], metres: moving obstacles push the robot towards
+/// walls.
+pub const CROWDED_MARGIN: f64 = 0.15;
 /// How many rings of cells a point in an inflated cell is snapped over to a free one.
 pub const SNAP_RINGS: usize = 6;
 
@@ -17,6 +20,12 @@ pub const SNAP_RINGS: usize = 6;
 /// `robot_radius` by the radius, half the wall thickness and [`MARGIN`].
 pub fn grid(map: &KnownMap, robot_radius: f64) -> Result<OccupancyGrid, GridError> {
     inflated_grid(map, robot_radius, MARGIN)
+}
+
+/// The known map's walls rasterized and inflated for a robot of `robot_radius`, with
+/// [`CROWDED_MARGIN`]'s wider clearance, for a floor where obstacles move (tasks 2 and 5).
+pub fn crowded(map: &KnownMap, robot_radius: f64) -> Result<OccupancyGrid, GridError> {
+    inflated_grid(map, robot_radius, CROWDED_MARGIN)
 }
 
 /// [`grid`] with another clearance `margin` than [`MARGIN`].

@@ -18,8 +18,8 @@ use serde_json::json;
 use sim::Twist;
 
 use super::domain;
-use crate::common::grid;
 use crate::common::pursuit::pursuit;
+use crate::common::{grid, tour};
 use crate::interface::{Claim, EventLog, FailureReason, Robot, TreeImplementation, TreeSetup};
 
 /// The tree, in BehaviorTree.CPP v4 XML.
@@ -67,7 +67,7 @@ impl NavigateTo {
 impl StatefulAction for NavigateTo {
     fn on_start(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
         let target: Waypoint = ctx.input("target")?;
-        self.log.decide(domain::goto(&target.name));
+        self.log.decide(tour::goto(&target.name));
         let here = self.robot.borrow().pose().pose.position;
         let follower = plan_path(&self.grid, here, target.position, grid::SNAP_RINGS)
             .map_err(|e| e.to_string())
@@ -110,7 +110,7 @@ pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
         vec![output_port::<TourProblem>("problem")],
         move |ctx| {
             let here = r.borrow().pose().pose.position;
-            match domain::problem(&g, here, &targets) {
+            match tour::problem(&g, here, &targets) {
                 Ok(problem) => {
                     problem_log.push("problem", json!({ "pddl": domain::pddl_problem(&problem) }));
                     ctx.set_output("problem", problem)?;
@@ -141,7 +141,7 @@ pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
             })?;
             match plan {
                 Ok(tour) => {
-                    plan_log.decide(domain::tour_planned(tour.len()));
+                    plan_log.decide(tour::tour_planned(tour.len()));
                     ctx.set_output("length", tour.len() as i32)?;
                     ctx.set_output("tour", tour)?;
                     Ok(Status::Success)

@@ -19,8 +19,8 @@ use structural_bt::paradigms::hierarchical;
 use structural_bt::{Act, Actor, Framework, Operator, Planner, Sensor, SequentialPlan};
 
 use super::domain;
-use crate::common::grid;
 use crate::common::pursuit::pursuit;
+use crate::common::{grid, tour};
 use crate::interface::{Claim, EventLog, FailureReason, Robot, TreeImplementation, TreeSetup};
 
 /// The plan's one operator: go to a target.
@@ -49,8 +49,7 @@ impl Sensor for GenerateTourProblem {
 
     fn sense(&mut self, _: &()) -> Result<TourProblem, String> {
         let here = self.robot.borrow().pose().pose.position;
-        let problem =
-            domain::problem(&self.grid, here, &self.targets).map_err(|e| e.to_string())?;
+        let problem = tour::problem(&self.grid, here, &self.targets).map_err(|e| e.to_string())?;
         self.log
             .push("problem", json!({ "pddl": domain::pddl_problem(&problem) }));
         Ok(problem)
@@ -68,7 +67,7 @@ impl Planner for PlanTour {
 
     fn plan(&mut self, problem: &TourProblem) -> Result<Tour, String> {
         let tour = plan_tour(problem).map_err(|e| e.to_string())?;
-        self.log.decide(domain::tour_planned(tour.order.len()));
+        self.log.decide(tour::tour_planned(tour.order.len()));
         let goals = tour
             .order
             .iter()
@@ -91,7 +90,7 @@ impl Actor for NavigateTo {
     type Operator = Goto;
 
     fn start(&mut self, goto: &Goto) -> Act {
-        self.log.decide(domain::goto(&goto.0.name));
+        self.log.decide(tour::goto(&goto.0.name));
         let here = self.robot.borrow().pose().pose.position;
         let path = plan_path(&self.grid, here, goto.0.position, grid::SNAP_RINGS);
         match path

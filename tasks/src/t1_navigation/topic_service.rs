@@ -26,7 +26,6 @@ use planning::solvers::grid::OccupancyGrid;
 use planning::solvers::path_planner::plan_path;
 use planning::solvers::tour::held_karp::plan_tour;
 use planning::solvers::tour::problem::Waypoint;
-use serde::{Deserialize, Serialize};
 use serde_json::json;
 use sim::ModelParams;
 use sim::bridge::convert;
@@ -36,78 +35,17 @@ use topic_service::msg::geometry_msgs::{Point, PoseStamped, Twist as TwistMsg};
 use topic_service::msg::std_msgs::String as StringMsg;
 use topic_service::{
     ActionClient, ActionServer, Client, GoalStatusCode, Node, Publisher, Qos, Service,
-    Subscription, Timer, define_action, define_service, impl_message,
+    Subscription, Timer,
 };
 
 use super::domain;
-use crate::common::grid;
 use crate::common::pursuit::pursuit;
+use crate::common::tour_msgs::{
+    NavigateTo, NavigateToFeedback, NavigateToGoal, NavigateToResult, PlanTour, PlanTourRequest,
+    PlanTourResponse, TourStop,
+};
+use crate::common::{grid, tour};
 use crate::interface::{Claim, EventLog, Launch, NodesImplementation, Progress};
-
-/// `t1_msgs/msg/TourStop`: a target of the tour (`string name`, `geometry_msgs/Point
-/// position`).
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct TourStop {
-    /// The target's name.
-    pub name: String,
-    /// Where it is, in the map frame.
-    pub position: Point,
-}
-
-/// `t1_msgs/srv/PlanTour` request: `geometry_msgs/PoseStamped start`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct PlanTourRequest {
-    /// Where the tour starts.
-    pub start: PoseStamped,
-}
-
-/// `t1_msgs/srv/PlanTour` response: `bool success`, `string message`, `TourStop[] tour`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct PlanTourResponse {
-    /// Whether a tour was planned.
-    pub success: bool,
-    /// Why not, on failure.
-    pub message: String,
-    /// The targets in visiting order.
-    pub tour: Vec<TourStop>,
-}
-
-/// `t1_msgs/action/NavigateTo` goal: `TourStop target`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct NavigateToGoal {
-    /// Where to go.
-    pub target: TourStop,
-}
-
-/// `t1_msgs/action/NavigateTo` result: `bool success`, `string message`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct NavigateToResult {
-    /// Whether the target was reached.
-    pub success: bool,
-    /// Why not, on failure.
-    pub message: String,
-}
-
-/// `t1_msgs/action/NavigateTo` feedback: `float64 distance_left`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct NavigateToFeedback {
-    /// Straight-line distance to the target, metres.
-    pub distance_left: f64,
-}
-
-impl_message!(TourStop => "t1_msgs/msg/TourStop");
-
-define_service! {
-    /// `t1_msgs/srv/PlanTour`: plan the visit order of the map's targets from a start.
-    pub PlanTour: "t1_msgs/srv/PlanTour" { request: PlanTourRequest, response: PlanTourResponse }
-}
-
-define_action! {
-    /// `t1_msgs/action/NavigateTo`: drive to one target.
-    pub NavigateTo: "t1_msgs/action/NavigateTo" {
-        goal: NavigateToGoal, result: NavigateToResult, feedback: NavigateToFeedback
-    }
-}
 
 /// The control period of the navigation node, node (simulated) time.
 const CONTROL_PERIOD: Duration = Duration::from_millis(100);
@@ -161,12 +99,12 @@ impl TourPlannerNode {
                 };
             };
             let start = planar(&request.start.pose.position);
-            let planned = domain::problem(grid, start, targets).and_then(|problem| {
+            let planned = tour::problem(grid, start, targets).and_then(|problem| {
                 let pddl = domain::pddl_problem(&problem);
                 log.push("problem", json!({ "pddl": pddl }));
                 let _ = publish.publish(&StringMsg { data: pddl });
                 plan_tour(&problem).map(|plan| {
-                    log.decide(domain::tour_planned(plan.order.len()));
+                    log.decide(tour::tour_planned(plan.order.len()));
                     plan.order
                         .iter()
                         .map(|&i| {
@@ -249,7 +187,7 @@ fn dispatch_next(
     };
     let (done, client, logged) = (state.clone(), navigation.clone(), log.clone());
     let name = stop.name.clone();
-    log.decide(domain::goto(&name));
+    log.decide(tour::goto(&name));
     let options = SendGoalOptions::<NavigateTo>::new().result(move |outcome| match outcome {
         Ok(wrapped) if wrapped.code == GoalStatusCode::Succeeded => {
             done.borrow_mut().visited.push(name);

@@ -20,6 +20,7 @@ use sim::Twist;
 
 use super::domain;
 use crate::common::scan::scan;
+use crate::common::{grid, hazard};
 use crate::interface::{Claim, EventLog, FailureReason, Robot, TreeImplementation, TreeSetup};
 
 /// The tree, in BehaviorTree.CPP v4 XML.
@@ -39,10 +40,10 @@ struct Evade {
 
 impl Evade {
     fn react(&mut self, ctx: &mut TickCtx<'_>) -> Result<Status, BtError> {
-        self.log.rule_holds(domain::EVADE);
+        self.log.rule_holds(hazard::EVADE);
         let hazard: Hazard = ctx.input("hazard")?;
         let scan = scan(self.robot.borrow().scan());
-        drive(&self.robot, domain::evade(&hazard, &scan));
+        drive(&self.robot, hazard::evade(&hazard, &scan));
         Ok(Status::Running)
     }
 }
@@ -152,11 +153,11 @@ pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
         ..
     } = setup;
     let (map, params) = (&knowledge.map, &knowledge.params);
-    let grid = Rc::new(domain::grid(map, params.robot.radius).map_err(|e| e.to_string())?);
+    let grid = Rc::new(grid::crowded(map, params.robot.radius).map_err(|e| e.to_string())?);
     let coverage = Rc::new(RefCell::new(
         domain::coverage(map, &grid, params, knowledge.seed).map_err(|e| e.to_string())?,
     ));
-    let detector = Rc::new(RefCell::new(domain::hazard_detector(map, params)));
+    let detector = Rc::new(RefCell::new(hazard::hazard_detector(map, params)));
     let sighting = Rc::new(RefCell::new(domain::sighting(params)));
     let (approach, search) = (
         domain::approach_seeker(params),

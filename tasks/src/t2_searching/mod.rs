@@ -47,12 +47,12 @@ pub mod structural_bt;
 pub mod topic_service;
 
 use nalgebra::Point2;
-use planning::solvers::geometry::Segment;
 use planning::solvers::grid::OccupancyGrid;
 use rand::RngExt;
 use serde_json::json;
-use sim::{ObstacleMotion, Sim, SimConfig, World, normalize_angle, streams};
+use sim::{Sim, SimConfig, World, normalize_angle, streams};
 
+use crate::common::placement::{CLEARANCE_RESOLUTION, draw, obstacle_paths, seed_obstacle_phases};
 use crate::interface::Claim;
 use crate::scenario::{Judgement, Scenario, SetupError};
 
@@ -67,10 +67,6 @@ pub const CLEARANCE: f64 = 0.6;
 pub const PATH_CLEARANCE: f64 = 1.2;
 /// The episode's time limit, simulated seconds (from a pilot, see the module's docs).
 pub const TIME_LIMIT: f64 = 600.0;
-/// Cell size of the grid that checks the target's clearance, metres.
-const CLEARANCE_RESOLUTION: f64 = 0.1;
-/// Draws before the placement gives up (never reached on the built-in world).
-const MAX_DRAWS: usize = 10_000;
 
 /// The task-2 episode of one seed: the world with its seeded obstacle phases and target,
 /// and what the scenario observes for the metrics.
@@ -90,10 +86,7 @@ impl Searching {
     pub fn new(seed: u64) -> Result<Searching, SetupError> {
         let mut world = World::builtin("t2")?;
         let mut rng = streams::stream(seed, streams::SCENARIO);
-        let names: Vec<String> = world.obstacles.iter().map(|o| o.name.clone()).collect();
-        for name in &names {
-            world.set_obstacle_phase(name, rng.random_range(0.0..1.0))?;
-        }
+        seed_obstacle_phases(&mut world, &mut rng)?;
         let walls = crate::common::walls::segments(&world.walls);
         let clear = OccupancyGrid::from_geometry(
             Point2::origin(),
@@ -103,17 +96,7 @@ impl Searching {
             &[],
             CLEARANCE + world.wall_thickness / 2.0,
         )?;
-        let paths: Vec<Segment> = world
-            .obstacles
-            .iter()
-            .filter_map(|o| match &o.motion {
-                ObstacleMotion::Patrol(points) => Some(points),
-                ObstacleMotion::Bounce { .. } => None,
-            })
-            .flat_map(|points| {
-                (0..points.len()).map(|i| Segment::new(points[i], points[(i + 1) % points.len()]))
-            })
-            .collect();
+        let paths = obstacle_paths(&world);
         let rooms: Vec<_> = world
             .areas
             .iter()
@@ -125,19 +108,11 @@ impl Searching {
         let start = world.robot_start.position;
         let sight = Sim::new(world.clone(), config)?;
         let room = &rooms[rng.random_range(0..rooms.len())];
-        let target = (0..MAX_DRAWS)
-            .map(|_| {
-                Point2::new(
-                    rng.random_range(room.min.x..room.max.x),
-                    rng.random_range(room.min.y..room.max.y),
-                )
-            })
-            .find(|p| {
-                clear.cell_of(p).is_some_and(|c| clear.is_free(c))
-                    && paths.iter().all(|s| s.distance_to(p) >= PATH_CLEARANCE)
-                    && !sight.line_of_sight(start, *p)
-            })
-            .ok_or(SetupError::Placement)?;
+        let target = draw(&mut rng, room.min, room.max, |p| {
+            clear.cell_of(p).is_some_and(|c| clear.is_free(c))
+                && paths.iter().all(|s| s.distance_to(p) >= PATH_CLEARANCE)
+                && !sight.line_of_sight(start, *p)
+        })?;
         world.place_object(TARGET, TARGET, target)?;
         Ok(Searching {
             world,

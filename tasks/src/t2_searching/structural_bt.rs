@@ -21,6 +21,7 @@ use structural_bt::{Act, Actor, Framework, Sensor};
 
 use super::domain;
 use crate::common::scan::scan;
+use crate::common::{grid, hazard};
 use crate::interface::{Claim, EventLog, FailureReason, Robot, TreeImplementation, TreeSetup};
 
 fn drive(robot: &Robot, cmd: VelocityCommand) {
@@ -56,9 +57,9 @@ impl Actor for Evade {
     type Operator = Hazard;
 
     fn resume(&mut self, hazard: &Hazard) -> Act {
-        self.log.rule_holds(domain::EVADE);
+        self.log.rule_holds(hazard::EVADE);
         let scan = scan(self.robot.borrow().scan());
-        drive(&self.robot, domain::evade(hazard, &scan));
+        drive(&self.robot, hazard::evade(hazard, &scan));
         Act::Running
     }
 }
@@ -176,11 +177,11 @@ pub fn build(setup: &TreeSetup) -> Result<TreeImplementation, String> {
         ..
     } = setup;
     let (map, params) = (&knowledge.map, &knowledge.params);
-    let grid = Rc::new(domain::grid(map, params.robot.radius).map_err(|e| e.to_string())?);
+    let grid = Rc::new(grid::crowded(map, params.robot.radius).map_err(|e| e.to_string())?);
     let coverage = Rc::new(RefCell::new(
         domain::coverage(map, &grid, params, knowledge.seed).map_err(|e| e.to_string())?,
     ));
-    let detector = domain::hazard_detector(map, params);
+    let detector = hazard::hazard_detector(map, params);
     let (sighting, approach, search) = (
         domain::sighting(params),
         domain::approach_seeker(params),

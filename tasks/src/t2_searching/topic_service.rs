@@ -27,39 +27,19 @@ use planning::skills::hazard::{Hazard, HazardDetector};
 use planning::skills::scan::LaserScan;
 use planning::skills::sighting::TargetSighting;
 use planning::solvers::grid::OccupancyGrid;
-use serde::{Deserialize, Serialize};
 use sim::bridge::convert;
 use sim::bridge::map_server::{KnownMapMsg, MAP_TOPIC, SEED_PARAMETER};
 use sim::{Detections, ModelParams, Pose2};
 use topic_service::msg::geometry_msgs::{Point, PoseStamped, Twist as TwistMsg};
 use topic_service::msg::robot_msgs::DetectionArray;
 use topic_service::msg::sensor_msgs::LaserScan as LaserScanMsg;
-use topic_service::msg::std_msgs::Header;
-use topic_service::{Node, Publisher, Qos, Subscription, impl_message};
+use topic_service::{Node, Publisher, Qos, Subscription};
 
 use super::domain;
+use crate::common::hazard_msgs::ObstacleMsg;
 use crate::common::scan::scan;
+use crate::common::{grid, hazard};
 use crate::interface::{Claim, EventLog, Launch, NodesImplementation, Progress};
-
-/// `t2_msgs/msg/Obstacle`: `std_msgs/Header header`, `bool blind`, `bool near`,
-/// `float64 bearing`, `float64 range`, `geometry_msgs/Point position`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct ObstacleMsg {
-    /// The scan's time.
-    pub header: Header,
-    /// The scan was unusable.
-    pub blind: bool,
-    /// An unexplained object is near.
-    pub near: bool,
-    /// Its bearing in the robot frame, rad.
-    pub bearing: f64,
-    /// The range of its nearest return, m.
-    pub range: f64,
-    /// Where it is, in the map frame.
-    pub position: Point,
-}
-
-impl_message!(ObstacleMsg => "t2_msgs/msg/Obstacle");
 
 /// The model parameters the nodes need, read from the launch parameters.
 fn model_params(node: &Node) -> Result<ModelParams, topic_service::Error> {
@@ -103,7 +83,7 @@ impl ObstacleMonitorNode {
         let pose: Rc<RefCell<Option<Pose2>>> = Rc::default();
         let keep = detector.clone();
         let map = node.create_subscription(MAP_TOPIC, Qos::latched(), move |m: &KnownMapMsg| {
-            *keep.borrow_mut() = Some(domain::hazard_detector(&m.to_map(), &params));
+            *keep.borrow_mut() = Some(hazard::hazard_detector(&m.to_map(), &params));
         })?;
         let keep = pose.clone();
         let pose_sub =
@@ -210,7 +190,7 @@ impl ArbiterState {
         let (grid, coverage) = self.map.as_mut()?;
         let (command, behaviour) = 'chosen: {
             if let (Some(hazard), Some(scan)) = (&self.obstacle.1, &self.scan) {
-                break 'chosen (domain::evade(hazard, scan), Behaviour::Evade);
+                break 'chosen (hazard::evade(hazard, scan), Behaviour::Evade);
             }
             if let Some(frame) = &self.frame {
                 let seen = domain::target_detections(frame);
@@ -241,7 +221,7 @@ impl ArbiterState {
             }
         };
         match behaviour {
-            Behaviour::Evade => self.log.rule_holds(domain::EVADE),
+            Behaviour::Evade => self.log.rule_holds(hazard::EVADE),
             Behaviour::Approach => self.log.rule_holds(domain::APPROACH),
             Behaviour::Search => self.log.rule_holds(domain::SEARCH),
             Behaviour::Idle => {}
@@ -273,7 +253,7 @@ impl ArbiterNode {
         let map = node.create_subscription(MAP_TOPIC, Qos::latched(), move |m: &KnownMapMsg| {
             let mut state = keep.borrow_mut();
             let map = m.to_map();
-            let built = domain::grid(&map, state.params.robot.radius).and_then(|grid| {
+            let built = grid::crowded(&map, state.params.robot.radius).and_then(|grid| {
                 domain::coverage(&map, &grid, &state.params, state.seed)
                     .map(|coverage| (Rc::new(grid), coverage))
             });

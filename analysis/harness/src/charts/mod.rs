@@ -112,6 +112,7 @@ fn task_colour(task: Task) -> RGBColor {
         Task::T2 => RGBColor(213, 94, 0),
         Task::T3 => RGBColor(204, 121, 167),
         Task::T4 => RGBColor(80, 80, 80),
+        Task::T5 => RGBColor(0, 158, 115),
     }
 }
 
@@ -122,6 +123,7 @@ fn task_label(task: Task) -> &'static str {
         Task::T2 => "t2 searching",
         Task::T3 => "t3 exploration",
         Task::T4 => "t4 chasing",
+        Task::T5 => "t5 patrol",
     }
 }
 
