@@ -6,7 +6,7 @@ use tasks::{Approach, Task};
 /// The tasks the paper evaluated: the figures set beside the paper's (averages, the
 /// differences, the count of tasks covered) are taken over these alone; any other task or
 /// variant appears in the per-task tables only. This is the one place that says which.
-pub const TASKS: &[Task] = &Task::ALL;
+pub const TASKS: &[Task] = &Task::PAPER;
 
 /// Whether `task` (a task id) is one the paper evaluated.
 pub fn evaluated(task: &str) -> bool {
