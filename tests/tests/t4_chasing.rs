@@ -1,8 +1,9 @@
 //! Task 4 end to end: the grid abstraction keeps world t4's doors passable, the target's
 //! motion model explains the simulator's target clearly better than a uniform model does,
 //! the three implementations catch the target (the two trees with the same chase), an
-//! episode repeats bit for bit, the three take the same decisions, and a laser dropout
-//! burst spreads the belief and the chase resumes after it. (The full
+//! episode repeats bit for bit, the three take the same decisions, the comparison driver
+//! takes them too, and a laser dropout burst spreads the belief and the chase resumes
+//! after it. (The full
 //! acceptance sweep is `harness eval --task t4`.)
 
 mod common;
@@ -13,7 +14,7 @@ use nalgebra::{Point2, Vector2};
 use sim::{Fault, FaultKind, FaultPlan, Recording, SimConfig, World};
 use tasks::interface::Decision;
 use tasks::runner::RunOptions;
-use tasks::t4_chasing::domain::{Belief, CellMap, ChaseModel, Observation, Reading};
+use tasks::t4_chasing::domain::{self, Belief, CellMap, ChaseModel, Observation, Reading};
 use tasks::t4_chasing::driver::{Chooser, drive};
 use tasks::{Approach, Task};
 
@@ -270,6 +271,29 @@ fn the_three_take_the_same_decisions() {
             [None, None],
             "seed {seed}: topic-service or structural-bt parts from classical-bt"
         );
+    }
+}
+
+#[test]
+fn the_comparison_driver_takes_the_implementations_decisions() {
+    // The report's catch-time ratio sets the implementations' episodes beside the driver's
+    // greedy chase; the driver with DESPOT must then be the implementations' chase, so that
+    // its pilots measure what the report measures.
+    for seed in SEEDS {
+        let run = common::episode(
+            Task::T4,
+            Approach::ClassicalBt,
+            seed,
+            &RunOptions::default(),
+        );
+        let driven = drive(seed, Chooser::Despot(domain::TRIALS)).expect("the episode runs");
+        assert!(driven.success, "seed {seed}");
+        assert_eq!(
+            driven.time_to_catch,
+            run.metrics["time_to_catch"].as_f64(),
+            "seed {seed}"
+        );
+        assert_eq!(driven.plans, run.decisions.len(), "seed {seed}");
     }
 }
 

@@ -4,9 +4,13 @@
 //! (drive to the belief's most likely cell, `planning::skills::chase`), so the report can
 //! show what planning under uncertainty buys in catch time, and the pilots can weigh
 //! DESPOT's settings against its planning cost. It senses, replans and drives as the
-//! implementations do (a new plan when the robot enters another cell, the reading changes
-//! or the move's path ends), on the scenario's seeded world and time limit, counts the
-//! planning's CPU time, and scores the observation model against the simulator.
+//! implementations do, control period for control period: a move ends when the robot
+//! enters another cell, the reading changes or the move's path ends, the period in which it
+//! ends commands nothing (the last command holds), and the next period updates the belief
+//! on its own observation, plans and starts the next move. With DESPOT's [`super::domain::TRIALS`]
+//! it takes the implementations' decisions. It runs on the scenario's seeded world and time
+//! limit, counts the planning's CPU time, and scores the observation model against the
+//! simulator.
 
 use std::time::Duration;
 
@@ -128,10 +132,7 @@ pub fn drive(seed: u64, chooser: Chooser) -> Result<Drive, SetupError> {
                 .ln();
             reading_log_likelihood.1 += 1;
         }
-        let stale = current.as_ref().is_none_or(|(from, reading, _)| {
-            observation.robot != *from || observation.reading != *reading
-        });
-        if stale {
+        if current.is_none() {
             if belief.update(&model, &observation, sim.time()).is_err() {
                 break;
             }
@@ -144,18 +145,23 @@ pub fn drive(seed: u64, chooser: Chooser) -> Result<Drive, SetupError> {
             planning += thread_cpu_time().saturating_sub(started);
             plans += 1;
             let path = domain::move_path(&cells, observation.robot, k);
-            current = PathFollower::new(path, pursuit)
-                .ok()
-                .map(|f| (observation.robot, observation.reading, f));
+            let Ok(follower) = PathFollower::new(path, pursuit) else {
+                break;
+            };
+            current = Some((observation.robot, observation.reading, follower));
         }
-        let command = match current.as_mut().map(|c| c.2.step(&pose)) {
-            Some(FollowStatus::Driving(cmd)) => Twist::new(cmd.linear, cmd.angular),
-            _ => {
-                current = None;
-                Twist::default()
+        // As the implementations' move: it ends when the robot enters another cell, the
+        // reading changes or its path ends, without a command of its own in that control
+        // period (the last one holds), and the next period plans on its own observation.
+        if let Some((from, reading, follower)) = &mut current {
+            let ended = observation.robot != *from || observation.reading != *reading;
+            match follower.step(&pose) {
+                FollowStatus::Driving(cmd) if !ended => {
+                    sim.command(Twist::new(cmd.linear, cmd.angular))
+                }
+                _ => current = None,
             }
-        };
-        sim.command(command);
+        }
         for _ in 0..params.steps_per_control() {
             sim.step();
             scenario.observe(&sim);

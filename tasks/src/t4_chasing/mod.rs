@@ -36,9 +36,9 @@ use crate::scenario::{Judgement, Scenario, SetupError};
 /// Least distance of the target's start from any wall (beyond the wall's half thickness),
 /// metres: the clearance the target keeps ahead of itself when it moves.
 pub const CLEARANCE: f64 = 0.6;
-/// The episode's time limit, simulated seconds: in the pilot of the trial count (the
-/// comparison driver on seeds 0..50, `docs/results.md`, issue 17) the longest catch took
-/// 127 s at the chosen 10 trials and 172 s at 20.
+/// The episode's time limit, simulated seconds: several times the longest catch of the
+/// pilots of the chase (the comparison driver on seeds 0..50; their figures are in
+/// `docs/results.md`, issues 17 and 30).
 pub const TIME_LIMIT: f64 = 300.0;
 /// Cell size of the grid that checks the target's clearance, metres.
 const CLEARANCE_RESOLUTION: f64 = 0.1;
