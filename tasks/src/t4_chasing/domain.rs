@@ -24,9 +24,11 @@
 //! - [`Belief`]: particles over the target's cell, updated by `planning`'s particle filter
 //!   from each [`Observation`] (a dropped scan only predicts).
 //! - [`ChasePlanner`]: DESPOT with a fixed number of trials ([`TRIALS`]), the greedy chase
-//!   rule of `planning::skills::chase` as its default policy (a cut rollout valued by the
-//!   distance left to its target), and the closing-speed bound [`ChaseModel::upper_value`]
-//!   as its upper bound.
+//!   rule of `planning::skills::chase` that goes for the nearest particle as its default
+//!   policy (a cut rollout valued by the distance left to its target), and the
+//!   closing-speed bound [`ChaseModel::upper_value`] as its upper bound; it keeps to the
+//!   greedy chase's move ([`greedy_move`], towards the belief's most likely cell) unless
+//!   the tree's best move is better by more than [`GREEDY_MARGIN`].
 //! - [`Sensing`]: the tracking skill on a scan, reduced to the observation.
 //! - [`move_path`] and [`pursuit`]: the path the robot follows for a planned move, on which
 //!   it replans when it enters another cell or the reading changes.
@@ -85,6 +87,11 @@ pub const MAX_TARGET_WIDTH: f64 = 0.8;
 pub const CAUGHT_MARGIN: f64 = 0.05;
 /// DESPOT trials per plan (see `docs/results.md`, issue 17, for the pilot that chose it).
 pub const TRIALS: usize = 10;
+/// How much better (in the root's value: discounted seconds, averaged over the scenarios)
+/// DESPOT's lower bound of its best move must be than its lower bound of the greedy chase's
+/// move for [`ChasePlanner`] to leave the greedy chase (the pilot of `docs/results.md`,
+/// issue 30, chose it).
+pub const GREEDY_MARGIN: f64 = 0.5;
 /// DESPOT scenarios per plan.
 pub const SCENARIOS: usize = 20;
 /// How far a duration may be from a whole number of seconds and still count as it: the
@@ -919,17 +926,40 @@ impl Belief {
 
     /// The cell holding the most particles (the greedy chase's goal).
     pub fn most_likely(&self, cells: &CellMap) -> Option<u32> {
-        let mut counts = Vec::new();
-        most_likely_cell(
-            self.particles.particles().iter().map(|p| p.target as usize),
-            cells.len(),
-            &mut counts,
-        )
-        .map(|c| c as u32)
+        most_likely_target(cells, &self.particles)
     }
 }
 
-/// DESPOT on the chase model with a fixed number of trials (deterministic per seed).
+/// The greedy chase's move from `particles` (a belief's, all on the robot's cell): towards
+/// the cell that holds the most of them (`planning::skills::chase`); `None` without
+/// particles or moves.
+pub fn greedy_move(cells: &CellMap, particles: &ParticleBelief<ChaseState>) -> Option<usize> {
+    let robot = particles.particles().first()?.robot;
+    let goal = most_likely_target(cells, particles)?;
+    step_towards(
+        cells.open_moves(robot).map(|(k, c)| (k, c as usize)),
+        goal as usize,
+        |a, b| u32::from(cells.distance(a as u32, b as u32)),
+    )
+}
+
+/// The cell holding the most of `particles`' targets, ties to the lowest.
+fn most_likely_target(cells: &CellMap, particles: &ParticleBelief<ChaseState>) -> Option<u32> {
+    let mut counts = Vec::new();
+    most_likely_cell(
+        particles.particles().iter().map(|p| p.target as usize),
+        cells.len(),
+        &mut counts,
+    )
+    .map(|c| c as u32)
+}
+
+/// DESPOT on the chase model with a fixed number of trials (deterministic per seed),
+/// regularized at the root towards the greedy chase: the tree's best move is taken only
+/// when its lower bound beats the greedy chase's move's by more than [`GREEDY_MARGIN`],
+/// else the greedy chase's move (AR-DESPOT's regularization, Ye et al. 2017, applied to the
+/// root's choice with the greedy chase as the policy it falls back on; `docs/results.md`,
+/// issue 30).
 #[derive(Debug)]
 pub struct ChasePlanner {
     despot: Despot<ChaseModel, ChaseBounds, ChaseBounds>,
@@ -955,7 +985,12 @@ impl ChasePlanner {
     /// The move (`0..8`, counter-clockwise from east) to take from `belief` (the particles
     /// of a [`Belief`]).
     pub fn plan(&mut self, model: &ChaseModel, belief: &ParticleBelief<ChaseState>) -> usize {
-        self.despot.plan(model, belief).action
+        let outcome = self.despot.plan(model, belief);
+        let lower = |k: usize| outcome.action_bounds[k].0;
+        match greedy_move(model.cells(), belief) {
+            Some(g) if lower(outcome.action_index) <= lower(g) + GREEDY_MARGIN => g,
+            _ => outcome.action,
+        }
     }
 }
 

@@ -14,7 +14,6 @@
 
 use std::time::Duration;
 
-use planning::skills::chase::step_towards;
 use planning::skills::path_following::{FollowStatus, PathFollower};
 use sim::{RobotInterface, Sim, Twist};
 
@@ -66,20 +65,6 @@ fn thread_cpu_time() -> Duration {
     nix::time::clock_gettime(nix::time::ClockId::CLOCK_THREAD_CPUTIME_ID)
         .map(Duration::from)
         .unwrap_or_default()
-}
-
-/// The move the greedy chase rule takes from `belief` with the robot on `robot`.
-fn greedy(cells: &CellMap, belief: &Belief, robot: u32) -> usize {
-    belief
-        .most_likely(cells)
-        .and_then(|goal| {
-            step_towards(
-                cells.open_moves(robot).map(|(k, c)| (k, c as usize)),
-                goal as usize,
-                |a, b| u32::from(cells.distance(a as u32, b as u32)),
-            )
-        })
-        .unwrap_or(0)
 }
 
 /// The move DESPOT's default policy takes on the whole of `belief`.
@@ -140,7 +125,7 @@ pub fn drive(seed: u64, chooser: Chooser) -> Result<Drive, SetupError> {
             let k = match &mut planner {
                 Some(p) => p.plan(&model, belief.particles()),
                 None if chooser == Chooser::DefaultPolicy => default_policy(&model, &belief),
-                None => greedy(&cells, &belief, observation.robot),
+                None => domain::greedy_move(&cells, belief.particles()).unwrap_or(0),
             };
             planning += thread_cpu_time().saturating_sub(started);
             plans += 1;
