@@ -211,9 +211,9 @@ fn the_target_model_does_not_depend_on_how_a_clock_rounds_a_duration() {
 
 #[test]
 fn a_laser_dropout_burst_spreads_the_belief_and_the_chase_resumes_after_it() {
-    // Seed 3 is caught at 25.2 s without the fault: the burst starts at 10 s and lasts
-    // 15 s, so the catch has to come after it.
-    let (start, duration) = (10.0, 15.0);
+    // Seed 3 is caught at 25.8 s without the fault, its target first seen at 4.9 s: the
+    // burst starts at 8 s and lasts 10 s, so the chase has to resume after it.
+    let (start, duration) = (8.0, 10.0);
     let options = RunOptions {
         record: true,
         faults: FaultPlan {
