@@ -4,13 +4,16 @@
 //! (drive to the belief's most likely cell, `planning::skills::chase`), so the report can
 //! show what planning under uncertainty buys in catch time, and the pilots can weigh
 //! DESPOT's settings against its planning cost. It senses, replans and drives as the
-//! implementations do (a new plan when the robot enters another cell, the reading changes
-//! or the move's path ends), on the scenario's seeded world and time limit, counts the
-//! planning's CPU time, and scores the observation model against the simulator.
+//! implementations do, control period for control period: a move ends when the robot
+//! enters another cell, the reading changes or the move's path ends, the period in which it
+//! ends commands nothing (the last command holds), and the next period updates the belief
+//! on its own observation, plans and starts the next move. With DESPOT's [`super::domain::TRIALS`]
+//! it takes the implementations' decisions. It runs on the scenario's seeded world and time
+//! limit, counts the planning's CPU time, and scores the observation model against the
+//! simulator.
 
 use std::time::Duration;
 
-use planning::skills::chase::step_towards;
 use planning::skills::path_following::{FollowStatus, PathFollower};
 use sim::{RobotInterface, Sim, Twist};
 
@@ -64,20 +67,6 @@ fn thread_cpu_time() -> Duration {
         .unwrap_or_default()
 }
 
-/// The move the greedy chase rule takes from `belief` with the robot on `robot`.
-fn greedy(cells: &CellMap, belief: &Belief, robot: u32) -> usize {
-    belief
-        .most_likely(cells)
-        .and_then(|goal| {
-            step_towards(
-                cells.open_moves(robot).map(|(k, c)| (k, c as usize)),
-                goal as usize,
-                |a, b| u32::from(cells.distance(a as u32, b as u32)),
-            )
-        })
-        .unwrap_or(0)
-}
-
 /// The move DESPOT's default policy takes on the whole of `belief`.
 fn default_policy(model: &ChaseModel, belief: &Belief) -> usize {
     let particles: Vec<Particle<ChaseState>> = belief
@@ -128,10 +117,7 @@ pub fn drive(seed: u64, chooser: Chooser) -> Result<Drive, SetupError> {
                 .ln();
             reading_log_likelihood.1 += 1;
         }
-        let stale = current.as_ref().is_none_or(|(from, reading, _)| {
-            observation.robot != *from || observation.reading != *reading
-        });
-        if stale {
+        if current.is_none() {
             if belief.update(&model, &observation, sim.time()).is_err() {
                 break;
             }
@@ -139,23 +125,28 @@ pub fn drive(seed: u64, chooser: Chooser) -> Result<Drive, SetupError> {
             let k = match &mut planner {
                 Some(p) => p.plan(&model, belief.particles()),
                 None if chooser == Chooser::DefaultPolicy => default_policy(&model, &belief),
-                None => greedy(&cells, &belief, observation.robot),
+                None => domain::greedy_move(&cells, belief.particles()).unwrap_or(0),
             };
             planning += thread_cpu_time().saturating_sub(started);
             plans += 1;
             let path = domain::move_path(&cells, observation.robot, k);
-            current = PathFollower::new(path, pursuit)
-                .ok()
-                .map(|f| (observation.robot, observation.reading, f));
+            let Ok(follower) = PathFollower::new(path, pursuit) else {
+                break;
+            };
+            current = Some((observation.robot, observation.reading, follower));
         }
-        let command = match current.as_mut().map(|c| c.2.step(&pose)) {
-            Some(FollowStatus::Driving(cmd)) => Twist::new(cmd.linear, cmd.angular),
-            _ => {
-                current = None;
-                Twist::default()
+        // As the implementations' move: it ends when the robot enters another cell, the
+        // reading changes or its path ends, without a command of its own in that control
+        // period (the last one holds), and the next period plans on its own observation.
+        if let Some((from, reading, follower)) = &mut current {
+            let ended = observation.robot != *from || observation.reading != *reading;
+            match follower.step(&pose) {
+                FollowStatus::Driving(cmd) if !ended => {
+                    sim.command(Twist::new(cmd.linear, cmd.angular))
+                }
+                _ => current = None,
             }
-        };
-        sim.command(command);
+        }
         for _ in 0..params.steps_per_control() {
             sim.step();
             scenario.observe(&sim);
