@@ -29,8 +29,8 @@ pub mod t1_navigation;
 pub mod t2_searching;
 pub mod t3_exploration;
 pub mod t4_chasing;
-pub mod variant;
 pub mod t5_patrol;
+pub mod variant;
 
 use std::fmt;
 use std::str::FromStr;
