@@ -147,10 +147,16 @@ fn tasks_sentence(results: &Results) -> String {
         .map(tasks::Task::to_string)
         .filter(|id| !results.figures.tasks.iter().any(|t| &t.id == id))
         .collect();
+    let paper = results.figures.paper_tasks().count();
+    let beyond = covered.len() - paper;
     let mut s = format!(
-        "Tasks covered: {} ({} of the paper's four).",
+        "Tasks covered: {} ({paper} of the paper's four{}).",
         covered.join(", "),
-        results.figures.paper_tasks().count()
+        if beyond == 0 {
+            String::new()
+        } else {
+            format!(", and {beyond} beyond them, left out of every figure set beside the paper's")
+        }
     );
     if !missing.is_empty() {
         let _ = write!(
