@@ -1268,7 +1268,7 @@ mod tests {
     }
 
     fn results(changes: Vec<ChangeReport>) -> Results {
-        let plan = Plan::new(&[], &[], 0..50);
+        let plan = Plan::new::<tasks::Task>(&[], &[], 0..50);
         Results {
             episodes: Vec::new(),
             success: vec![
