@@ -165,7 +165,14 @@ fn seven_added_glue_lines_fail_the_check_naming_each_implementations_g() {
             named += 1;
         }
     }
-    assert_eq!(named, 12, "{message}");
+    // the baseline holds the tasks' figures; a variant's are guarded through its change cost
+    let implementations: usize = config
+        .tasks
+        .iter()
+        .filter(|t| t.variant_of.is_none())
+        .map(|t| t.implementations.len())
+        .sum();
+    assert_eq!(named, implementations, "{message}");
 }
 
 #[test]
@@ -263,8 +270,12 @@ fn a_changed_change_cost_fails_the_check_naming_change_approach_and_figure() {
     let out = harness(&["reuse", "--config", config, "--json"]);
     assert!(out.status.success(), "{}", stderr(&out));
     let report: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
-    let change = &report["changes"][0];
-    assert_eq!(change["description"], "a test change");
+    let change = report["changes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["description"] == "a test change")
+        .expect("the test change is measured");
     let mut implementations = serde_json::Map::new();
     for cost in change["implementations"].as_array().unwrap() {
         let n = |v: &serde_json::Value| v.as_u64().unwrap();
@@ -301,7 +312,7 @@ fn a_changed_change_cost_fails_the_check_naming_change_approach_and_figure() {
     let baseline_path = root.join("reports/baseline.json");
     let mut baseline: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&baseline_path).unwrap()).unwrap();
-    baseline["changes"] = serde_json::json!({ "t1 -> t2": { "implementations": implementations } });
+    baseline["changes"]["t1 -> t2"] = serde_json::json!({ "implementations": implementations });
     std::fs::write(&baseline_path, serde_json::to_string(&baseline).unwrap()).unwrap();
     let out = harness(&["check", "--config", config]);
     assert!(!out.status.success(), "{}", stdout(&out));
