@@ -20,7 +20,7 @@ use crate::output_file::{OutputFile, distinct};
 /// Arguments of `harness run`.
 #[derive(Debug, Args)]
 pub struct RunArgs {
-    /// The task: t1, t2, t3 or t4.
+    /// The task: t1, t2, t3, t4 or t5.
     #[arg(long)]
     pub task: Task,
     /// A variant of the task: `online` (t3) or `greedy` (t4).
