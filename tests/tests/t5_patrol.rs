@@ -106,26 +106,22 @@ fn the_three_visit_every_waypoint_in_tour_order_and_resume_after_each_evasion() 
 }
 
 #[test]
-fn the_trees_take_the_same_decisions() {
-    let (mut parted, mut interrupted) = (Vec::new(), 0);
+fn the_three_take_the_same_decisions() {
+    let mut interrupted = 0;
     for seed in EQUIVALENCE_SEEDS {
         let runs = common::the_three(Task::T5, seed);
         interrupted += usize::from(evasions(&runs[1]) > 0);
-        let [topic, structural] = common::partings(Task::T5, &runs);
+        // The topic-service robot's commands reach it through `twist_mux`, which forwards
+        // an input with the priority in the spin that delivered it: the evasion's and the
+        // navigation's commands drive it in the same periods as the trees' (the evasion's
+        // timeout is shorter than a period, so the navigation takes over in the first
+        // period the evasion sends nothing, as the trees do when the rule stops firing).
         assert_eq!(
-            structural, None,
-            "seed {seed}: classical-bt and structural-bt part"
+            common::partings(Task::T5, &runs),
+            [None, None],
+            "seed {seed}: topic-service or structural-bt parts from classical-bt"
         );
-        if let Some(time) = topic {
-            parted.push((seed, time));
-        }
     }
-    // The topic-service implementation's commands reach the robot through `twist_mux`,
-    // which decides once per tick from the commands heard before it: one control period
-    // after the trees' reach it. Its robot drives the same tour a little later and
-    // differently, its evasions start and end at other times, and its decisions part from
-    // the trees' on most seeds (docs/results.md, issue 29, "t5").
-    eprintln!("topic-service parts from the trees on (seed, time): {parted:?}");
     // Most tours meet an obstacle (18 of seeds 0..20): the decisions compared are not
     // only those of the tour.
     assert!(interrupted >= 15, "{interrupted} tours interrupted");

@@ -165,13 +165,8 @@ fn seven_added_glue_lines_fail_the_check_naming_each_implementations_g() {
             named += 1;
         }
     }
-    // the baseline holds the tasks' figures; a variant's are guarded through its change cost
-    let implementations: usize = config
-        .tasks
-        .iter()
-        .filter(|t| t.variant_of.is_none())
-        .map(|t| t.implementations.len())
-        .sum();
+    // the baseline holds the figures of every task and variant of a task
+    let implementations: usize = config.tasks.iter().map(|t| t.implementations.len()).sum();
     assert_eq!(named, implementations, "{message}");
 }
 

@@ -78,14 +78,20 @@ impl MuxState {
 /// is not alive yet). `twist_mux` instead counts both as a zero message (`false`) received
 /// at time zero, which under simulated time starting at zero looks fresh.
 ///
-/// Unlike `twist_mux`, which forwards an input's message from its callback when that input
-/// has the priority, the decision is made once per output tick, on a timer of
-/// `publish_rate`: from the latest message of each input and lock and its receipt time, it
-/// publishes the command of the input with the highest priority that is neither expired
-/// nor masked by a lock (on equal priorities the first by name), or a zero twist when there
-/// is none (`twist_mux` then publishes nothing, and the base's own timeout stops it). So the
-/// order in which the callbacks of one instant ran does not change the output, in process
-/// or over DDS; a message received after the tick counts from the next one.
+/// As `twist_mux` does, an input's message is forwarded from its callback when that input
+/// has the priority: when it is the input of highest priority that is neither expired nor
+/// masked by a lock (on equal priorities the first by name), it goes out at once, in the
+/// spin that delivered it. Beside that, and unlike `twist_mux`, an output tick on a timer
+/// of `publish_rate` publishes the command of the input that has the priority then, from the
+/// latest message of each input and lock and its receipt time, or a zero twist when there
+/// is none (`twist_mux` then publishes nothing, and the base's own timeout stops it); so an
+/// input that expires, or a lock that engages, stops the robot within one period.
+///
+/// Within one instant the last command published is the one of the input that has the
+/// priority once every message of that instant is in, whatever order the callbacks ran
+/// in: a consumer that keeps the latest command (a base applying `/cmd_vel` at its next
+/// control step) sees the same command in process or over DDS. Only the commands published
+/// before it within that instant depend on the order.
 pub struct TwistMux {
     state: Rc<RefCell<MuxState>>,
     _inputs: Vec<Subscription<Twist>>,
@@ -143,28 +149,42 @@ fn handles<M: Default>(node: &Node, group: &str) -> Result<Vec<(String, Handle<M
 }
 
 /// Subscribes to every `<group>.<name>.topic`, keeping the latest value of each message
-/// (`value`) with its receipt time in the `handles` of `state`.
+/// (`value`) with its receipt time in the `handles` of `state`, then calling `received` with
+/// the state, the handle's index and the receipt time.
 fn subscribe<M: Message, V: Default + 'static>(
     node: &Node,
     state: &Rc<RefCell<MuxState>>,
     group: &str,
     handles_of: fn(&mut MuxState) -> &mut Vec<Handle<V>>,
     value: fn(&M) -> V,
+    received: impl Fn(&mut MuxState, usize, Time) + Clone + 'static,
 ) -> Result<Vec<Subscription<M>>> {
     let mut subscriptions = Vec::new();
     for (topic, handle) in handles::<V>(node, group)? {
-        let (clock, sink) = (node.clone(), state.clone());
+        let (clock, sink, received) = (node.clone(), state.clone(), received.clone());
         let at = handles_of(&mut state.borrow_mut()).len();
         subscriptions.push(
             node.create_subscription(&topic, Qos::default(), move |m: &M| {
                 let mut state = sink.borrow_mut();
+                let now = clock.now();
                 let handle = &mut handles_of(&mut state)[at];
-                (handle.latest, handle.received) = (value(m), Some(clock.now()));
+                (handle.latest, handle.received) = (value(m), Some(now));
+                received(&mut state, at, now);
             })?,
         );
         handles_of(&mut state.borrow_mut()).push(handle);
     }
     Ok(subscriptions)
+}
+
+/// Publishes the command of the input that has the priority at `now`, or a zero twist when
+/// none has, and records its name as the selected one.
+fn publish_selected(state: &mut MuxState, publisher: &Publisher<Twist>, now: Time) {
+    let selected = state.select(now);
+    let command = selected.map_or_else(Twist::default, |i| i.latest);
+    state.selected = selected.map(|i| i.name.clone());
+    // A failed publish (the executor shutting down) ends nothing a callback could mend.
+    let _ = publisher.publish(&command);
 }
 
 impl TwistMux {
@@ -178,17 +198,33 @@ impl TwistMux {
             });
         }
         let state = Rc::new(RefCell::new(MuxState::default()));
-        let inputs = subscribe(node, &state, "topics", |s| &mut s.inputs, |m: &Twist| *m)?;
-        let locks = subscribe(node, &state, "locks", |s| &mut s.locks, |m: &Bool| m.data)?;
         let publisher: Publisher<Twist> = node.create_publisher(&output, Qos::keep_last(1))?;
+        let forward = publisher.clone();
+        let inputs = subscribe(
+            node,
+            &state,
+            "topics",
+            |s| &mut s.inputs,
+            |m: &Twist| *m,
+            move |state, at, now| {
+                let has_priority =
+                    state.select(now).map(|i| &i.name) == Some(&state.inputs[at].name);
+                if has_priority {
+                    publish_selected(state, &forward, now);
+                }
+            },
+        )?;
+        let locks = subscribe(
+            node,
+            &state,
+            "locks",
+            |s| &mut s.locks,
+            |m: &Bool| m.data,
+            |_, _, _| {},
+        )?;
         let (clock, decide) = (node.clone(), state.clone());
         let timer = node.create_timer(Duration::from_secs_f64(1.0 / rate), move || {
-            let mut state = decide.borrow_mut();
-            let selected = state.select(clock.now());
-            let command = selected.map_or_else(Twist::default, |i| i.latest);
-            state.selected = selected.map(|i| i.name.clone());
-            // A failed publish (the executor shutting down) ends nothing a timer could mend.
-            let _ = publisher.publish(&command);
+            publish_selected(&mut decide.borrow_mut(), &publisher, clock.now());
         })?;
         Ok(TwistMux {
             state,
@@ -198,8 +234,8 @@ impl TwistMux {
         })
     }
 
-    /// The name of the input whose command the last output tick published, or `None` if it
-    /// published a zero twist (before the first tick too).
+    /// The name of the input whose command was published last, from its callback or by an
+    /// output tick, or `None` if that was a zero twist (and before anything was published).
     pub fn selected(&self) -> Option<String> {
         self.state.borrow().selected.clone()
     }

@@ -1,10 +1,11 @@
 //! The velocity-command multiplexer: in process, priorities, timeouts, locks, its
-//! parameters, and a decision that does not depend on the order of the callbacks; over DDS,
-//! on loopback inside a private network namespace, the same selection.
+//! parameters, the forwarding of an input with the priority from its callback, and a last
+//! command per instant that does not depend on the order of the callbacks; over DDS, on
+//! loopback inside a private network namespace, the same selection.
 
 mod common;
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 use std::rc::Rc;
 use std::time::Duration;
 
@@ -37,16 +38,17 @@ fn parameters() -> Vec<(&'static str, ParameterValue)> {
     ]
 }
 
-/// The mux with publishers on its inputs, its output recorded, and simulated time.
+/// The mux with publishers on its inputs, its output recorded with the simulated time at
+/// which it went out, and simulated time.
 struct Bench {
     executor: Executor,
     clock: Publisher<Clock>,
     nav: Publisher<Twist>,
     joy: Publisher<Twist>,
     pause: Publisher<Bool>,
-    out: Rc<RefCell<Vec<f64>>>,
+    out: Rc<RefCell<Vec<(i64, f64)>>>,
     mux: TwistMux,
-    now_ms: i64,
+    now_ms: Rc<Cell<i64>>,
     _out: Subscription<Twist>,
 }
 
@@ -59,10 +61,11 @@ fn bench(parameters: Vec<(&str, ParameterValue)>) -> Result<Bench, topic_service
     let sim = executor.create_node_with_options("sim", NodeOptions::new().use_sim_time(false))?;
     let drivers = executor.create_node("drivers")?;
     let out = Rc::new(RefCell::new(Vec::new()));
-    let sink = out.clone();
+    let now_ms = Rc::new(Cell::new(0));
+    let (sink, at) = (out.clone(), now_ms.clone());
     let out_sub =
         drivers.create_subscription("cmd_vel_out", Qos::default(), move |m: &Twist| {
-            sink.borrow_mut().push(m.linear.x)
+            sink.borrow_mut().push((at.get(), m.linear.x))
         })?;
     Ok(Bench {
         clock: sim.create_publisher("/clock", Qos::clock())?,
@@ -72,7 +75,7 @@ fn bench(parameters: Vec<(&str, ParameterValue)>) -> Result<Bench, topic_service
         executor,
         out,
         mux,
-        now_ms: 0,
+        now_ms,
         _out: out_sub,
     })
 }
@@ -81,8 +84,8 @@ impl Bench {
     /// Lets `ms` of simulated time pass in steps of 10 ms.
     fn advance(&mut self, ms: i64) {
         for _ in 0..ms / 10 {
-            self.now_ms += 10;
-            let clock = Time::from_nanos(self.now_ms * 1_000_000);
+            self.now_ms.set(self.now_ms.get() + 10);
+            let clock = Time::from_nanos(self.now_ms.get() * 1_000_000);
             self.clock.publish(&Clock { clock }).unwrap();
             self.executor.spin_some(100).unwrap();
         }
@@ -93,8 +96,14 @@ impl Bench {
         self.executor.spin_some(100).unwrap();
     }
 
-    fn outputs(&self) -> Vec<f64> {
+    /// The commands that went out since the last call, with the simulated time (ms) of each.
+    fn outputs(&self) -> Vec<(i64, f64)> {
         std::mem::take(&mut self.out.borrow_mut())
+    }
+
+    /// The commands that went out since the last call, without their times.
+    fn commands(&self) -> Vec<f64> {
+        self.outputs().into_iter().map(|(_, v)| v).collect()
     }
 }
 
@@ -103,7 +112,7 @@ fn the_freshest_input_of_highest_priority_wins_until_it_times_out() {
     let mut b = bench(parameters()).unwrap();
     b.advance(100);
     // nothing heard yet: a zero twist
-    assert_eq!((b.outputs(), b.mux.selected()), (vec![0.0], None));
+    assert_eq!((b.outputs(), b.mux.selected()), (vec![(100, 0.0)], None));
     b.drive(&b.nav, 1.0);
     b.advance(100);
     assert_eq!(b.mux.selected().as_deref(), Some("navigation"));
@@ -112,11 +121,16 @@ fn the_freshest_input_of_highest_priority_wins_until_it_times_out() {
         b.drive(&b.nav, 1.0);
         b.advance(100);
     }
-    // the joystick, heard at 200 ms, wins at 300..700 ms; at 800 ms it is older than 0.5 s
-    assert_eq!(b.outputs(), [1.0, 0.3, 0.3, 0.3, 0.3, 0.3, 1.0]);
+    // navigation and then the joystick go out when heard, at 100 ms and 200 ms; the
+    // joystick wins the ticks at 300..700 ms, and navigation, heard every 100 ms, is not
+    // forwarded while it does; at 800 ms the joystick is older than 0.5 s
+    let mut expected = vec![(100, 1.0), (200, 1.0), (200, 0.3)];
+    expected.extend((300..=700).step_by(100).map(|t| (t, 0.3)));
+    expected.push((800, 1.0));
+    assert_eq!(b.outputs(), expected);
     b.advance(600);
     // navigation, last heard at 700 ms, has expired too from 1300 ms
-    assert_eq!(b.outputs(), [1.0, 1.0, 1.0, 1.0, 0.0, 0.0]);
+    assert_eq!(b.commands(), [1.0, 1.0, 1.0, 1.0, 0.0, 0.0]);
 }
 
 #[test]
@@ -125,7 +139,8 @@ fn a_lock_masks_the_inputs_below_its_priority() {
     b.pause.publish(&Bool { data: true }).unwrap();
     b.drive(&b.nav, 1.0);
     b.advance(100);
-    assert_eq!((b.outputs(), b.mux.selected()), (vec![0.0], None));
+    // navigation is masked: not forwarded, and a zero twist at the tick
+    assert_eq!((b.outputs(), b.mux.selected()), (vec![(100, 0.0)], None));
     // the joystick has the lock's priority: it is not masked
     b.drive(&b.joy, 0.3);
     b.advance(100);
@@ -134,7 +149,9 @@ fn a_lock_masks_the_inputs_below_its_priority() {
     b.pause.publish(&Bool { data: false }).unwrap();
     b.drive(&b.nav, 1.0);
     b.advance(100);
-    assert_eq!(b.outputs(), [0.3, 0.3, 0.3, 0.3, 0.3, 0.0, 1.0]);
+    // the joystick at 100 ms and at the ticks until 600 ms; released at 700 ms, navigation
+    // is forwarded when heard then and wins the tick at 800 ms
+    assert_eq!(b.commands(), [0.3, 0.3, 0.3, 0.3, 0.3, 0.3, 0.0, 1.0, 1.0]);
 }
 
 #[test]
@@ -157,32 +174,45 @@ fn a_lock_with_a_timeout_engages_when_its_publisher_falls_silent() {
         b.drive(&b.nav, 1.0);
         b.advance(100);
     }
-    // last heard at 300 ms: engaged again from 700 ms
-    assert_eq!(b.outputs(), [0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0]);
+    // navigation is forwarded when heard at 100..600 ms and wins the ticks at 200..600 ms;
+    // the lock, last heard at 300 ms, engages again from 700 ms: navigation heard then is
+    // not forwarded
+    let mut expected = vec![0.0];
+    expected.extend([1.0; 11]);
+    expected.extend([0.0, 0.0]);
+    assert_eq!(b.commands(), expected);
 }
 
 #[test]
-fn the_output_does_not_depend_on_the_order_of_the_callbacks() {
+fn the_last_command_of_each_instant_does_not_depend_on_the_order_of_the_callbacks() {
     let mut runs = Vec::new();
     for joystick_first in [true, false] {
         let mut b = bench(parameters()).unwrap();
-        for k in 0..5 {
+        let mut instants = Vec::new();
+        for _ in 0..5 {
             let (first, second) = match joystick_first {
                 true => ((&b.joy, 0.3), (&b.nav, 1.0)),
                 false => ((&b.nav, 1.0), (&b.joy, 0.3)),
             };
-            b.drive(first.0, first.1);
-            if k < 3 {
-                b.drive(second.0, second.1);
+            // both messages of an instant are delivered in one spin, in publication order
+            for (publisher, v) in [first, second] {
+                publisher.publish(&Twist::planar(v, 0.0)).unwrap();
             }
+            b.executor.spin_some(100).unwrap();
+            instants.push(b.commands());
             b.advance(100);
+            instants.push(b.commands());
         }
-        runs.push(b.outputs());
+        runs.push(instants);
     }
-    // one command per output tick, the joystick's, whichever callback ran first (a mux
-    // forwarding from its callbacks would send navigation's first when it came first)
-    assert_eq!(runs[0], [0.3, 0.3, 0.3, 0.3, 0.3]);
-    assert_eq!(runs[1], runs[0]);
+    // the joystick at every instant: forwarded when heard, then at each tick; navigation
+    // goes out only at 0 ms when heard first, before the joystick was ever heard
+    assert_eq!(runs[0], vec![vec![0.3]; 10]);
+    let mut navigation_first = runs[0].clone();
+    navigation_first[0] = vec![1.0, 0.3];
+    assert_eq!(runs[1], navigation_first);
+    let last = |run: &Vec<Vec<f64>>| run.iter().map(|i| i.last().copied()).collect::<Vec<_>>();
+    assert_eq!(last(&runs[1]), last(&runs[0]));
 }
 
 #[test]

@@ -22,9 +22,9 @@
 //!   no goal running it sends the goal of the tour's next stop, which after an interruption
 //!   is the interrupted one. It records the stops reached.
 //! - `twist_mux` (`topic_service::TwistMux`) forwards to `/cmd_vel` the evasion's commands
-//!   above the navigation's, each input valid for [`INPUT_TIMEOUT`] after it was heard, so
-//!   the evasion holds the robot while it publishes and the navigation gets it back one
-//!   period after it stops.
+//!   above the navigation's, each valid for [`EVASION_TIMEOUT`] and [`NAVIGATION_TIMEOUT`]
+//!   after it was heard, so the evasion holds the robot while it publishes and the
+//!   navigation gets it back in the first period the evasion sends nothing.
 //!
 //! Every node reads its parameters (robot, laser and pose noise) from the launch
 //! parameters, and runs on simulated time (`/clock`).
@@ -70,9 +70,15 @@ const CONTROL_PERIOD: Duration = Duration::from_millis(100);
 const NAVIGATION_CMD_VEL: &str = "/navigation/cmd_vel";
 /// The evasion's velocity commands, the mux's higher input.
 const EVASION_CMD_VEL: &str = "/evasion/cmd_vel";
-/// How long the mux keeps an input's command valid, seconds: one control period and a
-/// half, so a command counts in the mux's next tick and not in the one after.
-pub const INPUT_TIMEOUT: f64 = 0.15;
+/// How long the mux keeps the navigation's command valid, seconds: one control period and
+/// a half, so a command counts in the mux's next tick and not in the one after.
+pub const NAVIGATION_TIMEOUT: f64 = 0.15;
+/// How long the mux keeps the evasion's command valid, seconds: half a control period. The
+/// evasion commands on every scan, at the instants the mux ticks, so its command holds the
+/// robot in the instant it was sent; in the first instant it sends none, the navigation's
+/// command goes out, as the trees switch back to the navigation in the tick the rule stops
+/// firing.
+pub const EVASION_TIMEOUT: f64 = 0.05;
 
 /// The model parameters the nodes need, read from the launch parameters.
 fn model_params(node: &Node) -> Result<ModelParams, topic_service::Error> {
@@ -555,15 +561,16 @@ impl ExecutiveNode {
     }
 }
 
-/// The multiplexer's parameters: the evasion above the navigation, both valid for
-/// [`INPUT_TIMEOUT`], ticking at the control rate into `/cmd_vel`.
+/// The multiplexer's parameters: the evasion above the navigation, valid for
+/// [`EVASION_TIMEOUT`] and [`NAVIGATION_TIMEOUT`], ticking at the control rate into
+/// `/cmd_vel`.
 fn mux_parameters() -> Vec<(&'static str, ParameterValue)> {
     vec![
         ("topics.navigation.topic", NAVIGATION_CMD_VEL.into()),
-        ("topics.navigation.timeout", INPUT_TIMEOUT.into()),
+        ("topics.navigation.timeout", NAVIGATION_TIMEOUT.into()),
         ("topics.navigation.priority", 10_i64.into()),
         ("topics.evasion.topic", EVASION_CMD_VEL.into()),
-        ("topics.evasion.timeout", INPUT_TIMEOUT.into()),
+        ("topics.evasion.timeout", EVASION_TIMEOUT.into()),
         ("topics.evasion.priority", 100_i64.into()),
         ("output_topic", "/cmd_vel".into()),
         ("publish_rate", (1.0 / CONTROL_PERIOD.as_secs_f64()).into()),

@@ -10,7 +10,7 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use sim::plot::{DrawResult, ROBOT_COLOUR, draw_world, plot_size};
 use sim::{Trace, World};
-use tasks::{Approach, Task};
+use tasks::{Approach, TaskId};
 
 use super::{Chart, Figure, Swatch, approach_colour, check_unique, legend, task_label, write};
 
@@ -30,8 +30,8 @@ pub struct TrajectoryEpisode<'a> {
 /// One episode per approach of a task on one seed.
 #[derive(Debug, Clone)]
 pub struct TrajectoryPlot<'a> {
-    /// The task.
-    pub task: Task,
+    /// The task or variant of a task.
+    pub task: TaskId,
     /// The seed all the episodes ran with.
     pub seed: u64,
     /// The seeded world they ran in (`RunResult::world`, the same for every approach on a
@@ -65,6 +65,15 @@ pub fn trajectories(plot: &TrajectoryPlot<'_>, stem: &Path) -> anyhow::Result<Fi
     let mut episodes = plot.episodes.clone();
     episodes.sort_by_key(|e| e.approach);
     write(WHAT, &Paths { plot, episodes }, stem)
+}
+
+/// The plot's title: the task, or the task and the variant, and the seed.
+fn title(task: TaskId, seed: u64) -> String {
+    let task = match task {
+        TaskId::Task(task) => task_label(task).to_owned(),
+        TaskId::Variant(v) => format!("{} ({} variant)", task_label(v.task()), v.name()),
+    };
+    format!("{task}: one episode per approach, seed {seed}")
 }
 
 /// A checked plot, its episodes in the approaches' order.
@@ -138,12 +147,11 @@ impl Chart for Paths<'_> {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<(), DB> {
         let (map, below) = root.split_vertically(plot_size(self.plot.world).1);
         below.fill(&WHITE)?;
-        let title = format!(
-            "{}: one episode per approach, seed {}",
-            task_label(self.plot.task),
-            self.plot.seed
-        );
-        let mut chart = draw_world(&map, self.plot.world, &title)?;
+        let mut chart = draw_world(
+            &map,
+            self.plot.world,
+            &title(self.plot.task, self.plot.seed),
+        )?;
         let obstacles = self
             .episodes
             .iter()
@@ -195,6 +203,16 @@ mod tests {
 
     use super::super::testing::{rejected, renders};
     use super::*;
+    use tasks::{Task, Variant};
+
+    #[test]
+    fn a_variants_title_names_its_task_and_the_variant() {
+        let online = TaskId::Variant(Variant::Online);
+        assert_eq!(
+            title(online, 0),
+            "t3 exploration (online variant): one episode per approach, seed 0"
+        );
+    }
 
     fn trace(points: &[(f64, f64)], collisions: usize) -> Trace {
         let robot: Vec<Point2<f64>> = points.iter().map(|&(x, y)| Point2::new(x, y)).collect();
@@ -214,7 +232,7 @@ mod tests {
         chased.obstacles = vec![trace(&[(5.0, 2.0), (5.0, 5.0), (8.0, 5.0)], 0).robot];
         let traces = [trace(&corridor, 0), trace(&corridor, 0), chased];
         let plot = TrajectoryPlot {
-            task: Task::T1,
+            task: TaskId::Task(Task::T1),
             seed: 3,
             world: &world,
             episodes: Approach::ALL
@@ -250,7 +268,7 @@ mod tests {
         let world = World::builtin("t1").unwrap();
         let empty = Trace::default();
         let mut plot = TrajectoryPlot {
-            task: Task::T2,
+            task: TaskId::Task(Task::T2),
             seed: 7,
             world: &world,
             episodes: Vec::new(),

@@ -1,8 +1,8 @@
 //! The regression baseline (`reports/baseline.json`): the reuse figures CI compares against,
-//! per task and approach every rule's ratio, the new code G, G + D and the interface
-//! definitions I in lines and in tokens, the glue copied from other tasks, every component's
-//! reuse frequency and marginal lines C_k, and per task the ordering of approaches under
-//! every rule; per configured change and approach its costs ([`CHANGE_COSTS`]).
+//! per task or variant of a task and approach every rule's ratio, the new code G, G + D and
+//! the interface definitions I in lines and in tokens, the glue copied from other tasks,
+//! every component's reuse frequency and marginal lines C_k, and per task or variant the
+//! ordering of approaches under every rule; per configured change and approach its costs ([`CHANGE_COSTS`]).
 //! [`compare`] lists each change that matters: a ratio moving by more than
 //! [`RATIO_TOLERANCE`], a count, frequency, C_k or change cost changing at all, an ordering
 //! changing, or a task, approach, rule, count, component or change present on one side
@@ -193,6 +193,7 @@ impl Baseline {
         let tasks = figures
             .tasks
             .iter()
+            .chain(&figures.variants)
             .map(|t| {
                 let implementations = t
                     .implementations

@@ -17,6 +17,9 @@ use serde::Serialize;
 pub struct ReuseFigures {
     /// Per task, in the configuration's order.
     pub tasks: Vec<TaskFigures>,
+    /// Per variant of a task, in the configuration's order: in the data (`reuse.json`) and
+    /// the baseline, not in the report's tables and charts, which compare the tasks.
+    pub variants: Vec<TaskFigures>,
     /// Per configured change, in the configuration's order (every change, whichever tasks
     /// it joins).
     pub changes: Vec<ChangeReport>,
@@ -189,13 +192,18 @@ fn task(t: &TaskReport, config: &Config) -> TaskFigures {
 }
 
 impl ReuseFigures {
-    /// The figures of the tasks `implemented` (task ids) in `report`, the analysis of
-    /// `config`.
-    pub fn new(report: &Report, config: &Config, implemented: &[String]) -> ReuseFigures {
+    /// The figures of the tasks `implemented` and of the `variants` (task ids) in `report`,
+    /// the analysis of `config`.
+    pub fn new(
+        report: &Report,
+        config: &Config,
+        implemented: &[String],
+        variants: &[String],
+    ) -> ReuseFigures {
         let (kept, left): (Vec<&TaskReport>, Vec<&TaskReport>) = report
             .tasks
             .iter()
-            .partition(|t| implemented.contains(&t.id));
+            .partition(|t| implemented.contains(&t.id) || variants.contains(&t.id));
         let left_files: Vec<&std::path::Path> = left
             .iter()
             .flat_map(|t| {
@@ -206,8 +214,11 @@ impl ReuseFigures {
                 )
             })
             .collect();
+        let (kept, kept_variants): (Vec<&TaskReport>, Vec<&TaskReport>) =
+            kept.into_iter().partition(|t| implemented.contains(&t.id));
         ReuseFigures {
             tasks: kept.into_iter().map(|t| task(t, config)).collect(),
+            variants: kept_variants.into_iter().map(|t| task(t, config)).collect(),
             changes: report.changes.clone(),
             diagnostics: report
                 .diagnostics

@@ -1286,6 +1286,7 @@ mod tests {
             plan,
             figures: ReuseFigures {
                 tasks: Vec::new(),
+                variants: Vec::new(),
                 changes,
                 diagnostics: Vec::new(),
             },

@@ -92,7 +92,11 @@ pub fn reuse_figures(config: &Path) -> anyhow::Result<ReuseFigures> {
         unreadable.join("\n  ")
     );
     let ids: Vec<String> = Task::ALL.iter().map(Task::to_string).collect();
-    Ok(ReuseFigures::new(&report, &config, &ids))
+    let variants: Vec<String> = tasks::Variant::ALL
+        .iter()
+        .map(|v| tasks::TaskId::Variant(*v).to_string())
+        .collect();
+    Ok(ReuseFigures::new(&report, &config, &ids, &variants))
 }
 
 /// What the report reads besides the episodes, loaded before the sweep so that a bad

@@ -164,7 +164,6 @@ pub fn write(results: &Results, dir: &Path) -> anyhow::Result<()> {
     let seed = results.plan.seeds.start;
     // A variant's plot is drawn in its task's world, under the variant's id.
     for id in results.plan.task_list()? {
-        let task = id.task();
         let approaches = results.plan.approach_list()?;
         let runs: Vec<RunResult> = approaches
             .par_iter()
@@ -195,7 +194,7 @@ pub fn write(results: &Results, dir: &Path) -> anyhow::Result<()> {
         };
         trajectories(
             &TrajectoryPlot {
-                task,
+                task: id,
                 seed,
                 world: &first.world,
                 episodes,
