@@ -38,30 +38,18 @@ const EQUIVALENCE_SEEDS: std::ops::Range<u64> = 0..20;
 
 #[test]
 fn the_three_take_the_same_decisions() {
-    let mut parted = Vec::new();
     for seed in EQUIVALENCE_SEEDS {
         let runs = common::the_three(Task::T2, seed);
         assert!(!runs[1].decisions.is_empty(), "seed {seed}");
-        let [topic, structural] = common::partings(Task::T2, &runs);
+        // The topic-service nodes read the scan from its `sensor_msgs/LaserScan`, the trees
+        // from the simulator: the same numbers, since the simulator's laser reports them in
+        // the message's f32 (docs/results.md, issue 29, "t5's decision agreement").
         assert_eq!(
-            structural, None,
-            "seed {seed}: classical-bt and structural-bt part"
+            common::partings(Task::T2, &runs),
+            [None, None],
+            "seed {seed}: topic-service or structural-bt parts from classical-bt"
         );
-        if let Some(time) = topic {
-            parted.push((seed, time));
-        }
     }
-    // Inherent to the topic-service approach: its nodes see the sensors as ROS messages
-    // carry them, a `sensor_msgs/LaserScan` with its ranges and angles in float32 and the
-    // pose's heading as a quaternion, where the trees read the robot's f64 values. The
-    // commands differ in their last bits, the robot's paths drift apart, and over a long
-    // search a hazard or a search goal can come out differently. Fed the same rounded
-    // sensors, the trees take the topic-service decisions exactly (seeds 18 and 37,
-    // docs/results.md). On seeds 0..20 this parts the topic-service implementation from
-    // the trees on one seed (18, at 68.5 s).
-    eprintln!("topic-service parts from the trees on (seed, time): {parted:?}");
-    assert!(parted.len() <= 1, "{parted:?}");
-    assert!(parted.iter().all(|&(_, time)| time > 60.0), "{parted:?}");
 }
 
 #[test]

@@ -24,7 +24,15 @@ pub fn beam_layout(p: &LaserParams) -> (f64, f64) {
     }
 }
 
-/// Takes one scan from `pose`. The generator draws the same numbers whatever the geometry
+/// `x` rounded to the nearest `f32`, the precision of `sensor_msgs/LaserScan`'s fields.
+fn single(x: f64) -> f64 {
+    f64::from(x as f32)
+}
+
+/// Takes one scan from `pose`, its ranges and beam geometry in the precision of
+/// `sensor_msgs/LaserScan` (`f32`), as a laser driver reports them: every implementation
+/// reads the same numbers, from the simulator's interface or from the ROS message
+/// ([`crate::bridge::convert::scan`] gives them back exactly). The generator draws the same numbers whatever the geometry
 /// and faults, so the laser's stream stays aligned across episodes.
 pub(crate) fn sample(
     physics: &Physics,
@@ -59,10 +67,10 @@ pub(crate) fn sample(
     );
     LaserScan {
         stamp,
-        angle_min,
-        angle_increment,
-        range_min: p.range_min,
-        range_max: p.range_max,
-        ranges,
+        angle_min: single(angle_min),
+        angle_increment: single(angle_increment),
+        range_min: single(p.range_min),
+        range_max: single(p.range_max),
+        ranges: ranges.into_iter().map(single).collect(),
     }
 }

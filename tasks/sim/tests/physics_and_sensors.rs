@@ -1,4 +1,4 @@
-//! Sensors against known geometry, camera occlusion, collision counting and faults.
+//! Sensors against known geometry, a scan's exact trip through its ROS message, camera occlusion, collision counting and faults.
 
 use nalgebra::Point2;
 use sim::{
@@ -59,6 +59,38 @@ fn laser_ranges_match_the_room_geometry() {
         assert!(
             (r - expected).abs() < 1e-3,
             "beam {i} at {a}: {r} vs {expected}"
+        );
+    }
+}
+
+#[test]
+fn a_scan_reads_back_exactly_from_its_ros_message() {
+    // with noise and dropped beams, as the tasks' laser has them
+    let mut params = ModelParams::default();
+    params.laser.dropout_probability = 0.1;
+    let mut sim = sim_in(ROOM, params, FaultPlan::none());
+    sim.command(Twist::new(0.2, 0.3));
+    for _ in 0..10 {
+        sim.run_for(0.1);
+        let scan = sim.scan().clone();
+        let back = sim::bridge::convert::scan(&sim::bridge::convert::laser_scan(&scan, 0.1));
+        // the topic-service nodes read the numbers the trees read
+        let bits =
+            |s: &sim::LaserScan| -> Vec<u64> { s.ranges.iter().map(|r| r.to_bits()).collect() };
+        assert_eq!(bits(&back), bits(&scan));
+        assert_eq!(
+            (
+                back.angle_min,
+                back.angle_increment,
+                back.range_min,
+                back.range_max
+            ),
+            (
+                scan.angle_min,
+                scan.angle_increment,
+                scan.range_min,
+                scan.range_max
+            )
         );
     }
 }

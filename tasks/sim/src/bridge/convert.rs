@@ -107,7 +107,8 @@ pub fn laser_scan(scan: &LaserScan, scan_time: f64) -> sensor_msgs::LaserScan {
 
 /// A scan back from `sensor_msgs/msg/LaserScan`: the ranges and geometry as the `f32` they
 /// were sent as, +inf and NaN kept, so a scan made by [`laser_scan`] reads back exactly up to
-/// that rounding (and the stamp's to the nanosecond).
+/// that rounding (none for the simulator's scans, already in `f32`) and the stamp's to the
+/// nanosecond.
 pub fn scan(msg: &sensor_msgs::LaserScan) -> LaserScan {
     LaserScan {
         stamp: seconds(&msg.header.stamp),
