@@ -1,10 +1,12 @@
 //! The online planner and particle beliefs: determinism with a fixed seed, belief updates
-//! against exact Bayes on Tiger, and sensible actions on Tiger and Tag.
+//! against exact Bayes on Tiger, sensible actions on Tiger, Tag and LaserTag, and the
+//! default policy's view of the root belief.
 
 use planning::solvers::pomdp::belief::DiscreteBelief;
-use planning::solvers::pomdp::bounds::{FixedAction, StateValues};
+use planning::solvers::pomdp::bounds::{DefaultPolicy, FixedAction, Particle, StateValues};
 use planning::solvers::pomdp::despot::{Despot, DespotConfig, SearchBudget};
 use planning::solvers::pomdp::mdp::mdp_values;
+use planning::solvers::pomdp::model::GenerativeModel;
 use planning::solvers::pomdp::models::grid_chase::{ChaseState, EAST, SOUTH, TAG, WEST};
 use planning::solvers::pomdp::models::{LaserTag, Tag, tiger};
 use planning::solvers::pomdp::particles::{FilterConfig, ParticleBelief};
@@ -297,4 +299,90 @@ fn laser_tag_episode_runs_and_its_map_is_the_documented_one() {
     let e = run_episode(&model, config, h.clone(), h, &filter, 10, 5).unwrap();
     assert!(e.steps >= 1 && e.steps <= 10);
     assert!(e.discounted_reward <= 10.0 && e.discounted_reward >= -10.0 * 10.0);
+}
+
+/// A default policy that listens and records the root scenarios each search shows it.
+#[derive(Debug, Clone, Default)]
+struct RecordingPolicy {
+    roots: Vec<Vec<Particle<usize>>>,
+}
+
+impl<M: GenerativeModel<State = usize>> DefaultPolicy<M> for RecordingPolicy {
+    fn action(&self, _model: &M, _particles: &[Particle<usize>]) -> usize {
+        LISTEN
+    }
+
+    fn start_search(&mut self, _model: &M, root: &[Particle<usize>]) {
+        self.roots.push(root.to_vec());
+    }
+}
+
+#[test]
+fn each_search_shows_the_default_policy_its_root_scenarios_first() {
+    let model = tiger();
+    let upper = StateValues(mdp_values(&model, 1e-9));
+    let config = DespotConfig {
+        scenarios: 40,
+        budget: SearchBudget::Trials(5),
+        ..DespotConfig::default()
+    };
+    let mut planner = Despot::new(&model, config, RecordingPolicy::default(), upper);
+    let belief = ParticleBelief::from_particles(vec![0, 0, 0, 1]);
+    let plans = [planner.plan(&model, &belief), planner.plan(&model, &belief)];
+    let roots = &planner.default_policy().roots;
+    assert_eq!(roots.len(), 2);
+    for root in roots {
+        assert_eq!(root.len(), 40);
+        // Scenario i holds the i-th sampled state, a state of the belief.
+        assert!(
+            root.iter()
+                .enumerate()
+                .all(|(i, p)| p.scenario as usize == i)
+        );
+        assert!(root.iter().any(|p| p.state == 0) && root.iter().any(|p| p.state == 1));
+    }
+    // Each plan draws its own scenarios.
+    assert_ne!(roots[0], roots[1]);
+    assert!(plans.iter().all(|p| p.trials == 5));
+}
+
+#[test]
+fn laser_tag_does_not_wait_between_the_modes_of_its_belief() {
+    // A belief met in a LaserTag episode in which the robot, at (1, 7) with a wall to its
+    // east, pressed east for the rest of the episode: the opponent is in one of four far
+    // corners, none of which the robot's beams reach from there. A default policy that read
+    // each one-scenario node's opponent valued every belief as if the opponent were seen
+    // (QMDP), so that waiting, which keeps every corner equally close, looked best.
+    let model = LaserTag::new();
+    let grid = model.grid();
+    let robot = grid.cell_at(1, 7).unwrap();
+    assert_eq!(grid.move_robot(robot, EAST), robot);
+    let mut particles = Vec::new();
+    for ((row, col), count) in [((6, 10), 38), ((0, 0), 30), ((0, 10), 25), ((6, 0), 7)] {
+        let opponent = grid.cell_at(row, col).unwrap();
+        particles.extend(std::iter::repeat_n(
+            ChaseState {
+                robot,
+                opponent,
+                tagged: false,
+            },
+            count,
+        ));
+    }
+    let belief = ParticleBelief::from_particles(particles);
+    let h = model.heuristics();
+    let waits: Vec<u64> = (0..8)
+        .filter(|&seed| {
+            let config = DespotConfig {
+                scenarios: 500,
+                budget: SearchBudget::Trials(100),
+                lambda: 0.3,
+                seed,
+                ..DespotConfig::default()
+            };
+            let plan = Despot::new(&model, config, h.clone(), h.clone()).plan(&model, &belief);
+            plan.action == TAG || grid.move_robot(robot, plan.action) == robot
+        })
+        .collect();
+    assert!(waits.len() <= 1, "waits on seeds {waits:?}");
 }

@@ -42,7 +42,8 @@ pub enum Benchmark {
     Tiger,
     /// Tag: the chase heuristics, the default policy valued in expectation.
     Tag,
-    /// LaserTag: the chase heuristics, the default policy valued by rollouts.
+    /// LaserTag: the MDP upper bound, and rollouts of a default policy that heads for the
+    /// root belief's most likely opponent cells.
     LaserTag,
 }
 

@@ -23,6 +23,14 @@ pub trait DefaultPolicy<M: GenerativeModel> {
     /// The action (an index into `model.actions()`) for the particles of one node.
     fn action(&self, model: &M, particles: &[Particle<M::State>]) -> usize;
 
+    /// Called by a search with the root's scenarios before its first trial, so that a
+    /// policy may take what it needs from the root belief (as DESPOT's history-mode policy
+    /// does, `DefaultPolicy::belief`): where a node holds too few scenarios to stand for
+    /// its belief (one scenario per node once observations are noisy), a policy that read
+    /// the hidden state from the node's particles would act as if it knew that state, and
+    /// its value would not bound any policy that can be run. The default does nothing.
+    fn start_search(&mut self, _model: &M, _root: &[Particle<M::State>]) {}
+
     /// A lower bound of the value of `state` where a rollout is cut short (the value of
     /// some policy continuing from it). The default 0 is right only for models whose
     /// rewards are never negative.

@@ -140,6 +140,11 @@ where
         }
     }
 
+    /// The default policy (as the last search left it).
+    pub fn default_policy(&self) -> &P {
+        &self.policy
+    }
+
     /// Plans one step from `belief`.
     pub fn plan(&mut self, model: &M, belief: &ParticleBelief<M::State>) -> PlanOutcome<M::Action> {
         let start = Instant::now();
@@ -152,6 +157,7 @@ where
                 scenario: i as u32,
             })
             .collect();
+        self.policy.start_search(model, &particles);
         let mut search = Search {
             model,
             policy: &self.policy,

@@ -537,6 +537,17 @@ impl ChaseHeuristics {
         MOVE_REWARD / (1.0 - self.discount)
     }
 
+    /// The grid.
+    pub fn grid(&self) -> &ChaseGrid {
+        &self.grid
+    }
+
+    /// The fully observable chase's optimal action with the robot on `robot` and the
+    /// opponent on `opponent`.
+    pub fn mdp_action(&self, robot: usize, opponent: usize) -> usize {
+        self.mdp.action(robot, opponent)
+    }
+
     /// The MDP value of a state (0 once tagged).
     pub fn upper_value(&self, state: &ChaseState) -> f64 {
         if state.tagged {

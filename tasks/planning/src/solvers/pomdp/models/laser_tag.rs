@@ -197,7 +197,7 @@ impl LaserTag {
 
     /// The online planner's default policy and upper bound for LaserTag.
     pub fn heuristics(&self) -> LaserTagHeuristics {
-        LaserTagHeuristics(ChaseHeuristics::new(&self.grid, LASER_TAG_DISCOUNT))
+        LaserTagHeuristics::new(&self.grid)
     }
 }
 
@@ -278,23 +278,98 @@ impl ObservationLikelihood for LaserTag {
     }
 }
 
-/// LaserTag's default policy (mode-MDP, valued by rollouts) and upper bound (MDP values).
+/// LaserTag's default policy and upper bound (MDP values).
+///
+/// The default policy takes its goal from the root belief: the opponent cell other than
+/// the robot's that has the most root probability, discounted by its distance
+/// (`mass * discount^moves`), and takes the fully observable chase's action towards it; it
+/// tags when the robot is on the opponent, which the robot observes. LaserTag's readings
+/// make almost every observation unique, so below the root nearly every node holds one
+/// scenario, and a policy that read the opponent's cell from its node's particles (the
+/// mode-MDP policy of Tag) would chase that one scenario's opponent as if it saw it: the
+/// tree would value every belief as the fully observable chase does (QMDP), and the robot
+/// would wait where the belief's modes pull equally, since QMDP expects them to be
+/// resolved at the next step.
 #[derive(Debug, Clone, PartialEq)]
-pub struct LaserTagHeuristics(ChaseHeuristics);
+pub struct LaserTagHeuristics {
+    chase: ChaseHeuristics,
+    /// `discount^moves` for each number of moves up to the grid's longest distance.
+    discounts: Vec<f64>,
+    /// The root belief's probability of each opponent cell (of the last search).
+    root_opponents: Vec<f64>,
+}
+
+impl LaserTagHeuristics {
+    fn new(grid: &ChaseGrid) -> Self {
+        let n = grid.num_cells();
+        let longest = (0..n)
+            .flat_map(|a| (0..n).map(move |b| (a, b)))
+            .map(|(a, b)| grid.distance(a, b))
+            .max()
+            .unwrap_or(0) as usize;
+        LaserTagHeuristics {
+            chase: ChaseHeuristics::new(grid, LASER_TAG_DISCOUNT),
+            discounts: (0..=longest)
+                .map(|d| LASER_TAG_DISCOUNT.powi(d as i32))
+                .collect(),
+            root_opponents: vec![1.0 / n as f64; n],
+        }
+    }
+
+    /// The most frequent robot cell of `particles` (the lowest of equal ones).
+    fn robot_cell(&self, particles: &[Particle<ChaseState>]) -> usize {
+        let mut counts = vec![0u32; self.chase.grid().num_cells()];
+        for p in particles {
+            counts[p.state.robot] += 1;
+        }
+        let (best, _) = counts
+            .iter()
+            .enumerate()
+            .fold((0, 0), |b, (c, &k)| if k > b.1 { (c, k) } else { b });
+        best
+    }
+}
 
 impl DefaultPolicy<LaserTag> for LaserTagHeuristics {
     fn action(&self, _model: &LaserTag, particles: &[Particle<ChaseState>]) -> usize {
-        self.0.policy_action(particles.iter().map(|p| &p.state))
+        if particles.is_empty() || particles.iter().all(|p| p.state.robot == p.state.opponent) {
+            return TAG;
+        }
+        let grid = self.chase.grid();
+        let robot = self.robot_cell(particles);
+        let mut goal = None;
+        let mut best = 0.0;
+        for (cell, &mass) in self.root_opponents.iter().enumerate() {
+            if cell == robot || mass <= 0.0 {
+                continue;
+            }
+            let value = mass * self.discounts[grid.distance(robot, cell) as usize];
+            if value > best {
+                (goal, best) = (Some(cell), value);
+            }
+        }
+        match goal {
+            Some(goal) => self.chase.mdp_action(robot, goal),
+            None => self.chase.policy_action(particles.iter().map(|p| &p.state)),
+        }
+    }
+
+    fn start_search(&mut self, _model: &LaserTag, root: &[Particle<ChaseState>]) {
+        self.root_opponents.fill(0.0);
+        let share = 1.0 / root.len().max(1) as f64;
+        for p in root {
+            self.root_opponents[p.state.opponent] += share;
+        }
     }
 
     fn tail_value(&self, _model: &LaserTag, _state: &ChaseState) -> f64 {
-        self.0.tail_value()
+        self.chase.tail_value()
     }
 }
 
 impl UpperBound<LaserTag> for LaserTagHeuristics {
     fn value(&self, _model: &LaserTag, state: &ChaseState) -> f64 {
-        self.0.upper_value(state)
+        self.chase.upper_value(state)
     }
 }
 
@@ -343,6 +418,59 @@ mod tests {
                 assert_eq!(m.observation_likelihood(&0, &other, &step.observation), 0.0);
             }
         }
+    }
+
+    #[test]
+    fn the_default_policy_heads_for_the_root_belief_not_for_a_nodes_hidden_opponent() {
+        let m = LaserTag::new();
+        let g = m.grid();
+        let mut h = m.heuristics();
+        let particle = |robot, opponent, scenario| Particle {
+            state: ChaseState {
+                robot,
+                opponent,
+                tagged: false,
+            },
+            scenario,
+        };
+        let robot = g.cell_at(3, 5).unwrap();
+        // The root belief: the opponent at (3, 0) three times as often as at (3, 10), both
+        // five moves away.
+        let (west, east) = (g.cell_at(3, 0).unwrap(), g.cell_at(3, 10).unwrap());
+        let root: Vec<_> = [west, west, west, east]
+            .into_iter()
+            .enumerate()
+            .map(|(i, o)| particle(robot, o, i as u32))
+            .collect();
+        h.start_search(&m, &root);
+        let goal = h.chase.mdp_action(robot, west);
+        assert_eq!(g.distance(g.move_robot(robot, goal), west), 4);
+        // A node of one scenario gets the same action wherever its opponent is.
+        for opponent in (0..g.num_cells()).filter(|&o| o != robot) {
+            assert_eq!(h.action(&m, &[particle(robot, opponent, 0)]), goal);
+        }
+        // On the opponent's cell (which the robot observes) it tags.
+        assert_eq!(h.action(&m, &[particle(robot, robot, 0)]), TAG);
+        // The goal weighs distance: five particles next to the robot beat six five moves
+        // away (5 * 0.95 > 6 * 0.95^5), four do not.
+        let near = g.cell_at(2, 5).unwrap();
+        for (count, goal) in [(5, near), (4, west)] {
+            let root: Vec<_> = std::iter::repeat_n(near, count)
+                .chain(std::iter::repeat_n(west, 6))
+                .enumerate()
+                .map(|(i, o)| particle(robot, o, i as u32))
+                .collect();
+            h.start_search(&m, &root);
+            assert_eq!(
+                h.action(&m, &[particle(robot, east, 0)]),
+                h.chase.mdp_action(robot, goal),
+                "{count}"
+            );
+        }
+        assert_ne!(
+            h.chase.mdp_action(robot, near),
+            h.chase.mdp_action(robot, west)
+        );
     }
 
     #[test]
