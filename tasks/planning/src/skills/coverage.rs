@@ -29,7 +29,7 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::angles::{heading, wrap_angle};
-use crate::solvers::distances::distance_field;
+use crate::solvers::distances::{distances_to, reachable};
 use crate::solvers::grid::{Cell, GridError, OccupancyGrid};
 use crate::solvers::path_planner::snap_to_free;
 use crate::solvers::raycast::WallMap;
@@ -196,12 +196,13 @@ impl Coverage {
             self.abandon_goal();
         }
         let start = snap_to_free(planning, &here, self.params.snap_rings)?;
-        let field = distance_field(planning, start);
+        // The cells of `planning` that a grid path from `start` reaches: those whose
+        // distance along the grid is finite.
+        let reached = reachable(planning, start);
+        let planning_cell =
+            |c: &Coverage, i: usize| planning.cell_of(&c.cells.center_of(c.cells.cell_at(i)));
         let reachable = |c: &Coverage, i: usize| {
-            let centre = c.cells.center_of(c.cells.cell_at(i));
-            planning
-                .cell_of(&centre)
-                .map_or(f64::INFINITY, |cell| field.distance(cell))
+            planning_cell(c, i).is_some_and(|p| reached[planning.index(p)])
         };
         let mut unseen: Vec<usize> = self.unseen(&reachable);
         if unseen.is_empty() {
@@ -214,18 +215,26 @@ impl Coverage {
         let draws: Vec<usize> = (0..self.params.candidates.max(1))
             .map(|_| unseen[self.rng.random_range(0..unseen.len())])
             .collect();
+        // Every draw is reachable, so each has its cell of `planning`.
+        let targets: Vec<Cell> = draws
+            .iter()
+            .map(|&i| planning_cell(self, i))
+            .collect::<Option<_>>()?;
+        let distances = distances_to(planning, start, &targets);
         let best = draws
             .into_iter()
-            .min_by(|&a, &b| reachable(self, a).total_cmp(&reachable(self, b)))?;
+            .zip(distances)
+            .min_by(|a, b| a.1.total_cmp(&b.1))?
+            .0;
         let goal = self.cells.center_of(self.cells.cell_at(best));
         self.goal = Some((goal, now));
         Some(goal)
     }
 
-    /// The searchable, unseen cells that `distance` reaches.
-    fn unseen(&self, distance: &impl Fn(&Coverage, usize) -> f64) -> Vec<usize> {
+    /// The searchable, unseen cells that `reachable` holds.
+    fn unseen(&self, reachable: &impl Fn(&Coverage, usize) -> bool) -> Vec<usize> {
         (0..self.cells.len())
-            .filter(|&i| self.open[i] && !self.seen[i] && distance(self, i).is_finite())
+            .filter(|&i| self.open[i] && !self.seen[i] && reachable(self, i))
             .collect()
     }
 

@@ -57,10 +57,11 @@ pub fn escape_direction(
         let turn = d.abs().min(PI - d.abs());
         deviation + params.turn_weight * turn
     };
+    let near = params.corridor.near_beams(scan);
     (0..scan.ranges.len())
         .map(|i| scan.bearing(i))
         .filter(|&d| wrap_angle(d - obstacle_bearing).abs() > FRAC_PI_2)
-        .filter(|&d| params.corridor.is_free(scan, d))
+        .filter(|&d| params.corridor.is_free_of(&near, d))
         .min_by(|a, b| cost(*a).total_cmp(&cost(*b)))
 }
 

@@ -2,7 +2,7 @@
 //! preferred direction along which a robot-wide corridor is free for a given length.
 
 use super::angles::wrap_angle;
-use super::scan::LaserScan;
+use super::scan::{Beam, LaserScan};
 
 /// How free a direction must be.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -16,12 +16,23 @@ pub struct Corridor {
 impl Corridor {
     /// Whether no return of `scan` lies in the corridor from the robot along `direction`.
     pub fn is_free(&self, scan: &LaserScan, direction: f64) -> bool {
-        // A return inside the corridor is nearer than the corridor's far corners, so the
-        // farther returns are passed over before any trigonometry. The 1% margin is far
-        // above the rounding of `along` and `across`, so no return is passed over that the
-        // test below would find inside.
+        self.is_free_of(&self.near_beams(scan), direction)
+    }
+
+    /// The usable beams of `scan` that may lie in a corridor along some direction: those
+    /// nearer than the corridor's far corners. A return inside the corridor is nearer, so
+    /// the others are passed over before any trigonometry; the 1% margin is far above the
+    /// rounding of [`Corridor::is_free_of`]'s `along` and `across`, so no return is passed
+    /// over that the test would find inside. Collected once, they serve every direction.
+    pub fn near_beams(&self, scan: &LaserScan) -> Vec<Beam> {
         let reach = 1.01 * self.length.hypot(self.half_width);
-        scan.beams().filter(|b| b.range < reach).all(|b| {
+        scan.beams().filter(|b| b.range < reach).collect()
+    }
+
+    /// Whether none of `near` (a scan's [`Corridor::near_beams`]) lies in the corridor
+    /// along `direction`.
+    pub fn is_free_of(&self, near: &[Beam], direction: f64) -> bool {
+        near.iter().all(|b| {
             let off = wrap_angle(b.bearing - direction);
             let along = b.range * off.cos();
             let across = b.range * off.sin();
@@ -31,9 +42,10 @@ impl Corridor {
 
     /// The beam direction closest to `preferred` whose corridor is free, if any.
     pub fn select(&self, scan: &LaserScan, preferred: f64) -> Option<f64> {
+        let near = self.near_beams(scan);
         (0..scan.ranges.len())
             .map(|i| scan.bearing(i))
-            .filter(|&d| self.is_free(scan, d))
+            .filter(|&d| self.is_free_of(&near, d))
             .min_by(|a, b| {
                 let da = wrap_angle(a - preferred).abs();
                 let db = wrap_angle(b - preferred).abs();

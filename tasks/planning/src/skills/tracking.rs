@@ -132,7 +132,8 @@ pub struct Tracker {
     map: WallMap,
     params: TrackerParams,
     predicted: Vec<f64>,
-    /// Scratch space of the predicted scan's ray directions.
+    /// The predicted scan's ray directions, which are the last scan's beam directions
+    /// (world frame) bit for bit.
     directions: Vec<Vector2<f64>>,
     marks: Vec<Mark>,
     candidates: Vec<Candidate>,
@@ -185,8 +186,9 @@ impl Tracker {
             } else if r >= scan.range_max {
                 Mark::Background
             } else {
-                let dir = yaw + scan.angle_min + inc * i as f64;
-                let end = origin + Vector2::new(dir.cos(), dir.sin()) * r;
+                // The fan's direction of ray i is the cosine and sine of this beam's
+                // angle, `yaw + angle_min + inc * i`, computed the same way.
+                let end = origin + self.directions[i] * r;
                 let clear = self.params.wall_tolerance + r * self.params.heading_tolerance;
                 if self.unexplained(i, r, window, full) && self.map.distance_to(&end) > clear {
                     Mark::Object
@@ -196,7 +198,7 @@ impl Tracker {
             };
             self.marks.push(mark);
         }
-        self.cluster(scan, &origin, yaw, full);
+        self.cluster(scan, &origin, full);
         &self.candidates
     }
 
@@ -222,7 +224,7 @@ impl Tracker {
         shorter
     }
 
-    fn cluster(&mut self, scan: &LaserScan, origin: &Point2<f64>, yaw: f64, full: bool) {
+    fn cluster(&mut self, scan: &LaserScan, origin: &Point2<f64>, full: bool) {
         self.candidates.clear();
         let n = self.marks.len();
         // A full circle is walked from just after a background beam, so no object is cut in
@@ -239,7 +241,7 @@ impl Tracker {
         for k in start..start + n {
             let i = k % n;
             match self.marks[i] {
-                Mark::Background => self.close(&mut open, scan, origin, yaw),
+                Mark::Background => self.close(&mut open, scan, origin),
                 Mark::Unknown => {
                     if let Some(o) = open.as_mut() {
                         o.gap += 1;
@@ -247,8 +249,7 @@ impl Tracker {
                 }
                 Mark::Object => {
                     let r = scan.ranges[i];
-                    let dir = yaw + scan.angle_min + scan.angle_increment * i as f64;
-                    let end = Vector2::new(dir.cos(), dir.sin()) * r;
+                    let end = self.directions[i] * r;
                     let joins = open.as_ref().is_some_and(|o| {
                         o.gap <= self.params.max_gap
                             && (r - o.last_range).abs() <= self.params.join_distance
@@ -262,7 +263,7 @@ impl Tracker {
                         o.gap = 0;
                         o.sum += end;
                     } else {
-                        self.close(&mut open, scan, origin, yaw);
+                        self.close(&mut open, scan, origin);
                         open = Some(Open {
                             first: k,
                             last: k,
@@ -276,10 +277,10 @@ impl Tracker {
                 }
             }
         }
-        self.close(&mut open, scan, origin, yaw);
+        self.close(&mut open, scan, origin);
     }
 
-    fn close(&mut self, open: &mut Option<Open>, scan: &LaserScan, origin: &Point2<f64>, yaw: f64) {
+    fn close(&mut self, open: &mut Option<Open>, scan: &LaserScan, origin: &Point2<f64>) {
         let Some(o) = open.take() else { return };
         if o.beams < self.params.min_beams {
             return;
@@ -287,8 +288,7 @@ impl Tracker {
         let n = scan.ranges.len();
         let end = |k: usize| {
             let i = k % n;
-            let dir = yaw + scan.angle_min + scan.angle_increment * i as f64;
-            Vector2::new(dir.cos(), dir.sin()) * scan.ranges[i]
+            self.directions[i] * scan.ranges[i]
         };
         let middle = (o.first + o.last) as f64 / 2.0;
         self.candidates.push(Candidate {

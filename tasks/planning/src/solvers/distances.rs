@@ -43,9 +43,86 @@ pub fn distance_field(grid: &OccupancyGrid, source: Cell) -> DistanceField {
     }
 }
 
+/// The moves of a grid's cells for searches from many sources: per cell, which of the
+/// eight moves [`OccupancyGrid::for_each_neighbour_index`] makes from it (bit `k` for the
+/// index offset `offsets[k]`), with each move's cost as it gives it. Looking the moves up
+/// once serves every source.
+struct MoveTable {
+    masks: Vec<u8>,
+    offsets: [isize; 8],
+    costs: [f64; 8],
+}
+
+impl MoveTable {
+    fn new(grid: &OccupancyGrid) -> MoveTable {
+        let w = grid.width() as isize;
+        let offsets = [1, -1, w, -w, w + 1, 1 - w, w - 1, -w - 1];
+        let mut costs = [0.0; 8];
+        let masks = (0..grid.len())
+            .map(|i| {
+                let mut mask = 0u8;
+                grid.for_each_neighbour_index(i, |j, cost| {
+                    let k = offsets
+                        .iter()
+                        .position(|&o| i as isize + o == j as isize)
+                        .expect("a neighbour is one of the eight cells around");
+                    mask |= 1 << k;
+                    costs[k] = cost;
+                });
+                mask
+            })
+            .collect();
+        MoveTable {
+            masks,
+            offsets,
+            costs,
+        }
+    }
+
+    /// Calls `visit` with each move from cell `index`, as `for_each_neighbour_index` does.
+    #[inline]
+    fn for_each(&self, index: usize, mut visit: impl FnMut(usize, f64)) {
+        let mut mask = self.masks[index];
+        while mask != 0 {
+            let k = mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            visit((index as isize + self.offsets[k]) as usize, self.costs[k]);
+        }
+    }
+}
+
+/// Where a search finds a cell's moves.
+trait Moves {
+    fn for_each(&self, index: usize, visit: impl FnMut(usize, f64));
+}
+
+impl Moves for OccupancyGrid {
+    #[inline]
+    fn for_each(&self, index: usize, visit: impl FnMut(usize, f64)) {
+        self.for_each_neighbour_index(index, visit);
+    }
+}
+
+impl Moves for MoveTable {
+    #[inline]
+    fn for_each(&self, index: usize, visit: impl FnMut(usize, f64)) {
+        MoveTable::for_each(self, index, visit);
+    }
+}
+
 /// The distances of [`distance_field`] from `source`; with `targets`, the search stops once
 /// every target inside the grid is settled, and only the targets' distances are final.
 fn dijkstra(grid: &OccupancyGrid, source: Cell, targets: Option<&[Cell]>) -> Vec<f64> {
+    search(grid, grid, source, targets)
+}
+
+/// [`dijkstra`] over the moves `moves` gives (those of `grid`).
+fn search(
+    grid: &OccupancyGrid,
+    moves: &impl Moves,
+    source: Cell,
+    targets: Option<&[Cell]>,
+) -> Vec<f64> {
     /// Buckets in use at once: a move reaches at most `2 * sqrt(2) + 1` buckets ahead.
     const RING: usize = 8;
     let mut distances = vec![f64::INFINITY; grid.len()];
@@ -79,7 +156,7 @@ fn dijkstra(grid: &OccupancyGrid, source: Cell, targets: Option<&[Cell]>) -> Vec
                 unsettled -= 1;
             }
             let key = distances[index];
-            grid.for_each_neighbour_index(index, |j, step| {
+            moves.for_each(index, |j, step| {
                 let candidate = key + step;
                 if candidate < distances[j] {
                     distances[j] = candidate;
@@ -97,16 +174,50 @@ fn dijkstra(grid: &OccupancyGrid, source: Cell, targets: Option<&[Cell]>) -> Vec
     distances
 }
 
+/// The distances of [`distance_field`] from `source` to each of `targets` (infinite for a
+/// target outside the grid or out of reach), bit for bit, from a search that stops once
+/// every target is settled.
+pub fn distances_to(grid: &OccupancyGrid, source: Cell, targets: &[Cell]) -> Vec<f64> {
+    let field = DistanceField {
+        width: grid.width(),
+        distances: dijkstra(grid, source, Some(targets)),
+    };
+    targets.iter().map(|&t| field.distance(t)).collect()
+}
+
+/// The cells [`distance_field`] from `source` gives a finite distance, per linear index:
+/// those a search over the same moves reaches (none from a blocked source).
+pub fn reachable(grid: &OccupancyGrid, source: Cell) -> Vec<bool> {
+    let mut reached = vec![false; grid.len()];
+    if !grid.is_free(source) {
+        return reached;
+    }
+    let s = grid.index(source);
+    reached[s] = true;
+    let mut stack = vec![s];
+    while let Some(index) = stack.pop() {
+        grid.for_each_neighbour_index(index, |j, _| {
+            if !reached[j] {
+                reached[j] = true;
+                stack.push(j);
+            }
+        });
+    }
+    reached
+}
+
 /// The matrix of shortest path lengths between all pairs of `cells` (entry `(i, j)` from
 /// `cells[i]` to `cells[j]`), computed with one Dijkstra per source that stops once every
-/// cell of `cells` is settled; infinite entries mark unreachable pairs.
+/// cell of `cells` is settled (the cells' moves looked up once for all of them); infinite
+/// entries mark unreachable pairs.
 pub fn distance_matrix(grid: &OccupancyGrid, cells: &[Cell]) -> DMatrix<f64> {
     let n = cells.len();
     let mut m = DMatrix::from_element(n, n, f64::INFINITY);
+    let moves = MoveTable::new(grid);
     for (i, &source) in cells.iter().enumerate() {
         let field = DistanceField {
             width: grid.width(),
-            distances: dijkstra(grid, source, Some(cells)),
+            distances: search(grid, &moves, source, Some(cells)),
         };
         for (j, &target) in cells.iter().enumerate() {
             m[(i, j)] = field.distance(target);
@@ -284,6 +395,31 @@ mod tests {
                 for (j, &to) in cells.iter().enumerate() {
                     proptest::prop_assert_eq!(m[(i, j)].to_bits(), field.distance(to).to_bits());
                 }
+            }
+        }
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn reach_and_early_distances_are_the_fields(
+            blocked in proptest::collection::vec((0usize..30, 0usize..20), 0..250),
+            source in (0usize..30, 0usize..20),
+            targets in proptest::collection::vec((0usize..32, 0usize..22), 0..7),
+        ) {
+            let mut g = OccupancyGrid::free(Point2::origin(), Point2::new(3.0, 2.0), 0.1).unwrap();
+            for &(x, y) in &blocked {
+                g.set_blocked(Cell::new(x, y), true);
+            }
+            let source = Cell::new(source.0, source.1);
+            let field = distance_field(&g, source);
+            let reached = reachable(&g, source);
+            for (i, r) in reached.iter().enumerate() {
+                proptest::prop_assert_eq!(*r, field.distance(g.cell_at(i)).is_finite(), "cell {}", i);
+            }
+            let targets: Vec<Cell> = targets.iter().map(|&(x, y)| Cell::new(x, y)).collect();
+            let near = distances_to(&g, source, &targets);
+            for (t, d) in targets.iter().zip(&near) {
+                proptest::prop_assert_eq!(d.to_bits(), field.distance(*t).to_bits());
             }
         }
     }

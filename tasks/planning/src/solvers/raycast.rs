@@ -345,6 +345,108 @@ impl WallMap {
     }
 }
 
+/// Angular sectors of a [`View`].
+const VIEW_SECTORS: usize = 512;
+
+/// The wall surfaces as seen from one point, sorted into angular sectors: for many casts
+/// from the same origin (the lines of sight from one place to many others).
+///
+/// A surface within the view's reach goes into every sector its angular span from the
+/// origin touches (widened by [`ANGLE_SLACK`] and by one sector on either side), or into
+/// all of them when it passes within [`NEAR`] of the origin; a cast tests only the
+/// surfaces of its angle's sector, in their order. Every surface a ray meets lies in its
+/// angle's sector, so [`View::cast`] gives the bits [`WallMap::cast`] gives.
+#[derive(Debug, Clone, PartialEq)]
+pub struct View<'a> {
+    map: &'a WallMap,
+    origin: Point2<f64>,
+    reach: f64,
+    /// Where each sector's surfaces start in `ids` (one more entry than sectors).
+    starts: Vec<u32>,
+    ids: Vec<u32>,
+}
+
+/// The sector of an angle, rad (any angle; sector 0 starts at -pi).
+fn sector_of(angle: f64) -> usize {
+    let width = std::f64::consts::TAU / VIEW_SECTORS as f64;
+    let turned = (angle + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU);
+    ((turned / width) as usize).min(VIEW_SECTORS - 1)
+}
+
+impl WallMap {
+    /// The view from `origin` for casts up to `reach` metres.
+    pub fn view(&self, origin: &Point2<f64>, reach: f64) -> View<'_> {
+        let tau = std::f64::consts::TAU;
+        let width = tau / VIEW_SECTORS as f64;
+        let ordinary = origin.x.is_finite() && origin.y.is_finite();
+        // Each surface within reach, with the first of its sectors and their count.
+        let mut spans: Vec<(u32, usize, usize)> = Vec::with_capacity(self.edges.len());
+        for (i, e) in self.edges.iter().enumerate() {
+            let distance = e.distance_to(origin);
+            if distance > reach + SLACK {
+                continue;
+            }
+            if !ordinary || distance < NEAR {
+                spans.push((i as u32, 0, VIEW_SECTORS));
+                continue;
+            }
+            let (a, b) = (e.a - origin, e.b - origin);
+            let ta = a.y.atan2(a.x);
+            let sweep =
+                (b.y.atan2(b.x) - ta + std::f64::consts::PI).rem_euclid(tau) - std::f64::consts::PI;
+            let lo = ta.min(ta + sweep) - ANGLE_SLACK;
+            let span = sweep.abs() + 2.0 * ANGLE_SLACK;
+            let count = ((span / width).ceil() as usize + 3).min(VIEW_SECTORS);
+            spans.push((i as u32, sector_of(lo) + VIEW_SECTORS - 1, count));
+        }
+        let sectors = |&(_, first, count): &(u32, usize, usize)| {
+            (first..first + count).map(|k| k % VIEW_SECTORS)
+        };
+        let mut starts = vec![0u32; VIEW_SECTORS + 1];
+        for k in spans.iter().flat_map(sectors) {
+            starts[k + 1] += 1;
+        }
+        for k in 0..VIEW_SECTORS {
+            starts[k + 1] += starts[k];
+        }
+        let mut fill = starts.clone();
+        let mut ids = vec![0u32; starts[VIEW_SECTORS] as usize];
+        for span in &spans {
+            for k in sectors(span) {
+                ids[fill[k] as usize] = span.0;
+                fill[k] += 1;
+            }
+        }
+        View {
+            map: self,
+            origin: *origin,
+            reach,
+            starts,
+            ids,
+        }
+    }
+}
+
+impl View<'_> {
+    /// [`WallMap::cast`] from the view's origin along `angle` up to `max`, for `max` up to
+    /// the view's reach (beyond it, the map's own cast).
+    pub fn cast(&self, angle: f64, max: f64) -> Option<f64> {
+        if !(max <= self.reach) || !angle.is_finite() {
+            return self.map.cast(&self.origin, angle, max);
+        }
+        let dir = Vector2::new(angle.cos(), angle.sin());
+        let k = sector_of(angle);
+        let ids = &self.ids[self.starts[k] as usize..self.starts[k + 1] as usize];
+        let mut best: Option<f64> = None;
+        for &i in ids {
+            if let Some(t) = ray_segment(&self.origin, &dir, &self.map.edges[i as usize]) {
+                best = Some(best.map_or(t, |b| b.min(t)));
+            }
+        }
+        best.filter(|&t| t <= max)
+    }
+}
+
 /// Folds the hits of rays `rays` on `edge` into their nearest distances so far.
 fn hit_rays(
     origin: &Point2<f64>,
@@ -481,6 +583,44 @@ mod tests {
             }
             for q in probes.iter().map(|&(x, y)| p(x, y)).chain([o]) {
                 proptest::prop_assert_eq!(map.distance_to(&q).to_bits(), distance_every(&map, &q).to_bits());
+            }
+        }
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+
+        /// Random rooms: a view's casts, aimed anywhere, at the surfaces' corners and at
+        /// random points (their length the point's distance), give the map's bits.
+        #[test]
+        fn views_cast_as_the_map(
+            walls in proptest::collection::vec((0.0..20.0f64, 0.0..15.0f64, 0.0..20.0f64, 0.0..15.0f64), 1..30),
+            thickness in proptest::prop_oneof![proptest::strategy::Just(0.0), 0.05..0.3f64],
+            origin in (0.0..20.0f64, 0.0..15.0f64),
+            reach in 0.5..25.0f64,
+            angles in proptest::collection::vec(-10.0..10.0f64, 16),
+            probes in proptest::collection::vec((-5.0..25.0f64, -5.0..20.0f64), 32),
+        ) {
+            let walls: Vec<Segment> = walls
+                .iter()
+                .map(|&(ax, ay, bx, by)| Segment::new(p(ax, ay), p(bx, by)))
+                .collect();
+            let map = WallMap::new(&walls, thickness);
+            let o = p(origin.0, origin.1);
+            let view = map.view(&o, reach);
+            let corners = map.edges().iter().flat_map(|e| [e.a, e.b]);
+            let points = corners.take(40).chain(probes.iter().map(|&(x, y)| p(x, y)));
+            for target in points {
+                let d = target - o;
+                let angle = d.y.atan2(d.x);
+                for a in [angle, angle + 1e-12, angle - 1e-12] {
+                    for m in [d.norm(), reach, reach * 0.5, reach * 2.0, f64::INFINITY] {
+                        proptest::prop_assert_eq!(bits(view.cast(a, m)), bits(map.cast(&o, a, m)));
+                    }
+                }
+            }
+            for &a in &angles {
+                proptest::prop_assert_eq!(bits(view.cast(a, reach)), bits(map.cast(&o, a, reach)));
             }
         }
     }
