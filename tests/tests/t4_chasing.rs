@@ -32,6 +32,31 @@ fn cells() -> (World, Rc<CellMap>) {
     (world, Rc::new(cells))
 }
 
+/// The cell map's tables are those of a cast per pair of centres (the map's own cast, no
+/// shared view) and of [`Reading::of`] per offset, bit for bit.
+#[test]
+fn the_cells_sight_lines_and_readings_are_the_direct_ones() {
+    let (world, cells) = cells();
+    let range = SimConfig::with_seed(0).params.laser.range_max;
+    let walls = tasks::common::walls::wall_map(&world.known_map(|_| false));
+    let n = cells.len() as u32;
+    for a in 0..n {
+        for b in a..n {
+            let (from, d) = (cells.centre(a), cells.centre(b) - cells.centre(a));
+            let sees = a == b
+                || (d.norm() <= range && walls.cast(&from, d.y.atan2(d.x), d.norm()).is_none());
+            assert_eq!(
+                (cells.visible(a, b), cells.visible(b, a)),
+                (sees, sees),
+                "{a} {b}"
+            );
+            assert_eq!(cells.reading(a, b), Reading::of(d), "{a} {b}");
+            let back = cells.centre(a) - cells.centre(b);
+            assert_eq!(cells.reading(b, a), Reading::of(back), "{b} {a}");
+        }
+    }
+}
+
 #[test]
 fn every_door_is_passable_on_the_cells() {
     let (world, cells) = cells();

@@ -5,7 +5,7 @@
 //! draw of a point in a rectangle that satisfies a placement's constraints.
 
 use nalgebra::Point2;
-use planning::solvers::distances::{DistanceField, distance_field};
+use planning::solvers::distances::reachable;
 use planning::solvers::geometry::Segment;
 use planning::solvers::grid::OccupancyGrid;
 use planning::solvers::tour::generator::generate_problem;
@@ -36,7 +36,8 @@ const SNAP_RINGS: usize = 10;
 pub struct Floor {
     clear: OccupancyGrid,
     roads: OccupancyGrid,
-    reach: DistanceField,
+    /// The cells of `roads` the robot reaches from its start, per linear index.
+    reach: Vec<bool>,
     start: Point2<f64>,
 }
 
@@ -62,7 +63,7 @@ impl Floor {
             .cell_of(&start)
             .and_then(|c| roads.nearest_free(c, SNAP_RINGS))
             .ok_or(SetupError::Placement)?;
-        let reach = distance_field(&roads, start_cell);
+        let reach = reachable(&roads, start_cell);
         Ok(Floor {
             clear,
             roads,
@@ -77,7 +78,7 @@ impl Floor {
             && self
                 .roads
                 .cell_of(p)
-                .is_some_and(|c| self.reach.distance(c).is_finite())
+                .is_some_and(|c| self.reach[self.roads.index(c)])
     }
 
     /// The length of the optimal open tour from the robot's start over `places` on the road

@@ -34,6 +34,7 @@
 //!   it replans when it enters another cell or the reading changes.
 
 use std::rc::Rc;
+use std::sync::{Arc, Mutex};
 
 use nalgebra::{Isometry2, Point2, Vector2};
 use planning::skills::chase::{most_likely_cell, nearest_cell, step_towards};
@@ -172,12 +173,61 @@ pub struct CellMap {
     readings: Vec<u8>,
 }
 
+/// The cell maps built so far in this process, each with the bits of what it was built
+/// from ([`CellMap::new`]), the newest last.
+static BUILT: Mutex<Vec<(Vec<u64>, Arc<CellMap>)>> = Mutex::new(Vec::new());
+
+/// How many cell maps [`BUILT`] keeps (the built-in worlds have one map each).
+const KEPT_MAPS: usize = 4;
+
 impl CellMap {
     /// The cells of `map` for a robot of `robot_radius` whose laser reaches `laser_range`.
+    ///
+    /// The tables are worked out once per process and map: a call with the same walls,
+    /// extent, radius and range as an earlier one (bit for bit) gets a copy of the map that
+    /// call built, equal to one built anew (a sweep runs hundreds of task-4 episodes on
+    /// the one map of world t4).
     ///
     /// # Panics
     /// When the map is empty (a [`KnownMap`] of the simulator never is).
     pub fn new(map: &KnownMap, robot_radius: f64, laser_range: f64) -> CellMap {
+        let mut key: Vec<u64> = [
+            map.width,
+            map.height,
+            map.wall_thickness,
+            robot_radius,
+            laser_range,
+        ]
+        .iter()
+        .map(|v| v.to_bits())
+        .collect();
+        key.extend(
+            map.walls
+                .iter()
+                .flat_map(|w| [w.a.x, w.a.y, w.b.x, w.b.y].map(f64::to_bits)),
+        );
+        let built = |list: &Vec<(Vec<u64>, Arc<CellMap>)>| {
+            list.iter()
+                .find(|(k, _)| *k == key)
+                .map(|(_, cells)| cells.clone())
+        };
+        // A poisoned lock only means another thread panicked; the list is still whole.
+        let lock = || BUILT.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(cells) = built(&lock()) {
+            return (*cells).clone();
+        }
+        let cells = Arc::new(CellMap::build(map, robot_radius, laser_range));
+        let mut list = lock();
+        if built(&list).is_none() {
+            list.push((key, cells.clone()));
+            let excess = list.len().saturating_sub(KEPT_MAPS);
+            list.drain(..excess);
+        }
+        (*cells).clone()
+    }
+
+    /// Builds the cell map of [`CellMap::new`].
+    fn build(map: &KnownMap, robot_radius: f64, laser_range: f64) -> CellMap {
         let walls = segments(&map.walls);
         let surfaces = WallMap::new(&walls, map.wall_thickness);
         let cols = (map.width / CELL).floor() as usize + 1;
@@ -297,22 +347,53 @@ impl CellMap {
         let mut set = |a: usize, b: usize| visible[a * words + b / 64] |= 1 << (b % 64);
         for a in 0..n {
             set(a, a);
+            // The casts from one centre to the others share its view of the walls.
+            let view = surfaces.view(&centres[a], laser_range);
             for b in a + 1..n {
                 let d = centres[b] - centres[a];
                 let len = d.norm();
-                if len <= laser_range && surfaces.cast(&centres[a], d.y.atan2(d.x), len).is_none() {
+                if len <= laser_range && view.cast(d.y.atan2(d.x), len).is_none() {
                     set(a, b);
                     set(b, a);
                 }
             }
         }
         let bands = BANDS.len() as u8 + 1;
-        let readings = (0..n * n)
-            .map(|i| match Reading::of(centres[i % n] - centres[i / n]) {
-                Reading::Seen { sector, band } => sector * bands + band,
-                Reading::Unseen => 0,
-            })
-            .collect();
+        let packed = |offset: Vector2<f64>| match Reading::of(offset) {
+            Reading::Seen { sector, band } => sector * bands + band,
+            Reading::Unseen => 0,
+        };
+        // A reading depends on the offset only, and the centres lie on the grid, so the
+        // offsets repeat: each is worked out once per whole-cell offset and reused for
+        // an offset of the same bits (any other is worked out on its own).
+        let (span_x, span_y) = (2 * cols + 1, 2 * rows + 1);
+        let mut known: Vec<Option<([u64; 2], u8)>> = vec![None; span_x * span_y];
+        let mut readings = Vec::with_capacity(n * n);
+        for a in &centres {
+            for b in &centres {
+                let offset = b - a;
+                let bits = [offset.x.to_bits(), offset.y.to_bits()];
+                let key = (
+                    (offset.x / CELL).round() + cols as f64,
+                    (offset.y / CELL).round() + rows as f64,
+                );
+                let slot = (key.0 >= 0.0
+                    && key.1 >= 0.0
+                    && (key.0 as usize) < span_x
+                    && (key.1 as usize) < span_y)
+                    .then(|| key.1 as usize * span_x + key.0 as usize);
+                let reading = match slot.map(|k| (k, known[k])) {
+                    Some((_, Some((seen, r)))) if seen == bits => r,
+                    Some((k, None)) => {
+                        let r = packed(offset);
+                        known[k] = Some((bits, r));
+                        r
+                    }
+                    _ => packed(offset),
+                };
+                readings.push(reading);
+            }
+        }
         CellMap {
             grid,
             index,
@@ -1097,4 +1178,22 @@ pub fn move_path(cells: &CellMap, cell: u32, k: usize) -> Vec<Point2<f64>> {
         }
     }
     path
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_map_asked_for_again_is_a_copy_of_one_built_anew() {
+        let world = sim::World::builtin("t4").expect("world t4");
+        let map = world.known_map(|_| false);
+        let first = CellMap::new(&map, 0.2, 8.0);
+        let again = CellMap::new(&map, 0.2, 8.0);
+        assert_eq!(again, CellMap::build(&map, 0.2, 8.0));
+        assert_eq!(again, first);
+        let wider = CellMap::new(&map, 0.3, 8.0);
+        assert!(wider.len() < first.len());
+        assert_eq!(wider, CellMap::build(&map, 0.3, 8.0));
+    }
 }
