@@ -1,5 +1,6 @@
-//! `harness bench sweep` as a user runs it: one line per task with its episodes and their
-//! rate per CPU-second, a total line, and a clear error for an empty seed range.
+//! `harness bench sweep` as a user runs it: one line per task and variant with its
+//! episodes and their rate per CPU-second, a total line, and a clear error for an empty
+//! seed range.
 
 mod common;
 
@@ -13,7 +14,7 @@ fn field<'a>(line: &'a str, key: &str) -> &'a str {
 }
 
 #[test]
-fn prints_each_tasks_rate_and_the_total() {
+fn prints_each_tasks_and_variants_rate_and_the_total() {
     let out = harness(&[
         "bench",
         "sweep",
@@ -26,8 +27,9 @@ fn prints_each_tasks_rate_and_the_total() {
     let text = stdout(&out);
     assert!(out.status.success(), "{}\n{text}", stderr(&out));
     let lines: Vec<&str> = text.lines().collect();
-    assert_eq!(lines.len(), 6, "{text}");
-    for (line, task) in lines.iter().zip(["t1", "t2", "t3", "t4", "t5"]) {
+    let tasks = ["t1", "t2", "t3", "t4", "t5", "t3-online", "t4-greedy"];
+    assert_eq!(lines.len(), tasks.len() + 1, "{text}");
+    for (line, task) in lines.iter().zip(tasks) {
         assert_eq!(field(line, "task"), task, "{line}");
         assert_eq!(field(line, "episodes"), "3", "three approaches: {line}");
         let rate: f64 = field(line, "episodes_per_cpu_second").parse().unwrap();
@@ -40,7 +42,7 @@ fn prints_each_tasks_rate_and_the_total() {
             "{line}"
         );
     }
-    assert!(lines[5].starts_with("all episodes=15 "), "{text}");
+    assert!(lines[7].starts_with("all episodes=21 "), "{text}");
 }
 
 #[test]

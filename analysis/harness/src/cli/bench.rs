@@ -1,5 +1,5 @@
 //! `harness bench sweep`: the cost of the report's sweep, as episodes per CPU-second of each
-//! task (each episode's own thread CPU time, which a busy machine disturbs far less than
+//! task and variant (each episode's own thread CPU time, which a busy machine disturbs far less than
 //! wall time) and the wall time of a whole report (`harness report` into a folder of its
 //! own, so the committed `reports/` is left alone).
 
@@ -11,7 +11,7 @@ use anyhow::Context;
 use clap::{Args, Subcommand};
 use rayon::prelude::*;
 use tasks::runner::{RunOptions, run as run_episode};
-use tasks::{Approach, Task};
+use tasks::{Approach, TaskId};
 
 use super::eval::Seeds;
 use super::report::{DEFAULT_SEEDS, ReportArgs};
@@ -20,14 +20,15 @@ use crate::report::episodes;
 /// Benchmarks.
 #[derive(Debug, Subcommand)]
 pub enum BenchCommand {
-    /// Episodes per CPU-second per task, and the wall time of the report.
+    /// Episodes per CPU-second per task and variant, and the wall time of the report.
     Sweep(SweepArgs),
 }
 
 /// Arguments of `harness bench sweep`.
 #[derive(Debug, Args)]
 pub struct SweepArgs {
-    /// The seeds whose episodes (every approach) are timed per task, a half-open range.
+    /// The seeds whose episodes (every approach) are timed per task and variant, a
+    /// half-open range.
     #[arg(long, default_value_t = Seeds(0..5))]
     pub seeds: Seeds,
     /// Episodes run at once (default: the number of CPUs).
@@ -68,7 +69,7 @@ fn sweep(args: SweepArgs) -> anyhow::Result<ExitCode> {
         .build()
         .context("starting the worker threads")?;
     let mut all = Vec::new();
-    for task in Task::ALL {
+    for task in TaskId::all() {
         for approach in Approach::ALL {
             all.extend(args.seeds.0.clone().map(|seed| (task, approach, seed)));
         }
@@ -78,14 +79,15 @@ fn sweep(args: SweepArgs) -> anyhow::Result<ExitCode> {
             .map(|&(task, approach, seed)| {
                 let started = thread_cpu_time()?;
                 run_episode(task, approach, seed, &RunOptions::default()).with_context(|| {
-                    format!("run --task {task} --approach {approach} --seed {seed}")
+                    let task = episodes::task_args(task);
+                    format!("run {task} --approach {approach} --seed {seed}")
                 })?;
                 Ok((task, thread_cpu_time()?.saturating_sub(started)))
             })
-            .collect::<anyhow::Result<Vec<(Task, Duration)>>>()
+            .collect::<anyhow::Result<Vec<(TaskId, Duration)>>>()
     })?;
     let mut total = (0, Duration::ZERO);
-    for task in Task::ALL {
+    for task in TaskId::all() {
         let mine: Vec<Duration> = times
             .iter()
             .filter(|(t, _)| *t == task)
@@ -125,7 +127,7 @@ fn sweep(args: SweepArgs) -> anyhow::Result<ExitCode> {
             args.report_seeds.0.start,
             args.report_seeds.0.end,
             (args.report_seeds.0.end - args.report_seeds.0.start) as usize
-                * Task::ALL.len()
+                * TaskId::all().len()
                 * Approach::ALL.len(),
             started.elapsed().as_secs_f64()
         );

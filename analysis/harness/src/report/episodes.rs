@@ -270,11 +270,59 @@ impl Episode {
     }
 }
 
+/// A rough CPU cost of one episode of `task`, in milliseconds on this project's 2-core
+/// reference machine (docs/results.md, issue 31, "Task 4's cell map once per process");
+/// it orders a sweep's work, never its results.
+pub fn expected_cost(task: TaskId) -> u32 {
+    use tasks::{Task, Variant};
+    match task {
+        TaskId::Task(Task::T1) => 75,
+        TaskId::Task(Task::T2) => 100,
+        TaskId::Task(Task::T3) => 50,
+        TaskId::Task(Task::T4) => 240,
+        TaskId::Task(Task::T5) => 160,
+        TaskId::Variant(Variant::Online) => 30,
+        TaskId::Variant(Variant::Greedy) => 80,
+    }
+}
+
+/// One piece of a sweep's work: an episode, or the reference figures of a task and seed.
+#[derive(Debug, Clone, Copy)]
+enum Work {
+    /// The episode at this position of the sweep.
+    Episode(usize),
+    /// The reference figures of this task and seed.
+    Reference(tasks::Task, u64),
+}
+
+impl Work {
+    /// Its expected cost ([`expected_cost`]; a reference costs an episode of its task's
+    /// reference run, task 4's greedy chase, and nothing for the other tasks).
+    fn cost(self, episodes: &[EpisodeId]) -> u32 {
+        match self {
+            Work::Episode(i) => expected_cost(episodes[i].task),
+            Work::Reference(tasks::Task::T4, _) => {
+                expected_cost(TaskId::Variant(tasks::Variant::Greedy))
+            }
+            Work::Reference(..) => 0,
+        }
+    }
+}
+
+/// What a piece of work gave.
+enum Done {
+    Episode(usize, Box<Episode>),
+    Reference((String, u64), serde_json::Value),
+}
+
 /// Runs `episodes` on `jobs` threads (all CPUs when `None`) with a progress bar on standard
 /// error; the records come back in the order of `episodes`, whatever the job count, each
-/// with the reference figures of its task (the one a variant varies) and seed ([`tasks::reference_metrics`]) added to
-/// its metrics. The references are worked out beside the episodes, on the same threads, so
-/// that neither waits for the other to finish.
+/// with the reference figures of its task (the one a variant varies) and seed
+/// ([`tasks::reference_metrics`]) added to its metrics.
+///
+/// The episodes and the references are one queue, on the same threads, taken longest
+/// first by [`expected_cost`] (in plan order among equals): a thread that finishes takes
+/// the next piece, so the last pieces are short ones and no thread waits long at the end.
 pub fn run_all(episodes: &[EpisodeId], jobs: Option<usize>) -> anyhow::Result<Vec<Episode>> {
     let jobs = job_count(jobs)?;
     let pool = rayon::ThreadPoolBuilder::new()
@@ -289,45 +337,53 @@ pub fn run_all(episodes: &[EpisodeId], jobs: Option<usize>) -> anyhow::Result<Ve
         .iter()
         .map(|id| (id.task.task(), id.seed))
         .collect();
-    let (records, references) = pool.install(|| {
-        rayon::join(
-            || {
-                episodes
-                    .par_iter()
-                    .map(|&id| {
-                        let result =
-                            run_episode(id.task, id.approach, id.seed, &RunOptions::default())
-                                .with_context(|| format!("run {id}"))?;
-                        bar.inc(1);
-                        Ok(Episode::from_result(&result))
-                    })
-                    .collect::<anyhow::Result<Vec<Episode>>>()
-            },
-            || {
-                runs.par_iter()
-                    .map(|&(task, seed)| {
-                        let reference = tasks::reference_metrics(task, seed)
-                            .with_context(|| format!("reference figures of {task} seed {seed}"))?;
-                        Ok(((task.to_string(), seed), reference))
-                    })
-                    .collect::<anyhow::Result<BTreeMap<(String, u64), serde_json::Value>>>()
-            },
-        )
-    });
-    let (records, references) = (records?, references?);
+    let mut work: Vec<Work> = (0..episodes.len()).map(Work::Episode).collect();
+    work.extend(runs.iter().map(|&(task, seed)| Work::Reference(task, seed)));
+    // Stable: plan order among equal costs.
+    work.sort_by_key(|w| std::cmp::Reverse(w.cost(episodes)));
+    let done = pool.install(|| {
+        work.into_iter()
+            .par_bridge()
+            .map(|piece| match piece {
+                Work::Episode(i) => {
+                    let id = episodes[i];
+                    let result = run_episode(id.task, id.approach, id.seed, &RunOptions::default())
+                        .with_context(|| format!("run {id}"))?;
+                    bar.inc(1);
+                    Ok(Done::Episode(i, Box::new(Episode::from_result(&result))))
+                }
+                Work::Reference(task, seed) => {
+                    let reference = tasks::reference_metrics(task, seed)
+                        .with_context(|| format!("reference figures of {task} seed {seed}"))?;
+                    Ok(Done::Reference((task.to_string(), seed), reference))
+                }
+            })
+            .collect::<anyhow::Result<Vec<Done>>>()
+    })?;
     bar.finish_and_clear();
-    Ok(records
+    let mut records: Vec<Option<Episode>> = vec![None; episodes.len()];
+    let mut references = BTreeMap::new();
+    for piece in done {
+        match piece {
+            Done::Episode(i, record) => records[i] = Some(*record),
+            Done::Reference(key, reference) => {
+                references.insert(key, reference);
+            }
+        }
+    }
+    records
         .into_iter()
-        .map(|mut record| {
+        .map(|record| {
+            let mut record = record.context("an episode of the sweep gave no record")?;
             if let (Some(metrics), Some(serde_json::Value::Object(reference))) = (
                 record.metrics.as_object_mut(),
                 references.get(&(record.task.clone(), record.seed)),
             ) {
                 metrics.extend(reference.clone());
             }
-            record
+            Ok(record)
         })
-        .collect())
+        .collect()
 }
 
 /// The threads a sweep runs on: `jobs`, at least 1, and at most the CPUs (episodes are
