@@ -431,7 +431,7 @@ impl View<'_> {
     /// [`WallMap::cast`] from the view's origin along `angle` up to `max`, for `max` up to
     /// the view's reach (beyond it, the map's own cast).
     pub fn cast(&self, angle: f64, max: f64) -> Option<f64> {
-        if !(max <= self.reach) || !angle.is_finite() {
+        if max.is_nan() || max > self.reach || !angle.is_finite() {
             return self.map.cast(&self.origin, angle, max);
         }
         let dir = Vector2::new(angle.cos(), angle.sin());
@@ -547,6 +547,15 @@ mod tests {
         d.map(f64::to_bits)
     }
 
+    /// The map of random walls `(ax, ay, bx, by)` of `thickness`.
+    fn room(walls: &[(f64, f64, f64, f64)], thickness: f64) -> WallMap {
+        let walls: Vec<Segment> = walls
+            .iter()
+            .map(|&(ax, ay, bx, by)| Segment::new(p(ax, ay), p(bx, by)))
+            .collect();
+        WallMap::new(&walls, thickness)
+    }
+
     proptest::proptest! {
         #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
 
@@ -563,11 +572,7 @@ mod tests {
             max in proptest::prop_oneof![proptest::strategy::Just(f64::INFINITY), 0.5..12.0f64],
             probes in proptest::collection::vec((-5.0..25.0f64, -5.0..20.0f64), 32),
         ) {
-            let walls: Vec<Segment> = walls
-                .iter()
-                .map(|&(ax, ay, bx, by)| Segment::new(p(ax, ay), p(bx, by)))
-                .collect();
-            let map = WallMap::new(&walls, thickness);
+            let map = room(&walls, thickness);
             let o = p(origin.0, origin.1);
             proptest::prop_assert_eq!(fan_mismatch(&map, &o, first, increment, beams, max), None);
             let corners = map.edges().iter().flat_map(|e| [e.a, e.b]);
@@ -585,10 +590,6 @@ mod tests {
                 proptest::prop_assert_eq!(map.distance_to(&q).to_bits(), distance_every(&map, &q).to_bits());
             }
         }
-    }
-
-    proptest::proptest! {
-        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
 
         /// Random rooms: a view's casts, aimed anywhere, at the surfaces' corners and at
         /// random points (their length the point's distance), give the map's bits.
@@ -601,11 +602,7 @@ mod tests {
             angles in proptest::collection::vec(-10.0..10.0f64, 16),
             probes in proptest::collection::vec((-5.0..25.0f64, -5.0..20.0f64), 32),
         ) {
-            let walls: Vec<Segment> = walls
-                .iter()
-                .map(|&(ax, ay, bx, by)| Segment::new(p(ax, ay), p(bx, by)))
-                .collect();
-            let map = WallMap::new(&walls, thickness);
+            let map = room(&walls, thickness);
             let o = p(origin.0, origin.1);
             let view = map.view(&o, reach);
             let corners = map.edges().iter().flat_map(|e| [e.a, e.b]);
