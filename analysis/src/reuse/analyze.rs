@@ -12,9 +12,9 @@ use std::path::{Component as PathComponent, Path, PathBuf};
 
 use super::change::{self, Reach};
 use super::clones::{self, CodeLines};
-use super::config::{Approach, Config, Implementation, Task};
+use super::config::{Approach, Config, Implementation, Modules, Task};
 use super::diagnostics::{self, Diagnostic, Kind};
-use super::model::{Def, FileId, ImplId, ItemId, ItemKind, ModId, Program, RefKind, Table};
+use super::model::{Def, FileId, ImplId, ItemId, ItemKind, ModId, Module, Program, RefKind, Table};
 use super::ordering;
 use super::parse::Loader;
 use super::reach::{
@@ -60,9 +60,21 @@ fn analyze_here(config: &Config) -> Report {
         .collect();
     let implicit: HashSet<String> = config.analysis.implicit_methods.iter().cloned().collect();
     let mut loader = Loader::new(&config.root, &registration);
+    // The formatting checks run beside the analysis, started crate by crate as the files
+    // that may hold measured lines load; only the files measured in the end are reported.
+    let mut formatting = rustfmt::Checks::new("2024");
+    let measurable = Measurable::new(config);
+    let mut start_checks = |program: &Program, from: usize| {
+        if config.analysis.rustfmt_check {
+            formatting.start(measurable.files(program, from));
+        }
+    };
     for (name, root) in &config.crates {
+        let from = loader.program.modules.len();
         loader.load_crate(name, &normalize(root));
+        start_checks(&loader.program, from);
     }
+    let from = loader.program.modules.len();
     let mut diagnostics = Vec::new();
     // Make sure every configured file is in the program.
     let mut wanted: Vec<PathBuf> = Vec::new();
@@ -92,6 +104,7 @@ fn analyze_here(config: &Config) -> Report {
             );
         }
     }
+    start_checks(&loader.program, from);
     diagnostics.append(&mut loader.diagnostics);
     let mut program = loader.program;
     super::macros::define_generated_types(&mut program);
@@ -142,10 +155,6 @@ fn analyze_here(config: &Config) -> Report {
     let gates = analysis.resolve_gates(&mut diagnostics);
     let node_traits = analysis.resolve_node_traits(&mut diagnostics);
     let mut measured_files: BTreeSet<FileId> = BTreeSet::new();
-    // The formatting checks of the files measured so far, running while the analysis goes
-    // on: one after each task, of the files it measured first.
-    let mut formatting: Vec<rustfmt::Pending> = Vec::new();
-    let mut checked: BTreeSet<FileId> = BTreeSet::new();
     let mut tasks = Vec::new();
     let mut copies = Vec::new();
     let mut reaches: HashMap<(String, String), Reach> = HashMap::new();
@@ -178,21 +187,6 @@ fn analyze_here(config: &Config) -> Report {
                 glue_tokens: report.tokens.glue,
             });
             implementations.push(report);
-        }
-        if config.analysis.rustfmt_check {
-            let files = measured_files
-                .difference(&checked)
-                .map(|&f| {
-                    let file = &program.files[f];
-                    let path = file
-                        .path
-                        .canonicalize()
-                        .unwrap_or_else(|_| file.path.clone());
-                    (path, file.display.clone())
-                })
-                .collect();
-            formatting.push(rustfmt::start(files, "2024"));
-            checked.extend(measured_files.iter().copied());
         }
         analysis.domain_fairness(task, &domain_usage, &mut diagnostics);
         tasks.push(TaskReport {
@@ -237,8 +231,15 @@ fn analyze_here(config: &Config) -> Report {
             );
         }
     }
-    for check in formatting {
-        diagnostics.extend(check.finish());
+    if config.analysis.rustfmt_check {
+        // every measured file is measurable, so this starts nothing unless that rule and
+        // the categories part
+        formatting.start(measured_files.iter().map(|&f| check_paths(&program, f)));
+        let measured: HashSet<&Path> = measured_files
+            .iter()
+            .map(|&f| program.files[f].display.as_path())
+            .collect();
+        diagnostics.extend(formatting.finish(|file| measured.contains(file)));
     }
     diagnostics::normalize(&mut diagnostics);
     Report {
@@ -507,6 +508,103 @@ fn measured_entry(from: Category, to: Category) -> bool {
 }
 
 /// Whether a module path is `prefix` or inside it.
+/// The category of a module outside an implementation's own and domain files, for an
+/// approach whose framework crates are `frameworks` among all approaches' `all_frameworks`.
+fn shared_category(
+    modules: &Modules,
+    module: &Module,
+    file: &Path,
+    frameworks: &HashSet<&str>,
+    all_frameworks: &HashSet<&str>,
+) -> Category {
+    let path = module.path_string();
+    let crate_name = module.path[0].as_str();
+    if modules
+        .exclude
+        .iter()
+        .any(|e| under(&path, e) || (e.ends_with(".rs") && normalize(Path::new(e)) == file))
+    {
+        Category::Other
+    } else if modules.skills.iter().any(|s| under(&path, s)) {
+        Category::Skill
+    } else if modules.solvers.iter().any(|s| under(&path, s)) {
+        Category::Solver
+    } else if frameworks.contains(crate_name) {
+        Category::Framework
+    } else if all_frameworks.contains(crate_name) {
+        Category::ForeignFramework
+    } else {
+        Category::Other
+    }
+}
+
+/// The framework crates of every approach.
+fn all_frameworks(config: &Config) -> HashSet<&str> {
+    config
+        .approaches
+        .iter()
+        .flat_map(|a| a.frameworks.iter().map(|f| f.get_ref().as_str()))
+        .collect()
+}
+
+/// Which files may hold measured lines, known as soon as they load: an implementation's
+/// own or domain file, or a file with a module that is framework, skill or solver code
+/// under some approach. Every file an implementation's measurement marks is one of them.
+struct Measurable<'c> {
+    modules: &'c Modules,
+    own: HashSet<PathBuf>,
+    frameworks: HashSet<&'c str>,
+}
+
+impl<'c> Measurable<'c> {
+    fn new(config: &'c Config) -> Self {
+        let mut own = HashSet::new();
+        for task in &config.tasks {
+            own.extend(task.domain_files().iter().map(|f| normalize(f)));
+            for implementation in &task.implementations {
+                own.extend(implementation.files.iter().map(|f| normalize(f)));
+            }
+        }
+        Measurable {
+            modules: &config.modules,
+            own,
+            frameworks: all_frameworks(config),
+        }
+    }
+
+    /// The measurable files of the modules from the `from`-th on, each once, with the
+    /// paths the formatting check takes.
+    fn files(&self, program: &Program, from: usize) -> Vec<(FileId, PathBuf, PathBuf)> {
+        let mut seen = HashSet::new();
+        program
+            .modules
+            .enumerate()
+            .skip(from)
+            .filter(|(_, m)| {
+                let file = &program.files[m.file].display;
+                self.own.contains(file)
+                    || matches!(
+                        shared_category(self.modules, m, file, &self.frameworks, &self.frameworks),
+                        Category::Framework | Category::Skill | Category::Solver
+                    )
+            })
+            .filter(|(_, m)| seen.insert(m.file))
+            .map(|(_, m)| check_paths(program, m.file))
+            .collect()
+    }
+}
+
+/// A file as the formatting check takes it: its id, the path rustfmt opens (canonical, as
+/// rustfmt prints it) and the path to show.
+fn check_paths(program: &Program, id: FileId) -> (FileId, PathBuf, PathBuf) {
+    let file = &program.files[id];
+    let path = file
+        .path
+        .canonicalize()
+        .unwrap_or_else(|_| file.path.clone());
+    (id, path, file.display.clone())
+}
+
 fn under(path: &str, prefix: &str) -> bool {
     path == prefix || path.starts_with(&format!("{prefix}::"))
 }
@@ -767,38 +865,18 @@ impl Analysis<'_> {
             .iter()
             .map(|f| f.get_ref().as_str())
             .collect();
-        let all_frameworks: HashSet<&str> = self
-            .config
-            .approaches
-            .iter()
-            .flat_map(|a| a.frameworks.iter().map(|f| f.get_ref().as_str()))
-            .collect();
-        let modules = &self.config.modules;
+        let all_frameworks = all_frameworks(self.config);
         self.program
             .modules
             .iter()
             .map(|m| {
                 let file = &self.program.files[m.file].display;
-                let path = m.path_string();
-                let crate_name = m.path[0].as_str();
                 if glue.contains(file) {
                     Category::Glue
                 } else if domain.contains(file) {
                     Category::Domain
-                } else if modules.exclude.iter().any(|e| {
-                    under(&path, e) || (e.ends_with(".rs") && normalize(Path::new(e)) == *file)
-                }) {
-                    Category::Other
-                } else if modules.skills.iter().any(|s| under(&path, s)) {
-                    Category::Skill
-                } else if modules.solvers.iter().any(|s| under(&path, s)) {
-                    Category::Solver
-                } else if frameworks.contains(crate_name) {
-                    Category::Framework
-                } else if all_frameworks.contains(crate_name) {
-                    Category::ForeignFramework
                 } else {
-                    Category::Other
+                    shared_category(&self.config.modules, m, file, &frameworks, &all_frameworks)
                 }
             })
             .collect()

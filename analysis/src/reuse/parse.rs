@@ -557,7 +557,9 @@ impl<'a> Loader<'a> {
 
 /// Parses Rust source text; on failure the 1-based line and column and a message. The
 /// text is lexed first (iteratively) to refuse nesting deeper than [`MAX_NESTING`], which
-/// would overflow the stack of the recursive parser.
+/// would overflow the stack of the recursive parser, and the same tokens are then parsed
+/// (as `syn::parse_file` does, lexing once); a file that starts with a shebang line is left
+/// to `syn::parse_file`, which takes that line out.
 fn parse_source(text: &str) -> Result<syn::File, (usize, usize, String)> {
     let located = |err: syn::Error| {
         let start = err.span().start();
@@ -569,7 +571,7 @@ fn parse_source(text: &str) -> Result<syn::File, (usize, usize, String)> {
         // the lexer's error says what is wrong; syn places it (it lexes the same way)
         Err(_) => return syn::parse_file(text).map_err(located),
     };
-    if let Some(span) = too_deep(tokens, MAX_NESTING) {
+    if let Some(span) = too_deep(&tokens, MAX_NESTING) {
         let start = span.start();
         return Err((
             start.line,
@@ -577,13 +579,16 @@ fn parse_source(text: &str) -> Result<syn::File, (usize, usize, String)> {
             format!("brackets nest deeper than {MAX_NESTING} levels here"),
         ));
     }
-    syn::parse_file(text).map_err(located)
+    if body.starts_with("#!") && !body[2..].trim_start().starts_with('[') {
+        return syn::parse_file(text).map_err(located);
+    }
+    syn::parse2(tokens).map_err(located)
 }
 
 /// The opening delimiter of the first group nested deeper than `limit`, walked with an
 /// explicit stack.
-fn too_deep(tokens: proc_macro2::TokenStream, limit: usize) -> Option<proc_macro2::Span> {
-    let mut stack = vec![tokens.into_iter()];
+fn too_deep(tokens: &proc_macro2::TokenStream, limit: usize) -> Option<proc_macro2::Span> {
+    let mut stack = vec![tokens.clone().into_iter()];
     while let Some(top) = stack.last_mut() {
         match top.next() {
             Some(proc_macro2::TokenTree::Group(group)) => {

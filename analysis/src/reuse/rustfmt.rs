@@ -1,46 +1,100 @@
 //! The formatting check of the measured files: lines are counted on rustfmt-formatted code,
-//! so every measured file that `rustfmt --check` would change is flagged. A `rustfmt`
-//! process checks a batch of files in the background ([`start`]) while the analysis goes on,
-//! and [`Pending::finish`] collects what it found; it picks up the workspace's
-//! `rustfmt.toml`.
+//! so every measured file that `rustfmt --check` would change is flagged. [`Checks`] starts
+//! a `rustfmt` process on each batch of files as soon as the analysis knows them (the files
+//! that may be measured, as they load), so the checks run beside the analysis, and
+//! [`Checks::finish`] collects what they found for the files measured in the end; it picks
+//! up the workspace's `rustfmt.toml`.
 
-use std::path::PathBuf;
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 
 use super::diagnostics::{Diagnostic, Kind};
+use super::model::FileId;
+
+/// The formatting checks of one analysis, each file checked at most once.
+#[derive(Debug)]
+pub struct Checks {
+    edition: String,
+    started: HashSet<FileId>,
+    pending: Vec<Pending>,
+}
+
+impl Checks {
+    /// No check started yet; `edition` is the Rust edition rustfmt parses with.
+    pub fn new(edition: &str) -> Self {
+        Checks {
+            edition: edition.to_string(),
+            started: HashSet::new(),
+            pending: Vec::new(),
+        }
+    }
+
+    /// Starts checking those of `files` not checked yet, each with the path to open and the
+    /// path to show.
+    pub fn start(&mut self, files: impl IntoIterator<Item = (FileId, PathBuf, PathBuf)>) {
+        let batch: Vec<(PathBuf, PathBuf)> = files
+            .into_iter()
+            .filter(|(id, _, _)| self.started.insert(*id))
+            .map(|(_, path, display)| (path, display))
+            .collect();
+        if !batch.is_empty() {
+            self.pending.push(start(batch, &self.edition));
+        }
+    }
+
+    /// Waits for every check: one diagnostic per file that `keep` accepts (by its path
+    /// shown) and that is not formatted, and one note for each check of such files that
+    /// could not be run.
+    pub fn finish(self, keep: impl Fn(&Path) -> bool) -> Vec<Diagnostic> {
+        let mut out = Vec::new();
+        for check in self.pending {
+            let kept = check.files.iter().any(|(_, display)| keep(display));
+            let found = check.finish();
+            if !kept {
+                continue;
+            }
+            out.extend(
+                found
+                    .into_iter()
+                    .filter(|d| d.file.as_deref().is_none_or(&keep)),
+            );
+        }
+        out
+    }
+}
 
 /// A `rustfmt --check` of some files, running.
 #[derive(Debug)]
-pub struct Pending {
+struct Pending {
     /// The files (pairs of the path to open and the path to show).
     files: Vec<(PathBuf, PathBuf)>,
-    /// The process, or why it could not be started; None for no files.
-    child: Option<std::io::Result<Child>>,
+    /// The process, or why it could not be started.
+    child: std::io::Result<Child>,
 }
 
 /// Starts checking `files` (pairs of the path to open and the path to show).
-pub fn start(files: Vec<(PathBuf, PathBuf)>, edition: &str) -> Pending {
-    let child = (!files.is_empty()).then(|| {
-        Command::new("rustfmt")
-            .arg("--check")
-            .arg("--edition")
-            .arg(edition)
-            .args(files.iter().map(|(path, _)| path))
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-    });
+fn start(files: Vec<(PathBuf, PathBuf)>, edition: &str) -> Pending {
+    let child = Command::new("rustfmt")
+        .arg("--check")
+        .arg("--edition")
+        .arg(edition)
+        // each file alone: by default rustfmt also checks every out-of-line module of a
+        // file it is given, which would check a crate root's whole crate again
+        .arg("--config")
+        .arg("skip_children=true")
+        .args(files.iter().map(|(path, _)| path))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn();
     Pending { files, child }
 }
 
 impl Pending {
     /// Waits for the check; one diagnostic per file that is not formatted, or one note
     /// when rustfmt cannot be run.
-    pub fn finish(self) -> Vec<Diagnostic> {
-        let Some(child) = self.child else {
-            return Vec::new();
-        };
-        diagnose(&self.files, child.and_then(Child::wait_with_output))
+    fn finish(self) -> Vec<Diagnostic> {
+        diagnose(&self.files, self.child.and_then(Child::wait_with_output))
     }
 }
 
