@@ -59,21 +59,10 @@ fn analyze_here(config: &Config) -> Report {
         .cloned()
         .collect();
     let implicit: HashSet<String> = config.analysis.implicit_methods.iter().cloned().collect();
-    let mut loader = Loader::new(&config.root, &registration);
     // The formatting checks run beside the analysis, started crate by crate as the files
     // that may hold measured lines load; only the files measured in the end are reported.
-    let mut formatting = rustfmt::Checks::new("2024");
     let measurable = Measurable::new(config);
-    let mut start_checks = |program: &Program, from: usize| {
-        if config.analysis.rustfmt_check {
-            formatting.start(measurable.files(program, from));
-        }
-    };
-    for (name, root) in &config.crates {
-        let from = loader.program.modules.len();
-        loader.load_crate(name, &normalize(root));
-        start_checks(&loader.program, from);
-    }
+    let (mut loader, mut formatting) = load_crates(config, &registration, &measurable);
     let from = loader.program.modules.len();
     let mut diagnostics = Vec::new();
     // Make sure every configured file is in the program.
@@ -104,7 +93,9 @@ fn analyze_here(config: &Config) -> Report {
             );
         }
     }
-    start_checks(&loader.program, from);
+    if config.analysis.rustfmt_check {
+        formatting.start(measurable.files(&loader.program, from));
+    }
     diagnostics.append(&mut loader.diagnostics);
     let mut program = loader.program;
     super::macros::define_generated_types(&mut program);
@@ -249,6 +240,55 @@ fn analyze_here(config: &Config) -> Report {
         changes,
         diagnostics,
     }
+}
+
+/// Loads the configured crates, each on a thread of its own, and starts the formatting
+/// checks of each crate's measurable files as soon as it has loaded. The crates are
+/// appended in the configuration's order, so the program is the one a single loader builds
+/// loading them one after the other.
+fn load_crates<'r>(
+    config: &Config,
+    registration: &'r HashSet<String>,
+    measurable: &Measurable<'_>,
+) -> (Loader<'r>, rustfmt::Checks) {
+    let load = |name: &str, root: &Path| {
+        let mut loader = Loader::new(&config.root, registration);
+        loader.load_crate(name, &normalize(root));
+        let mut checks = rustfmt::Checks::new("2024");
+        if config.analysis.rustfmt_check {
+            checks.start(measurable.files(&loader.program, 0));
+        }
+        (loader, checks)
+    };
+    std::thread::scope(|scope| {
+        let workers: Vec<_> = config
+            .crates
+            .iter()
+            .map(|(name, root)| {
+                let worker = std::thread::Builder::new()
+                    .name(format!("reuse-load-{name}"))
+                    .stack_size(STACK_SIZE)
+                    .spawn_scoped(scope, move || load(name, root));
+                (name, root, worker)
+            })
+            .collect();
+        let mut all = (
+            Loader::new(&config.root, registration),
+            rustfmt::Checks::new("2024"),
+        );
+        for (name, root, worker) in workers {
+            let (loader, checks) = match worker {
+                Ok(worker) => worker
+                    .join()
+                    .unwrap_or_else(|panic| std::panic::resume_unwind(panic)),
+                // no thread to be had: load it here
+                Err(_) => load(name, root),
+            };
+            all.0.append(loader);
+            all.1.append(checks);
+        }
+        all
+    })
 }
 
 /// How messages name an implementation: its approach and its files.
@@ -574,7 +614,7 @@ impl<'c> Measurable<'c> {
 
     /// The measurable files of the modules from the `from`-th on, each once, with the
     /// paths the formatting check takes.
-    fn files(&self, program: &Program, from: usize) -> Vec<(FileId, PathBuf, PathBuf)> {
+    fn files(&self, program: &Program, from: usize) -> Vec<(PathBuf, PathBuf)> {
         let mut seen = HashSet::new();
         program
             .modules
@@ -594,15 +634,15 @@ impl<'c> Measurable<'c> {
     }
 }
 
-/// A file as the formatting check takes it: its id, the path rustfmt opens (canonical, as
-/// rustfmt prints it) and the path to show.
-fn check_paths(program: &Program, id: FileId) -> (FileId, PathBuf, PathBuf) {
+/// A file as the formatting check takes it: the path rustfmt opens (canonical, as rustfmt
+/// prints it) and the path to show.
+fn check_paths(program: &Program, id: FileId) -> (PathBuf, PathBuf) {
     let file = &program.files[id];
     let path = file
         .path
         .canonicalize()
         .unwrap_or_else(|_| file.path.clone());
-    (id, path, file.display.clone())
+    (path, file.display.clone())
 }
 
 fn under(path: &str, prefix: &str) -> bool {

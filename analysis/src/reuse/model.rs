@@ -397,6 +397,50 @@ pub struct Program {
 }
 
 impl Program {
+    /// Appends a program loaded on its own (one crate) after this one, its ids shifted by
+    /// this one's table sizes: the result is the program one loader would have built loading
+    /// this one's files and then the other's.
+    pub fn append(&mut self, other: Program) {
+        let (files, modules) = (self.files.len(), self.modules.len());
+        let (items, impls) = (self.items.len(), self.impls.len());
+        let module = |m: ModId| ModId(m.0 + modules);
+        let item = |i: ItemId| ItemId(i.0 + items);
+        self.files.rows.extend(other.files.rows);
+        for mut m in other.modules.rows {
+            m.parent = m.parent.map(module);
+            m.crate_root = module(m.crate_root);
+            m.file = FileId(m.file.0 + files);
+            for def in m.defs.values_mut().flatten() {
+                *def = match *def {
+                    Def::Module(x) => Def::Module(module(x)),
+                    Def::Item(x) => Def::Item(item(x)),
+                    Def::Variant(x) => Def::Variant(item(x)),
+                    Def::External => Def::External,
+                };
+            }
+            self.modules.rows.push(m);
+        }
+        for mut it in other.items.rows {
+            it.module = module(it.module);
+            it.impl_of = it.impl_of.map(|i| ImplId(i.0 + impls));
+            it.trait_of = it.trait_of.map(item);
+            self.items.rows.push(it);
+        }
+        for mut imp in other.impls.rows {
+            imp.module = module(imp.module);
+            for m in &mut imp.methods {
+                *m = item(*m);
+            }
+            self.impls.rows.push(imp);
+        }
+        self.crates.extend(
+            other
+                .crates
+                .into_iter()
+                .map(|(name, root)| (name, module(root))),
+        );
+    }
+
     /// The file that holds an item.
     pub fn item_file(&self, item: ItemId) -> FileId {
         self.modules[self.items[item].module].file

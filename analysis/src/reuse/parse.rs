@@ -75,6 +75,14 @@ impl<'a> Loader<'a> {
         true
     }
 
+    /// Appends what another loader loaded after what this one did ([`Program::append`]),
+    /// with its diagnostics.
+    pub fn append(&mut self, other: Loader<'_>) {
+        self.program.append(other.program);
+        self.diagnostics.extend(other.diagnostics);
+        self.unreadable.extend(other.unreadable);
+    }
+
     /// Whether a file exists but was diagnosed as unreadable (not UTF-8, too deep).
     pub fn is_unreadable(&self, display: &Path) -> bool {
         self.unreadable.contains(display)
@@ -827,6 +835,45 @@ mod tests {
             ]
         );
         assert_eq!(globs, ["a::f"]);
+    }
+
+    /// The program with every id and every definition in a fixed order.
+    fn shape(program: &Program) -> Vec<String> {
+        let mut out: Vec<String> = program.files.iter().map(|f| format!("{f:?}")).collect();
+        for m in program.modules.iter() {
+            let mut defs: Vec<String> = m.defs.iter().map(|d| format!("{d:?}")).collect();
+            defs.sort();
+            out.push(format!(
+                "{:?} {:?} {:?} {:?} {defs:?} {:?} {:?}",
+                m.path, m.parent, m.crate_root, m.file, m.uses, m.globs
+            ));
+        }
+        out.extend(program.items.iter().map(|i| format!("{i:?}")));
+        out.extend(program.impls.iter().map(|i| format!("{i:?}")));
+        let mut crates: Vec<String> = program.crates.iter().map(|c| format!("{c:?}")).collect();
+        crates.sort();
+        out.extend(crates);
+        out
+    }
+
+    #[test]
+    fn crates_loaded_apart_and_appended_make_the_program_loaded_in_order() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/basic");
+        let registration = HashSet::new();
+        let mut together = Loader::new(&root, &registration);
+        let mut apart = Loader::new(&root, &registration);
+        for name in ["plan", "fw", "fw2", "tasks"] {
+            let file = PathBuf::from(format!("{name}/src/lib.rs"));
+            together.load_crate(name, &file);
+            let mut alone = Loader::new(&root, &registration);
+            alone.load_crate(name, &file);
+            apart.append(alone);
+        }
+        assert!(together.program.items.len() > 10);
+        assert!(!together.diagnostics.is_empty(), "plan's broken file");
+        assert_eq!(shape(&together.program), shape(&apart.program));
+        assert_eq!(together.diagnostics, apart.diagnostics);
+        assert_eq!(together.unreadable, apart.unreadable);
     }
 
     #[test]

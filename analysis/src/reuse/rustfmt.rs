@@ -10,13 +10,13 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 
 use super::diagnostics::{Diagnostic, Kind};
-use super::model::FileId;
 
 /// The formatting checks of one analysis, each file checked at most once.
 #[derive(Debug)]
 pub struct Checks {
     edition: String,
-    started: HashSet<FileId>,
+    /// The files checked, by the path shown.
+    started: HashSet<PathBuf>,
     pending: Vec<Pending>,
 }
 
@@ -32,15 +32,20 @@ impl Checks {
 
     /// Starts checking those of `files` not checked yet, each with the path to open and the
     /// path to show.
-    pub fn start(&mut self, files: impl IntoIterator<Item = (FileId, PathBuf, PathBuf)>) {
+    pub fn start(&mut self, files: impl IntoIterator<Item = (PathBuf, PathBuf)>) {
         let batch: Vec<(PathBuf, PathBuf)> = files
             .into_iter()
-            .filter(|(id, _, _)| self.started.insert(*id))
-            .map(|(_, path, display)| (path, display))
+            .filter(|(_, display)| self.started.insert(display.clone()))
             .collect();
         if !batch.is_empty() {
             self.pending.push(start(batch, &self.edition));
         }
+    }
+
+    /// Takes over the checks another started (on a loader's thread).
+    pub fn append(&mut self, other: Checks) {
+        self.started.extend(other.started);
+        self.pending.extend(other.pending);
     }
 
     /// Waits for every check: one diagnostic per file that `keep` accepts (by its path
