@@ -223,8 +223,8 @@ fn analyze_here(config: &Config) -> Report {
         }
     }
     if config.analysis.rustfmt_check {
-        // every measured file is measurable, so this starts nothing unless that rule and
-        // the categories part
+        // every measured file is measurable, so this starts a check only if the two rules
+        // ever part
         formatting.start(measured_files.iter().map(|&f| check_paths(&program, f)));
         let measured: HashSet<&Path> = measured_files
             .iter()
