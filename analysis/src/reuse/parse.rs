@@ -75,6 +75,14 @@ impl<'a> Loader<'a> {
         true
     }
 
+    /// Appends what another loader loaded after what this one did ([`Program::append`]),
+    /// with its diagnostics.
+    pub fn append(&mut self, other: Loader<'_>) {
+        self.program.append(other.program);
+        self.diagnostics.extend(other.diagnostics);
+        self.unreadable.extend(other.unreadable);
+    }
+
     /// Whether a file exists but was diagnosed as unreadable (not UTF-8, too deep).
     pub fn is_unreadable(&self, display: &Path) -> bool {
         self.unreadable.contains(display)
@@ -557,7 +565,9 @@ impl<'a> Loader<'a> {
 
 /// Parses Rust source text; on failure the 1-based line and column and a message. The
 /// text is lexed first (iteratively) to refuse nesting deeper than [`MAX_NESTING`], which
-/// would overflow the stack of the recursive parser.
+/// would overflow the stack of the recursive parser, and the same tokens are then parsed
+/// (as `syn::parse_file` does, lexing once); a file that starts with a shebang line is left
+/// to `syn::parse_file`, which takes that line out.
 fn parse_source(text: &str) -> Result<syn::File, (usize, usize, String)> {
     let located = |err: syn::Error| {
         let start = err.span().start();
@@ -569,7 +579,7 @@ fn parse_source(text: &str) -> Result<syn::File, (usize, usize, String)> {
         // the lexer's error says what is wrong; syn places it (it lexes the same way)
         Err(_) => return syn::parse_file(text).map_err(located),
     };
-    if let Some(span) = too_deep(tokens, MAX_NESTING) {
+    if let Some(span) = too_deep(&tokens, MAX_NESTING) {
         let start = span.start();
         return Err((
             start.line,
@@ -577,13 +587,16 @@ fn parse_source(text: &str) -> Result<syn::File, (usize, usize, String)> {
             format!("brackets nest deeper than {MAX_NESTING} levels here"),
         ));
     }
-    syn::parse_file(text).map_err(located)
+    if body.starts_with("#!") && !body[2..].trim_start().starts_with('[') {
+        return syn::parse_file(text).map_err(located);
+    }
+    syn::parse2(tokens).map_err(located)
 }
 
 /// The opening delimiter of the first group nested deeper than `limit`, walked with an
 /// explicit stack.
-fn too_deep(tokens: proc_macro2::TokenStream, limit: usize) -> Option<proc_macro2::Span> {
-    let mut stack = vec![tokens.into_iter()];
+fn too_deep(tokens: &proc_macro2::TokenStream, limit: usize) -> Option<proc_macro2::Span> {
+    let mut stack = vec![tokens.clone().into_iter()];
     while let Some(top) = stack.last_mut() {
         match top.next() {
             Some(proc_macro2::TokenTree::Group(group)) => {
@@ -822,6 +835,45 @@ mod tests {
             ]
         );
         assert_eq!(globs, ["a::f"]);
+    }
+
+    /// The program with every id and every definition in a fixed order.
+    fn shape(program: &Program) -> Vec<String> {
+        let mut out: Vec<String> = program.files.iter().map(|f| format!("{f:?}")).collect();
+        for m in program.modules.iter() {
+            let mut defs: Vec<String> = m.defs.iter().map(|d| format!("{d:?}")).collect();
+            defs.sort();
+            out.push(format!(
+                "{:?} {:?} {:?} {:?} {defs:?} {:?} {:?}",
+                m.path, m.parent, m.crate_root, m.file, m.uses, m.globs
+            ));
+        }
+        out.extend(program.items.iter().map(|i| format!("{i:?}")));
+        out.extend(program.impls.iter().map(|i| format!("{i:?}")));
+        let mut crates: Vec<String> = program.crates.iter().map(|c| format!("{c:?}")).collect();
+        crates.sort();
+        out.extend(crates);
+        out
+    }
+
+    #[test]
+    fn crates_loaded_apart_and_appended_make_the_program_loaded_in_order() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/basic");
+        let registration = HashSet::new();
+        let mut together = Loader::new(&root, &registration);
+        let mut apart = Loader::new(&root, &registration);
+        for name in ["plan", "fw", "fw2", "tasks"] {
+            let file = PathBuf::from(format!("{name}/src/lib.rs"));
+            together.load_crate(name, &file);
+            let mut alone = Loader::new(&root, &registration);
+            alone.load_crate(name, &file);
+            apart.append(alone);
+        }
+        assert!(together.program.items.len() > 10);
+        assert!(!together.diagnostics.is_empty(), "plan's broken file");
+        assert_eq!(shape(&together.program), shape(&apart.program));
+        assert_eq!(together.diagnostics, apart.diagnostics);
+        assert_eq!(together.unreadable, apart.unreadable);
     }
 
     #[test]
