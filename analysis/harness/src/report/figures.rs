@@ -200,12 +200,11 @@ impl ReuseFigures {
         implemented: &[String],
         variants: &[String],
     ) -> ReuseFigures {
-        let (kept, left): (Vec<&TaskReport>, Vec<&TaskReport>) = report
+        let left = report
             .tasks
             .iter()
-            .partition(|t| implemented.contains(&t.id) || variants.contains(&t.id));
+            .filter(|t| !implemented.contains(&t.id) && !variants.contains(&t.id));
         let left_files: Vec<&std::path::Path> = left
-            .iter()
             .flat_map(|t| {
                 std::iter::once(t.domain.as_path()).chain(
                     t.implementations
@@ -214,11 +213,13 @@ impl ReuseFigures {
                 )
             })
             .collect();
-        let (kept, kept_variants): (Vec<&TaskReport>, Vec<&TaskReport>) =
-            kept.into_iter().partition(|t| implemented.contains(&t.id));
+        let figures_of = |ids: &[String]| -> Vec<TaskFigures> {
+            let kept = report.tasks.iter().filter(|t| ids.contains(&t.id));
+            kept.map(|t| task(t, config)).collect()
+        };
         ReuseFigures {
-            tasks: kept.into_iter().map(|t| task(t, config)).collect(),
-            variants: kept_variants.into_iter().map(|t| task(t, config)).collect(),
+            tasks: figures_of(implemented),
+            variants: figures_of(variants),
             changes: report.changes.clone(),
             diagnostics: report
                 .diagnostics
