@@ -69,6 +69,20 @@ pub trait GenerativeModel {
         action: &Self::Action,
         rng: &mut R,
     ) -> Step<Self::State, Self::Observation>;
+    /// The next state and reward of [`Self::step`] for the same random numbers, for a
+    /// caller that needs no observation (a rollout of a single scenario, which no
+    /// observation can split). A model overrides it only to skip sampling the observation;
+    /// it must return what `step` returns, and `rng` may be left elsewhere than `step`
+    /// leaves it.
+    fn step_unobserved<R: Rng + ?Sized>(
+        &self,
+        state: &Self::State,
+        action: &Self::Action,
+        rng: &mut R,
+    ) -> (Self::State, f64) {
+        let step = self.step(state, action, rng);
+        (step.next, step.reward)
+    }
     /// Whether `state` ends the episode (no further rewards).
     fn is_terminal(&self, _state: &Self::State) -> bool {
         false

@@ -242,6 +242,9 @@ where
                 .sum();
             return tail * self.unit;
         }
+        if let ([particle], None) = (particles.as_slice(), &record) {
+            return self.rollout_one(particle.clone(), depth, steps);
+        }
         let a = self.policy.action(self.model, particles);
         let (reward, seen) = self.step_in_place(particles, a, depth, ids);
         // The first group stays in place, the others move out.
@@ -258,6 +261,35 @@ where
             *r = (a, values);
         }
         reward + self.gamma * future
+    }
+
+    /// [`Search::rollout_in`] of a single particle, which no observation can split: the
+    /// same value, summed in the same order, from steps that sample no observation.
+    fn rollout_one(&self, mut particle: Particle<M::State>, depth: usize, steps: usize) -> f64 {
+        let mut rewards = Vec::with_capacity(steps.min(self.max_depth - depth));
+        let mut end = 0.0;
+        for d in depth..self.max_depth {
+            if rewards.len() == steps {
+                end = self.policy.tail_value(self.model, &particle.state) * self.unit;
+                break;
+            }
+            let a = self
+                .policy
+                .action(self.model, std::slice::from_ref(&particle));
+            let mut rng = stream(self.scenario_seeds[particle.scenario as usize], d);
+            let (next, reward) =
+                self.model
+                    .step_unobserved(&particle.state, &self.actions[a], &mut rng);
+            rewards.push(reward * self.unit);
+            if self.model.is_terminal(&next) {
+                break;
+            }
+            particle.state = next;
+        }
+        rewards
+            .iter()
+            .rev()
+            .fold(end, |future, reward| reward + self.gamma * future)
     }
 
     fn expand(&mut self, v: usize) {

@@ -42,6 +42,11 @@ pub struct ChaseGrid {
     /// The opponent's next cell per `robot * n + opponent` and fifth of `[0, 1)` (every
     /// probability of its walk is a multiple of 0.2).
     opponent_next: Vec<[u16; 5]>,
+    /// The same walk as a distribution: for `robot * n + opponent`, the range
+    /// `spread_start[i]..spread_start[i + 1]` of `spread` holds each distinct next cell
+    /// with its probability, in ascending order of cells.
+    spread_start: Vec<u32>,
+    spread: Vec<(u16, f64)>,
 }
 
 impl ChaseGrid {
@@ -73,6 +78,8 @@ impl ChaseGrid {
             moves: Vec::new(),
             distances: MoveCounts::new(0, |_| []),
             opponent_next: Vec::new(),
+            spread_start: Vec::new(),
+            spread: Vec::new(),
         };
         grid.moves = (0..grid.cells.len())
             .map(|cell| {
@@ -93,6 +100,13 @@ impl ChaseGrid {
         grid.opponent_next = (0..n * n)
             .map(|s| std::array::from_fn(|fifth| grid.opponent_fifth(s / n, s % n, fifth) as u16))
             .collect();
+        grid.spread_start.push(0);
+        for s in 0..n * n {
+            let moves = grid.opponent_moves(s / n, s % n);
+            grid.spread
+                .extend(moves.into_iter().map(|(cell, p)| (cell as u16, p)));
+            grid.spread_start.push(grid.spread.len() as u32);
+        }
         grid
     }
 
@@ -195,6 +209,14 @@ impl ChaseGrid {
     /// given the robot's cell before its move.
     pub fn opponent_fifths(&self, robot: usize, opponent: usize) -> [usize; 5] {
         self.opponent_next[robot * self.cells.len() + opponent].map(usize::from)
+    }
+
+    /// [`Self::opponent_moves`] without allocating: each distinct next cell (ascending)
+    /// with its probability.
+    #[inline]
+    pub fn opponent_spread(&self, robot: usize, opponent: usize) -> &[(u16, f64)] {
+        let i = robot * self.cells.len() + opponent;
+        &self.spread[self.spread_start[i] as usize..self.spread_start[i + 1] as usize]
     }
 
     /// Samples the opponent's next cell from a uniform number `u` in `[0, 1)`.
@@ -520,8 +542,8 @@ impl ChaseHeuristics {
             if action == TAG && o == robot {
                 continue;
             }
-            for cell in self.grid.opponent_fifths(robot, o) {
-                rest[cell] += 0.2 * m;
+            for &(cell, p) in self.grid.opponent_spread(robot, o) {
+                rest[usize::from(cell)] += p * m;
             }
         }
         let caught = std::mem::take(&mut rest[moved]);

@@ -258,6 +258,15 @@ impl GenerativeModel for LaserTag {
             reward,
         }
     }
+    #[inline(always)]
+    fn step_unobserved<R: Rng + ?Sized>(
+        &self,
+        state: &ChaseState,
+        action: &usize,
+        rng: &mut R,
+    ) -> (ChaseState, f64) {
+        chase_step(&self.grid, state, *action, uniform01(rng))
+    }
     fn is_terminal(&self, state: &ChaseState) -> bool {
         state.tagged
     }
@@ -297,6 +306,9 @@ pub struct LaserTagHeuristics {
     discounts: Vec<f64>,
     /// The root belief's probability of each opponent cell (of the last search).
     root_opponents: Vec<f64>,
+    /// The goal for each robot cell under `root_opponents` (`None`: no opponent cell but
+    /// the robot's has any).
+    goals: Vec<Option<usize>>,
 }
 
 impl LaserTagHeuristics {
@@ -307,17 +319,45 @@ impl LaserTagHeuristics {
             .map(|(a, b)| grid.distance(a, b))
             .max()
             .unwrap_or(0) as usize;
-        LaserTagHeuristics {
+        let mut heuristics = LaserTagHeuristics {
             chase: ChaseHeuristics::new(grid, LASER_TAG_DISCOUNT),
             discounts: (0..=longest)
                 .map(|d| LASER_TAG_DISCOUNT.powi(d as i32))
                 .collect(),
             root_opponents: vec![1.0 / n as f64; n],
-        }
+            goals: Vec::new(),
+        };
+        heuristics.set_goals();
+        heuristics
+    }
+
+    /// The goal of each robot cell: the opponent cell other than the robot's with the
+    /// most root probability discounted by its distance (the first of equal ones).
+    fn set_goals(&mut self) {
+        let grid = self.chase.grid();
+        let goals = (0..grid.num_cells()).map(|robot| {
+            let mut goal = None;
+            let mut best = 0.0;
+            for (cell, &mass) in self.root_opponents.iter().enumerate() {
+                if cell == robot || mass <= 0.0 {
+                    continue;
+                }
+                let value = mass * self.discounts[grid.distance(robot, cell) as usize];
+                if value > best {
+                    (goal, best) = (Some(cell), value);
+                }
+            }
+            goal
+        });
+        self.goals = goals.collect();
     }
 
     /// The most frequent robot cell of `particles` (the lowest of equal ones).
     fn robot_cell(&self, particles: &[Particle<ChaseState>]) -> usize {
+        let first = particles.first().map_or(0, |p| p.state.robot);
+        if particles.iter().all(|p| p.state.robot == first) {
+            return first;
+        }
         let mut counts = vec![0u32; self.chase.grid().num_cells()];
         for p in particles {
             counts[p.state.robot] += 1;
@@ -335,20 +375,8 @@ impl DefaultPolicy<LaserTag> for LaserTagHeuristics {
         if particles.is_empty() || particles.iter().all(|p| p.state.robot == p.state.opponent) {
             return TAG;
         }
-        let grid = self.chase.grid();
         let robot = self.robot_cell(particles);
-        let mut goal = None;
-        let mut best = 0.0;
-        for (cell, &mass) in self.root_opponents.iter().enumerate() {
-            if cell == robot || mass <= 0.0 {
-                continue;
-            }
-            let value = mass * self.discounts[grid.distance(robot, cell) as usize];
-            if value > best {
-                (goal, best) = (Some(cell), value);
-            }
-        }
-        match goal {
+        match self.goals[robot] {
             Some(goal) => self.chase.mdp_action(robot, goal),
             None => self.chase.policy_action(particles.iter().map(|p| &p.state)),
         }
@@ -360,6 +388,7 @@ impl DefaultPolicy<LaserTag> for LaserTagHeuristics {
         for p in root {
             self.root_opponents[p.state.opponent] += share;
         }
+        self.set_goals();
     }
 
     fn tail_value(&self, _model: &LaserTag, _state: &ChaseState) -> f64 {
@@ -471,6 +500,19 @@ mod tests {
             h.chase.mdp_action(robot, near),
             h.chase.mdp_action(robot, west)
         );
+    }
+
+    #[test]
+    fn a_step_without_its_observation_has_the_steps_state_and_reward() {
+        let m = LaserTag::new();
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        for i in 0..500u64 {
+            let s = m.sample_initial(&mut rng);
+            let a = (i % 5) as usize;
+            let step = m.step(&s, &a, &mut ChaCha8Rng::seed_from_u64(i));
+            let unobserved = m.step_unobserved(&s, &a, &mut ChaCha8Rng::seed_from_u64(i));
+            assert_eq!(unobserved, (step.next, step.reward));
+        }
     }
 
     #[test]
