@@ -192,6 +192,33 @@ fn bench_with_a_cpu_time_budget_runs() {
 }
 
 #[test]
+fn bench_runs_each_problem_with_its_own_settings_unless_told() {
+    let run = |problem: &str, extra: &[&str]| {
+        let mut args = vec!["pomdp", "bench", problem, "--episodes", "1", "--seed", "1"];
+        args.extend_from_slice(&["--simulations", "1", "--max-steps", "1"]);
+        args.extend_from_slice(extra);
+        let out = harness(&args);
+        assert!(out.status.success(), "{}", stderr(&out));
+        stdout(&out).lines().next().unwrap_or_default().to_string()
+    };
+    let tag = run("tag", &[]);
+    assert!(
+        tag.contains("rollout_depth=full") && tag.contains("lambda=0.01"),
+        "{tag}"
+    );
+    let laser = run("lasertag", &[]);
+    assert!(
+        laser.contains("rollout_depth=20") && laser.contains("lambda=0.3"),
+        "{laser}"
+    );
+    let told = run("lasertag", &["--lambda", "0", "--rollout-depth", "5"]);
+    assert!(
+        told.contains("rollout_depth=5") && told.contains("lambda=0"),
+        "{told}"
+    );
+}
+
+#[test]
 fn bench_rejects_bad_budgets() {
     let out = bench("5", &["--time-per-step", "0"]);
     assert!(!out.status.success());

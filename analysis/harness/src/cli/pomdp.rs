@@ -89,15 +89,17 @@ pub struct BenchArgs {
     /// Number of belief particles.
     #[arg(long, default_value_t = 5000)]
     pub particles: usize,
-    /// Steps of a default-policy rollout at most (then a lower-bound tail value).
+    /// Steps of a default-policy rollout at most (then a lower-bound tail value)
+    /// [default: the problem's: lasertag 20, the others full length].
     #[arg(long)]
     pub rollout_depth: Option<usize>,
     /// Particles a new node's default-policy value is estimated from at most.
     #[arg(long)]
     pub rollout_particles: Option<usize>,
-    /// DESPOT's regularization constant lambda (0: none).
-    #[arg(long, default_value_t = 0.0)]
-    pub lambda: f64,
+    /// DESPOT's regularization constant lambda (0: none) [default: the problem's:
+    /// tiger 0, tag 0.01, lasertag 0.3].
+    #[arg(long)]
+    pub lambda: Option<f64>,
     /// Episodes run in parallel.
     #[arg(long, default_value_t = 1)]
     pub threads: usize,
@@ -236,11 +238,15 @@ fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
         (None, Some(k)) if k > 0 => SearchBudget::Trials(k),
         _ => bail!("--simulations must be at least 1"),
     };
-    if !(args.lambda >= 0.0 && args.lambda.is_finite()) {
-        bail!(
-            "--lambda must be a finite number at least 0, got {}",
-            args.lambda
-        );
+    let benchmark = match args.problem {
+        Problem::Tiger => Benchmark::Tiger,
+        Problem::Tag => Benchmark::Tag,
+        Problem::Lasertag => Benchmark::LaserTag,
+    };
+    let settings = benchmark.settings();
+    let lambda = args.lambda.unwrap_or(settings.lambda);
+    if !(lambda >= 0.0 && lambda.is_finite()) {
+        bail!("--lambda must be a finite number at least 0, got {lambda}");
     }
     if args.scenarios == 0 || args.particles == 0 || args.threads == 0 {
         bail!("--scenarios, --particles and --threads must be at least 1");
@@ -249,9 +255,9 @@ fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
     let despot = DespotConfig {
         scenarios: args.scenarios,
         budget,
-        rollout_depth: args.rollout_depth.unwrap_or(defaults.rollout_depth),
+        rollout_depth: args.rollout_depth.unwrap_or(settings.rollout_depth),
         rollout_particles: args.rollout_particles.unwrap_or(defaults.rollout_particles),
-        lambda: args.lambda,
+        lambda,
         ..defaults
     };
     let filter = FilterConfig {
@@ -272,11 +278,6 @@ fn run_bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
         limit(despot.rollout_particles),
         despot.lambda
     )?;
-    let benchmark = match args.problem {
-        Problem::Tiger => Benchmark::Tiger,
-        Problem::Tag => Benchmark::Tag,
-        Problem::Lasertag => Benchmark::LaserTag,
-    };
     let config = BenchConfig {
         episodes: args.episodes,
         max_steps: args.max_steps,

@@ -47,6 +47,39 @@ pub enum Benchmark {
     LaserTag,
 }
 
+/// The planner settings a benchmark runs with unless told otherwise.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BenchmarkSettings {
+    /// DESPOT's regularization constant ([`DespotConfig::lambda`]).
+    pub lambda: f64,
+    /// Steps of a default-policy rollout at most ([`DespotConfig::rollout_depth`]).
+    pub rollout_depth: usize,
+}
+
+impl Benchmark {
+    /// The settings each problem is benchmarked with by default, chosen by the pilots
+    /// recorded in `docs/results.md` (issue 30): Tiger plain DESPOT; Tag lambda 0.01 (the
+    /// value DESPOT's own Tag runs with), its default policy valued in expectation;
+    /// LaserTag lambda 0.3 with rollouts cut at 20 steps (its default policy rarely tags, so
+    /// full-length rollouts cost much and add little).
+    pub fn settings(self) -> BenchmarkSettings {
+        match self {
+            Benchmark::Tiger => BenchmarkSettings {
+                lambda: 0.0,
+                rollout_depth: usize::MAX,
+            },
+            Benchmark::Tag => BenchmarkSettings {
+                lambda: 0.01,
+                rollout_depth: usize::MAX,
+            },
+            Benchmark::LaserTag => BenchmarkSettings {
+                lambda: 0.3,
+                rollout_depth: 20,
+            },
+        }
+    }
+}
+
 /// Settings of a benchmark run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BenchConfig {
