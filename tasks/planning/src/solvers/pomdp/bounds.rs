@@ -23,6 +23,13 @@ pub trait DefaultPolicy<M: GenerativeModel> {
     /// The action (an index into `model.actions()`) for the particles of one node.
     fn action(&self, model: &M, particles: &[Particle<M::State>]) -> usize;
 
+    /// The action for the particles of a node `depth` steps below the search's root (the
+    /// length of the history since the root, which DESPOT's default policies also see).
+    /// The default is [`Self::action`], whatever the depth.
+    fn action_at(&self, model: &M, particles: &[Particle<M::State>], _depth: usize) -> usize {
+        self.action(model, particles)
+    }
+
     /// Called by a search with the root's scenarios before its first trial, so that a
     /// policy may take what it needs from the root belief (as DESPOT's history-mode policy
     /// does, `DefaultPolicy::belief`): where a node holds too few scenarios to stand for

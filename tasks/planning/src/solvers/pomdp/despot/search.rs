@@ -245,7 +245,7 @@ where
         if let ([particle], None) = (particles.as_slice(), &record) {
             return self.rollout_one(particle.clone(), depth, steps);
         }
-        let a = self.policy.action(self.model, particles);
+        let a = self.policy.action_at(self.model, particles, depth);
         let (reward, seen) = self.step_in_place(particles, a, depth, ids);
         // The first group stays in place, the others move out.
         let mut others = split_groups(particles, ids, seen.observations.len());
@@ -275,7 +275,7 @@ where
             }
             let a = self
                 .policy
-                .action(self.model, std::slice::from_ref(&particle));
+                .action_at(self.model, std::slice::from_ref(&particle), d);
             let mut rng = stream(self.scenario_seeds[particle.scenario as usize], d);
             let (next, reward) =
                 self.model

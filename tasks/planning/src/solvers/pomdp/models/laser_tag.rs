@@ -289,16 +289,26 @@ impl ObservationLikelihood for LaserTag {
 
 /// LaserTag's default policy and upper bound (MDP values).
 ///
-/// The default policy takes its goal from the root belief: the opponent cell other than
-/// the robot's that has the most root probability, discounted by its distance
-/// (`mass * discount^moves`), and takes the fully observable chase's action towards it; it
-/// tags when the robot is on the opponent, which the robot observes. LaserTag's readings
-/// make almost every observation unique, so below the root nearly every node holds one
-/// scenario, and a policy that read the opponent's cell from its node's particles (the
-/// mode-MDP policy of Tag) would chase that one scenario's opponent as if it saw it: the
-/// tree would value every belief as the fully observable chase does (QMDP), and the robot
-/// would wait where the belief's modes pull equally, since QMDP expects them to be
-/// resolved at the next step.
+/// The default policy sweeps the root belief: before its first trial a search plans a tour
+/// from the root's most likely robot cell, each step one move along a shortest path towards
+/// the cell with the most root probability discounted by its distance
+/// (`mass * discount^moves`) among the cells the tour has not entered yet (once it has
+/// entered every cell with probability, it starts over). At depth `d` below the root the
+/// policy moves towards the tour's cell for depth `d + 1` (a node the tree's actions took
+/// off the tour heads back to where the tour is by then); where the robot is already on
+/// it, it takes the fully observable chase's action towards the goal the root belief gives
+/// its cell alone. It tags when the robot is on the opponent, which the robot observes.
+///
+/// It reads no hidden state of a node but the robot's cell. LaserTag's readings make almost
+/// every observation unique, so below the root nearly every node holds one scenario, and a
+/// policy that read the opponent's cell from its node's particles (the mode-MDP policy of
+/// Tag) would chase that one scenario's opponent as if it saw it: the tree would value
+/// every belief as the fully observable chase does (QMDP), and the robot would wait where
+/// the belief's modes pull equally, since QMDP expects them to be resolved at the next
+/// step. A policy that heads for the root belief's best cell from wherever it stands, on
+/// the other hand, goes back and forth between the two best cells once it reaches the
+/// first: the tour carries on to the next mode instead, as the belief would once the robot
+/// has not found the opponent where it looked (the depth stands in for that history).
 #[derive(Debug, Clone, PartialEq)]
 pub struct LaserTagHeuristics {
     chase: ChaseHeuristics,
@@ -309,6 +319,8 @@ pub struct LaserTagHeuristics {
     /// The goal for each robot cell under `root_opponents` (`None`: no opponent cell but
     /// the robot's has any).
     goals: Vec<Option<usize>>,
+    /// The robot's cell at each depth of the last search's sweep.
+    tour: Vec<usize>,
 }
 
 impl LaserTagHeuristics {
@@ -326,6 +338,7 @@ impl LaserTagHeuristics {
                 .collect(),
             root_opponents: vec![1.0 / n as f64; n],
             goals: Vec::new(),
+            tour: Vec::new(),
         };
         heuristics.set_goals();
         heuristics
@@ -350,6 +363,55 @@ impl LaserTagHeuristics {
             goal
         });
         self.goals = goals.collect();
+    }
+
+    /// The sweep from `start`: at each step one move along a shortest path towards the
+    /// cell with the most uncleared root probability discounted by its distance, clearing
+    /// each cell the robot enters (all cleared: the root probabilities again).
+    fn sweep(&self, start: usize, steps: usize) -> Vec<usize> {
+        let grid = self.chase.grid();
+        let mut masses = self.root_opponents.clone();
+        masses[start] = 0.0;
+        let mut tour = vec![start];
+        let mut cur = start;
+        let mut fresh = true;
+        while tour.len() <= steps {
+            let mut goal = None;
+            let mut best = 0.0;
+            for (cell, &mass) in masses.iter().enumerate() {
+                if cell == cur || mass <= 0.0 {
+                    continue;
+                }
+                let value = mass * self.discounts[grid.distance(cur, cell) as usize];
+                if value > best {
+                    (goal, best) = (Some(cell), value);
+                }
+            }
+            let Some(goal) = goal else {
+                if fresh {
+                    break;
+                }
+                masses.clone_from(&self.root_opponents);
+                masses[cur] = 0.0;
+                fresh = true;
+                continue;
+            };
+            fresh = false;
+            cur = self.step_towards(cur, goal);
+            masses[cur] = 0.0;
+            tour.push(cur);
+        }
+        tour
+    }
+
+    /// The cell after the first move (in action order) that shortens the way to `goal`.
+    fn step_towards(&self, from: usize, goal: usize) -> usize {
+        let grid = self.chase.grid();
+        let d = grid.distance(from, goal);
+        (0..TAG)
+            .map(|a| grid.move_robot(from, a))
+            .find(|&c| grid.distance(c, goal) < d)
+            .unwrap_or(from)
     }
 
     /// The most frequent robot cell of `particles` (the lowest of equal ones).
@@ -382,6 +444,28 @@ impl DefaultPolicy<LaserTag> for LaserTagHeuristics {
         }
     }
 
+    fn action_at(
+        &self,
+        model: &LaserTag,
+        particles: &[Particle<ChaseState>],
+        depth: usize,
+    ) -> usize {
+        if particles.is_empty() || particles.iter().all(|p| p.state.robot == p.state.opponent) {
+            return TAG;
+        }
+        let robot = self.robot_cell(particles);
+        let scheduled = self.tour[(depth + 1).min(self.tour.len() - 1)];
+        if scheduled == robot {
+            return self.action(model, particles);
+        }
+        let grid = self.chase.grid();
+        let next = self.step_towards(robot, scheduled);
+        match (0..TAG).find(|&a| next != robot && grid.move_robot(robot, a) == next) {
+            Some(a) => a,
+            None => self.action(model, particles),
+        }
+    }
+
     fn start_search(&mut self, _model: &LaserTag, root: &[Particle<ChaseState>]) {
         self.root_opponents.fill(0.0);
         let share = 1.0 / root.len().max(1) as f64;
@@ -389,6 +473,8 @@ impl DefaultPolicy<LaserTag> for LaserTagHeuristics {
             self.root_opponents[p.state.opponent] += share;
         }
         self.set_goals();
+        let start = self.robot_cell(root);
+        self.tour = self.sweep(start, 100);
     }
 
     fn tail_value(&self, _model: &LaserTag, _state: &ChaseState) -> f64 {
@@ -500,6 +586,63 @@ mod tests {
             h.chase.mdp_action(robot, near),
             h.chase.mdp_action(robot, west)
         );
+    }
+
+    #[test]
+    fn the_default_policy_sweeps_on_to_the_next_mode_instead_of_going_back_and_forth() {
+        let m = LaserTag::new();
+        let g = m.grid();
+        let mut h = m.heuristics();
+        let at = |row, col| g.cell_at(row, col).unwrap();
+        let node = |robot| {
+            [Particle {
+                state: ChaseState {
+                    robot,
+                    opponent: at(6, 10),
+                    tagged: false,
+                },
+                scenario: 0,
+            }]
+        };
+        // From (3, 5) the root belief has the opponent at (3, 0) three times, next to it at
+        // (3, 1) twice and at (3, 10) once; row 3 is free.
+        let root: Vec<_> = [(3, 0), (3, 0), (3, 0), (3, 1), (3, 1), (3, 10)]
+            .into_iter()
+            .enumerate()
+            .map(|(i, (row, col))| Particle {
+                state: ChaseState {
+                    robot: at(3, 5),
+                    opponent: at(row, col),
+                    tagged: false,
+                },
+                scenario: i as u32,
+            })
+            .collect();
+        h.start_search(&m, &root);
+        let (east, west) = (1, 3);
+        // West first, through (3, 1), to (3, 0) at depth 5.
+        for depth in 0..5 {
+            assert_eq!(h.action_at(&m, &node(at(3, 5 - depth)), depth), west);
+        }
+        // Then on east: both western cells have been entered.
+        for depth in 5..15 {
+            assert_eq!(
+                h.action_at(&m, &node(at(3, depth - 5)), depth),
+                east,
+                "{depth}"
+            );
+        }
+        // Heading for the best cell from wherever it stands would turn back at (3, 1).
+        assert_eq!(
+            h.action(&m, &node(at(3, 1))),
+            h.chase.mdp_action(at(3, 1), at(3, 0))
+        );
+        assert_eq!(
+            g.move_robot(at(3, 1), h.action(&m, &node(at(3, 1)))),
+            at(3, 0)
+        );
+        // Off the tour, a node heads for where the tour is at its depth.
+        assert_eq!(h.action_at(&m, &node(at(3, 8)), 10), west);
     }
 
     #[test]
