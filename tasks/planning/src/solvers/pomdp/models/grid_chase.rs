@@ -373,14 +373,6 @@ impl ChaseMdp {
     }
 }
 
-/// The first index whose mass is within rounding (relative to `scale`) of `top`.
-fn first_near(masses: &[f64], top: f64, scale: f64) -> usize {
-    masses
-        .iter()
-        .position(|&m| m >= top - 1e-9 * scale)
-        .unwrap_or(0)
-}
-
 /// One step of the opponent's distribution under a known robot cell.
 struct MassStep {
     /// The expected reward.
@@ -391,29 +383,59 @@ struct MassStep {
     caught: f64,
 }
 
-/// The online planner's heuristics for a chase: the mode-MDP default policy (the MDP's
-/// action for the most frequent robot cell and the most frequent opponent cell, as in
-/// DESPOT's own Tag) and the MDP upper bound.
+/// The online planner's heuristics for a chase: a default policy that chases the nearest
+/// likely opponent cell (the MDP's action for the most frequent robot cell and the opponent
+/// cell with the most probability discounted by its distance, `mass * discount^moves`) and
+/// the MDP upper bound.
+///
+/// DESPOT's own Tag chases the most frequent opponent cell however far it is (mode-MDP);
+/// discounting by distance makes the policy look where the opponent is nearly as likely
+/// but much closer first, as the rewards discount the moves to get there.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ChaseHeuristics {
     grid: ChaseGrid,
     mdp: ChaseMdp,
     discount: f64,
+    /// `discount^moves` for each number of moves up to the grid's longest distance.
+    discounts: Vec<f64>,
 }
 
 impl ChaseHeuristics {
     /// The heuristics for `grid` with `discount`.
     pub fn new(grid: &ChaseGrid, discount: f64) -> Self {
+        let n = grid.num_cells();
+        let longest = (0..n)
+            .flat_map(|a| (0..n).map(move |b| grid.distance(a, b)))
+            .filter(|&d| d != u32::MAX)
+            .max()
+            .unwrap_or(0);
         ChaseHeuristics {
             grid: grid.clone(),
             mdp: ChaseMdp::solve(grid, discount),
             discount,
+            discounts: (0..=longest).map(|d| discount.powi(d as i32)).collect(),
         }
     }
 
-    /// The mode-MDP action for a set of states: the MDP's action for the most frequent
-    /// robot cell and the most frequent opponent cell (each ties to the lowest cell); tag
-    /// when there are no states.
+    /// The opponent cell to chase from `robot` given the opponent's masses (`mass(cell)`,
+    /// `scale` their total): the largest `mass * discount^moves`, the first cell within
+    /// rounding of it so that ties go to the lowest cell however the sums were formed;
+    /// `None` without mass (or with mass only where the robot cannot go).
+    fn goal(&self, robot: usize, mass: impl Fn(usize) -> f64, scale: f64) -> Option<usize> {
+        let weighted = |cell: usize| {
+            let moves = self.grid.distance(robot, cell) as usize;
+            mass(cell) * self.discounts.get(moves).copied().unwrap_or(0.0)
+        };
+        let n = self.grid.num_cells();
+        let top = (0..n).map(weighted).fold(0.0, f64::max);
+        (top > 0.0)
+            .then(|| (0..n).position(|c| weighted(c) >= top - 1e-9 * scale))
+            .flatten()
+    }
+
+    /// The default policy's action for a set of states: the MDP's action for the most
+    /// frequent robot cell (the lowest of equal ones) and the goal [`Self::goal`] of the
+    /// opponent cells' counts; tag when there are no states.
     pub fn policy_action<'a>(&self, states: impl Iterator<Item = &'a ChaseState>) -> usize {
         let n = self.grid.num_cells();
         let mut stack = [[0u32; 128]; 2];
@@ -437,13 +459,15 @@ impl ChaseHeuristics {
             opponents[s.opponent] += 1;
         }
         robots[run_cell] += run;
-        match (most_frequent(robots), most_frequent(opponents)) {
-            (Some(r), Some(o)) => self.mdp.action(r, o),
-            _ => TAG,
+        let total: u32 = opponents.iter().sum();
+        let goal = |r| self.goal(r, |c| f64::from(opponents[c]), f64::from(total));
+        match most_frequent(robots).and_then(|r| Some((r, goal(r)?))) {
+            Some((r, o)) => self.mdp.action(r, o),
+            None => TAG,
         }
     }
 
-    /// The expected discounted reward of the mode-MDP policy from `states` over at most
+    /// The expected discounted reward of the default policy from `states` over at most
     /// `steps` steps, summed over the states, when every step shows the robot its own cell
     /// and whether the opponent shares it (Tag's observations). The policy acts on the
     /// opponent's distribution as those observations shape it; the distribution is
@@ -500,13 +524,13 @@ impl ChaseHeuristics {
         let (mut value, mut discount) = (0.0, 1.0);
         let mut rest = vec![0.0; masses.len()];
         for step in 0..steps {
-            // The first cell within rounding of the largest mass, so that ties go to the
-            // lowest cell however the sums were formed.
             let top = masses.iter().copied().fold(0.0, f64::max);
             if top <= 1e-12 * start {
                 break;
             }
-            let opponent = first_near(&masses, top, start);
+            let Some(opponent) = self.goal(robot, |c| masses[c], start) else {
+                break;
+            };
             let action = self.mdp.action(robot, opponent);
             let next = self.step_masses(robot, &masses, action, &mut rest);
             value += discount * next.reward;
@@ -657,7 +681,36 @@ mod tests {
         assert_eq!(h.policy_action([].iter()), TAG);
     }
 
-    /// The mode-MDP policy's value by recursion over observation groups of weighted
+    #[test]
+    fn the_policy_chases_a_near_likely_cell_before_a_far_more_likely_one() {
+        let g = tag_grid();
+        let h = ChaseHeuristics::new(&g, 0.95);
+        let state = |opponent| ChaseState {
+            robot: 20,
+            opponent,
+            tagged: false,
+        };
+        // From 20 (row 4, column 1) the corner 19 is one move away, 28 eight moves.
+        assert_eq!((g.distance(20, 19), g.distance(20, 28)), (1, 8));
+        let (near, far) = (h.mdp.action(20, 19), h.mdp.action(20, 28));
+        assert_ne!(near, far);
+        // Three at 19 against four at 28: 3 * 0.95 > 4 * 0.95^8.
+        let states: Vec<_> = [28, 28, 19, 28, 19, 28, 19].map(state).into();
+        assert_eq!(h.policy_action(states.iter()), near);
+        // Two against four: 2 * 0.95 < 4 * 0.95^8, the far cell.
+        let states: Vec<_> = [28, 28, 19, 28, 19, 28].map(state).into();
+        assert_eq!(h.policy_action(states.iter()), far);
+    }
+
+    /// The first index whose mass is within rounding (relative to `scale`) of `top`.
+    fn first_near(masses: &[f64], top: f64, scale: f64) -> usize {
+        masses
+            .iter()
+            .position(|&m| m >= top - 1e-9 * scale)
+            .unwrap_or(0)
+    }
+
+    /// The default policy's value by recursion over observation groups of weighted
     /// states, the reference for [`ChaseHeuristics::observed_chase_value`].
     fn grouped_value(h: &ChaseHeuristics, group: &[(ChaseState, f64)], steps: usize) -> f64 {
         if steps == 0 || group.is_empty() {
@@ -670,8 +723,11 @@ mod tests {
             opponents[s.opponent] += w;
         }
         let scale: f64 = group.iter().map(|g| g.1).sum();
-        let mode = |v: &[f64]| first_near(v, v.iter().copied().fold(0.0, f64::max), scale);
-        let action = h.mdp.action(mode(&robots), mode(&opponents));
+        let robot = first_near(&robots, robots.iter().copied().fold(0.0, f64::max), scale);
+        let near = |c: usize| opponents[c] * 0.95f64.powi(h.grid.distance(robot, c) as i32);
+        let top = (0..n).map(near).fold(0.0, f64::max);
+        let goal = (0..n).position(|c| near(c) >= top - 1e-9 * scale).unwrap();
+        let action = h.mdp.action(robot, goal);
         let mut value = 0.0;
         // Weighted next states by what the robot sees: its cell, and whether the opponent
         // shares it.

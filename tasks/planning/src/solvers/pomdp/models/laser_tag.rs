@@ -301,8 +301,8 @@ impl ObservationLikelihood for LaserTag {
 ///
 /// It reads no hidden state of a node but the robot's cell. LaserTag's readings make almost
 /// every observation unique, so below the root nearly every node holds one scenario, and a
-/// policy that read the opponent's cell from its node's particles (the mode-MDP policy of
-/// Tag) would chase that one scenario's opponent as if it saw it: the tree would value
+/// policy that read the opponent's cell from its node's particles (the policy of Tag)
+/// would chase that one scenario's opponent as if it saw it: the tree would value
 /// every belief as the fully observable chase does (QMDP), and the robot would wait where
 /// the belief's modes pull equally, since QMDP expects them to be resolved at the next
 /// step. A policy that heads for the root belief's best cell from wherever it stands, on

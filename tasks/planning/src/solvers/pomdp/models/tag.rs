@@ -190,7 +190,8 @@ impl ObservationLikelihood for Tag {
     }
 }
 
-/// Tag's default policy (mode-MDP, valued in expectation) and upper bound (MDP values).
+/// Tag's default policy (the chase of the nearest likely opponent cell, valued in
+/// expectation) and upper bound (MDP values).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TagHeuristics(ChaseHeuristics);
 
