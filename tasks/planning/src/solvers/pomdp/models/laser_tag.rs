@@ -347,47 +347,40 @@ impl LaserTagHeuristics {
     /// The goal of each robot cell: the opponent cell other than the robot's with the
     /// most root probability discounted by its distance (the first of equal ones).
     fn set_goals(&mut self) {
-        let grid = self.chase.grid();
-        let goals = (0..grid.num_cells()).map(|robot| {
-            let mut goal = None;
-            let mut best = 0.0;
-            for (cell, &mass) in self.root_opponents.iter().enumerate() {
-                if cell == robot || mass <= 0.0 {
-                    continue;
-                }
-                let value = mass * self.discounts[grid.distance(robot, cell) as usize];
-                if value > best {
-                    (goal, best) = (Some(cell), value);
-                }
-            }
-            goal
-        });
+        let goals = (0..self.chase.grid().num_cells())
+            .map(|robot| self.best_cell(robot, &self.root_opponents));
         self.goals = goals.collect();
+    }
+
+    /// The cell other than `from` with the largest `mass * discount^moves` from it (the
+    /// first of equal ones), `None` if no other cell has mass.
+    fn best_cell(&self, from: usize, masses: &[f64]) -> Option<usize> {
+        let grid = self.chase.grid();
+        let mut goal = None;
+        let mut best = 0.0;
+        for (cell, &mass) in masses.iter().enumerate() {
+            if cell == from || mass <= 0.0 {
+                continue;
+            }
+            let value = mass * self.discounts[grid.distance(from, cell) as usize];
+            if value > best {
+                (goal, best) = (Some(cell), value);
+            }
+        }
+        goal
     }
 
     /// The sweep from `start`: at each step one move along a shortest path towards the
     /// cell with the most uncleared root probability discounted by its distance, clearing
     /// each cell the robot enters (all cleared: the root probabilities again).
     fn sweep(&self, start: usize, steps: usize) -> Vec<usize> {
-        let grid = self.chase.grid();
         let mut masses = self.root_opponents.clone();
         masses[start] = 0.0;
         let mut tour = vec![start];
         let mut cur = start;
         let mut fresh = true;
         while tour.len() <= steps {
-            let mut goal = None;
-            let mut best = 0.0;
-            for (cell, &mass) in masses.iter().enumerate() {
-                if cell == cur || mass <= 0.0 {
-                    continue;
-                }
-                let value = mass * self.discounts[grid.distance(cur, cell) as usize];
-                if value > best {
-                    (goal, best) = (Some(cell), value);
-                }
-            }
-            let Some(goal) = goal else {
+            let Some(goal) = self.best_cell(cur, &masses) else {
                 if fresh {
                     break;
                 }
