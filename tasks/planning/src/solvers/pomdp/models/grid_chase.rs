@@ -417,15 +417,18 @@ impl ChaseHeuristics {
         }
     }
 
+    /// `discount^moves` for a way of `moves` moves (0 for a cell that cannot be reached).
+    pub fn discount_after(&self, moves: u32) -> f64 {
+        self.discounts.get(moves as usize).copied().unwrap_or(0.0)
+    }
+
     /// The opponent cell to chase from `robot` given the opponent's masses (`mass(cell)`,
     /// `scale` their total): the largest `mass * discount^moves`, the first cell within
     /// rounding of it so that ties go to the lowest cell however the sums were formed;
     /// `None` without mass (or with mass only where the robot cannot go).
     fn goal(&self, robot: usize, mass: impl Fn(usize) -> f64, scale: f64) -> Option<usize> {
-        let weighted = |cell: usize| {
-            let moves = self.grid.distance(robot, cell) as usize;
-            mass(cell) * self.discounts.get(moves).copied().unwrap_or(0.0)
-        };
+        let weighted =
+            |cell: usize| mass(cell) * self.discount_after(self.grid.distance(robot, cell));
         let n = self.grid.num_cells();
         let top = (0..n).map(weighted).fold(0.0, f64::max);
         (top > 0.0)

@@ -312,8 +312,6 @@ impl ObservationLikelihood for LaserTag {
 #[derive(Debug, Clone, PartialEq)]
 pub struct LaserTagHeuristics {
     chase: ChaseHeuristics,
-    /// `discount^moves` for each number of moves up to the grid's longest distance.
-    discounts: Vec<f64>,
     /// The root belief's probability of each opponent cell (of the last search).
     root_opponents: Vec<f64>,
     /// The goal for each robot cell under `root_opponents` (`None`: no opponent cell but
@@ -326,16 +324,8 @@ pub struct LaserTagHeuristics {
 impl LaserTagHeuristics {
     fn new(grid: &ChaseGrid) -> Self {
         let n = grid.num_cells();
-        let longest = (0..n)
-            .flat_map(|a| (0..n).map(move |b| (a, b)))
-            .map(|(a, b)| grid.distance(a, b))
-            .max()
-            .unwrap_or(0) as usize;
         let mut heuristics = LaserTagHeuristics {
             chase: ChaseHeuristics::new(grid, LASER_TAG_DISCOUNT),
-            discounts: (0..=longest)
-                .map(|d| LASER_TAG_DISCOUNT.powi(d as i32))
-                .collect(),
             root_opponents: vec![1.0 / n as f64; n],
             goals: Vec::new(),
             tour: Vec::new(),
@@ -362,7 +352,7 @@ impl LaserTagHeuristics {
             if cell == from || mass <= 0.0 {
                 continue;
             }
-            let value = mass * self.discounts[grid.distance(from, cell) as usize];
+            let value = mass * self.chase.discount_after(grid.distance(from, cell));
             if value > best {
                 (goal, best) = (Some(cell), value);
             }
@@ -390,21 +380,21 @@ impl LaserTagHeuristics {
                 continue;
             };
             fresh = false;
-            cur = self.step_towards(cur, goal);
+            if let Some(a) = self.move_towards(cur, goal) {
+                cur = self.chase.grid().move_robot(cur, a);
+            }
             masses[cur] = 0.0;
             tour.push(cur);
         }
         tour
     }
 
-    /// The cell after the first move (in action order) that shortens the way to `goal`.
-    fn step_towards(&self, from: usize, goal: usize) -> usize {
+    /// The first move (in action order) that shortens the way from `from` to `goal`, if
+    /// any.
+    fn move_towards(&self, from: usize, goal: usize) -> Option<usize> {
         let grid = self.chase.grid();
         let d = grid.distance(from, goal);
-        (0..TAG)
-            .map(|a| grid.move_robot(from, a))
-            .find(|&c| grid.distance(c, goal) < d)
-            .unwrap_or(from)
+        (0..TAG).find(|&a| grid.distance(grid.move_robot(from, a), goal) < d)
     }
 
     /// The most frequent robot cell of `particles` (the lowest of equal ones).
@@ -451,12 +441,8 @@ impl DefaultPolicy<LaserTag> for LaserTagHeuristics {
         if scheduled == robot {
             return self.action(model, particles);
         }
-        let grid = self.chase.grid();
-        let next = self.step_towards(robot, scheduled);
-        match (0..TAG).find(|&a| next != robot && grid.move_robot(robot, a) == next) {
-            Some(a) => a,
-            None => self.action(model, particles),
-        }
+        self.move_towards(robot, scheduled)
+            .unwrap_or_else(|| self.action(model, particles))
     }
 
     fn start_search(&mut self, _model: &LaserTag, root: &[Particle<ChaseState>]) {
